@@ -1,0 +1,92 @@
+// sim.h: the truth simulation and Monte Carlo of the VS algorithm (vs-algorithm.md sec. 8).
+//
+// In: a case (error magnitudes), a noise mode, an estimator, a number of runs and a seed.
+// Out: per run the drawn errors, the final estimates and the observability of each
+// parameter; over the runs the paper's Table 2 statistic. Runs are independent and
+// seeded from (seed, run index) only, so results do not depend on the thread count.
+// Not read by fxscale: this side may use Eigen, the heap and the standard library.
+#ifndef VS_SIM_SIM_H
+#define VS_SIM_SIM_H
+
+#include "trajectory.h"
+#include "vs.h"
+
+#include <cstdint>
+#include <random>
+#include <string>
+#include <vector>
+
+namespace vssim {
+
+enum class Case { Zero, Arcmin20, Arcmin60 };
+enum class Estimator { Dense, Split };
+
+const char *case_name(Case c);
+const char *estimator_name(Estimator e);
+
+struct SimOptions {
+  Case error_case = Case::Arcmin20;
+  bool noise = false;        // ARW, gyro and GSP quantisation (the realistic mode)
+  bool gsp_exact = false;    // with noise: keep the GSP angles unquantised (error budget)
+  Estimator estimator = Estimator::Split;
+  int runs = 100;
+  std::uint64_t seed = 1;
+  double duration_s = 600.0;
+  int threads = 0; // 0: all hardware threads
+  bool progress = true;
+  double meas_sigma = 0.0; // 0: the default of config_for()
+};
+
+// Sensor noise of the realistic mode (vs-algorithm.md section 8).
+constexpr double kArwRadPerSqrtS = 0.005 * (M_PI / 180.0) / 60.0; // 0.005 deg/sqrt(h)
+
+// What every run shares: the motion. tick_angle[i] = ∫ω dt over gyro tick i (case axes,
+// 4-point Gauss-Legendre on each 4 ms tick of the analytic rate); gsp[j] = q(j T0).
+struct Truth {
+  std::vector<Eigen::Vector3d> tick_angle;
+  std::vector<Eigen::Vector3d> gsp;
+  int intervals() const { return static_cast<int>(gsp.size()) - 1; }
+};
+Truth make_truth(const Trajectory &traj);
+
+// Prior sigmas and measurement sigma of a case and noise mode (block 4.0 input).
+vs::VsConfig config_for(Case c, bool noise);
+
+// Draw the 16 errors of one run: zero-mean normal, 3 sigma as in the paper, truncated at
+// 5 sigma (so that the annotated bounds of vs.h hold).
+vs::VsParams draw_errors(Case c, std::mt19937_64 &rng);
+
+// The simulation's own model of the actual unit, written independently of the algorithm's
+// closed form: O'_k = O_k M_y(alpha) M_z(beta) as matrices (spec section 3, eq. 1).
+Eigen::Matrix3d nominal_matrix(int k);
+Eigen::Matrix3d actual_matrix(int k, double alpha, double beta);
+// The distortion, inverse of eq. 2: what gyro k outputs for a true axis increment.
+double distort(double true_increment, double delta, double eps, double dt);
+
+struct RunResult {
+  vs::VsParams truth;
+  vs::VsParams estimate;
+  double sigma_ratio[vs::kParams]; // final sigma / prior sigma, paper state order
+  int cycles = 0;
+};
+RunResult run_one(const Truth &truth, const SimOptions &opt, int run_index);
+
+// The paper's statistic per group: max_k 3 sqrt(m^2 + s^2) of (x_k - x̂_k) over the runs,
+// in report units (arcsec, arcsec, percent, arcsec/s).
+struct GroupStat {
+  double alpha_arcsec, beta_arcsec, delta_percent, eps_arcsec_per_s;
+};
+struct MonteCarloResult {
+  std::vector<RunResult> runs;
+  GroupStat stat;
+  double sigma_ratio_mean[vs::kParams];
+  double wall_s = 0.0;
+};
+MonteCarloResult monte_carlo(const Truth &truth, const SimOptions &opt);
+GroupStat group_stat(const std::vector<RunResult> &runs);
+
+std::string to_json(const SimOptions &opt, const MonteCarloResult &r);
+
+} // namespace vssim
+
+#endif

@@ -1,0 +1,192 @@
+// sim_run.cpp: one run of the VS algorithm against the truth, the Monte Carlo, the
+// statistic and the JSON record.
+#include "sim.h"
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+#include <thread>
+
+namespace vssim {
+namespace {
+
+// The estimator behind one interface, as the on-board dispatcher sees it.
+struct Filter {
+  Estimator kind;
+  vs::VsDense dense;
+  vs::VsSplit split;
+  void start(vs::VsState &s, const vs::VsConfig &cfg) {
+    if (kind == Estimator::Dense)
+      vs::vs_start_dense(s, dense, cfg);
+    else
+      vs::vs_start_split(s, split, cfg);
+  }
+  int step(vs::VsState &s, const vs::VsInput &in) {
+    return kind == Estimator::Dense ? vs::vs_step_dense(s, dense, in)
+                                    : vs::vs_step_split(s, split, in);
+  }
+  // Final sigma of parameter i (paper order) over its prior sigma.
+  double sigma_ratio(const vs::VsState &s, int i) const {
+    const int group = i / vs::kGyros, k = i % vs::kGyros;
+    if (kind == Estimator::Dense)
+      return std::sqrt(dense.P[i][i]) / s.sig0[group];
+    double r2 = 0.0;
+    for (int j = 0; j < 4; ++j)
+      r2 += split.S[k][group][j] * split.S[k][group][j];
+    return std::sqrt(r2);
+  }
+};
+
+std::uint64_t run_seed(std::uint64_t seed, int run) {
+  // splitmix64 of (seed, run): independent streams, same for any thread count.
+  std::uint64_t z = seed * 0x9E3779B97F4A7C15ull + static_cast<std::uint64_t>(run) + 1;
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  return z ^ (z >> 31);
+}
+
+double quantise(double v, double lsb) { return std::nearbyint(v / lsb) * lsb; }
+
+} // namespace
+
+RunResult run_one(const Truth &truth, const SimOptions &opt, int run_index) {
+  std::mt19937_64 rng(run_seed(opt.seed, run_index));
+  RunResult res;
+  res.truth = draw_errors(opt.error_case, rng);
+  std::normal_distribution<double> n01(0.0, 1.0);
+
+  // The actual sensitive axes of this run's unit.
+  Eigen::Vector3d axis[vs::kGyros];
+  for (int k = 0; k < vs::kGyros; ++k)
+    axis[k] = actual_matrix(k, res.truth.alpha[k], res.truth.beta[k]).col(0);
+
+  vs::VsConfig cfg = config_for(opt.error_case, opt.noise);
+  if (opt.meas_sigma > 0.0)
+    cfg.meas_sigma = opt.meas_sigma;
+  vs::VsState s;
+  Filter f{opt.estimator, {}, {}};
+  f.start(s, cfg);
+
+  // Gyro output with the residual carried: the cumulative output angle is quantised, the
+  // increment is the difference of successive quantised values.
+  double cum[vs::kGyros] = {0, 0, 0, 0}, cum_q[vs::kGyros] = {0, 0, 0, 0};
+  const double arw_tick = kArwRadPerSqrtS * std::sqrt(vs::kDt);
+  vs::VsInput in;
+  const int n_int = truth.intervals();
+  for (int c = 0; c <= n_int; ++c) {
+    for (int t = 0; t < vs::kTicksPerT0; ++t) {
+      for (int k = 0; k < vs::kGyros; ++k) {
+        double inc = 0.0;
+        if (c > 0) {
+          const Eigen::Vector3d &w = truth.tick_angle[(c - 1) * vs::kTicksPerT0 + t];
+          const double noise = opt.noise ? arw_tick * n01(rng) : 0.0;
+          inc = distort(axis[k].dot(w) + noise, res.truth.delta[k], res.truth.eps[k], vs::kDt);
+        }
+        if (opt.noise) {
+          cum[k] += inc;
+          const double q = quantise(cum[k], vs::kGyroLsb);
+          in.dgamma[t][k] = q - cum_q[k];
+          cum_q[k] = q;
+        } else {
+          in.dgamma[t][k] = inc;
+        }
+      }
+    }
+    const Eigen::Vector3d &q = truth.gsp[c];
+    const bool quantise_gsp = opt.noise && !opt.gsp_exact;
+    in.psi = quantise_gsp ? quantise(q[0], vs::kGspLsb) : q[0];
+    in.theta = quantise_gsp ? quantise(q[1], vs::kGspLsb) : q[1];
+    in.gamma = quantise_gsp ? quantise(q[2], vs::kGspLsb) : q[2];
+    f.step(s, in);
+  }
+  res.estimate = s.xhat;
+  res.cycles = s.n_cycles;
+  for (int i = 0; i < vs::kParams; ++i)
+    res.sigma_ratio[i] = f.sigma_ratio(s, i);
+  return res;
+}
+
+GroupStat group_stat(const std::vector<RunResult> &runs) {
+  const double n = static_cast<double>(runs.size());
+  auto stat = [&](auto field) {
+    double worst = 0.0;
+    for (int k = 0; k < vs::kGyros; ++k) {
+      double m = 0.0, m2 = 0.0;
+      for (const RunResult &r : runs) {
+        const double e = field(r.truth, k) - field(r.estimate, k);
+        m += e;
+        m2 += e * e;
+      }
+      m /= n;
+      const double var = n > 1 ? (m2 - n * m * m) / (n - 1) : 0.0;
+      worst = std::fmax(worst, 3.0 * std::sqrt(m * m + std::fmax(var, 0.0)));
+    }
+    return worst;
+  };
+  GroupStat g;
+  g.alpha_arcsec = stat([](const vs::VsParams &p, int k) { return p.alpha[k]; }) / vs::kArcsec;
+  g.beta_arcsec = stat([](const vs::VsParams &p, int k) { return p.beta[k]; }) / vs::kArcsec;
+  g.delta_percent = stat([](const vs::VsParams &p, int k) { return p.delta[k]; }) * 100.0;
+  g.eps_arcsec_per_s = stat([](const vs::VsParams &p, int k) { return p.eps[k]; }) / vs::kArcsec;
+  return g;
+}
+
+MonteCarloResult monte_carlo(const Truth &truth, const SimOptions &opt) {
+  MonteCarloResult out;
+  out.runs.resize(opt.runs);
+  const auto t0 = std::chrono::steady_clock::now();
+  int threads = opt.threads > 0 ? opt.threads
+                                : static_cast<int>(std::thread::hardware_concurrency());
+  if (threads < 1)
+    threads = 1;
+  std::atomic<int> next{0}, done{0};
+  auto worker = [&] {
+    for (int i; (i = next.fetch_add(1)) < opt.runs;) {
+      out.runs[i] = run_one(truth, opt, i);
+      const int d = done.fetch_add(1) + 1;
+      if (opt.progress && (d % 10 == 0 || d == opt.runs))
+        std::fprintf(stderr, "\r  %s %s %s: run %d/%d", case_name(opt.error_case),
+                     opt.noise ? "noise" : "noise-free", estimator_name(opt.estimator), d,
+                     opt.runs);
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < threads; ++t)
+    pool.emplace_back(worker);
+  worker();
+  for (std::thread &t : pool)
+    t.join();
+  if (opt.progress)
+    std::fprintf(stderr, "\n");
+  out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  out.stat = group_stat(out.runs);
+  for (int i = 0; i < vs::kParams; ++i) {
+    double m = 0.0;
+    for (const RunResult &r : out.runs)
+      m += r.sigma_ratio[i];
+    out.sigma_ratio_mean[i] = m / opt.runs;
+  }
+  return out;
+}
+
+std::string to_json(const SimOptions &opt, const MonteCarloResult &r) {
+  std::ostringstream o;
+  o.precision(6);
+  o << "{\n  \"case\": \"" << case_name(opt.error_case) << "\",\n  \"noise\": \""
+    << (opt.noise ? (opt.gsp_exact ? "gyro-only" : "on") : "off") << "\",\n  \"estimator\": \"" << estimator_name(opt.estimator)
+    << "\",\n  \"runs\": " << opt.runs << ",\n  \"seed\": " << opt.seed
+    << ",\n  \"duration_s\": " << opt.duration_s << ",\n  \"stat\": {\"alpha_arcsec\": "
+    << r.stat.alpha_arcsec << ", \"beta_arcsec\": " << r.stat.beta_arcsec
+    << ", \"delta_percent\": " << r.stat.delta_percent
+    << ", \"eps_arcsec_per_s\": " << r.stat.eps_arcsec_per_s
+    << "},\n  \"observability\": [";
+  for (int i = 0; i < vs::kParams; ++i)
+    o << (i ? ", " : "") << r.sigma_ratio_mean[i];
+  o << "],\n  \"cycles\": " << (r.runs.empty() ? 0 : r.runs[0].cycles)
+    << ",\n  \"wall_s\": " << r.wall_s << "\n}\n";
+  return o.str();
+}
+
+} // namespace vssim

@@ -1,0 +1,100 @@
+// sim_truth.cpp: the motion, the actual gyro unit, the error draws and their distortion.
+#include "sim.h"
+
+#include <cmath>
+
+namespace vssim {
+
+const char *case_name(Case c) {
+  switch (c) {
+  case Case::Zero: return "zero";
+  case Case::Arcmin20: return "20arcmin";
+  case Case::Arcmin60: return "60arcmin";
+  }
+  return "?";
+}
+
+const char *estimator_name(Estimator e) { return e == Estimator::Dense ? "dense" : "split"; }
+
+Truth make_truth(const Trajectory &traj) {
+  // 4-point Gauss-Legendre on [-1, 1]: exact for degree 7; a 4 ms tick spans at most
+  // 2 pi * 2.3 Hz * 4 ms = 0.06 rad of the fastest oscillation, so the rule's error is
+  // far below double rounding.
+  static const double x[4] = {-0.86113631159405258, -0.33998104358485626,
+                              0.33998104358485626, 0.86113631159405258};
+  static const double w[4] = {0.34785484513745386, 0.65214515486254614,
+                              0.65214515486254614, 0.34785484513745386};
+  Truth t;
+  const int n_int = static_cast<int>(std::llround(traj.duration() / vs::kT0));
+  const int n_ticks = n_int * vs::kTicksPerT0;
+  t.tick_angle.resize(n_ticks);
+  for (int i = 0; i < n_ticks; ++i) {
+    const double mid = (i + 0.5) * vs::kDt, half = 0.5 * vs::kDt;
+    Eigen::Vector3d acc = Eigen::Vector3d::Zero();
+    for (int g = 0; g < 4; ++g)
+      acc += w[g] * traj.rate(mid + half * x[g]);
+    t.tick_angle[i] = half * acc;
+  }
+  t.gsp.resize(n_int + 1);
+  for (int j = 0; j <= n_int; ++j)
+    t.gsp[j] = traj.at(j * vs::kT0).q;
+  return t;
+}
+
+vs::VsConfig config_for(Case c, bool noise) {
+  vs::VsConfig cfg;
+  // The zero case keeps the 20' prior: the filter runs, the truth is zero (method error).
+  cfg.sig_misalign = (c == Case::Arcmin60 ? 60.0 : 20.0) * vs::kArcmin / 3.0;
+  cfg.sig_scale = 0.01e-2 / 3.0;
+  cfg.sig_bias = 0.01 * vs::kArcsec / 3.0;
+  // Residual sigma per cycle. Noise-free: a small value for conditioning, above the
+  // method error of the path rule (algorithm/README.md). With noise: ARW over T plus the
+  // GSP angle quantisation at both ends of the cycle (see README for the budget).
+  cfg.meas_sigma = noise ? 2.5e-6 : 1e-9;
+  return cfg;
+}
+
+vs::VsParams draw_errors(Case c, std::mt19937_64 &rng) {
+  std::normal_distribution<double> n01(0.0, 1.0);
+  auto draw = [&](double three_sigma) {
+    double z;
+    do
+      z = n01(rng);
+    while (std::fabs(z) > 5.0);
+    return z * three_sigma / 3.0;
+  };
+  const double ab3 = c == Case::Arcmin60 ? 60.0 * vs::kArcmin : 20.0 * vs::kArcmin;
+  vs::VsParams p;
+  for (int k = 0; k < vs::kGyros; ++k) {
+    p.alpha[k] = draw(ab3);
+    p.beta[k] = draw(ab3);
+    p.delta[k] = draw(0.01e-2);
+    p.eps[k] = draw(0.01 * vs::kArcsec); // 0.01 arcmin/min = 0.01 arcsec/s
+    if (c == Case::Zero)
+      p.alpha[k] = p.beta[k] = p.delta[k] = p.eps[k] = 0.0;
+  }
+  return p;
+}
+
+Eigen::Matrix3d nominal_matrix(int k) {
+  const double c = 1.0 / std::sqrt(3.0), s = std::sqrt(2.0 / 3.0);
+  const double phi = (45.0 + 90.0 * k) * M_PI / 180.0;
+  Eigen::Matrix3d o;
+  o.col(0) << c, s * std::cos(phi), s * std::sin(phi);
+  o.col(1) << 0.0, -std::sin(phi), std::cos(phi);
+  o.col(2) << s, -c * std::cos(phi), -c * std::sin(phi);
+  return o;
+}
+
+Eigen::Matrix3d actual_matrix(int k, double alpha, double beta) {
+  Eigen::Matrix3d my, mz;
+  my << std::cos(alpha), 0, std::sin(alpha), 0, 1, 0, -std::sin(alpha), 0, std::cos(alpha);
+  mz << std::cos(beta), -std::sin(beta), 0, std::sin(beta), std::cos(beta), 0, 0, 0, 1;
+  return nominal_matrix(k) * my * mz;
+}
+
+double distort(double true_increment, double delta, double eps, double dt) {
+  return (true_increment - eps * dt) / (1.0 + delta);
+}
+
+} // namespace vssim

@@ -1,0 +1,145 @@
+// vs_sim_main.cpp: the `vs-sim` command: one Monte Carlo condition of the VS algorithm.
+//
+//   vs-sim [--runs N] [--seed S] [--case zero|20arcmin|60arcmin] [--noise off|on]
+//          [--estimator dense|split] [--duration SEC] [--threads N] [--json FILE] [--quiet]
+//
+// Prints the paper's statistic per group beside the paper's Table 2 (and Table 1 for the
+// noisy mode) and the observability of each parameter (final sigma over prior sigma).
+// Unknown flags or values: prints what is accepted and exits 2.
+#include "paper.h"
+#include "sim.h"
+
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <string>
+
+using namespace vssim;
+
+namespace {
+
+const char kUsage[] =
+    "usage: vs-sim [--runs N] [--seed S] [--case zero|20arcmin|60arcmin] [--noise off|on|gyro-only]\n"
+    "              [--estimator dense|split] [--duration SEC] [--threads N] [--meas-sigma R]\n"
+    "              [--json FILE] [--quiet]\n"
+    "  --runs N        Monte Carlo runs, 1..100000 (default 100)\n"
+    "  --seed S        seed, a non-negative integer (default 1)\n"
+    "  --case C        error case (default 20arcmin)\n"
+    "  --noise M       off: the paper's noise-free conditions; on: ARW, gyro and GSP\n"
+    "                  quantisation; gyro-only: ARW and gyro quantisation, exact GSP\n"
+    "  --estimator E   dense: the paper's 16-state filter; split: four 4-state filters\n"
+    "                  (default split)\n"
+    "  --duration SEC  flight segment, 60..3600 s (default 600)\n"
+    "  --threads N     worker threads, 0 = all cores (default 0)\n"
+    "  --meas-sigma R  sigma of one cycle's residual (rad), 1e-12..1e-4 (default:\n"
+    "                  1e-9 noise-free, 2.5e-6 with noise)\n"
+    "  --json FILE     also write the result as JSON\n"
+    "  --quiet         no progress line\n";
+
+[[noreturn]] void usage_error(const std::string &what) {
+  std::fprintf(stderr, "vs-sim: %s\n%s", what.c_str(), kUsage);
+  std::exit(2);
+}
+
+long parse_int(const char *flag, const char *v, long lo, long hi) {
+  char *end = nullptr;
+  errno = 0;
+  const long n = std::strtol(v, &end, 10);
+  if (errno || end == v || *end || n < lo || n > hi)
+    usage_error(std::string("invalid value '") + v + "' for " + flag);
+  return n;
+}
+
+void print_row(const char *label, const GroupStat &g) {
+  std::printf("  %-22s %12.4g %12.4g %12.4g %12.4g\n", label, g.alpha_arcsec, g.beta_arcsec,
+              g.delta_percent, g.eps_arcsec_per_s);
+}
+
+} // namespace
+
+int main(int argc, char **argv) {
+  SimOptions opt;
+  std::string json;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto value = [&]() -> const char * {
+      if (i + 1 >= argc)
+        usage_error("missing value for " + a);
+      return argv[++i];
+    };
+    if (a == "--runs") {
+      opt.runs = static_cast<int>(parse_int("--runs", value(), 1, 100000));
+    } else if (a == "--seed") {
+      opt.seed = static_cast<std::uint64_t>(parse_int("--seed", value(), 0, 1L << 62));
+    } else if (a == "--case") {
+      const std::string v = value();
+      if (v == "zero") opt.error_case = Case::Zero;
+      else if (v == "20arcmin") opt.error_case = Case::Arcmin20;
+      else if (v == "60arcmin") opt.error_case = Case::Arcmin60;
+      else usage_error("invalid value '" + v + "' for --case");
+    } else if (a == "--noise") {
+      const std::string v = value();
+      if (v == "off") opt.noise = false;
+      else if (v == "on") opt.noise = true;
+      else if (v == "gyro-only") opt.noise = opt.gsp_exact = true;
+      else usage_error("invalid value '" + v + "' for --noise");
+    } else if (a == "--estimator") {
+      const std::string v = value();
+      if (v == "dense") opt.estimator = Estimator::Dense;
+      else if (v == "split") opt.estimator = Estimator::Split;
+      else usage_error("invalid value '" + v + "' for --estimator");
+    } else if (a == "--duration") {
+      opt.duration_s = static_cast<double>(parse_int("--duration", value(), 60, 3600));
+    } else if (a == "--threads") {
+      opt.threads = static_cast<int>(parse_int("--threads", value(), 0, 256));
+    } else if (a == "--meas-sigma") {
+      const char *v = value();
+      char *end = nullptr;
+      opt.meas_sigma = std::strtod(v, &end);
+      if (end == v || *end || !(opt.meas_sigma >= 1e-12 && opt.meas_sigma <= 1e-4))
+        usage_error(std::string("invalid value '") + v + "' for --meas-sigma");
+    } else if (a == "--json") {
+      json = value();
+    } else if (a == "--quiet") {
+      opt.progress = false;
+    } else if (a == "--help" || a == "-h") {
+      std::fputs(kUsage, stdout);
+      return 0;
+    } else {
+      usage_error("unknown argument '" + a + "'");
+    }
+  }
+
+  const Truth truth = make_truth(Trajectory(opt.duration_s));
+  const MonteCarloResult r = monte_carlo(truth, opt);
+
+  std::printf("VS Monte Carlo: case %s, noise %s, estimator %s, %d runs, seed %llu, %.0f s "
+              "(%d cycles), %.2f s wall\n",
+              case_name(opt.error_case), opt.noise ? (opt.gsp_exact ? "gyro-only" : "on") : "off",
+              estimator_name(opt.estimator), opt.runs,
+              static_cast<unsigned long long>(opt.seed), opt.duration_s, r.runs[0].cycles,
+              r.wall_s);
+  std::printf("  %-22s %12s %12s %12s %12s\n", "statistic", "alpha (\")", "beta (\")",
+              "delta (%)", "eps (\"/s)");
+  print_row("measured", r.stat);
+  print_row("paper Table 2", paper_table2(opt.error_case));
+  print_row("paper Table 1 (3s)", paper_table1_stability());
+  std::printf("  observability (final sigma / prior sigma), gyro 1..4:\n");
+  const char *groups[4] = {"alpha", "beta", "delta", "eps"};
+  for (int g = 0; g < 4; ++g) {
+    std::printf("    %-6s", groups[g]);
+    for (int k = 0; k < vs::kGyros; ++k)
+      std::printf(" %10.3g", r.sigma_ratio_mean[g * vs::kGyros + k]);
+    std::printf("\n");
+  }
+  if (!json.empty()) {
+    std::ofstream f(json);
+    f << to_json(opt, r);
+    if (!f) {
+      std::fprintf(stderr, "vs-sim: cannot write '%s'\n", json.c_str());
+      return 1;
+    }
+  }
+  return 0;
+}

@@ -1,0 +1,151 @@
+// vs.h: the vector-matching (VS) calibration of 4 redundant gyros, as annotated float C++.
+//
+// This is the input fxscale reads (the subset: scalars, fixed-size arrays, structs and
+// references to them, constant-trip loops, if/else, non-recursive calls, sin/cos/sqrt).
+// The method is ../../shared/design/vs-algorithm.md sections 3 to 7; block numbers are the
+// paper's (Fig. 3, 4): 0.1 orientation matrices, 0.3 initial error-model values, 4.0 prior,
+// 4.1 influence functions (per T0), 4.2 estimation and 4.3 correction (per cycle T).
+//
+// Two estimators share one interface (vs_start_*, vs_step_*, the same VsState):
+//   dense: the paper's 16-state Kalman filter in covariance form, raw units;
+//   split: four 4-state filters with scalar measurements, state normalised by its prior
+//          sigma and measurement whitened by its sigma, Potter square-root form
+//          (P = S S^T). Because H is block-diagonal by gyro and P0, R are diagonal the two
+//          are mathematically identical; the split form keeps every value near unit size,
+//          which is what a 32-bit fixed-point version needs (spec section 9).
+// Both use the feedback form (estimate of x - x̂ restarts at 0 each cycle) and an iterated
+// update (kIterations re-linearisations of the measurement about the new iterate).
+//
+// Every FX_RANGE on an input or on loop-carried state has its justification next to it;
+// the numbers are in vs_config.h.
+#ifndef VS_H
+#define VS_H
+
+#include "fx/annotate.h"
+#include "vs_config.h"
+
+namespace vs {
+
+constexpr int kIterations = 3; // measurement re-linearisations per cycle (block 4.2)
+
+// Largest prior standard deviation of each group (the 60' case), for the range of P.
+constexpr double kMaxSigMisalign = 60.0 * kArcmin / 3.0;
+constexpr double kMaxVar = kMaxSigMisalign * kMaxSigMisalign;
+
+// Tuning of one run: prior sigmas (block 4.0) and the measurement noise sigma (R = ms^2).
+struct VsConfig {
+  // Prior sigma of alpha_k, beta_k: 20'/3 or 60'/3 (the two paper cases).
+  double sig_misalign FX_RANGE(1.0 * kArcmin, kMaxSigMisalign);
+  // Prior sigma of delta_k: 0.01 %/3 (paper); the range allows a 10x looser prior.
+  double sig_scale FX_RANGE(1e-7, 10.0 * 0.01e-2 / 3.0);
+  // Prior sigma of eps_k: 0.01 arcsec/s / 3 (paper); 10x looser allowed.
+  double sig_bias FX_RANGE(1e-10, 10.0 * 0.01 * kArcsec / 3.0);
+  // Sigma of one cycle's residual z_k (rad). Noise-free runs still use a small one for
+  // conditioning; with sensor noise it models ARW and quantisation (algorithm/README.md).
+  double meas_sigma FX_RANGE(1e-12, 1e-4);
+};
+
+// What arrives every T0 = 0.06 s: 15 gyro increments per gyro, then the GSP angles
+// sampled at the end of the interval.
+struct VsInput {
+  // Increment of the integral of the rate on each sensitive axis over one 4 ms tick,
+  // in gyro pulses of kGyroLsb; bounded by the gyro's measuring range (vs_config.h).
+  double dgamma[kTicksPerT0][kGyros] FX_PRICE(kGyroLsb) FX_RANGE(-kMaxInc, kMaxInc);
+  // GSP gimbal angles (outer psi about X, middle theta about Y, inner gamma about Z), in
+  // encoder counts of kGspLsb; ranges: the gimbals' travel used by the ascent.
+  double psi FX_PRICE(kGspLsb) FX_RANGE(-kMaxOuter, kMaxOuter);
+  double theta FX_PRICE(kGspLsb) FX_RANGE(-kMaxMiddle, kMaxMiddle);
+  double gamma FX_PRICE(kGspLsb) FX_RANGE(-kMaxInner, kMaxInner);
+};
+
+// The 16 error parameters (or a correction of them), by group. Bounds: 2x the 5-sigma
+// truncation of the draws of the widest case (vs_config.h); a correction is the
+// difference of two estimates that each stay inside half of it in any non-diverged run.
+struct VsParams {
+  double alpha[kGyros] FX_RANGE(-kMaxMisalign, kMaxMisalign);
+  double beta[kGyros] FX_RANGE(-kMaxMisalign, kMaxMisalign);
+  double delta[kGyros] FX_RANGE(-kMaxScale, kMaxScale);
+  double eps[kGyros] FX_RANGE(-kMaxBias, kMaxBias);
+};
+
+// Three unit vectors: the columns of an orientation matrix, v[0] = OX (sensitive axis),
+// v[1] = OY, v[2] = OZ, each in case (K) axes. Unit vectors: every component in [-1, 1].
+struct VsAxes {
+  double v[3][3] FX_RANGE(-1.0, 1.0);
+};
+
+struct VsState {
+  VsAxes nominal[kGyros]; // O_k (block 0.1)
+  VsAxes actual[kGyros];  // O'_k(x̂): e, ey, ez with the current estimates (block 4.3)
+  VsParams xhat;          // current estimates of the 16 parameters
+  // Prior sigma per group (alpha, beta, delta, eps) and 1 / meas_sigma (block 0.3).
+  double sig0[4] FX_RANGE(1e-10, kMaxSigMisalign);
+  double inv_meas_sigma FX_RANGE(1e4, 1e12);
+  double meas_var FX_RANGE(1e-24, 1e-8);
+  // The last kStencil GSP samples, oldest first: [sample][psi, theta, gamma].
+  double q_hist[kStencil][3] FX_RANGE(-kPi, kPi);
+  // Gyro sums of the last kDelay T0 intervals, waiting for their path integral.
+  double sig_delay[kDelay][kGyros] FX_RANGE(-kMaxT0Angle, kMaxT0Angle);
+  // Over the current cycle: W = ∫ω dt in case axes (GSP), Sig_k = ΣΔΓ_k (gyros).
+  double W[3] FX_RANGE(-kMaxCycleAngle, kMaxCycleAngle);
+  double Sig[kGyros] FX_RANGE(-kMaxCycleAngle, kMaxCycleAngle);
+  int n_samples;   // GSP samples seen, saturating at kStencil (warm-up)
+  int n_intervals; // GSP intervals integrated in the current cycle, 0..kT0PerCycle
+  int n_cycles;    // estimation cycles done
+};
+
+// The paper's 16-state filter: covariance of x - x̂ in raw units, state order
+// (alpha_1..4, beta_1..4, delta_1..4, eps_1..4). |P_ij| <= sqrt(P_ii P_jj) <= the largest
+// prior variance, because without process noise the covariance only decreases.
+struct VsDense {
+  double P[kParams][kParams] FX_RANGE(-kMaxVar, kMaxVar);
+};
+
+// Four 4-state filters. S[k] is the square-root factor of the covariance of gyro k's
+// parameters normalised by their prior sigmas: P_k = diag(sig0) S S^T diag(sig0). It
+// starts at I and S S^T only decreases, so every row has norm <= 1.
+struct VsSplit {
+  double S[kGyros][4][4] FX_RANGE(-1.0, 1.0);
+};
+
+// ---- Blocks (each an entry point for fxscale) ----
+FX_KERNEL void block01_orientation(VsState &s);
+FX_KERNEL void block03_initial(VsState &s, const VsConfig &cfg);
+FX_KERNEL void block40_prior_dense(VsDense &f, const VsState &s);
+FX_KERNEL void block40_prior_split(VsSplit &f);
+FX_KERNEL void block41_influence(VsState &s, const VsInput &in);
+FX_KERNEL void block42_estimate_dense(const VsState &s, VsDense &f, VsParams &dx);
+FX_KERNEL void block42_estimate_split(const VsState &s, VsSplit &f, VsParams &dx);
+FX_KERNEL void block43_correct(VsState &s, const VsParams &dx);
+
+// ---- Dispatcher (paper Fig. 3, 4) ----
+// Start: blocks 0.1, 0.3 and 4.0. Step, once per T0: block 4.1, and when a cycle of 16
+// intervals is complete, blocks 4.2 and 4.3. Returns 1 when a cycle was estimated.
+FX_KERNEL void vs_start_dense(VsState &s, VsDense &f, const VsConfig &cfg);
+FX_KERNEL void vs_start_split(VsState &s, VsSplit &f, const VsConfig &cfg);
+FX_KERNEL int vs_step_dense(VsState &s, VsDense &f, const VsInput &in);
+FX_KERNEL int vs_step_split(VsState &s, VsSplit &f, const VsInput &in);
+
+// ---- Constant tables (vs_blocks.cpp; the tests check them against their definitions) ----
+extern const double kGeometry[kGyros][3][3];            // nominal unit: [gyro][OX,OY,OZ][xyz]
+extern const double kPathGaussW[kGauss];                // Gauss-Legendre weights on [0, 1]
+extern const double kPathLag[kGauss][kStencil];         // L_m(tau_g), nodes tau = -2..3
+extern const double kPathDer[kGauss][kStencil];         // L_m'(tau_g)
+
+// ---- Helpers shared by the blocks (also used by the tests) ----
+// Columns of O'_k = O_k M_y(a) M_z(b) (spec section 3, eq. 1).
+void actual_axes(const VsAxes &nominal, double a, double b, VsAxes &out);
+
+// Residual and influence row of gyro k at the parameters (a, b, dl, ep) with axes ax
+// (which must be actual_axes(nominal[k], a, b)): z = e·W - ((1+dl) Sig_k + ep T),
+// h = (cos b · ez·W, -ey·W, Sig_k, T)  (spec section 6, eq. 3, 4).
+struct VsGyroMeas {
+  double z;
+  double h[4];
+};
+void measure_gyro(const VsState &s, int k, const VsAxes &ax, double b, double dl, double ep,
+                  VsGyroMeas &m);
+
+} // namespace vs
+
+#endif // VS_H

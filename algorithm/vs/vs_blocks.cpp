@@ -1,0 +1,208 @@
+// vs_blocks.cpp: blocks 0.1, 0.3, 4.1, 4.3, the measurement model and the dispatchers.
+//
+// In: device increments and GSP angles per T0 (VsInput). Out: the state of vs.h, whose
+// xhat converges to the 16 error parameters. Formulas: vs-algorithm.md sections 3 to 7.
+#include "vs.h"
+
+#include <cmath>
+
+namespace vs {
+
+// Block 0.1 data: the nominal gyro unit, 4 sensitive axes on a cone about X with half
+// angle arccos(1/sqrt 3), azimuths 45 + 90(k-1) deg (spec section 2, an assumption). With
+// c = 1/sqrt3, s = sqrt(2/3), phi_k: OX = (c, s cos phi, s sin phi), OY = (0, -sin phi,
+// cos phi), OZ = (s, -c cos phi, -c sin phi). s cos 45 = 1/sqrt 3 and c cos 45 = 1/sqrt 6.
+// Another unit is another table.
+constexpr double kC = 0.57735026918962576;  // 1/sqrt(3)
+constexpr double kS = 0.81649658092772603;  // sqrt(2/3)
+constexpr double kH = 0.70710678118654752;  // 1/sqrt(2)
+constexpr double kQ = 0.40824829046386302;  // 1/sqrt(6)
+const double kGeometry[kGyros][3][3] = {
+    {{kC, kC, kC}, {0.0, -kH, kH}, {kS, -kQ, -kQ}},    // phi = 45
+    {{kC, -kC, kC}, {0.0, -kH, -kH}, {kS, kQ, -kQ}},   // phi = 135
+    {{kC, -kC, -kC}, {0.0, kH, -kH}, {kS, kQ, kQ}},    // phi = 225
+    {{kC, kC, -kC}, {0.0, kH, kH}, {kS, -kQ, kQ}},     // phi = 315
+};
+
+// Path rule (block 4.1). Over one GSP interval, normalised to tau in [0, 1], the angles
+// are the degree-5 Lagrange polynomial through the samples at tau = -2..3 (q_hist[0..5]).
+// ∫ A(q) dq over the interval = Σ_g w_g A(q(tau_g)) q'(tau_g) with the 3-point
+// Gauss-Legendre rule on [0, 1] (tau_g = 1/2 -+ sqrt(15)/10, 1/2; w = 5/18, 8/18, 5/18).
+// kPathLag[g][m] = L_m(tau_g), kPathDer[g][m] = L_m'(tau_g); the interval length cancels, so no
+// time step appears. The test suite recomputes both tables from their definition.
+const double kPathGaussW[kGauss] = {5.0 / 18.0, 8.0 / 18.0, 5.0 / 18.0};
+const double kPathLag[kGauss][kStencil] = {
+    {0.0050527720855862981, -0.047968832671610513, 0.94719097220764181,
+     0.12030902779235823, -0.028281167328389478, 0.0036972279144137014},
+    {0.01171875, -0.09765625, 0.5859375, 0.5859375, -0.09765625, 0.01171875},
+    {0.0036972279144137014, -0.028281167328389478, 0.12030902779235823,
+     0.94719097220764181, -0.047968832671610527, 0.0050527720855862981},
+};
+const double kPathDer[kGauss][kStencil] = {
+    {0.039252347340234653, -0.35223954266440821, -0.59784613800915964,
+     1.1271538619908401, -0.2480728759977415, 0.031752347340234653},
+    {-0.0046874999999999998, 0.065104166666666671, -1.171875, 1.171875,
+     -0.065104166666666671, 0.0046874999999999998},
+    {-0.031752347340234653, 0.2480728759977415, -1.1271538619908401,
+     0.59784613800915987, 0.35223954266440821, -0.03925234734023466},
+};
+
+void actual_axes(const VsAxes &nominal, double a, double b, VsAxes &out) {
+  const double ca = cos(a), sa = sin(a), cb = cos(b), sb = sin(b);
+  for (int i = 0; i < 3; ++i) {
+    const double ox = nominal.v[0][i], oy = nominal.v[1][i], oz = nominal.v[2][i];
+    out.v[0][i] = ca * cb * ox + sb * oy - sa * cb * oz;  // e  = O M_y M_z (1,0,0)
+    out.v[1][i] = -ca * sb * ox + cb * oy + sa * sb * oz; // ey = O M_y M_z (0,1,0)
+    out.v[2][i] = sa * ox + ca * oz;                      // ez = O M_y M_z (0,0,1)
+  }
+}
+
+void measure_gyro(const VsState &s, int k, const VsAxes &ax, double b, double dl, double ep,
+                  VsGyroMeas &m) {
+  double ix = 0.0, iy = 0.0, iz = 0.0;
+  for (int i = 0; i < 3; ++i) {
+    ix += ax.v[0][i] * s.W[i];
+    iy += ax.v[1][i] * s.W[i];
+    iz += ax.v[2][i] * s.W[i];
+  }
+  // eq. 2 with the parameters, then eq. 3: z = I^X - S.
+  const double corrected = (1.0 + dl) * s.Sig[k] + ep * kTcycle;
+  m.z = ix - corrected;
+  // eq. 4: dz/d(x - x̂) for alpha, beta, delta, eps.
+  m.h[0] = cos(b) * iz;
+  m.h[1] = -iy;
+  m.h[2] = s.Sig[k];
+  m.h[3] = kTcycle;
+}
+
+FX_KERNEL void block01_orientation(VsState &s) {
+  for (int k = 0; k < kGyros; ++k)
+    for (int a = 0; a < 3; ++a)
+      for (int i = 0; i < 3; ++i) {
+        s.nominal[k].v[a][i] = kGeometry[k][a][i];
+        s.actual[k].v[a][i] = kGeometry[k][a][i];
+      }
+}
+
+FX_KERNEL void block03_initial(VsState &s, const VsConfig &cfg) {
+  for (int k = 0; k < kGyros; ++k) {
+    s.xhat.alpha[k] = 0.0;
+    s.xhat.beta[k] = 0.0;
+    s.xhat.delta[k] = 0.0;
+    s.xhat.eps[k] = 0.0;
+    s.Sig[k] = 0.0;
+    for (int d = 0; d < kDelay; ++d)
+      s.sig_delay[d][k] = 0.0;
+  }
+  s.sig0[0] = cfg.sig_misalign;
+  s.sig0[1] = cfg.sig_misalign;
+  s.sig0[2] = cfg.sig_scale;
+  s.sig0[3] = cfg.sig_bias;
+  s.inv_meas_sigma = 1.0 / cfg.meas_sigma;
+  s.meas_var = cfg.meas_sigma * cfg.meas_sigma;
+  for (int m = 0; m < kStencil; ++m)
+    for (int c = 0; c < 3; ++c)
+      s.q_hist[m][c] = 0.0;
+  for (int i = 0; i < 3; ++i)
+    s.W[i] = 0.0;
+  s.n_samples = 0;
+  s.n_intervals = 0;
+  s.n_cycles = 0;
+}
+
+// Block 4.1, once per T0: take the new GSP sample and the 15 gyro increments; once the
+// stencil is full, integrate ω over the interval kDelay samples back and add it, and the
+// gyro sum of that same interval, to the cycle's accumulators.
+FX_KERNEL void block41_influence(VsState &s, const VsInput &in) {
+  for (int m = 0; m + 1 < kStencil; ++m)
+    for (int c = 0; c < 3; ++c)
+      s.q_hist[m][c] = s.q_hist[m + 1][c];
+  s.q_hist[kStencil - 1][0] = in.psi;
+  s.q_hist[kStencil - 1][1] = in.theta;
+  s.q_hist[kStencil - 1][2] = in.gamma;
+
+  double ready[kGyros];
+  for (int k = 0; k < kGyros; ++k) {
+    double sum = 0.0;
+    for (int t = 0; t < kTicksPerT0; ++t)
+      sum += in.dgamma[t][k];
+    ready[k] = s.sig_delay[0][k];
+    for (int d = 0; d + 1 < kDelay; ++d)
+      s.sig_delay[d][k] = s.sig_delay[d + 1][k];
+    s.sig_delay[kDelay - 1][k] = sum;
+  }
+  if (s.n_samples < kStencil)
+    s.n_samples = s.n_samples + 1;
+  if (s.n_samples < kStencil)
+    return;
+
+  for (int g = 0; g < kGauss; ++g) {
+    double q[3], dq[3];
+    for (int c = 0; c < 3; ++c) {
+      q[c] = 0.0;
+      dq[c] = 0.0;
+      for (int m = 0; m < kStencil; ++m) {
+        q[c] += kPathLag[g][m] * s.q_hist[m][c];
+        dq[c] += kPathDer[g][m] * s.q_hist[m][c];
+      }
+    }
+    // ω = A(q) q' (spec section 4): rotation sequence X (psi), Y (theta), Z (gamma).
+    const double st = sin(q[1]), ct = cos(q[1]), sg = sin(q[2]), cg = cos(q[2]);
+    s.W[0] += kPathGaussW[g] * (dq[1] * sg + dq[0] * ct * cg);
+    s.W[1] += kPathGaussW[g] * (dq[1] * cg - dq[0] * ct * sg);
+    s.W[2] += kPathGaussW[g] * (dq[2] + dq[0] * st);
+  }
+  for (int k = 0; k < kGyros; ++k)
+    s.Sig[k] += ready[k];
+  s.n_intervals = s.n_intervals + 1;
+}
+
+// Block 4.3: feedback correction x̂ <- x̂ + dx, new actual axes, and a fresh cycle.
+FX_KERNEL void block43_correct(VsState &s, const VsParams &dx) {
+  for (int k = 0; k < kGyros; ++k) {
+    s.xhat.alpha[k] += dx.alpha[k];
+    s.xhat.beta[k] += dx.beta[k];
+    s.xhat.delta[k] += dx.delta[k];
+    s.xhat.eps[k] += dx.eps[k];
+    actual_axes(s.nominal[k], s.xhat.alpha[k], s.xhat.beta[k], s.actual[k]);
+    s.Sig[k] = 0.0;
+  }
+  for (int i = 0; i < 3; ++i)
+    s.W[i] = 0.0;
+  s.n_intervals = 0;
+  s.n_cycles = s.n_cycles + 1;
+}
+
+FX_KERNEL void vs_start_dense(VsState &s, VsDense &f, const VsConfig &cfg) {
+  block01_orientation(s);
+  block03_initial(s, cfg);
+  block40_prior_dense(f, s);
+}
+
+FX_KERNEL void vs_start_split(VsState &s, VsSplit &f, const VsConfig &cfg) {
+  block01_orientation(s);
+  block03_initial(s, cfg);
+  block40_prior_split(f);
+}
+
+FX_KERNEL int vs_step_dense(VsState &s, VsDense &f, const VsInput &in) {
+  block41_influence(s, in);
+  if (s.n_intervals < kT0PerCycle)
+    return 0;
+  VsParams dx;
+  block42_estimate_dense(s, f, dx);
+  block43_correct(s, dx);
+  return 1;
+}
+
+FX_KERNEL int vs_step_split(VsState &s, VsSplit &f, const VsInput &in) {
+  block41_influence(s, in);
+  if (s.n_intervals < kT0PerCycle)
+    return 0;
+  VsParams dx;
+  block42_estimate_split(s, f, dx);
+  block43_correct(s, dx);
+  return 1;
+}
+
+} // namespace vs

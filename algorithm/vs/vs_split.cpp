@@ -1,0 +1,86 @@
+// vs_split.cpp: four 4-state filters with scalar measurements, normalised Potter
+// square-root form.
+//
+// Gyro k's parameters (alpha_k, beta_k, delta_k, eps_k) are normalised by their prior
+// sigmas, u = (x - x̂) / sig0, and its residual is whitened by the measurement sigma, so
+// the scalar measurement is y' = h' u + v' with h'_j = h_j sig0_j / ms, v' ~ N(0, 1). The
+// covariance of u is S S^T, S = I at the start (block 4.0). Potter's update for one scalar
+// measurement (no process noise):
+//   phi = S^T h',  a = 1 / (phi·phi + 1),  g = a / (1 + sqrt(a)),
+//   K = a S phi,   u += K (y' - h' u),     S <- S - g (S phi) phi^T,
+// which gives exactly P - K h P for P = S S^T. a is in (0, 1] and g in (0, 1/2], and S
+// stays in [-1, 1]: the whole update lives near unit size (spec section 9).
+// Iterated as in vs_dense.cpp: each iteration restarts from the same S.
+#include "vs.h"
+
+#include <cmath>
+
+namespace vs {
+
+FX_KERNEL void block40_prior_split(VsSplit &f) {
+  for (int k = 0; k < kGyros; ++k)
+    for (int i = 0; i < 4; ++i)
+      for (int j = 0; j < 4; ++j)
+        f.S[k][i][j] = (i == j) ? 1.0 : 0.0;
+}
+
+FX_KERNEL void block42_estimate_split(const VsState &s, VsSplit &f, VsParams &dx) {
+  for (int k = 0; k < kGyros; ++k) {
+    double u[4]; // current iterate, normalised
+    double Sw[4][4];
+    for (int j = 0; j < 4; ++j)
+      u[j] = 0.0;
+    for (int it = 0; it < kIterations; ++it) {
+      for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 4; ++j)
+          Sw[i][j] = f.S[k][i][j];
+      const double a = s.xhat.alpha[k] + s.sig0[0] * u[0];
+      const double b = s.xhat.beta[k] + s.sig0[1] * u[1];
+      const double dl = s.xhat.delta[k] + s.sig0[2] * u[2];
+      const double ep = s.xhat.eps[k] + s.sig0[3] * u[3];
+      VsAxes ax;
+      if (it == 0)
+        ax = s.actual[k];
+      else
+        actual_axes(s.nominal[k], a, b, ax);
+      VsGyroMeas m;
+      measure_gyro(s, k, ax, b, dl, ep, m);
+      double hn[4];
+      double y = m.z;
+      for (int j = 0; j < 4; ++j) {
+        hn[j] = m.h[j] * s.sig0[j] * s.inv_meas_sigma;
+        y += m.h[j] * s.sig0[j] * u[j];
+      }
+      y = y * s.inv_meas_sigma;
+      double phi[4], sphi[4];
+      double pp = 0.0;
+      for (int j = 0; j < 4; ++j) {
+        phi[j] = 0.0;
+        for (int i = 0; i < 4; ++i)
+          phi[j] += Sw[i][j] * hn[i];
+        pp += phi[j] * phi[j];
+      }
+      const double an = 1.0 / (pp + 1.0);
+      const double gn = an / (1.0 + sqrt(an));
+      for (int i = 0; i < 4; ++i) {
+        sphi[i] = 0.0;
+        for (int j = 0; j < 4; ++j)
+          sphi[i] += Sw[i][j] * phi[j];
+      }
+      for (int i = 0; i < 4; ++i) {
+        u[i] = an * sphi[i] * y; // new estimate from a zero start: K y'
+        for (int j = 0; j < 4; ++j)
+          Sw[i][j] -= gn * sphi[i] * phi[j];
+      }
+    }
+    for (int i = 0; i < 4; ++i)
+      for (int j = 0; j < 4; ++j)
+        f.S[k][i][j] = Sw[i][j];
+    dx.alpha[k] = s.sig0[0] * u[0];
+    dx.beta[k] = s.sig0[1] * u[1];
+    dx.delta[k] = s.sig0[2] * u[2];
+    dx.eps[k] = s.sig0[3] * u[3];
+  }
+}
+
+} // namespace vs

@@ -1,0 +1,46 @@
+/* fx/annotate.h: the range, price and kernel annotations fxscale reads.
+ *
+ * Usable from C and C++ and from any compiler: under Clang each macro becomes a GNU
+ * `annotate` attribute whose arguments are the (constant-expression) bounds, which the
+ * fxscale frontend reads with AnnotateAttr::args(); under every other compiler the
+ * macros expand to nothing and fx::range() is the identity, so the annotated source is
+ * ordinary float code.
+ *
+ *   FX_RANGE(lo, hi)   on a variable, parameter, struct field (an array: every element) or
+ *                      function (its return value): every value it holds lies in [lo, hi].
+ *   FX_PRICE(p)        a dictated price: the value of one LSB (hardware I/O, fixed interfaces).
+ *   FX_KERNEL          on a function: an entry point to analyse and emit.
+ *   fx::range(e,lo,hi) returns e; the tool assumes [lo, hi] for it (reported as an assumption
+ *                      and checked at run time by the verification build).
+ *
+ * Contract: ../../shared/design/architecture.md, "Annotations". The attribute names
+ * ("fx.range", "fx.price", "fx.kernel", "fx.assume") are part of that contract.
+ */
+#ifndef FX_ANNOTATE_H
+#define FX_ANNOTATE_H
+
+#if defined(__clang__)
+#define FX_RANGE(lo, hi) __attribute__((annotate("fx.range", (lo), (hi))))
+#define FX_PRICE(p) __attribute__((annotate("fx.price", (p))))
+#define FX_KERNEL __attribute__((annotate("fx.kernel")))
+#else
+#define FX_RANGE(lo, hi)
+#define FX_PRICE(p)
+#define FX_KERNEL
+#endif
+
+#ifdef __cplusplus
+namespace fx {
+/* The tool recognises calls to fx::range by name and reads lo, hi as constants; for a
+ * compiler it is the identity. Marked annotate so the frontend can find the declaration
+ * even through using-declarations. */
+#if defined(__clang__)
+__attribute__((annotate("fx.assume")))
+#endif
+constexpr inline double range(double e, double lo, double hi) {
+  return (void)lo, (void)hi, e;
+}
+} // namespace fx
+#endif
+
+#endif /* FX_ANNOTATE_H */

@@ -1,0 +1,22 @@
+# tests: GoogleTest units and lit + FileCheck goldens, all run by ctest.
+include(GoogleTest)
+
+add_executable(vs_tests algorithm/vs_model_test.cpp algorithm/vs_filter_test.cpp)
+target_link_libraries(vs_tests PRIVATE vs_sim GTest::gtest_main)
+gtest_discover_tests(vs_tests DISCOVERY_TIMEOUT 60)
+
+# The algorithm sources (the input fxscale reads) compile warning-free under both compilers.
+foreach(cxx g++ ${FX_CLANGXX})
+  get_filename_component(cxx_name ${cxx} NAME)
+  add_test(NAME algorithm_compiles_${cxx_name}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/algorithm/compile_check.sh ${cxx}
+                   ${CMAKE_SOURCE_DIR})
+endforeach()
+
+# vs-sim: bad input prints what it accepts and exits 2.
+add_test(NAME vs_sim_bad_input
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/algorithm/bad_input.sh $<TARGET_FILE:vs-sim>)
+
+# lit suites (tests/*/ with .cpp, .c goldens).
+configure_file(lit.site.cfg.py.in ${CMAKE_CURRENT_BINARY_DIR}/lit.site.cfg.py @ONLY)
+add_test(NAME lit COMMAND ${Python3_EXECUTABLE} ${FX_LIT} -sv ${CMAKE_CURRENT_BINARY_DIR})

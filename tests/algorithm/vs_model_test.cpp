@@ -1,0 +1,229 @@
+// vs_model_test.cpp: the VS algorithm's model against its definitions and the simulation:
+// orthonormal axes, eq. 1 and 2 against the simulation's own distortion, every column of
+// H against finite differences of the model, and the path-rule tables.
+#include "sim.h"
+#include "vs.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+namespace {
+
+using vs::kGyros;
+
+vs::VsAxes nominal(int k) {
+  vs::VsAxes a;
+  for (int c = 0; c < 3; ++c)
+    for (int i = 0; i < 3; ++i)
+      a.v[c][i] = vs::kGeometry[k][c][i];
+  return a;
+}
+
+double dot3(const double *a, const double *b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+
+void expect_orthonormal(const vs::VsAxes &a, double tol) {
+  for (int c = 0; c < 3; ++c)
+    for (int d = 0; d < 3; ++d)
+      EXPECT_NEAR(dot3(a.v[c], a.v[d]), c == d ? 1.0 : 0.0, tol) << "columns " << c << "," << d;
+  // Right-handed: OX x OY = OZ.
+  const double *x = a.v[0], *y = a.v[1], *z = a.v[2];
+  EXPECT_NEAR(x[1] * y[2] - x[2] * y[1], z[0], tol);
+  EXPECT_NEAR(x[2] * y[0] - x[0] * y[2], z[1], tol);
+  EXPECT_NEAR(x[0] * y[1] - x[1] * y[0], z[2], tol);
+}
+
+TEST(Geometry, NominalAxesAreOrthonormalAndOnTheCone) {
+  for (int k = 0; k < kGyros; ++k) {
+    expect_orthonormal(nominal(k), 1e-15);
+    EXPECT_NEAR(vs::kGeometry[k][0][0], 1.0 / std::sqrt(3.0), 2e-16); // cone half-angle
+    // The table equals the simulation's independent construction from the azimuths.
+    const Eigen::Matrix3d o = vssim::nominal_matrix(k);
+    for (int c = 0; c < 3; ++c)
+      for (int i = 0; i < 3; ++i)
+        EXPECT_NEAR(vs::kGeometry[k][c][i], o(i, c), 1e-15);
+  }
+}
+
+TEST(Geometry, ActualAxesStayOrthonormal) {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(-vs::kMaxMisalign, vs::kMaxMisalign);
+  for (int trial = 0; trial < 200; ++trial)
+    for (int k = 0; k < kGyros; ++k) {
+      vs::VsAxes a;
+      vs::actual_axes(nominal(k), u(rng), u(rng), a);
+      expect_orthonormal(a, 1e-15);
+    }
+}
+
+// Eq. 1: the algorithm's closed form of O'_k equals the simulation's O_k M_y M_z.
+TEST(ErrorModel, Eq1MatchesSimulationMatrices) {
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(-vs::kMaxMisalign, vs::kMaxMisalign);
+  for (int trial = 0; trial < 100; ++trial)
+    for (int k = 0; k < kGyros; ++k) {
+      const double a = u(rng), b = u(rng);
+      vs::VsAxes ax;
+      vs::actual_axes(nominal(k), a, b, ax);
+      const Eigen::Matrix3d m = vssim::actual_matrix(k, a, b);
+      for (int c = 0; c < 3; ++c)
+        for (int i = 0; i < 3; ++i)
+          EXPECT_NEAR(ax.v[c][i], m(i, c), 1e-15);
+    }
+}
+
+// A cycle's accumulators built by the simulation's distortion of a true motion.
+vs::VsState cycle_state(const vs::VsParams &truth, std::mt19937_64 &rng) {
+  vs::VsState s;
+  vs::VsConfig cfg = vssim::config_for(vssim::Case::Arcmin60, false);
+  vs::block01_orientation(s);
+  vs::block03_initial(s, cfg);
+  std::normal_distribution<double> n(0.0, 2e-4); // per-tick rotation, rad
+  for (int i = 0; i < 3; ++i)
+    s.W[i] = 0.0;
+  for (int t = 0; t < vs::kT0PerCycle * vs::kTicksPerT0; ++t) {
+    const Eigen::Vector3d w(n(rng), n(rng), n(rng));
+    for (int i = 0; i < 3; ++i)
+      s.W[i] += w[i];
+    for (int k = 0; k < kGyros; ++k) {
+      const Eigen::Vector3d e = vssim::actual_matrix(k, truth.alpha[k], truth.beta[k]).col(0);
+      s.Sig[k] += vssim::distort(e.dot(w), truth.delta[k], truth.eps[k], vs::kDt);
+    }
+  }
+  return s;
+}
+
+vs::VsParams random_params(std::mt19937_64 &rng, double scale) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  vs::VsParams p;
+  for (int k = 0; k < kGyros; ++k) {
+    p.alpha[k] = scale * 0.02 * u(rng);
+    p.beta[k] = scale * 0.02 * u(rng);
+    p.delta[k] = scale * 1e-4 * u(rng);
+    p.eps[k] = scale * 5e-8 * u(rng);
+  }
+  return p;
+}
+
+// z of all four gyros at parameters x (paper order), through the algorithm's own code.
+void residuals(const vs::VsState &s, const double x[16], double z[4], double h[4][4]) {
+  for (int k = 0; k < kGyros; ++k) {
+    vs::VsAxes ax;
+    vs::actual_axes(s.nominal[k], x[k], x[4 + k], ax);
+    vs::VsGyroMeas m;
+    vs::measure_gyro(s, k, ax, x[4 + k], x[8 + k], x[12 + k], m);
+    z[k] = m.z;
+    for (int g = 0; g < 4; ++g)
+      h[k][g] = m.h[g];
+  }
+}
+
+void to_array(const vs::VsParams &p, double x[16]) {
+  for (int k = 0; k < kGyros; ++k) {
+    x[k] = p.alpha[k];
+    x[4 + k] = p.beta[k];
+    x[8 + k] = p.delta[k];
+    x[12 + k] = p.eps[k];
+  }
+}
+
+// Eq. 2 and 3: at the true parameters the corrected gyro sum equals the projected GSP
+// integral, so z vanishes to rounding; away from them it does not.
+TEST(ErrorModel, Eq2RoundTripCancelsTheDistortion) {
+  std::mt19937_64 rng(3);
+  for (int trial = 0; trial < 50; ++trial) {
+    const vs::VsParams truth = random_params(rng, 1.0);
+    const vs::VsState s = cycle_state(truth, rng);
+    double x[16], z[4], h[4][4];
+    to_array(truth, x);
+    residuals(s, x, z, h);
+    for (int k = 0; k < kGyros; ++k)
+      EXPECT_NEAR(z[k], 0.0, 1e-16) << "gyro " << k;
+    x[0] += 1e-4; // a wrong alpha_1 shows in gyro 1 only
+    residuals(s, x, z, h);
+    EXPECT_GT(std::fabs(z[0]), 1e-9);
+    EXPECT_NEAR(z[1], 0.0, 1e-16);
+  }
+}
+
+// Eq. 4: z(x̂) = H (x - x̂) to first order, so H = -dz/dx̂; every one of the 16 columns of
+// the 4x16 H (zeros included) against central differences.
+TEST(ErrorModel, InfluenceFunctionsMatchFiniteDifferences) {
+  std::mt19937_64 rng(5);
+  const double step[4] = {1e-6, 1e-6, 1e-7, 1e-7};
+  for (int trial = 0; trial < 20; ++trial) {
+    const vs::VsParams truth = random_params(rng, 1.0);
+    const vs::VsState s = cycle_state(truth, rng);
+    double x[16], z[4], h[4][4];
+    to_array(random_params(rng, 0.5), x);
+    residuals(s, x, z, h);
+    for (int j = 0; j < 16; ++j) {
+      double xp[16], xm[16], zp[4], zm[4], hh[4][4];
+      std::copy(x, x + 16, xp);
+      std::copy(x, x + 16, xm);
+      const double d = step[j / 4];
+      xp[j] += d;
+      xm[j] -= d;
+      residuals(s, xp, zp, hh);
+      residuals(s, xm, zm, hh);
+      for (int k = 0; k < kGyros; ++k) {
+        const double fd = -(zp[k] - zm[k]) / (2.0 * d);
+        const double analytic = (j % 4 == k) ? h[k][j / 4] : 0.0;
+        EXPECT_NEAR(analytic, fd, 1e-6 * std::fabs(analytic) + 1e-12)
+            << "row " << k << " column " << j;
+      }
+    }
+  }
+}
+
+// The path-rule tables are L_m(tau_g) and L_m'(tau_g) of the Lagrange basis on the nodes
+// -kStencil/2+1 .. kStencil/2 at the Gauss-Legendre points of [0, 1].
+TEST(PathRule, TablesMatchTheirDefinition) {
+  const double r = std::sqrt(15.0) / 10.0;
+  const double tau[3] = {0.5 - r, 0.5, 0.5 + r};
+  double wsum = 0.0;
+  for (int g = 0; g < vs::kGauss; ++g) {
+    wsum += vs::kPathGaussW[g];
+    for (int m = 0; m < vs::kStencil; ++m) {
+      const double xm = m - (vs::kStencil / 2 - 1);
+      double val = 1.0, der = 0.0;
+      for (int j = 0; j < vs::kStencil; ++j) {
+        if (j == m)
+          continue;
+        const double xj = j - (vs::kStencil / 2 - 1);
+        double p = 1.0 / (xm - xj);
+        for (int l = 0; l < vs::kStencil; ++l)
+          if (l != m && l != j)
+            p *= (tau[g] - (l - (vs::kStencil / 2 - 1))) / (xm - (l - (vs::kStencil / 2 - 1)));
+        der += p;
+        val *= (tau[g] - xj) / (xm - xj);
+      }
+      EXPECT_NEAR(vs::kPathLag[g][m], val, 1e-15) << g << "," << m;
+      EXPECT_NEAR(vs::kPathDer[g][m], der, 1e-15) << g << "," << m;
+    }
+  }
+  EXPECT_NEAR(wsum, 1.0, 1e-16);
+}
+
+// The simulation's ω = A(q) q' against the rotation matrix C = Rx(psi) Ry(theta) Rz(gamma):
+// C^T dC/dt = [ω x], by central differences of C along the trajectory.
+TEST(Truth, BodyRateMatchesRotationMatrixDerivative) {
+  const vssim::Trajectory traj;
+  auto C = [&](double t) {
+    const Eigen::Vector3d q = traj.at(t).q;
+    return Eigen::Matrix3d(Eigen::AngleAxisd(q[0], Eigen::Vector3d::UnitX()) *
+                           Eigen::AngleAxisd(q[1], Eigen::Vector3d::UnitY()) *
+                           Eigen::AngleAxisd(q[2], Eigen::Vector3d::UnitZ()));
+  };
+  for (double t : {0.5, 19.7, 21.3, 150.2, 299.9, 455.5}) {
+    const double h = 1e-5;
+    const Eigen::Matrix3d skew = C(t).transpose() * (C(t + h) - C(t - h)) / (2 * h);
+    const Eigen::Vector3d w = traj.rate(t);
+    EXPECT_NEAR(skew(2, 1), w[0], 1e-8) << t;
+    EXPECT_NEAR(skew(0, 2), w[1], 1e-8) << t;
+    EXPECT_NEAR(skew(1, 0), w[2], 1e-8) << t;
+  }
+}
+
+} // namespace

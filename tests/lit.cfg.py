@@ -1,0 +1,14 @@
+# lit.cfg.py: the golden-test suite (lit + FileCheck from llvm-14-tools).
+import os
+import lit.formats
+
+config.name = "fxscale"
+config.test_format = lit.formats.ShTest(execute_external=False)
+config.suffixes = [".cpp", ".c"]
+config.test_source_root = os.path.dirname(__file__)
+config.test_exec_root = os.path.join(config.fx_obj_root, "tests", "lit")
+config.excludes = ["algorithm", "CMakeLists.txt"]
+
+config.substitutions.append(("%clangxx", config.fx_clangxx))
+config.substitutions.append(("%fx_include", os.path.join(config.fx_src_root, "annotations")))
+config.substitutions.append(("FileCheck", config.fx_filecheck))
