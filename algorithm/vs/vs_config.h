@@ -56,7 +56,7 @@ constexpr double kMaxInner = kPi;
 
 // ---- Error-parameter bounds (loop-carried estimates) ----
 // Draws are zero-mean normal with 3 sigma = 60' at most and are truncated at 5 sigma by
-// the simulation (algorithm/sim/errors.cpp), so |alpha|, |beta| <= 100'. The estimate is
+// the simulation (algorithm/sim/sim_truth.cpp), so |alpha|, |beta| <= 100'. The estimate is
 // allowed twice that before the algorithm is considered diverged.
 constexpr double kMaxMisalign = 200.0 * kArcmin; // 0.058 rad
 // Scale factor: 3 sigma = 0.01 %, truncated at 5 sigma = 1.67e-4; estimate bound 2x.
