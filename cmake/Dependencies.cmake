@@ -20,6 +20,11 @@ if(Clang_FOUND AND NOT EXISTS "${CLANG_INCLUDE_DIRS}/clang/Tooling/Tooling.h")
 endif()
 fx_require(Clang_FOUND "Clang 14 libTooling headers" "libclang-14-dev")
 set(FX_CLANG_RESOURCE_DIR "${LLVM_LIBRARY_DIR}/clang/${LLVM_PACKAGE_VERSION}")
+if(NOT EXISTS "${FX_CLANG_RESOURCE_DIR}/include/stddef.h")
+  message(FATAL_ERROR "fxscale: Clang's resource directory (${FX_CLANG_RESOURCE_DIR}) has no "
+                      "headers. Install the Debian package 'libclang-common-14-dev'.")
+endif()
+separate_arguments(LLVM_DEFINITIONS_LIST NATIVE_COMMAND ${LLVM_DEFINITIONS})
 find_program(FX_CLANGXX clang++-14 HINTS ${LLVM_TOOLS_BINARY_DIR})
 fx_require(FX_CLANGXX "clang++-14" "clang-14")
 

@@ -1,0 +1,33 @@
+# analyzer: the fxscale tool, one static library per pipeline stage and the driver.
+# Link graph: ir <- frontend (Clang); ir <- range (Z3) <- scale <- check; report (Clang's
+# diagnostics rendering, llvm::json) <- driver. Only frontend, report and driver include
+# Clang or LLVM headers. The shared clang-cpp and LLVM libraries are linked, not the
+# static component libraries, to keep the build lean.
+
+add_library(fx_ir STATIC ir/IR.cpp ir/Printer.cpp ir/Diag.cpp)
+target_include_directories(fx_ir PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+
+add_library(fx_frontend STATIC frontend/LowerDecl.cpp frontend/LowerExpr.cpp frontend/LowerStmt.cpp)
+target_include_directories(fx_frontend SYSTEM PUBLIC ${LLVM_INCLUDE_DIRS} ${CLANG_INCLUDE_DIRS})
+target_compile_definitions(fx_frontend PUBLIC ${LLVM_DEFINITIONS_LIST})
+target_link_libraries(fx_frontend PUBLIC fx_ir clang-cpp LLVM)
+
+add_library(fx_range STATIC range/Interval.cpp range/Affine.cpp range/Prover.cpp range/Interp.cpp
+                            range/InterpExpr.cpp range/Analysis.cpp)
+target_link_libraries(fx_range PUBLIC fx_ir PkgConfig::Z3)
+
+add_library(fx_scale STATIC scale/Scale.cpp)
+target_link_libraries(fx_scale PUBLIC fx_range)
+
+add_library(fx_check STATIC check/Check.cpp)
+target_link_libraries(fx_check PUBLIC fx_scale)
+
+add_library(fx_report STATIC report/Text.cpp report/Json.cpp)
+target_include_directories(fx_report SYSTEM PUBLIC ${LLVM_INCLUDE_DIRS} ${CLANG_INCLUDE_DIRS})
+target_link_libraries(fx_report PUBLIC fx_scale clang-cpp LLVM)
+
+add_executable(fxscale driver/main.cpp)
+target_compile_definitions(fxscale PRIVATE
+  FX_CLANG_RESOURCE_DIR="${FX_CLANG_RESOURCE_DIR}"
+  FX_ANNOTATIONS_DIR="${PROJECT_SOURCE_DIR}/annotations")
+target_link_libraries(fxscale PRIVATE fx_frontend fx_check fx_report)

@@ -1,0 +1,149 @@
+// Check.cpp: precision-loss, operand-lost and dynamic-range findings (see Check.h).
+#include "check/Check.h"
+
+#include <cmath>
+#include <cstdio>
+#include <map>
+
+namespace fx::check {
+namespace {
+
+std::string num(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3g", v);
+  return buf;
+}
+
+std::string describe(const ir::Expr *e) {
+  switch (e->op) {
+  case ir::Op::Load: return "'" + e->place.root->name + (e->place.path.empty() ? "" : "…") + "'";
+  case ir::Op::Const: return "the constant " + num(e->value);
+  case ir::Op::Mul: return "the product";
+  case ir::Op::Div: return "the quotient";
+  case ir::Op::Call: return "the result of '" + e->callee->name + "'";
+  default: return std::string("the ") + ir::op_name(e->op);
+  }
+}
+
+void additions(const ir::Module &m, const range::Result &r, const scale::Plan &plan,
+               const Options &opt, DiagList &diags) {
+  for (int i = 0; i < m.expr_count(); ++i) {
+    const ir::Expr *e = m.expr(i);
+    if ((e->op != ir::Op::Add && e->op != ir::Op::Sub) || e->type != ir::Scalar::Real ||
+        !r.exprs[i].seen)
+      continue;
+    const scale::Price &pr = plan.exprs[i];
+    if (pr.unbounded || pr.zero)
+      continue;
+    for (int side = 0; side < 2; ++side) {
+      const ir::Expr *x = e->args[side];
+      const range::ExprRange &xr = r.exprs[x->id];
+      const scale::Price &px = plan.exprs[x->id];
+      if (!xr.seen || px.unbounded || px.price <= 0 || px.price >= pr.price)
+        continue;
+      const double mag = xr.range.mag();
+      if (mag == 0)
+        continue; // an exact zero addend costs nothing
+      const double lost = std::log2(pr.price / px.price);
+      const double err = opt.rounding == range::Rounding::Nearest ? 0.5 * pr.price : pr.price;
+      const std::string side_s = side == 0 ? "left" : "right";
+      if (mag < pr.price) {
+        Diag &d = diags.add(FindingId::OperandLost, x->loc,
+                            "the " + side_s + " operand of '" + (e->op == ir::Op::Add ? "+" : "-") +
+                                "' is lost: its range " + xr.range.str() +
+                                " is entirely below the result's LSB " + scale::price_str(pr) +
+                                " (" + num(pr.price) + "), so it always aligns to 0");
+        d.notes.push_back({e->loc, "the result's range " + r.exprs[i].range.str() +
+                                       " sets its price to " + scale::price_str(pr)});
+        d.fix = "accumulate the small terms separately before adding them, or keep the sum in a "
+                "wider (64-bit) accumulator";
+      } else if (lost >= opt.min_lost_bits) {
+        Diag &d = diags.add(FindingId::PrecisionLoss, x->loc,
+                            "the " + side_s + " operand of '" + (e->op == ir::Op::Add ? "+" : "-") +
+                                "' loses " + std::to_string(static_cast<int>(std::floor(lost + 1e-9))) +
+                                " bits to alignment (price " + scale::price_str(px) + " -> " +
+                                scale::price_str(pr) + "), adding up to " + num(err) + " of error");
+        d.notes.push_back({x->loc, describe(x) + " has range " + xr.range.str() + " at price " +
+                                       scale::price_str(px)});
+        d.notes.push_back({e->loc, "the result's range " + r.exprs[i].range.str() +
+                                       " needs the coarser price " + scale::price_str(pr)});
+        d.fix = "narrow the larger operand's range (a tighter annotation of its inputs), reorder "
+                "to add small terms first, or use a 64-bit accumulator";
+      }
+    }
+  }
+}
+
+int significant_bits(double mig, double price) {
+  return mig < price ? 0 : static_cast<int>(std::floor(std::log2(mig / price))) + 1;
+}
+
+void dynamic_range(const ir::Module &m, const range::Result &r, const scale::Plan &plan,
+                   const Options &opt, DiagList &diags) {
+  (void)m;
+  for (size_t k = 0; k < r.values.size(); ++k) {
+    const range::ValueRange &v = r.values[k];
+    const scale::Price &p = plan.keys[k];
+    if (!v.seen || v.scalar != ir::Scalar::Real || v.range.contains_zero() || p.price <= 0 ||
+        p.unbounded || v.global)
+      continue;
+    const int bits = significant_bits(v.range.mig(), p.price);
+    if (bits < opt.min_significant_bits)
+      diags.add(FindingId::DynamicRange, v.decl_loc,
+                "'" + v.name + "' spans " + v.range.str() + " (" +
+                    num(std::log2(v.range.mag() / v.range.mig())) + " bits of magnitude): at price " +
+                    scale::price_str(p) + " its smallest values keep " + std::to_string(bits) +
+                    " significant bits");
+  }
+  // Stores: per statement, the worst cell.
+  struct Worst {
+    int bits = 1 << 30;
+    int key = -1;
+    range::Interval value;
+    int cells = 0;
+  };
+  std::map<int, Worst> per_stmt;
+  for (auto &[sk, hullv] : r.stores) {
+    const range::ValueRange &v = r.values[sk.second];
+    const scale::Price &p = plan.keys[sk.second];
+    if (v.scalar != ir::Scalar::Real || hullv.contains_zero() || p.price <= 0 || p.unbounded)
+      continue;
+    const int bits = significant_bits(hullv.mig(), p.price);
+    if (bits >= opt.min_significant_bits)
+      continue;
+    Worst &w = per_stmt[sk.first];
+    ++w.cells;
+    if (bits < w.bits) {
+      w.bits = bits;
+      w.key = sk.second;
+      w.value = hullv;
+    }
+  }
+  // Locations of statements: find them through the stores' keys (statement ids are dense
+  // in the module, but the IR keeps no table of statements: use the first expr location).
+  for (auto &[sid, w] : per_stmt) {
+    const range::ValueRange &v = r.values[w.key];
+    const scale::Price &p = plan.keys[w.key];
+    ir::SrcLoc loc = r.store_locs.count(sid) ? r.store_locs.at(sid) : v.decl_loc;
+    Diag &d = diags.add(FindingId::DynamicRange, loc,
+                        "value stored into '" + v.name + "' ranges over " + w.value.str() +
+                            ", but the price of '" + v.name + "' (" + scale::price_str(p) +
+                            ", set by its range " + v.range.str() + ") keeps only " +
+                            std::to_string(w.bits) + " significant bits of its smallest values" +
+                            (w.bits == 0 ? " (they round to zero)" : "") +
+                            (w.cells > 1 ? "; " + std::to_string(w.cells) + " cells affected" : ""));
+    d.notes.push_back({v.decl_loc, "'" + v.name + "' is declared here; one price holds all its values"});
+    d.fix = "normalise the value (scale by a known factor, e.g. a prior sigma) so its range "
+            "is near unit size, or use a square-root / normalised form";
+  }
+}
+
+} // namespace
+
+void run(const ir::Module &m, const range::Result &r, const scale::Plan &plan, const Options &opt,
+         DiagList &diags) {
+  additions(m, r, plan, opt, diags);
+  dynamic_range(m, r, plan, opt, diags);
+}
+
+} // namespace fx::check

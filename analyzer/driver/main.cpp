@@ -1,0 +1,210 @@
+// main.cpp: the `fxscale` command.
+//
+//   fxscale analyze FILE... [-p BUILD] [--format text|json|sarif|table] [-o OUT]
+//                   [--rounding nearest|truncate] [--werror] [-- FLAGS]
+//
+// Parses the files with Clang (compile_commands.json from -p, or the flags after --, as
+// every Clang tool does), lowers every FX_KERNEL, and runs range → scale → check →
+// roundoff → report. Exit status (architecture.md): 0 clean, 1 findings at error level (or
+// any finding with --werror), 2 usage or input error (syntax errors, unsupported constructs,
+// malformed annotations, no kernel found). On exit 2 no output file is written; -o writes
+// through a temporary file renamed into place, so OUT is never left half-written.
+#include "check/Check.h"
+#include "frontend/Frontend.h"
+#include "range/Analysis.h"
+#include "report/Report.h"
+#include "scale/Scale.h"
+
+#include <clang/Frontend/ASTUnit.h>
+#include <clang/Tooling/ArgumentsAdjusters.h>
+#include <clang/Tooling/CommonOptionsParser.h>
+#include <clang/Tooling/Tooling.h>
+#include <llvm/Support/CommandLine.h>
+#include <llvm/Support/FileSystem.h>
+#include <llvm/Support/Process.h>
+#include <llvm/Support/raw_ostream.h>
+
+#include <cstdio>
+#include <string>
+#include <unistd.h>
+
+using namespace llvm;
+using namespace fx;
+namespace ct = clang::tooling;
+
+static cl::OptionCategory Cat("fxscale analyze options");
+static cl::opt<std::string> Format("format", cl::desc("output: text (default), json, sarif, table"),
+                                   cl::init("text"), cl::cat(Cat));
+static cl::opt<std::string> Out("o", cl::desc("write the report to this file (default: stdout; "
+                                              "text diagnostics go to stderr)"),
+                                cl::value_desc("file"), cl::cat(Cat));
+static cl::opt<std::string> RoundingOpt("rounding",
+                                        cl::desc("target rounding: nearest (default) or truncate"),
+                                        cl::init("nearest"), cl::cat(Cat));
+static cl::opt<bool> Werror("werror", cl::desc("exit 1 on any finding (default: errors only)"),
+                            cl::cat(Cat));
+static cl::opt<bool> DumpIR("dump-ir", cl::desc("print the IR and stop"), cl::cat(Cat));
+static cl::opt<bool> NoZ3("no-z3", cl::desc("do not ask Z3 (intervals and affine forms only)"),
+                          cl::cat(Cat));
+static cl::opt<unsigned> Z3Timeout("z3-timeout", cl::desc("Z3 time limit per query, ms (default 2000)"),
+                                   cl::init(2000), cl::cat(Cat));
+static cl::opt<bool> NoRefine("no-refine-state",
+                              cl::desc("analyse state from its annotations only (default: from the "
+                                       "proven hull of its stores)"),
+                              cl::cat(Cat));
+static cl::opt<int> MinLostBits("min-lost-bits",
+                                cl::desc("fx-precision-loss from this many bits lost (default 4)"),
+                                cl::init(4), cl::cat(Cat));
+static cl::opt<int> MinSigBits("min-significant-bits",
+                               cl::desc("fx-dynamic-range below this many significant bits (default 8)"),
+                               cl::init(8), cl::cat(Cat));
+static cl::opt<unsigned> WordBits("word-bits", cl::desc("target word size (default 32)"), cl::init(32),
+                                  cl::cat(Cat));
+
+namespace {
+
+int usage(const char *msg) {
+  errs() << "fxscale: " << msg << "\n"
+         << "usage: fxscale analyze FILE... [-p BUILD] [--format text|json|sarif|table] [-o OUT] "
+            "[-- FLAGS]\n       fxscale analyze --help\n";
+  return 2;
+}
+
+bool write_atomically(const std::string &path, const std::string &text) {
+  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
+  {
+    std::error_code ec;
+    raw_fd_ostream os(tmp, ec);
+    if (ec) {
+      errs() << "fxscale: cannot write '" << tmp << "': " << ec.message() << "\n";
+      return false;
+    }
+    os << text;
+    os.close();
+    if (os.has_error()) {
+      os.clear_error();
+      sys::fs::remove(tmp);
+      return false;
+    }
+  }
+  if (std::error_code ec = sys::fs::rename(tmp, path)) {
+    errs() << "fxscale: cannot write '" << path << "': " << ec.message() << "\n";
+    sys::fs::remove(tmp);
+    return false;
+  }
+  return true;
+}
+
+} // namespace
+
+int main(int argc, const char **argv) {
+  if (argc < 2)
+    return usage("no command");
+  const std::string cmd = argv[1];
+  if (cmd == "--help" || cmd == "-h") {
+    outs() << "fxscale: automatic fixed-point scaling of annotated float C++\n"
+              "commands:\n  analyze   ranges, prices, findings (fxscale analyze --help)\n";
+    return 0;
+  }
+  if (cmd != "analyze")
+    return usage(("unknown command '" + cmd + "'").c_str());
+  std::vector<const char *> args{argv[0]};
+  for (int i = 2; i < argc; ++i)
+    args.push_back(argv[i]);
+  int n = static_cast<int>(args.size());
+  auto parsed = ct::CommonOptionsParser::create(n, args.data(), Cat, cl::OneOrMore,
+                                                "fxscale analyze: ranges, prices and findings\n");
+  if (!parsed) {
+    errs() << toString(parsed.takeError()) << "\n";
+    return 2;
+  }
+  if (Format != "text" && Format != "json" && Format != "sarif" && Format != "table")
+    return usage(("unknown --format '" + Format + "' (text, json, sarif, table)").c_str());
+  if (RoundingOpt != "nearest" && RoundingOpt != "truncate")
+    return usage(("unknown --rounding '" + RoundingOpt + "' (nearest, truncate)").c_str());
+  if (WordBits < 8 || WordBits > 32)
+    return usage("--word-bits must be in 8..32");
+  const range::Rounding rounding = RoundingOpt == "nearest" ? range::Rounding::Nearest : range::Rounding::Truncate;
+
+  ct::ClangTool tool(parsed->getCompilations(), parsed->getSourcePathList());
+  tool.appendArgumentsAdjuster(ct::getInsertArgumentAdjuster(
+      {"-resource-dir", FX_CLANG_RESOURCE_DIR}, ct::ArgumentInsertPosition::BEGIN));
+  tool.appendArgumentsAdjuster(ct::getInsertArgumentAdjuster(
+      {"-idirafter", FX_ANNOTATIONS_DIR, "-Wno-unknown-warning-option"}, ct::ArgumentInsertPosition::END));
+  std::vector<std::unique_ptr<clang::ASTUnit>> asts;
+  const int built = tool.buildASTs(asts);
+  bool parse_errors = built != 0;
+  for (auto &ast : asts)
+    parse_errors = parse_errors || ast->getDiagnostics().hasErrorOccurred();
+  if (parse_errors || asts.size() != parsed->getSourcePathList().size()) {
+    errs() << "fxscale: the input does not parse; nothing was analysed\n";
+    return 2;
+  }
+
+  ir::Module m;
+  fx::DiagList diags;
+  fx::frontend::Frontend fe(m, diags);
+  int kernels = 0;
+  for (auto &ast : asts)
+    kernels += fe.lower(ast->getASTContext());
+  fe.finish();
+  if (diags.has_errors() || kernels == 0) {
+    diags.sort();
+    range::Result empty;
+    scale::Plan plan;
+    report::Input in{m, empty, plan, diags, rounding, parsed->getSourcePathList()};
+    report::text(in, errs(), sys::Process::StandardErrHasColors());
+    if (kernels == 0)
+      errs() << "fxscale: no FX_KERNEL function in the input; nothing to analyse\n";
+    return 2;
+  }
+  if (DumpIR) {
+    outs() << ir::print(m);
+    return 0;
+  }
+
+  range::Options ropt;
+  ropt.use_z3 = !NoZ3;
+  ropt.z3_timeout_ms = Z3Timeout;
+  ropt.refine_state = !NoRefine;
+  range::Result res = range::analyze(m, ropt, diags);
+  scale::Plan plan = scale::choose(m, res, diags, static_cast<int>(WordBits));
+  check::Options copt;
+  copt.min_lost_bits = MinLostBits;
+  copt.min_significant_bits = MinSigBits;
+  copt.rounding = rounding;
+  check::run(m, res, plan, copt, diags);
+  range::roundoff(m, ropt, scale::to_pricing(plan, rounding), res);
+  diags.sort();
+
+  report::Input in{m, res, plan, diags, rounding, parsed->getSourcePathList()};
+  std::string body;
+  if (Format == "json")
+    body = report::json(in);
+  else if (Format == "sarif")
+    body = report::sarif(in);
+  else if (Format == "table")
+    body = report::table(in);
+  if (Format == "text") {
+    if (Out.empty()) {
+      report::text(in, errs(), sys::Process::StandardErrHasColors());
+    } else {
+      std::string s;
+      raw_string_ostream os(s);
+      report::text(in, os, false);
+      os.flush();
+      if (!write_atomically(Out, s))
+        return 2;
+    }
+  } else if (Out.empty()) {
+    outs() << body;
+  } else if (!write_atomically(Out, body)) {
+    return 2;
+  }
+  int errors = 0, findings = 0;
+  for (const fx::Diag &d : diags.items) {
+    errors += d.severity == fx::Severity::Error;
+    findings += d.severity != fx::Severity::Note;
+  }
+  return errors > 0 || (Werror && findings > 0) ? 1 : 0;
+}

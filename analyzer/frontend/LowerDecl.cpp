@@ -1,0 +1,379 @@
+// LowerDecl.cpp: types, structs, annotations, globals and functions (frontend).
+//
+// Annotations are GNU annotate attributes (annotations/fx/annotate.h): "fx.range" with two
+// constant-expression bounds, "fx.price" with one, "fx.kernel" with none. Their arguments
+// are evaluated here; a bound that is not a finite constant, lo > hi, or a price that is not
+// positive is an fx-annotation finding and the annotation is dropped.
+#include "frontend/Lowerer.h"
+
+#include <clang/AST/Attr.h>
+#include <clang/AST/DeclCXX.h>
+#include <clang/AST/Mangle.h>
+#include <clang/AST/RecursiveASTVisitor.h>
+
+#include <cmath>
+
+namespace fx::frontend {
+using namespace clang;
+
+ir::Scalar scalar_of(QualType t) {
+  t = t.getCanonicalType();
+  if (t->isBooleanType())
+    return ir::Scalar::Bool;
+  if (t->isIntegerType())
+    return ir::Scalar::Int;
+  return ir::Scalar::Real;
+}
+
+ir::SrcLoc Lowerer::loc(SourceLocation l) {
+  ir::SrcLoc out;
+  if (l.isInvalid())
+    return out;
+  PresumedLoc p = sm_.getPresumedLoc(sm_.getExpansionLoc(l));
+  if (p.isInvalid())
+    return out;
+  std::string file = p.getFilename();
+  for (size_t i = 0; i < m_.files.size(); ++i)
+    if (m_.files[i] == file)
+      out.file = static_cast<int>(i);
+  if (out.file < 0) {
+    m_.files.push_back(file);
+    out.file = static_cast<int>(m_.files.size()) - 1;
+  }
+  out.line = p.getLine();
+  out.col = p.getColumn();
+  return out;
+}
+
+void Lowerer::unsupported(SourceLocation l, const std::string &what) {
+  diags_.add(FindingId::Unsupported, loc(l), what + " is outside the subset fxscale supports");
+  throw Unsupported{};
+}
+
+std::optional<double> Lowerer::eval_const(const Expr *e) {
+  if (e->isValueDependent() || e->isTypeDependent())
+    return std::nullopt;
+  Expr::EvalResult r;
+  if (!e->EvaluateAsRValue(r, ctx_) || r.HasSideEffects)
+    return std::nullopt;
+  if (r.Val.isFloat())
+    return r.Val.getFloat().convertToDouble();
+  if (r.Val.isInt())
+    return static_cast<double>(r.Val.getInt().getSExtValue());
+  return std::nullopt;
+}
+
+ir::Annot Lowerer::read_annot(const Decl *d, bool is_real) {
+  ir::Annot a;
+  (void)is_real;
+  for (const AnnotateAttr *at : d->specific_attrs<AnnotateAttr>()) {
+    const StringRef name = at->getAnnotation();
+    if (name != "fx.range" && name != "fx.price")
+      continue;
+    const ir::SrcLoc l = loc(at->getLocation());
+    const size_t want = name == "fx.range" ? 2 : 1;
+    std::vector<double> v;
+    bool ok = at->args_size() == want;
+    if (!ok)
+      diags_.add(FindingId::Annotation, l,
+                 std::string(name) + " takes " + std::to_string(want) + " argument(s)");
+    for (Expr *arg : at->args()) {
+      if (!ok)
+        break;
+      auto c = eval_const(arg);
+      if (!c) {
+        diags_.add(FindingId::Annotation, loc(arg->getExprLoc()),
+                   "annotation argument is not a constant expression");
+        ok = false;
+      } else if (!std::isfinite(*c)) {
+        diags_.add(FindingId::Annotation, loc(arg->getExprLoc()),
+                   "annotation bound is " + std::string(std::isnan(*c) ? "NaN" : "infinite"));
+        ok = false;
+      } else {
+        v.push_back(*c);
+      }
+    }
+    if (!ok)
+      continue;
+    if (name == "fx.range") {
+      if (v[0] > v[1]) {
+        diags_.add(FindingId::Annotation, l,
+                   "range lower bound " + std::to_string(v[0]) + " exceeds upper bound " +
+                       std::to_string(v[1]));
+        continue;
+      }
+      a.has_range = true;
+      a.lo = v[0];
+      a.hi = v[1];
+      a.range_loc = l;
+    } else {
+      if (!(v[0] > 0)) {
+        diags_.add(FindingId::Annotation, l, "price must be positive");
+        continue;
+      }
+      a.has_price = true;
+      a.price = v[0];
+      a.price_loc = l;
+    }
+  }
+  return a;
+}
+
+ir::StructType *Lowerer::lower_struct(const RecordDecl *rd) {
+  const std::string key = rd->getQualifiedNameAsString();
+  auto it = s_.structs.find(key);
+  if (it != s_.structs.end())
+    return it->second;
+  const RecordDecl *def = rd->getDefinition();
+  if (!def)
+    unsupported(rd->getLocation(), "an incomplete struct");
+  if (def->isUnion())
+    unsupported(def->getLocation(), "a union");
+  if (auto *cx = dyn_cast<CXXRecordDecl>(def))
+    if (cx->getNumBases() > 0 || cx->isPolymorphic())
+      unsupported(def->getLocation(), "a struct with base classes or virtual functions");
+  auto st = std::make_unique<ir::StructType>();
+  st->name = def->getName().empty() ? "anon" : def->getName().str();
+  st->loc = loc(def->getLocation());
+  for (const FieldDecl *fd : def->fields()) {
+    ir::Field f;
+    f.name = fd->getName().str();
+    f.type = lower_type(fd->getType(), fd->getLocation());
+    f.annot = read_annot(fd, true);
+    f.loc = loc(fd->getLocation());
+    f.offset = st->cells;
+    st->cells += f.type->cells();
+    st->fields.push_back(f);
+  }
+  ir::StructType *raw = st.get();
+  m_.structs.push_back(std::move(st));
+  s_.structs[key] = raw;
+  return raw;
+}
+
+const ir::Type *Lowerer::lower_type(QualType t, SourceLocation where) {
+  QualType c = t.getCanonicalType();
+  if (c->isBooleanType())
+    return m_.scalar(ir::Scalar::Bool);
+  if (c->isIntegerType() && !c->isEnumeralType())
+    return m_.scalar(ir::Scalar::Int);
+  if (c->isRealFloatingType())
+    return m_.scalar(ir::Scalar::Real);
+  if (const auto *at = ctx_.getAsConstantArrayType(c))
+    return m_.array_of(lower_type(at->getElementType(), where), at->getSize().getSExtValue());
+  if (const auto *rt = c->getAs<RecordType>())
+    return m_.struct_type(lower_struct(rt->getDecl()));
+  unsupported(where, "the type '" + t.getAsString() + "'");
+}
+
+namespace {
+bool has_kernel_attr(const FunctionDecl *fd) {
+  for (const FunctionDecl *r : fd->redecls())
+    for (const AnnotateAttr *at : r->specific_attrs<AnnotateAttr>())
+      if (at->getAnnotation() == "fx.kernel")
+        return true;
+  return false;
+}
+
+void flatten(const APValue &v, const ir::Type *t, std::vector<double> &out) {
+  switch (t->kind) {
+  case ir::Type::ScalarT:
+    if (v.isFloat())
+      out.push_back(v.getFloat().convertToDouble());
+    else if (v.isInt())
+      out.push_back(static_cast<double>(v.getInt().getSExtValue()));
+    else
+      out.push_back(NAN);
+    return;
+  case ir::Type::ArrayT:
+    for (int64_t i = 0; i < t->length; ++i) {
+      const bool init = v.isArray() && i < static_cast<int64_t>(v.getArrayInitializedElts());
+      if (init)
+        flatten(v.getArrayInitializedElt(i), t->elem, out);
+      else if (v.isArray() && v.hasArrayFiller())
+        flatten(v.getArrayFiller(), t->elem, out);
+      else
+        out.insert(out.end(), t->elem->cells(), NAN);
+    }
+    return;
+  case ir::Type::StructT:
+    for (size_t i = 0; i < t->st->fields.size(); ++i) {
+      if (v.isStruct() && i < v.getStructNumFields())
+        flatten(v.getStructField(i), t->st->fields[i].type, out);
+      else
+        out.insert(out.end(), t->st->fields[i].type->cells(), NAN);
+    }
+    return;
+  }
+}
+} // namespace
+
+ir::Var *Lowerer::global_for(const VarDecl *vd, SourceLocation use) {
+  const std::string key = vd->getQualifiedNameAsString();
+  ir::Var *g = nullptr;
+  auto it = s_.globals.find(key);
+  if (it != s_.globals.end()) {
+    g = it->second;
+  } else {
+    if (!vd->getType().isConstQualified())
+      unsupported(use, "mutable global '" + key + "' (state must be passed by reference)");
+    g = m_.new_var();
+    g->kind = ir::Var::Global;
+    g->name = vd->getName().str();
+    g->type = lower_type(vd->getType(), vd->getLocation());
+    g->is_const = true;
+    g->annot = read_annot(vd, true);
+    g->loc = loc(vd->getLocation());
+    s_.globals[key] = g;
+    m_.globals.push_back(g);
+  }
+  if (g->init.empty()) {
+    const VarDecl *def = nullptr;
+    if (vd->getAnyInitializer(def) && def) {
+      if (const APValue *v = def->evaluateValue()) {
+        std::vector<double> cells;
+        flatten(*v, g->type, cells);
+        bool ok = true;
+        for (double c : cells)
+          ok = ok && std::isfinite(c);
+        if (ok)
+          g->init = cells;
+      }
+    }
+  }
+  return g;
+}
+
+ir::Function *Lowerer::function_for(const FunctionDecl *fd) {
+  std::string key;
+  {
+    ASTNameGenerator gen(ctx_);
+    key = gen.getName(fd);
+  }
+  auto it = s_.functions.find(key);
+  if (it != s_.functions.end())
+    return it->second;
+  auto f = std::make_unique<ir::Function>();
+  f->name = fd->getName().str();
+  f->is_kernel = has_kernel_attr(fd);
+  f->loc = loc(fd->getLocation());
+  ir::Function *raw = f.get();
+  m_.functions.push_back(std::move(f));
+  s_.functions[key] = raw;
+  QualType rt = fd->getReturnType();
+  if (!rt->isVoidType()) {
+    if (!rt->isArithmeticType())
+      unsupported(fd->getLocation(), "a function returning '" + rt.getAsString() + "'");
+    raw->ret = m_.scalar(scalar_of(rt));
+  }
+  for (const FunctionDecl *r : fd->redecls()) {
+    ir::Annot a = read_annot(r, true);
+    if (a.has_range || a.has_price)
+      raw->ret_annot = a;
+  }
+  for (const ParmVarDecl *p : fd->parameters()) {
+    ir::Var *v = m_.new_var();
+    v->kind = ir::Var::Param;
+    v->owner = raw;
+    v->name = p->getName().str();
+    v->loc = loc(p->getLocation());
+    QualType t = p->getType();
+    if (t->isReferenceType()) {
+      v->is_ref = true;
+      t = t->getPointeeType();
+      v->is_const = t.isConstQualified();
+    } else if (!t->isArithmeticType()) {
+      unsupported(p->getLocation(), "a parameter of type '" + t.getAsString() +
+                                        "' (pass structs and arrays by reference)");
+    }
+    v->type = lower_type(t, p->getLocation());
+    v->annot = read_annot(p, true);
+    raw->params.push_back(v);
+  }
+  return raw;
+}
+
+void Lowerer::lower_body(const FunctionDecl *def, ir::Function *f) {
+  if (f->defined || lowering_.count(def->getCanonicalDecl()))
+    return;
+  lowering_.insert(def->getCanonicalDecl());
+  ir::Function *saved = cur_;
+  auto saved_vars = vars_;
+  auto saved_loops = loop_vars_;
+  cur_ = f;
+  vars_.clear();
+  loop_vars_.clear();
+  for (unsigned i = 0; i < def->getNumParams(); ++i) {
+    ir::Var *v = const_cast<ir::Var *>(f->params[i]);
+    const ParmVarDecl *p = def->getParamDecl(i);
+    if (!p->getName().empty())
+      v->name = p->getName().str();
+    ir::Annot a = read_annot(p, true);
+    if (a.has_range || a.has_price)
+      v->annot = a;
+    vars_[p] = v;
+  }
+  try {
+    std::vector<const ir::Stmt *> body;
+    stmt(def->getBody(), body);
+    f->body = std::move(body);
+    f->defined = true;
+  } catch (Unsupported &) {
+    f->body.clear();
+    s_.broken.insert(f);
+  }
+  cur_ = saved;
+  vars_ = saved_vars;
+  loop_vars_ = saved_loops;
+  lowering_.erase(def->getCanonicalDecl());
+}
+
+int Lowerer::lower_kernels() {
+  int kernels = 0;
+  class Finder : public RecursiveASTVisitor<Finder> {
+  public:
+    std::vector<const FunctionDecl *> found;
+    bool VisitFunctionDecl(FunctionDecl *fd) {
+      if (fd->doesThisDeclarationHaveABody() && has_kernel_attr(fd))
+        found.push_back(fd);
+      return true;
+    }
+  } finder;
+  finder.TraverseDecl(ctx_.getTranslationUnitDecl());
+  for (const FunctionDecl *fd : finder.found) {
+    if (sm_.isInSystemHeader(fd->getLocation()))
+      continue;
+    ++kernels;
+    try {
+      ir::Function *f = function_for(fd);
+      lower_body(fd, f);
+    } catch (Unsupported &) {
+    }
+  }
+  return kernels;
+}
+
+Frontend::Frontend(ir::Module &m, DiagList &diags)
+    : session_(std::make_unique<Session>()), m_(m), diags_(diags) {}
+Frontend::~Frontend() = default;
+
+int Frontend::lower(ASTContext &ctx) {
+  Lowerer l(ctx, m_, diags_, *session_);
+  return l.lower_kernels();
+}
+
+void Frontend::finish() {
+  for (auto &[call, f] : session_->calls)
+    if (!f->defined && !session_->broken.count(f)) {
+      diags_.add(FindingId::Unsupported, call->loc,
+                   "call to '" + f->name + "', which has no definition in the analysed files");
+      session_->broken.insert(f);
+    }
+  for (const ir::Var *g : m_.globals)
+    if (g->init.empty())
+      diags_.add(FindingId::Unsupported, g->loc,
+                 "global table '" + g->name +
+                     "' has no constant initialiser in the analysed files");
+}
+
+} // namespace fx::frontend

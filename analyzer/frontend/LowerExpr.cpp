@@ -1,0 +1,263 @@
+// LowerExpr.cpp: expressions and places (frontend).
+//
+// Constant subexpressions are folded by Clang's evaluator (so constexpr configuration
+// becomes IR constants); reads become Load of a place; sin/cos/sqrt/fabs/fmin/fmax and
+// std::min/max become intrinsics; fx::range(e, lo, hi) becomes Assume; other calls must
+// name a function with a body in the analysed files.
+#include "frontend/Lowerer.h"
+
+#include <clang/AST/ExprCXX.h>
+
+#include <cmath>
+
+namespace fx::frontend {
+using namespace clang;
+
+namespace {
+ir::Op intrinsic(const FunctionDecl *fd, unsigned nargs) {
+  const std::string q = fd->getQualifiedNameAsString();
+  std::string n = fd->getName().str();
+  const bool in_std = q == n || q == "std::" + n || q == "__builtin_" + n;
+  if (n.rfind("__builtin_", 0) == 0)
+    n = n.substr(10);
+  if (!in_std && q.rfind("__builtin_", 0) != 0)
+    return ir::Op::Const;
+  if (nargs == 1) {
+    if (n == "sin" || n == "sinf" || n == "sinl") return ir::Op::Sin;
+    if (n == "cos" || n == "cosf" || n == "cosl") return ir::Op::Cos;
+    if (n == "sqrt" || n == "sqrtf" || n == "sqrtl") return ir::Op::Sqrt;
+    if (n == "fabs" || n == "fabsf" || n == "fabsl" || n == "abs") return ir::Op::Fabs;
+  }
+  if (nargs == 2) {
+    if (n == "fmin" || n == "fminf" || n == "min") return ir::Op::Min;
+    if (n == "fmax" || n == "fmaxf" || n == "max") return ir::Op::Max;
+  }
+  return ir::Op::Const; // not an intrinsic
+}
+
+bool is_fx_range(const FunctionDecl *fd) { return fd->getQualifiedNameAsString() == "fx::range"; }
+} // namespace
+
+const ir::Expr *Lowerer::as_real(const ir::Expr *e) {
+  if (e->type == ir::Scalar::Real)
+    return e;
+  ir::Expr *c = m_.new_expr(ir::Op::ToReal, ir::Scalar::Real, e->loc);
+  c->args = {e};
+  return c;
+}
+
+ir::Place Lowerer::place(const Expr *e) {
+  e = e->IgnoreParens();
+  if (const auto *ic = dyn_cast<ImplicitCastExpr>(e))
+    if (ic->getCastKind() == CK_NoOp || ic->getCastKind() == CK_ArrayToPointerDecay ||
+        ic->getCastKind() == CK_UncheckedDerivedToBase)
+      return place(ic->getSubExpr());
+  if (const auto *dr = dyn_cast<DeclRefExpr>(e)) {
+    const auto *vd = dyn_cast<VarDecl>(dr->getDecl());
+    if (!vd)
+      unsupported(dr->getLocation(), "a reference to '" + dr->getDecl()->getNameAsString() + "'");
+    ir::Place p;
+    auto it = vars_.find(vd);
+    if (it != vars_.end())
+      p.root = it->second;
+    else if (vd->hasGlobalStorage() && !vd->isStaticLocal())
+      p.root = global_for(vd, dr->getLocation());
+    else
+      unsupported(dr->getLocation(), "the variable '" + vd->getNameAsString() + "'");
+    p.type = p.root->type;
+    return p;
+  }
+  if (const auto *me = dyn_cast<MemberExpr>(e)) {
+    if (me->isArrow())
+      unsupported(me->getOperatorLoc(), "'->' (a pointer)");
+    ir::Place p = place(me->getBase());
+    const auto *fd = dyn_cast<FieldDecl>(me->getMemberDecl());
+    if (!fd || p.type->kind != ir::Type::StructT)
+      unsupported(me->getMemberLoc(), "the member '" + me->getMemberDecl()->getNameAsString() + "'");
+    ir::PathStep st;
+    st.field = static_cast<int>(fd->getFieldIndex());
+    p.path.push_back(st);
+    p.type = p.type->st->fields[st.field].type;
+    return p;
+  }
+  if (const auto *as = dyn_cast<ArraySubscriptExpr>(e)) {
+    ir::Place p = place(as->getBase());
+    if (p.type->kind != ir::Type::ArrayT)
+      unsupported(as->getExprLoc(), "indexing something that is not a fixed-size array");
+    ir::PathStep st;
+    st.index = expr(as->getIdx());
+    if (st.index->type == ir::Scalar::Real)
+      unsupported(as->getIdx()->getExprLoc(), "a floating-point array index");
+    p.path.push_back(st);
+    p.type = p.type->elem;
+    return p;
+  }
+  unsupported(e->getExprLoc(), std::string("an lvalue of kind '") + e->getStmtClassName() + "'");
+}
+
+const ir::Expr *Lowerer::call(const CallExpr *ce) {
+  const FunctionDecl *fd = ce->getDirectCallee();
+  if (!fd || isa<CXXMemberCallExpr>(ce) || isa<CXXOperatorCallExpr>(ce))
+    unsupported(ce->getExprLoc(), "an indirect, member or operator call");
+  const ir::SrcLoc l = loc(ce->getExprLoc());
+  auto arg_value = [&](const Expr *a) -> const ir::Expr * {
+    a = a->IgnoreParens();
+    if (const auto *mt = dyn_cast<MaterializeTemporaryExpr>(a))
+      return expr(mt->getSubExpr());
+    if (a->isGLValue()) {
+      ir::Expr *ld = m_.new_expr(ir::Op::Load, scalar_of(a->getType()), loc(a->getExprLoc()));
+      ld->place = place(a);
+      if (ld->place.type->kind != ir::Type::ScalarT)
+        unsupported(a->getExprLoc(), "a non-scalar argument to a math function");
+      return ld;
+    }
+    return expr(a);
+  };
+  if (is_fx_range(fd)) {
+    if (ce->getNumArgs() != 3)
+      unsupported(ce->getExprLoc(), "fx::range with other than 3 arguments");
+    auto lo = eval_const(ce->getArg(1)), hi = eval_const(ce->getArg(2));
+    ir::Expr *a = m_.new_expr(ir::Op::Assume, ir::Scalar::Real, l);
+    a->args = {as_real(arg_value(ce->getArg(0)))};
+    if (!lo || !hi || !std::isfinite(*lo) || !std::isfinite(*hi) || *lo > *hi) {
+      diags_.add(FindingId::Annotation, l,
+                 !lo || !hi ? "fx::range bounds must be constant expressions"
+                            : "fx::range bounds must be finite with lo <= hi");
+      return a->args[0];
+    }
+    a->lo = *lo;
+    a->hi = *hi;
+    return a;
+  }
+  const ir::Op op = intrinsic(fd, ce->getNumArgs());
+  if (op != ir::Op::Const) {
+    ir::Expr *x = m_.new_expr(op, ir::Scalar::Real, l);
+    for (const Expr *a : ce->arguments())
+      x->args.push_back(as_real(arg_value(a)));
+    return x;
+  }
+  if (fd->getBuiltinID() != 0 || sm_.isInSystemHeader(fd->getLocation()))
+    unsupported(ce->getExprLoc(), "the library function '" + fd->getQualifiedNameAsString() + "'");
+  ir::Function *f = function_for(fd);
+  if (const FunctionDecl *def = fd->getDefinition())
+    lower_body(def, f);
+  ir::Expr *x = m_.new_expr(ir::Op::Call, f->ret ? f->ret->scalar : ir::Scalar::Int, l);
+  x->callee = f;
+  for (unsigned i = 0; i < ce->getNumArgs() && i < f->params.size(); ++i) {
+    const Expr *a = ce->getArg(i);
+    if (f->params[i]->is_ref) {
+      const Expr *b = a->IgnoreParens();
+      if (isa<MaterializeTemporaryExpr>(b))
+        unsupported(a->getExprLoc(), "binding a temporary to a reference parameter");
+      x->ref_args.push_back(place(b));
+    } else {
+      x->args.push_back(expr(a));
+    }
+  }
+  s_.calls.push_back({x, f});
+  return x;
+}
+
+const ir::Expr *Lowerer::expr(const Expr *e) {
+  e = e->IgnoreParens();
+  const ir::SrcLoc l = loc(e->getExprLoc());
+  if (e->getType()->isArithmeticType() && !isa<CallExpr>(e))
+    if (auto c = eval_const(e)) {
+      ir::Expr *x = m_.new_expr(ir::Op::Const, scalar_of(e->getType()), l);
+      x->value = *c;
+      return x;
+    }
+  if (const auto *cast = dyn_cast<CastExpr>(e)) {
+    const Expr *sub = cast->getSubExpr();
+    switch (cast->getCastKind()) {
+    case CK_LValueToRValue: {
+      ir::Expr *x = m_.new_expr(ir::Op::Load, scalar_of(e->getType()), l);
+      x->place = place(sub);
+      if (x->place.type->kind != ir::Type::ScalarT)
+        unsupported(e->getExprLoc(), "copying a whole array or struct");
+      return x;
+    }
+    case CK_IntegralToFloating: return as_real(expr(sub));
+    case CK_FloatingToIntegral: {
+      ir::Expr *x = m_.new_expr(ir::Op::ToInt, ir::Scalar::Int, l);
+      x->args = {expr(sub)};
+      return x;
+    }
+    case CK_IntegralToBoolean:
+    case CK_FloatingToBoolean: {
+      const ir::Expr *v = expr(sub);
+      ir::Expr *zero = m_.new_expr(ir::Op::Const, v->type, l);
+      ir::Expr *x = m_.new_expr(ir::Op::Ne, ir::Scalar::Bool, l);
+      x->args = {v, zero};
+      return x;
+    }
+    case CK_BooleanToSignedIntegral:
+    case CK_IntegralCast:
+    case CK_FloatingCast:
+    case CK_NoOp: {
+      const ir::Expr *v = expr(sub);
+      if (v->type == ir::Scalar::Bool && scalar_of(e->getType()) != ir::Scalar::Bool)
+        unsupported(e->getExprLoc(), "arithmetic on a bool");
+      return v;
+    }
+    default:
+      unsupported(e->getExprLoc(), std::string("the conversion '") + cast->getCastKindName() + "'");
+    }
+  }
+  if (const auto *bo = dyn_cast<BinaryOperator>(e)) {
+    if (bo->isAssignmentOp() || bo->getOpcode() == BO_Comma)
+      unsupported(bo->getOperatorLoc(), "an assignment or comma inside an expression");
+    ir::Op op;
+    switch (bo->getOpcode()) {
+    case BO_Add: op = ir::Op::Add; break;
+    case BO_Sub: op = ir::Op::Sub; break;
+    case BO_Mul: op = ir::Op::Mul; break;
+    case BO_Div: op = ir::Op::Div; break;
+    case BO_LT: op = ir::Op::Lt; break;
+    case BO_LE: op = ir::Op::Le; break;
+    case BO_GT: op = ir::Op::Gt; break;
+    case BO_GE: op = ir::Op::Ge; break;
+    case BO_EQ: op = ir::Op::Eq; break;
+    case BO_NE: op = ir::Op::Ne; break;
+    case BO_LAnd: op = ir::Op::And; break;
+    case BO_LOr: op = ir::Op::Or; break;
+    default:
+      unsupported(bo->getOperatorLoc(), "the operator '" + bo->getOpcodeStr().str() + "'");
+    }
+    ir::Expr *x = m_.new_expr(op, scalar_of(e->getType()), loc(bo->getOperatorLoc()));
+    x->args = {expr(bo->getLHS()), expr(bo->getRHS())};
+    if (op == ir::Op::Div && x->type == ir::Scalar::Int)
+      unsupported(bo->getOperatorLoc(), "integer division");
+    return x;
+  }
+  if (const auto *uo = dyn_cast<UnaryOperator>(e)) {
+    switch (uo->getOpcode()) {
+    case UO_Plus: return expr(uo->getSubExpr());
+    case UO_Minus: {
+      ir::Expr *x = m_.new_expr(ir::Op::Neg, scalar_of(e->getType()), l);
+      x->args = {expr(uo->getSubExpr())};
+      return x;
+    }
+    case UO_LNot: {
+      ir::Expr *x = m_.new_expr(ir::Op::Not, ir::Scalar::Bool, l);
+      x->args = {expr(uo->getSubExpr())};
+      return x;
+    }
+    default:
+      unsupported(uo->getOperatorLoc(), "the operator '" +
+                                            UnaryOperator::getOpcodeStr(uo->getOpcode()).str() +
+                                            "' inside an expression");
+    }
+  }
+  if (const auto *ce = dyn_cast<CallExpr>(e))
+    return call(ce);
+  if (const auto *mt = dyn_cast<MaterializeTemporaryExpr>(e))
+    return expr(mt->getSubExpr());
+  if (const auto *ew = dyn_cast<ExprWithCleanups>(e))
+    return expr(ew->getSubExpr());
+  if (isa<ConditionalOperator>(e))
+    unsupported(e->getExprLoc(), "the conditional operator '?:' (use if/else)");
+  unsupported(e->getExprLoc(), std::string("an expression of kind '") + e->getStmtClassName() + "'");
+}
+
+} // namespace fx::frontend

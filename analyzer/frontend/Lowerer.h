@@ -1,0 +1,82 @@
+// Lowerer.h: internal to the frontend: the per-translation-unit lowering state.
+//
+// Split by what it lowers: LowerDecl.cpp (types, structs, annotations, globals, functions),
+// LowerExpr.cpp (expressions and places), LowerStmt.cpp (statements and loops).
+#ifndef FX_FRONTEND_LOWERER_H
+#define FX_FRONTEND_LOWERER_H
+
+#include "frontend/Frontend.h"
+
+#include <clang/AST/ASTContext.h>
+#include <clang/AST/Decl.h>
+#include <clang/AST/Expr.h>
+#include <clang/AST/Stmt.h>
+#include <clang/AST/ExprCXX.h>
+#include <clang/Basic/SourceManager.h>
+
+#include <map>
+#include <optional>
+#include <set>
+#include <string>
+
+namespace fx::frontend {
+
+// State shared by all translation units of one run.
+class Session {
+public:
+  std::map<std::string, ir::Function *> functions; // by qualified name + signature
+  std::map<std::string, ir::StructType *> structs;
+  std::map<std::string, ir::Var *> globals;
+  std::vector<std::pair<const ir::Expr *, ir::Function *>> calls; // for finish()
+  std::set<const ir::Function *> broken; // lowering stopped at an unsupported construct
+};
+
+// Thrown to abandon the current function after an fx-unsupported finding was recorded.
+struct Unsupported {};
+
+class Lowerer {
+public:
+  Lowerer(clang::ASTContext &ctx, ir::Module &m, DiagList &diags, Session &s)
+      : ctx_(ctx), sm_(ctx.getSourceManager()), m_(m), diags_(diags), s_(s) {}
+
+  int lower_kernels();
+
+  // ---- LowerDecl.cpp ----
+  ir::SrcLoc loc(clang::SourceLocation l);
+  const ir::Type *lower_type(clang::QualType t, clang::SourceLocation where);
+  ir::StructType *lower_struct(const clang::RecordDecl *rd);
+  ir::Annot read_annot(const clang::Decl *d, bool is_real);
+  std::optional<double> eval_const(const clang::Expr *e);
+  ir::Function *function_for(const clang::FunctionDecl *fd);
+  void lower_body(const clang::FunctionDecl *fd, ir::Function *f);
+  ir::Var *global_for(const clang::VarDecl *vd, clang::SourceLocation use);
+  [[noreturn]] void unsupported(clang::SourceLocation l, const std::string &what);
+
+  // ---- LowerExpr.cpp ----
+  const ir::Expr *expr(const clang::Expr *e);
+  const ir::Expr *as_real(const ir::Expr *e);
+  ir::Place place(const clang::Expr *e);
+  const ir::Expr *call(const clang::CallExpr *ce);
+
+  // ---- LowerStmt.cpp ----
+  void stmt(const clang::Stmt *st, std::vector<const ir::Stmt *> &out);
+  void for_stmt(const clang::ForStmt *fs, std::vector<const ir::Stmt *> &out);
+  void assign(const clang::Expr *lhs, const ir::Expr *value, clang::SourceLocation l,
+              std::vector<const ir::Stmt *> &out);
+
+  clang::ASTContext &ctx_;
+  const clang::SourceManager &sm_;
+  ir::Module &m_;
+  DiagList &diags_;
+  Session &s_;
+  ir::Function *cur_ = nullptr;                         // function being lowered
+  std::map<const clang::VarDecl *, ir::Var *> vars_;    // locals and params of cur_
+  std::set<const clang::VarDecl *> loop_vars_;          // induction variables in scope
+  std::set<const clang::FunctionDecl *> lowering_;      // in progress (recursion guard)
+};
+
+ir::Scalar scalar_of(clang::QualType t);
+
+} // namespace fx::frontend
+
+#endif // FX_FRONTEND_LOWERER_H

@@ -1,0 +1,164 @@
+// IR.cpp: type construction, node allocation and cell naming of the IR.
+#include "ir/IR.h"
+
+#include <sstream>
+
+namespace fx::ir {
+
+const char *op_name(Op op) {
+  switch (op) {
+  case Op::Const: return "const";
+  case Op::Load: return "load";
+  case Op::Neg: return "neg";
+  case Op::Add: return "add";
+  case Op::Sub: return "sub";
+  case Op::Mul: return "mul";
+  case Op::Div: return "div";
+  case Op::Sin: return "sin";
+  case Op::Cos: return "cos";
+  case Op::Sqrt: return "sqrt";
+  case Op::Fabs: return "fabs";
+  case Op::Min: return "min";
+  case Op::Max: return "max";
+  case Op::Lt: return "lt";
+  case Op::Le: return "le";
+  case Op::Gt: return "gt";
+  case Op::Ge: return "ge";
+  case Op::Eq: return "eq";
+  case Op::Ne: return "ne";
+  case Op::And: return "and";
+  case Op::Or: return "or";
+  case Op::Not: return "not";
+  case Op::ToReal: return "toreal";
+  case Op::ToInt: return "toint";
+  case Op::Call: return "call";
+  case Op::Assume: return "assume";
+  }
+  return "?";
+}
+
+int64_t Type::cells() const {
+  switch (kind) {
+  case ScalarT: return 1;
+  case ArrayT: return length * elem->cells();
+  case StructT: return st->cells;
+  }
+  return 0;
+}
+
+const Type *Module::scalar(Scalar s) {
+  for (auto &t : types_)
+    if (t->kind == Type::ScalarT && t->scalar == s)
+      return t.get();
+  auto t = std::make_unique<Type>();
+  t->kind = Type::ScalarT;
+  t->scalar = s;
+  types_.push_back(std::move(t));
+  return types_.back().get();
+}
+
+const Type *Module::array_of(const Type *elem, int64_t n) {
+  for (auto &t : types_)
+    if (t->kind == Type::ArrayT && t->elem == elem && t->length == n)
+      return t.get();
+  auto t = std::make_unique<Type>();
+  t->kind = Type::ArrayT;
+  t->elem = elem;
+  t->length = n;
+  types_.push_back(std::move(t));
+  return types_.back().get();
+}
+
+const Type *Module::struct_type(const StructType *st) {
+  for (auto &t : types_)
+    if (t->kind == Type::StructT && t->st == st)
+      return t.get();
+  auto t = std::make_unique<Type>();
+  t->kind = Type::StructT;
+  t->st = st;
+  types_.push_back(std::move(t));
+  return types_.back().get();
+}
+
+Var *Module::new_var() {
+  vars_.push_back(std::make_unique<Var>());
+  vars_.back()->id = static_cast<int>(vars_.size()) - 1;
+  return vars_.back().get();
+}
+
+Expr *Module::new_expr(Op op, Scalar type, SrcLoc loc) {
+  exprs_.push_back(std::make_unique<Expr>());
+  Expr *e = exprs_.back().get();
+  e->id = static_cast<int>(exprs_.size()) - 1;
+  e->op = op;
+  e->type = type;
+  e->loc = loc;
+  return e;
+}
+
+Stmt *Module::new_stmt(Stmt::Kind kind, SrcLoc loc) {
+  stmts_.push_back(std::make_unique<Stmt>());
+  Stmt *s = stmts_.back().get();
+  s->id = static_cast<int>(stmts_.size()) - 1;
+  s->kind = kind;
+  s->loc = loc;
+  return s;
+}
+
+std::vector<const Function *> Module::kernels() const {
+  std::vector<const Function *> out;
+  for (auto &f : functions)
+    if (f->is_kernel && f->defined)
+      out.push_back(f.get());
+  return out;
+}
+
+std::string Module::loc_str(SrcLoc l) const {
+  if (!l.valid())
+    return "<unknown>";
+  std::ostringstream os;
+  os << files[l.file] << ':' << l.line << ':' << l.col;
+  return os.str();
+}
+
+// Walk down the type to the cell; the name restarts at every struct boundary, so the
+// result names the innermost struct's field.
+CellInfo describe_cell(const Var *root, int64_t cell) {
+  CellInfo info;
+  std::string prefix = root->kind == Var::Global
+                           ? root->name
+                           : (root->owner ? root->owner->name + "::" : std::string()) + root->name;
+  std::string path;
+  const Annot *annot = &root->annot;
+  SrcLoc loc = root->loc;
+  const Type *t = root->type;
+  while (t->kind != Type::ScalarT) {
+    if (t->kind == Type::ArrayT) {
+      const int64_t per = t->elem->cells();
+      path += "[" + std::to_string(cell / per) + "]";
+      cell %= per;
+      t = t->elem;
+      continue;
+    }
+    const StructType *st = t->st;
+    const Field *f = &st->fields.back();
+    for (const Field &fd : st->fields)
+      if (cell >= fd.offset && cell < fd.offset + fd.type->cells()) {
+        f = &fd;
+        break;
+      }
+    prefix = st->name + "::" + f->name;
+    path.clear();
+    annot = &f->annot;
+    loc = f->loc;
+    cell -= f->offset;
+    t = f->type;
+  }
+  info.name = prefix + path;
+  info.annot = annot;
+  info.scalar = t->scalar;
+  info.decl_loc = loc;
+  return info;
+}
+
+} // namespace fx::ir

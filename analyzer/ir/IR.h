@@ -1,0 +1,184 @@
+// IR.h: the structured IR fxscale analyses: what the frontend produces, what every later
+// stage reads.
+//
+// A Module holds struct types, constant global tables and functions. A function body is a
+// tree of statements (assign, local declaration, constant-trip for, if/else, return, call)
+// over expressions (constants, loads of places, arithmetic, comparisons, math intrinsics,
+// calls, fx::range assumptions). Every node carries its source location. Places are a root
+// variable and a path of field selections and array indices; the IR has no pointers, so
+// aliasing comes only from reference parameters, which bind a callee's parameter to the
+// caller's place. Nodes are owned by the Module (unique_ptr arenas), referenced by raw
+// pointers elsewhere; node ids are dense so later stages keep per-node tables in vectors.
+#ifndef FX_IR_IR_H
+#define FX_IR_IR_H
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace fx::ir {
+
+struct SrcLoc {
+  int file = -1; // index into Module::files; -1 = unknown
+  unsigned line = 0, col = 0;
+  bool valid() const { return file >= 0; }
+};
+
+// A range or price annotation as written (bounds already evaluated by the frontend).
+struct Annot {
+  bool has_range = false;
+  double lo = 0, hi = 0;
+  bool has_price = false;
+  double price = 0;
+  SrcLoc range_loc, price_loc;
+};
+
+enum class Scalar { Real, Int, Bool };
+
+struct StructType;
+struct Type {
+  enum Kind { ScalarT, ArrayT, StructT } kind = ScalarT;
+  Scalar scalar = Scalar::Real;   // ScalarT
+  int64_t length = 0;             // ArrayT
+  const Type *elem = nullptr;     // ArrayT
+  const StructType *st = nullptr; // StructT
+  // Number of scalar cells in an object of this type.
+  int64_t cells() const;
+};
+
+struct Field {
+  std::string name;
+  const Type *type = nullptr;
+  Annot annot;
+  SrcLoc loc;
+  int64_t offset = 0; // first cell of the field inside its struct
+};
+
+struct StructType {
+  std::string name; // qualified C++ name without namespaces, e.g. "VsState"
+  std::vector<Field> fields;
+  int64_t cells = 0;
+  SrcLoc loc;
+};
+
+struct Function;
+struct Var {
+  enum Kind { Param, Local, Global } kind = Local;
+  int id = 0;
+  std::string name;
+  const Type *type = nullptr;
+  bool is_ref = false;   // reference parameter (binds the caller's place)
+  bool is_const = false; // const-qualified (a const reference is read-only)
+  Annot annot;
+  SrcLoc loc;
+  const Function *owner = nullptr; // null for globals
+  std::vector<double> init;        // Global: the evaluated initialiser, one per cell
+};
+
+struct Expr;
+// One step of a place path: a field of a struct, or an index into an array.
+struct PathStep {
+  int field = -1;             // >= 0: field index in the struct
+  const Expr *index = nullptr; // array index expression (Int)
+};
+
+struct Place {
+  const Var *root = nullptr;
+  std::vector<PathStep> path;
+  const Type *type = nullptr; // the type of the designated object
+};
+
+enum class Op {
+  Const, Load, Neg, Add, Sub, Mul, Div,
+  Sin, Cos, Sqrt, Fabs, Min, Max,
+  Lt, Le, Gt, Ge, Eq, Ne, And, Or, Not,
+  ToReal, ToInt, // conversions int <-> real (ToInt truncates toward zero, as C)
+  Call, Assume,
+};
+const char *op_name(Op op);
+
+struct Expr {
+  int id = 0;
+  Op op = Op::Const;
+  Scalar type = Scalar::Real;
+  SrcLoc loc;
+  double value = 0;                  // Const
+  Place place;                       // Load
+  std::vector<const Expr *> args;    // operands; Call: arguments by value (ref args: refs)
+  std::vector<Place> ref_args;       // Call: places bound to reference params (by index)
+  const Function *callee = nullptr;  // Call
+  double lo = 0, hi = 0;             // Assume: fx::range(args[0], lo, hi)
+};
+
+struct Stmt {
+  enum Kind { Assign, Decl, For, If, Return, CallStmt, Block } kind = Block;
+  int id = 0;
+  SrcLoc loc;
+  Place lhs;                       // Assign
+  const Var *var = nullptr;        // Decl (the local), For (the induction variable)
+  const Expr *value = nullptr;     // Assign rhs, Decl init (may be null), Return value, CallStmt
+  int64_t from = 0, to = 0, step = 1; // For: var = from; var < to (step > 0) or > to (step < 0)
+  const Expr *cond = nullptr;      // If
+  std::vector<const Stmt *> body;  // For, If-then, Block
+  std::vector<const Stmt *> other; // If-else
+};
+
+struct Function {
+  std::string name; // unqualified
+  std::vector<const Var *> params;
+  const Type *ret = nullptr; // null for void
+  Annot ret_annot;
+  bool is_kernel = false;
+  SrcLoc loc;
+  std::vector<const Stmt *> body;
+  bool defined = false;
+};
+
+class Module {
+public:
+  std::vector<std::string> files;
+  std::vector<std::unique_ptr<StructType>> structs;
+  std::vector<std::unique_ptr<Function>> functions;
+  std::vector<const Var *> globals;
+
+  const Type *scalar(Scalar s);
+  const Type *array_of(const Type *elem, int64_t n);
+  const Type *struct_type(const StructType *st);
+  Var *new_var();
+  Expr *new_expr(Op op, Scalar type, SrcLoc loc);
+  Stmt *new_stmt(Stmt::Kind kind, SrcLoc loc);
+  int expr_count() const { return static_cast<int>(exprs_.size()); }
+  int stmt_count() const { return static_cast<int>(stmts_.size()); }
+  int var_count() const { return static_cast<int>(vars_.size()); }
+  const Expr *expr(int id) const { return exprs_[id].get(); }
+  const Var *var(int id) const { return vars_[id].get(); }
+  std::vector<const Function *> kernels() const;
+  std::string loc_str(SrcLoc l) const;
+
+private:
+  std::vector<std::unique_ptr<Type>> types_;
+  std::vector<std::unique_ptr<Var>> vars_;
+  std::vector<std::unique_ptr<Expr>> exprs_;
+  std::vector<std::unique_ptr<Stmt>> stmts_;
+};
+
+// The textual form (Printer.cpp): deterministic, one statement per line, locations as
+// trailing comments. Used by tests and `fxscale analyze --dump-ir`.
+std::string print(const Module &m);
+
+// What one scalar cell of a variable is, for reports and for the price table: its name in
+// the contract's forms (`function::var[i]` for locals and parameters, `Struct::field[i][j]`
+// for a field of the innermost struct holding the cell, `table[i]` for globals), the
+// annotation that governs it (the field's or the variable's) and its scalar type.
+struct CellInfo {
+  std::string name;
+  const Annot *annot = nullptr;
+  Scalar scalar = Scalar::Real;
+  SrcLoc decl_loc;
+};
+CellInfo describe_cell(const Var *root, int64_t cell);
+
+} // namespace fx::ir
+
+#endif // FX_IR_IR_H

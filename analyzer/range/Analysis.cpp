@@ -1,0 +1,101 @@
+// Analysis.cpp: the range stage's passes (see Analysis.h).
+//
+// Pass 1: every kernel from its annotations; collects the hull of the stores of each key
+// and which annotations could not be proven. Pass 2 (the reported one): keys whose stores
+// were all proven start from that hull instead of their annotation. Roundoff: pass 2
+// again, with prices, computing error bounds.
+#include "range/Analysis.h"
+#include "range/Interp.h"
+
+namespace fx::range {
+namespace {
+
+void run_pass(const ir::Module &m, const Options &opt, DiagList &diags, Result &res, Prover *prover,
+              PassState &ps, const Pricing *pricing, unsigned long long &ops) {
+  res.values.clear();
+  res.key_of.clear();
+  res.stores.clear();
+  res.store_locs.clear();
+  res.exprs.assign(m.expr_count(), ExprRange{});
+  ops = 0;
+  for (const ir::Function *k : m.kernels()) {
+    Interp in(m, opt, diags, res, prover, ps, pricing);
+    in.run_kernel(k);
+    ops += in.ops;
+  }
+}
+
+void report_violations(const ir::Module &m, const PassState &ps, const Result &res, DiagList &diags) {
+  (void)m;
+  for (auto &[k, v] : ps.violations) {
+    if (v.is_assume) {
+      Diag &d = diags.add(FindingId::UnprovenRange, v.loc,
+                          "fx::range assumption not proven: the value's range is " + v.value.str() +
+                              "; the analysis assumes it (checked at run time by the verification build)");
+      d.fix = "a tighter range on the inputs it comes from would let the tool prove it";
+      continue;
+    }
+    const ValueRange &vr = res.values[k.second];
+    Diag &d = diags.add(FindingId::UnprovenRange, v.loc,
+                        "cannot prove '" + vr.name + "' stays inside its annotation [" +
+                            Interval(vr.annot->lo, vr.annot->hi).str().substr(1));
+    d.message.pop_back();
+    d.message += "]: the stored value's range is " + v.value.str() + "; the range is assumed";
+    d.notes.push_back({vr.annot->range_loc, "annotation of '" + vr.name + "' here"});
+    d.fix = "annotate the inputs it is computed from more tightly, or restate the bound with "
+            "fx::range where a physical argument keeps it";
+  }
+}
+
+} // namespace
+
+Result analyze(const ir::Module &m, const Options &opt, DiagList &diags) {
+  Result res;
+  Prover prover(opt.z3_timeout_ms, opt.z3_max_nodes);
+  DiagList scratch;
+  PassState p1;
+  unsigned long long ops = 0;
+  run_pass(m, opt, scratch, res, &prover, p1, nullptr, ops);
+
+  PassState p2;
+  p2.emit = true;
+  p2.unproven = p1.unproven;
+  if (opt.refine_state)
+    for (auto &[key, hull] : p1.store_hull) {
+      const ValueRange &vr = res.values[key];
+      if (vr.annot && vr.annot->has_range && !p1.unproven.count(key) && !vr.global)
+        p2.entry[key] = hull;
+    }
+  run_pass(m, opt, diags, res, &prover, p2, nullptr, ops);
+  report_violations(m, p2, res, diags);
+  res.stats.ops = ops;
+  res.stats.z3_queries = prover.queries;
+  res.stats.z3_proved = prover.proved;
+  res.stats.z3_cached = prover.cached;
+  // Keep the pass-2 entry configuration for the roundoff pass.
+  res.refined_entry = p2.entry;
+  res.unproven_entry = p2.unproven;
+  return res;
+}
+
+void roundoff(const ir::Module &m, const Options &opt, const Pricing &p, Result &r) {
+  Result res;
+  DiagList scratch;
+  PassState ps;
+  ps.entry = r.refined_entry;
+  ps.unproven = r.unproven_entry;
+  Options o = opt;
+  o.use_z3 = false; // ranges are the same as pass 2; clamps reproduce them
+  unsigned long long ops = 0;
+  Prover prover(opt.z3_timeout_ms, opt.z3_max_nodes);
+  run_pass(m, o, scratch, res, &prover, ps, &p, ops);
+  for (auto &[name, key] : r.key_of) {
+    auto it = res.key_of.find(name);
+    if (it != res.key_of.end())
+      r.values[key].err = res.values[it->second].err;
+  }
+  for (size_t i = 0; i < r.exprs.size() && i < res.exprs.size(); ++i)
+    r.exprs[i].err = res.exprs[i].err;
+}
+
+} // namespace fx::range

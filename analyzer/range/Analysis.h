@@ -1,0 +1,96 @@
+// Analysis.h: the range stage's interface: sound ranges (and, given prices, error bounds)
+// for every value of every kernel.
+//
+// The analysis is an abstract interpretation of the IR that unrolls every constant-trip
+// loop and inlines every call, so array indices are concrete and each array element has
+// its own range. Values are pairs (interval, affine form); a branch whose condition is
+// undecided runs both arms (each with the condition's refinement) and joins them.
+//
+// Entry state: every cell of a kernel's reference parameters (and its by-value parameters)
+// starts from its FX_RANGE annotation. Every store to an annotated cell is checked against
+// the annotation; when intervals and affine forms cannot prove it, Z3 is asked; if that
+// fails too the value is clamped to the annotation, the cell's key is marked assumed and
+// fx-unproven-range is reported at the store. After a first pass, state that every kernel
+// provably keeps inside a tighter hull S of its stores is re-analysed from S: by
+// monotonicity of the abstract semantics, F(S) ⊆ F(annotation) = S, so S is an inductive
+// invariant of any sequence of kernel calls (assuming the state changes only through the
+// analysed kernels; architecture.md "Sound or say so").
+//
+// Values are aggregated by key: a struct field element (`VsState::W[2]`), a local or
+// parameter element (`kernel::var[i]`), a global table element; and by IR expression.
+#ifndef FX_RANGE_ANALYSIS_H
+#define FX_RANGE_ANALYSIS_H
+
+#include "ir/Diag.h"
+#include "ir/IR.h"
+#include "range/Interval.h"
+
+#include <map>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace fx::range {
+
+enum class Rounding { Nearest, Truncate };
+
+struct ValueRange {
+  std::string name;
+  const ir::Annot *annot = nullptr;
+  ir::Scalar scalar = ir::Scalar::Real;
+  ir::SrcLoc decl_loc;
+  Interval range;          // hull of every value the key holds (entry values included)
+  bool seen = false;       // read or written by some kernel
+  bool written = false;
+  bool assumed = false;    // its range rests on an assumption (see origin_reason)
+  std::string origin_reason;
+  bool global = false;     // a constant table
+  double err = 0;          // roundoff pass: bound of |fixed - exact| over all its values
+};
+
+struct ExprRange {
+  Interval range;
+  bool seen = false;
+  bool assumed = false;
+  double err = 0;
+  std::vector<int> keys; // Load: the keys it reads
+};
+
+struct Pricing {
+  std::vector<double> key_price;  // by key
+  std::vector<double> expr_price; // by expr id (0 = not priced: int/bool)
+  Rounding rounding = Rounding::Nearest;
+  double trig_err_lsb = 1.0; // runtime sin/cos/sqrt error bound, in LSBs of the result
+};
+
+struct Options {
+  unsigned z3_timeout_ms = 2000;
+  unsigned z3_max_nodes = 400;
+  bool use_z3 = true;
+  bool refine_state = true;
+};
+
+struct Stats {
+  unsigned z3_queries = 0, z3_proved = 0, z3_cached = 0;
+  unsigned long long ops = 0; // abstract operations evaluated (last pass)
+};
+
+struct Result {
+  std::vector<ValueRange> values;
+  std::map<std::string, int> key_of;
+  std::vector<ExprRange> exprs;                      // by expr id
+  std::map<std::pair<int, int>, Interval> stores;    // (stmt id, key) -> stored hull
+  std::map<int, ir::SrcLoc> store_locs;              // stmt id -> its location
+  Stats stats;
+  std::map<int, Interval> refined_entry; // pass-2 entry ranges (for the roundoff pass)
+  std::set<int> unproven_entry;
+};
+
+// Ranges (pass 1, and pass 2 from refined state). Findings go to diags.
+Result analyze(const ir::Module &m, const Options &opt, DiagList &diags);
+// Error bounds under prices: re-runs the final pass with errors; fills err fields.
+void roundoff(const ir::Module &m, const Options &opt, const Pricing &p, Result &r);
+
+} // namespace fx::range
+
+#endif // FX_RANGE_ANALYSIS_H

@@ -1,0 +1,493 @@
+// Interp.cpp: memory, statements and calls of the abstract interpreter (see Interp.h).
+#include "range/Interp.h"
+
+#include <cmath>
+
+namespace fx::range {
+
+Interp::Interp(const ir::Module &m, const Options &opt, DiagList &diags, Result &res,
+               Prover *prover, PassState &ps, const Pricing *pricing)
+    : m_(m), opt_(opt), diags_(diags), res_(res), prover_(prover), ps_(ps), pricing_(pricing) {}
+
+int Interp::key_for(const ir::Var *root, int64_t cell) {
+  auto ck = std::make_pair(root->id, cell);
+  auto it = key_cache_.find(ck);
+  if (it != key_cache_.end())
+    return it->second;
+  ir::CellInfo info = ir::describe_cell(root, cell);
+  int key;
+  auto k = res_.key_of.find(info.name);
+  if (k != res_.key_of.end()) {
+    key = k->second;
+  } else {
+    key = static_cast<int>(res_.values.size());
+    ValueRange v;
+    v.name = info.name;
+    v.annot = info.annot;
+    v.scalar = info.scalar;
+    v.decl_loc = info.decl_loc;
+    v.global = root->kind == ir::Var::Global;
+    res_.values.push_back(v);
+    res_.key_of[info.name] = key;
+  }
+  key_cache_[ck] = key;
+  return key;
+}
+
+int64_t Interp::alloc(const ir::Var *v) {
+  const int64_t base = static_cast<int64_t>(mem_.size());
+  const int64_t n = v->type->cells();
+  for (int64_t i = 0; i < n; ++i) {
+    AVal a;
+    a.init = false;
+    a.iv = Interval::top();
+    mem_.push_back(a);
+    cell_key_.push_back(key_for(v, i));
+  }
+  return base;
+}
+
+AVal Interp::make(const Interval &iv, bool assumed) {
+  AVal a;
+  a.iv = iv;
+  a.assumed = assumed;
+  a.vid = next_vid_++;
+  if (iv.bounded()) {
+    a.af = Affine::fresh(iv, next_symbol_++);
+    a.has_af = true;
+  }
+  a.sym = syms_.leaf(iv);
+  return a;
+}
+
+void Interp::init_entry(const ir::Var *v, int64_t base, bool input) {
+  const int64_t n = v->type->cells();
+  for (int64_t i = 0; i < n; ++i) {
+    const int key = cell_key_[base + i];
+    const ValueRange &vr = res_.values[key];
+    if (!vr.annot || !vr.annot->has_range) {
+      if (input && ps_.emit && reported_.insert({-1, key}).second)
+        diags_.add(FindingId::Annotation, vr.decl_loc,
+                   "input '" + vr.name + "' has no range: annotate it with FX_RANGE(lo, hi)");
+      continue; // stays uninitialised: a read reports it
+    }
+    Interval iv(vr.annot->lo, vr.annot->hi);
+    auto e = ps_.entry.find(key);
+    if (e != ps_.entry.end())
+      iv = e->second;
+    AVal a = make(iv, ps_.unproven.count(key) > 0);
+    if (pricing_)
+      a.err = requant(0, pricing_->key_price[key]);
+    mem_[base + i] = a;
+  }
+}
+
+std::vector<int64_t> Interp::resolve(const ir::Place &p, Frame &f, ir::SrcLoc loc) {
+  int64_t base;
+  if (p.root->kind == ir::Var::Global) {
+    auto it = global_base_.find(p.root->id);
+    if (it == global_base_.end()) {
+      base = alloc(p.root);
+      for (size_t i = 0; i < p.root->init.size(); ++i) {
+        AVal a;
+        a.iv = Interval::point(p.root->init[i]);
+        a.af = Affine::constant(p.root->init[i]);
+        a.has_af = true;
+        a.vid = next_vid_++;
+        a.sym = syms_.constant(p.root->init[i]);
+        mem_[base + i] = a;
+      }
+      global_base_[p.root->id] = base;
+    } else {
+      base = it->second;
+    }
+  } else {
+    auto it = f.base.find(p.root->id);
+    if (it == f.base.end()) {
+      abort_ = true;
+      return {};
+    }
+    base = it->second;
+  }
+  std::vector<int64_t> offs{0};
+  const ir::Type *t = p.root->type;
+  for (const ir::PathStep &st : p.path) {
+    if (st.field >= 0) {
+      const ir::Field &fd = t->st->fields[st.field];
+      for (auto &o : offs)
+        o += fd.offset;
+      t = fd.type;
+      continue;
+    }
+    const Interval ix = eval(st.index, f).range();
+    const int64_t per = t->elem->cells();
+    int64_t lo = static_cast<int64_t>(std::ceil(std::max(ix.lo, -1e15)));
+    int64_t hi = static_cast<int64_t>(std::floor(std::min(ix.hi, 1e15)));
+    if (lo < 0 || hi >= t->length) {
+      if (ps_.emit && reported_.insert({-2, st.index->id}).second)
+        diags_.add(FindingId::Domain, st.index->loc,
+                   "array index may be out of bounds: its range " + ix.str() +
+                       " exceeds [0, " + std::to_string(t->length - 1) + "]");
+      lo = std::max<int64_t>(lo, 0);
+      hi = std::min<int64_t>(hi, t->length - 1);
+    }
+    std::vector<int64_t> next;
+    for (int64_t o : offs)
+      for (int64_t i = lo; i <= hi; ++i)
+        next.push_back(o + i * per);
+    offs = std::move(next);
+    t = t->elem;
+  }
+  (void)loc;
+  for (auto &o : offs)
+    o += base;
+  return offs;
+}
+
+AVal Interp::load(int64_t cell, const ir::Expr *at) {
+  AVal v = mem_[cell];
+  const int key = cell_key_[cell];
+  ValueRange &vr = res_.values[key];
+  if (!v.init) {
+    if (ps_.emit && reported_.insert({-3, key}).second)
+      diags_.add(FindingId::Annotation, at ? at->loc : vr.decl_loc,
+                 "'" + vr.name + "' is read before it is written and has no range: annotate "
+                 "it with FX_RANGE(lo, hi) or write it first");
+    v = make(Interval::top(), true);
+    v.init = true;
+  }
+  vr.range = vr.seen ? hull(vr.range, v.range()) : v.range();
+  vr.seen = true;
+  if (v.assumed && !vr.assumed) {
+    vr.assumed = true;
+    vr.origin_reason = "its entry range is an annotation the kernels could not be shown to keep";
+  }
+  if (pricing_)
+    vr.err = std::max(vr.err, v.err);
+  return v;
+}
+
+void Interp::store(int64_t cell, AVal v, const ir::Stmt *at, bool weak) {
+  const int key = cell_key_[cell];
+  ValueRange &vr = res_.values[key];
+  const ir::SrcLoc loc = at ? at->loc : vr.decl_loc;
+  if (vr.annot && vr.annot->has_range) {
+    const Interval ann(vr.annot->lo, vr.annot->hi);
+    Interval r = v.range();
+    if (!ann.contains(r)) {
+      bool proven = false;
+      if (prover_ && opt_.use_z3 && v.sym >= 0 && r.bounded())
+        proven = prover_->proves_within(syms_, v.sym, ann.lo, ann.hi);
+      if (proven) {
+        v.iv = meet(r, ann);
+      } else {
+        ps_.unproven.insert(key);
+        auto &viol = ps_.violations[{at ? at->id : -1, key}];
+        viol.loc = loc;
+        viol.value = viol.set ? hull(viol.value, r) : r;
+        viol.set = true;
+        const Interval clamped = meet(r, ann);
+        AVal c = make(clamped, true);
+        c.err = v.err;
+        v = c;
+        if (!vr.assumed) {
+          vr.assumed = true;
+          vr.origin_reason = "its annotation could not be proven (line " +
+                             std::to_string(loc.line) + "): the range is assumed";
+        }
+      }
+    }
+  }
+  if (weak)
+    v = join(mem_[cell], v);
+  mem_[cell] = v;
+  const Interval r = v.range();
+  vr.range = vr.seen ? hull(vr.range, r) : r;
+  vr.seen = true;
+  vr.written = true;
+  if (v.assumed && !vr.assumed) {
+    vr.assumed = true;
+    vr.origin_reason = "computed from assumed ranges";
+  }
+  if (pricing_)
+    vr.err = std::max(vr.err, v.err);
+  auto sh = ps_.store_hull.find(key);
+  if (sh == ps_.store_hull.end())
+    ps_.store_hull[key] = r;
+  else
+    sh->second = hull(sh->second, r);
+  if (at) {
+    res_.store_locs[at->id] = at->loc;
+    auto sk = std::make_pair(at->id, key);
+    auto it = res_.stores.find(sk);
+    if (it == res_.stores.end())
+      res_.stores[sk] = r;
+    else
+      it->second = hull(it->second, r);
+  }
+}
+
+AVal Interp::join(const AVal &a, const AVal &b) {
+  if (a.vid == b.vid && a.init == b.init)
+    return a.err >= b.err ? a : b;
+  if (!a.init || !b.init) {
+    AVal u = a.init ? b : a;
+    return u;
+  }
+  AVal j = make(hull(a.range(), b.range()), a.assumed || b.assumed);
+  j.err = std::max(a.err, b.err);
+  return j;
+}
+
+void Interp::join_into(std::vector<AVal> &into, const std::vector<AVal> &other) {
+  const size_t n = std::min(into.size(), other.size());
+  for (size_t i = 0; i < n; ++i)
+    if (into[i].vid != other[i].vid || into[i].init != other[i].init)
+      into[i] = join(into[i], other[i]);
+}
+
+namespace {
+void collect_locals(const std::vector<const ir::Stmt *> &body, std::vector<const ir::Var *> &out) {
+  for (const ir::Stmt *s : body) {
+    if ((s->kind == ir::Stmt::Decl || s->kind == ir::Stmt::For) && s->var)
+      out.push_back(s->var);
+    collect_locals(s->body, out);
+    collect_locals(s->other, out);
+  }
+}
+} // namespace
+
+void Interp::exec(const std::vector<const ir::Stmt *> &body, Frame &f) {
+  for (const ir::Stmt *s : body) {
+    if (f.dead || abort_)
+      return;
+    exec(s, f);
+  }
+}
+
+void Interp::exec(const ir::Stmt *s, Frame &f) {
+  switch (s->kind) {
+  case ir::Stmt::Assign: {
+    AVal v = eval(s->value, f);
+    std::vector<int64_t> cells = resolve(s->lhs, f, s->loc);
+    for (int64_t c : cells)
+      store(c, v, s, cells.size() > 1);
+    return;
+  }
+  case ir::Stmt::Decl: {
+    const int64_t base = f.base.at(s->var->id);
+    for (int64_t i = 0; i < s->var->type->cells(); ++i) {
+      mem_[base + i].init = false;
+      mem_[base + i].vid = next_vid_++;
+    }
+    if (s->value)
+      store(base, eval(s->value, f), s, false);
+    return;
+  }
+  case ir::Stmt::For: {
+    const int64_t cell = f.base.at(s->var->id);
+    for (int64_t i = s->from; s->step > 0 ? i < s->to : i > s->to; i += s->step) {
+      AVal iv;
+      iv.iv = Interval::point(static_cast<double>(i));
+      iv.vid = next_vid_++;
+      mem_[cell] = iv;
+      exec(s->body, f);
+      if (f.dead || abort_)
+        return;
+    }
+    return;
+  }
+  case ir::Stmt::If: return exec_if(s, f);
+  case ir::Stmt::Return: {
+    if (s->value) {
+      AVal v = eval(s->value, f);
+      f.ret = f.ret ? join(*f.ret, v) : v;
+    }
+    if (f.exit_mem)
+      join_into(*f.exit_mem, mem_);
+    else
+      f.exit_mem = mem_;
+    f.dead = true;
+    return;
+  }
+  case ir::Stmt::CallStmt: call(s->value, f); return;
+  case ir::Stmt::Block: exec(s->body, f); return;
+  }
+}
+
+void Interp::exec_if(const ir::Stmt *s, Frame &f) {
+  const Interval c = eval(s->cond, f).range();
+  if (c.lo > 0 || c.hi < 0)
+    return exec(s->body, f);
+  if (c.lo == 0 && c.hi == 0)
+    return exec(s->other, f);
+  std::vector<AVal> before = mem_;
+  refine(s->cond, true, f);
+  exec(s->body, f);
+  const bool dead_then = f.dead;
+  std::vector<AVal> after_then = std::move(mem_);
+  mem_ = std::move(before);
+  f.dead = false;
+  refine(s->cond, false, f);
+  exec(s->other, f);
+  const bool dead_else = f.dead;
+  if (dead_then && dead_else) {
+    f.dead = true;
+  } else if (dead_else) {
+    f.dead = false;
+    mem_ = std::move(after_then);
+  } else if (!dead_then) {
+    join_into(mem_, after_then);
+  }
+}
+
+// Refine the cell a comparison reads: in the arm where `x OP y` holds, x is bounded by y's
+// range (for integers, strictly). Only a load of a single cell is refined.
+void Interp::refine(const ir::Expr *cond, bool truth, Frame &f) {
+  if (cond->op == ir::Op::Not)
+    return refine(cond->args[0], !truth, f);
+  if ((cond->op == ir::Op::And && truth) || (cond->op == ir::Op::Or && !truth)) {
+    refine(cond->args[0], truth, f);
+    refine(cond->args[1], truth, f);
+    return;
+  }
+  ir::Op op = cond->op;
+  if (op != ir::Op::Lt && op != ir::Op::Le && op != ir::Op::Gt && op != ir::Op::Ge)
+    return;
+  if (!truth)
+    op = op == ir::Op::Lt ? ir::Op::Ge : op == ir::Op::Le ? ir::Op::Gt : op == ir::Op::Gt ? ir::Op::Le : ir::Op::Lt;
+  for (int side = 0; side < 2; ++side) {
+    const ir::Expr *x = cond->args[side], *y = cond->args[1 - side];
+    if (x->op != ir::Op::Load || y->op == ir::Op::Call)
+      continue;
+    std::vector<int64_t> cells = resolve(x->place, f, x->loc);
+    if (cells.size() != 1 || !mem_[cells[0]].init)
+      continue;
+    ir::Op o = op;
+    if (side == 1) // y OP x  ==  x OP' y
+      o = o == ir::Op::Lt ? ir::Op::Gt : o == ir::Op::Le ? ir::Op::Ge : o == ir::Op::Gt ? ir::Op::Lt : ir::Op::Le;
+    const Interval yr = eval(y, f).range();
+    const double gap = x->type == ir::Scalar::Int ? 1.0 : 0.0;
+    AVal &v = mem_[cells[0]];
+    Interval b = Interval::top();
+    if (o == ir::Op::Lt) b.hi = yr.hi - gap;
+    if (o == ir::Op::Le) b.hi = yr.hi;
+    if (o == ir::Op::Gt) b.lo = yr.lo + gap;
+    if (o == ir::Op::Ge) b.lo = yr.lo;
+    v.iv = meet(v.range(), b);
+    v.vid = next_vid_++;
+  }
+}
+
+std::optional<AVal> Interp::call(const ir::Expr *e, Frame &f) {
+  const ir::Function *fn = e->callee;
+  if (!fn->defined) {
+    abort_ = true;
+    return std::nullopt;
+  }
+  for (const ir::Function *g : stack_)
+    if (g == fn) {
+      if (ps_.emit && reported_.insert({-4, e->id}).second)
+        diags_.add(FindingId::Unsupported, e->loc,
+                   "recursive call of '" + fn->name + "' is outside the subset fxscale supports");
+      abort_ = true;
+      return std::nullopt;
+    }
+  Frame callee;
+  callee.fn = fn;
+  std::vector<AVal> args;
+  std::vector<int64_t> ref_bases;
+  size_t ai = 0, ri = 0;
+  for (const ir::Var *p : fn->params) {
+    if (p->is_ref) {
+      std::vector<int64_t> b = resolve(e->ref_args[ri++], f, e->loc);
+      if (b.size() != 1) {
+        abort_ = true;
+        return std::nullopt;
+      }
+      ref_bases.push_back(b[0]);
+    } else {
+      args.push_back(eval(e->args[ai++], f));
+    }
+  }
+  const size_t arena = mem_.size();
+  ai = ri = 0;
+  for (const ir::Var *p : fn->params) {
+    if (p->is_ref) {
+      callee.base[p->id] = ref_bases[ri++];
+    } else {
+      const int64_t b = alloc(p);
+      callee.base[p->id] = b;
+      store(b, args[ai++], nullptr, false);
+    }
+  }
+  std::vector<const ir::Var *> locals;
+  collect_locals(fn->body, locals);
+  for (const ir::Var *v : locals)
+    callee.base[v->id] = alloc(v);
+  stack_.push_back(fn);
+  exec(fn->body, callee);
+  stack_.pop_back();
+  if (callee.exit_mem) {
+    if (!callee.dead)
+      join_into(*callee.exit_mem, mem_);
+    mem_ = std::move(*callee.exit_mem);
+  }
+  mem_.resize(arena);
+  cell_key_.resize(arena);
+  if (!fn->ret)
+    return std::nullopt;
+  return returned(fn, callee.ret ? *callee.ret : make(Interval::top(), true));
+}
+
+// A function's result is a value of its own, `function::return`, checked against the
+// function's FX_RANGE like a store.
+AVal Interp::returned(const ir::Function *fn, AVal r) {
+  const std::string name = fn->name + "::return";
+  auto k = res_.key_of.find(name);
+  int key;
+  if (k == res_.key_of.end()) {
+    key = static_cast<int>(res_.values.size());
+    ValueRange v;
+    v.name = name;
+    v.annot = &fn->ret_annot;
+    v.scalar = fn->ret->scalar;
+    v.decl_loc = fn->loc;
+    res_.values.push_back(v);
+    res_.key_of[name] = key;
+  } else {
+    key = k->second;
+  }
+  mem_.push_back(r);
+  cell_key_.push_back(key);
+  store(static_cast<int64_t>(mem_.size()) - 1, r, nullptr, false);
+  r = mem_.back();
+  mem_.pop_back();
+  cell_key_.pop_back();
+  return r;
+}
+
+void Interp::run_kernel(const ir::Function *k) {
+  mem_.clear();
+  cell_key_.clear();
+  global_base_.clear();
+  abort_ = false;
+  Frame f;
+  f.fn = k;
+  for (const ir::Var *p : k->params) {
+    const int64_t b = alloc(p);
+    f.base[p->id] = b;
+    init_entry(p, b, !p->is_ref || p->is_const);
+  }
+  std::vector<const ir::Var *> locals;
+  collect_locals(k->body, locals);
+  for (const ir::Var *v : locals)
+    f.base[v->id] = alloc(v);
+  stack_.push_back(k);
+  exec(k->body, f);
+  stack_.pop_back();
+  if (k->ret && f.ret && !abort_)
+    returned(k, *f.ret);
+}
+
+} // namespace fx::range

@@ -1,0 +1,115 @@
+// Interp.h: internal to the range stage: the abstract interpreter behind Analysis.h.
+//
+// Memory is one arena of abstract cells; a frame binds each variable of a function to the
+// first cell of its storage (reference parameters to the caller's cells). All locals of a
+// function are allocated at its entry, so branches never change the arena's size and two
+// memories can be joined cell by cell. A return inside an undecided branch joins the
+// memory into the frame's exit memory and marks the path dead.
+#ifndef FX_RANGE_INTERP_H
+#define FX_RANGE_INTERP_H
+
+#include "range/Affine.h"
+#include "range/Analysis.h"
+#include "range/Sym.h"
+
+#include <map>
+#include <optional>
+#include <set>
+
+namespace fx::range {
+
+struct AVal {
+  Interval iv;
+  Affine af;
+  bool has_af = false;
+  bool assumed = false;
+  bool init = true;
+  int sym = -1;          // node in the SymGraph (-1: none)
+  long long vid = 0;     // identity: equal vids are the same abstract value
+  double err = 0;        // roundoff pass
+  Interval range() const { return has_af && af.bounded() ? meet(iv, af.range()) : iv; }
+};
+
+// Per-pass configuration and what survives between passes.
+struct PassState {
+  std::map<int, Interval> entry;   // key -> refined entry range (pass 2)
+  std::set<int> unproven;          // keys whose annotation a store could not keep
+  std::map<int, std::string> unproven_reason;
+  std::map<int, Interval> store_hull; // key -> hull of all stores (for the next pass)
+  struct Violation {
+    ir::SrcLoc loc;
+    Interval value;
+    bool is_assume = false;
+    bool set = false;
+  };
+  std::map<std::pair<int, int>, Violation> violations; // (node id, key) -> what failed
+  bool emit = false;               // report findings in this pass
+};
+
+class Interp {
+public:
+  Interp(const ir::Module &m, const Options &opt, DiagList &diags, Result &res, Prover *prover,
+         PassState &ps, const Pricing *pricing);
+  void run_kernel(const ir::Function *k);
+  unsigned long long ops = 0;
+
+private:
+  struct Frame {
+    const ir::Function *fn = nullptr;
+    std::map<int, int64_t> base; // var id -> first cell
+    bool dead = false;
+    std::optional<std::vector<AVal>> exit_mem;
+    std::optional<AVal> ret;
+  };
+
+  // ---- memory (Interp.cpp) ----
+  int key_for(const ir::Var *root, int64_t cell);
+  int64_t alloc(const ir::Var *v);
+  void init_entry(const ir::Var *v, int64_t base, bool input);
+  std::vector<int64_t> resolve(const ir::Place &p, Frame &f, ir::SrcLoc loc);
+  AVal load(int64_t cell, const ir::Expr *at);
+  void store(int64_t cell, AVal v, const ir::Stmt *at, bool weak);
+  AVal join(const AVal &a, const AVal &b);
+  void join_into(std::vector<AVal> &into, const std::vector<AVal> &other);
+
+  // ---- statements (Interp.cpp) ----
+  void exec(const std::vector<const ir::Stmt *> &body, Frame &f);
+  void exec(const ir::Stmt *s, Frame &f);
+  void exec_if(const ir::Stmt *s, Frame &f);
+  std::optional<AVal> call(const ir::Expr *e, Frame &f);
+  AVal returned(const ir::Function *fn, AVal r);
+  void refine(const ir::Expr *cond, bool truth, Frame &f);
+
+  // ---- expressions (InterpExpr.cpp) ----
+  AVal eval(const ir::Expr *e, Frame &f);
+  AVal eval_op(const ir::Expr *e, Frame &f);
+  AVal make(const Interval &iv, bool assumed);               // a fresh leaf
+  AVal arith(const ir::Expr *e, const AVal &a, const AVal *b); // + - * / neg
+  AVal math(const ir::Expr *e, const AVal &a, const AVal *b);  // sin cos sqrt fabs min max
+  double price_of(const ir::Expr *e) const;
+  double requant(double from, double to) const;
+  void record(const ir::Expr *e, const AVal &v);
+  void domain(const ir::Expr *e, const std::string &msg);
+
+  const ir::Module &m_;
+  const Options &opt_;
+  DiagList &diags_;
+  Result &res_;
+  Prover *prover_;
+  PassState &ps_;
+  const Pricing *pricing_;
+  SymGraph syms_;
+  std::vector<AVal> mem_;
+  std::vector<int> cell_key_;
+  std::map<std::pair<int, int64_t>, int> key_cache_;
+  std::map<int, int64_t> global_base_;
+  std::vector<const ir::Function *> stack_;
+  int next_symbol_ = 1;
+  long long next_vid_ = 1;
+  bool abort_ = false; // an unrecoverable finding in this kernel (recursion, bad index)
+  std::set<std::pair<int, int>> reported_; // (finding kind, node id) already reported
+};
+
+} // namespace fx::range
+
+#endif // FX_RANGE_INTERP_H

@@ -1,0 +1,304 @@
+// InterpExpr.cpp: expressions of the abstract interpreter: ranges, affine forms, symbolic
+// nodes, and (roundoff pass) error bounds.
+//
+// Error bounds (roundoff pass, prices given): err bounds |fixed − exact real| where the
+// fixed value is computed with every operation's result at its price and the target's
+// rounding (nearest: half an LSB per rounding; truncation: one LSB). With operands
+// a ± ea, b ± eb and result price p:
+//   a ± b   ea + eb + requant(pa → p) + requant(pb → p)
+//   a · b   |a| eb + |b| ea + ea eb + requant(pa·pb → p)     (64-bit product, then shift)
+//   a / b   (ea + |a/b| eb) / (min|b| − eb) + round(p)       (pre-shifted 64-bit dividend)
+//   sqrt a  min(√ea, ea/√min a) + runtime error
+//   sin, cos  ea + runtime error                            (Lipschitz 1)
+// requant(q → p) is 0 when p divides q by a power of two (an exact left shift), else one
+// rounding at p. The runtime error of sqrt/sin/cos is Pricing::trig_err_lsb LSBs of p.
+#include "range/Interp.h"
+
+#include <cmath>
+
+namespace fx::range {
+
+double Interp::price_of(const ir::Expr *e) const {
+  return pricing_ && e->id < static_cast<int>(pricing_->expr_price.size()) ? pricing_->expr_price[e->id] : 0.0;
+}
+
+double Interp::requant(double from, double to) const {
+  if (!pricing_ || to <= 0)
+    return 0;
+  if (from > 0 && from >= to) {
+    int ex = 0;
+    const double r = std::frexp(from / to, &ex);
+    if (r == 0.5)
+      return 0; // exact: from = to * 2^k
+  }
+  return pricing_->rounding == Rounding::Nearest ? 0.5 * to : to;
+}
+
+void Interp::record(const ir::Expr *e, const AVal &v) {
+  ExprRange &r = res_.exprs[e->id];
+  const Interval rg = v.range();
+  r.range = r.seen ? hull(r.range, rg) : rg;
+  r.seen = true;
+  r.assumed = r.assumed || v.assumed;
+  r.err = std::max(r.err, v.err);
+}
+
+void Interp::domain(const ir::Expr *e, const std::string &msg) {
+  if (ps_.emit && reported_.insert({-5, e->id}).second)
+    diags_.add(FindingId::Domain, e->loc, msg);
+}
+
+AVal Interp::eval(const ir::Expr *e, Frame &f) {
+  ++ops;
+  AVal v = eval_op(e, f);
+  record(e, v);
+  return v;
+}
+
+namespace {
+AVal boolean(bool can_true, bool can_false) {
+  AVal a;
+  a.iv = Interval(can_false ? 0.0 : 1.0, can_true ? 1.0 : 0.0);
+  return a;
+}
+} // namespace
+
+AVal Interp::eval_op(const ir::Expr *e, Frame &f) {
+  switch (e->op) {
+  case ir::Op::Const: {
+    AVal a;
+    a.iv = Interval::point(e->value);
+    a.af = Affine::constant(e->value);
+    a.has_af = e->type == ir::Scalar::Real;
+    a.vid = next_vid_++;
+    a.sym = syms_.constant(e->value);
+    const double p = price_of(e);
+    if (pricing_ && p > 0)
+      a.err = std::fabs(e->value - std::nearbyint(e->value / p) * p);
+    return a;
+  }
+  case ir::Op::Load: {
+    std::vector<int64_t> cells = resolve(e->place, f, e->loc);
+    if (cells.empty())
+      return make(Interval::top(), true);
+    ExprRange &er = res_.exprs[e->id];
+    AVal v;
+    for (size_t i = 0; i < cells.size(); ++i) {
+      AVal c = load(cells[i], e);
+      const int key = cell_key_[cells[i]];
+      if (std::find(er.keys.begin(), er.keys.end(), key) == er.keys.end())
+        er.keys.push_back(key);
+      if (pricing_ && e->type == ir::Scalar::Real)
+        c.err += requant(pricing_->key_price[key], price_of(e));
+      v = i == 0 ? c : join(v, c);
+    }
+    return v;
+  }
+  case ir::Op::Neg:
+  case ir::Op::Add:
+  case ir::Op::Sub:
+  case ir::Op::Mul:
+  case ir::Op::Div: {
+    AVal a = eval(e->args[0], f);
+    if (e->op == ir::Op::Neg)
+      return arith(e, a, nullptr);
+    AVal b = eval(e->args[1], f);
+    return arith(e, a, &b);
+  }
+  case ir::Op::Sin:
+  case ir::Op::Cos:
+  case ir::Op::Sqrt:
+  case ir::Op::Fabs: {
+    AVal a = eval(e->args[0], f);
+    return math(e, a, nullptr);
+  }
+  case ir::Op::Min:
+  case ir::Op::Max: {
+    AVal a = eval(e->args[0], f);
+    AVal b = eval(e->args[1], f);
+    return math(e, a, &b);
+  }
+  case ir::Op::Lt:
+  case ir::Op::Le:
+  case ir::Op::Gt:
+  case ir::Op::Ge:
+  case ir::Op::Eq:
+  case ir::Op::Ne: {
+    const Interval a = eval(e->args[0], f).range(), b = eval(e->args[1], f).range();
+    switch (e->op) {
+    case ir::Op::Lt: return boolean(a.lo < b.hi, a.hi >= b.lo);
+    case ir::Op::Le: return boolean(a.lo <= b.hi, a.hi > b.lo);
+    case ir::Op::Gt: return boolean(a.hi > b.lo, a.lo <= b.hi);
+    case ir::Op::Ge: return boolean(a.hi >= b.lo, a.lo < b.hi);
+    case ir::Op::Eq: return boolean(a.lo <= b.hi && b.lo <= a.hi, !(a.lo == a.hi && b.lo == b.hi && a.lo == b.lo));
+    default: return boolean(!(a.lo == a.hi && b.lo == b.hi && a.lo == b.lo), a.lo <= b.hi && b.lo <= a.hi);
+    }
+  }
+  case ir::Op::And:
+  case ir::Op::Or: {
+    const Interval a = eval(e->args[0], f).range(), b = eval(e->args[1], f).range();
+    if (e->op == ir::Op::And)
+      return boolean(a.hi > 0 && b.hi > 0, a.lo == 0 || b.lo == 0);
+    return boolean(a.hi > 0 || b.hi > 0, a.lo == 0 && b.lo == 0);
+  }
+  case ir::Op::Not: {
+    const Interval a = eval(e->args[0], f).range();
+    return boolean(a.lo == 0, a.hi > 0);
+  }
+  case ir::Op::ToReal: {
+    AVal a = eval(e->args[0], f);
+    AVal r = a;
+    r.vid = next_vid_++;
+    if (!r.has_af && r.iv.bounded()) {
+      r.af = Affine::fresh(r.iv, next_symbol_++);
+      r.has_af = true;
+    }
+    if (r.sym < 0)
+      r.sym = syms_.leaf(r.iv);
+    r.err = pricing_ ? requant(1.0, price_of(e)) : 0;
+    return r;
+  }
+  case ir::Op::ToInt: {
+    const AVal a = eval(e->args[0], f);
+    AVal r;
+    r.iv = Interval(std::trunc(a.range().lo), std::trunc(a.range().hi));
+    r.assumed = a.assumed;
+    r.vid = next_vid_++;
+    return r;
+  }
+  case ir::Op::Call: {
+    std::optional<AVal> r = call(e, f);
+    return r ? *r : make(Interval::top(), true);
+  }
+  case ir::Op::Assume: {
+    AVal a = eval(e->args[0], f);
+    const Interval ann(e->lo, e->hi), r = a.range();
+    bool proven = ann.contains(r);
+    if (!proven && prover_ && opt_.use_z3 && a.sym >= 0 && r.bounded())
+      proven = prover_->proves_within(syms_, a.sym, ann.lo, ann.hi);
+    if (proven) {
+      a.iv = meet(r, ann);
+      return a;
+    }
+    auto &viol = ps_.violations[{e->id, -1}];
+    viol.loc = e->loc;
+    viol.value = viol.set ? hull(viol.value, r) : r;
+    viol.set = true;
+    viol.is_assume = true;
+    AVal c = make(meet(r, ann), true);
+    c.err = a.err;
+    return c;
+  }
+  }
+  return make(Interval::top(), true);
+}
+
+AVal Interp::arith(const ir::Expr *e, const AVal &a, const AVal *b) {
+  AVal r;
+  r.vid = next_vid_++;
+  r.assumed = a.assumed || (b && b->assumed);
+  const Interval ra = a.range(), rb = b ? b->range() : Interval();
+  const bool af = e->type == ir::Scalar::Real && a.has_af && (!b || b->has_af);
+  switch (e->op) {
+  case ir::Op::Neg:
+    r.iv = -ra;
+    if (af) r.af = -a.af;
+    break;
+  case ir::Op::Add:
+    r.iv = ra + rb;
+    if (af) r.af = a.af + b->af;
+    break;
+  case ir::Op::Sub:
+    r.iv = ra - rb;
+    if (af) r.af = a.af - b->af;
+    break;
+  case ir::Op::Mul:
+    r.iv = ra * rb;
+    if (af) r.af = a.af * b->af;
+    break;
+  default: // Div
+    if (rb.contains_zero()) {
+      domain(e, "divisor range " + rb.str() + " contains zero");
+      r.iv = Interval::top();
+      r.has_af = false;
+      r.sym = syms_.leaf(r.iv);
+      return r;
+    }
+    r.iv = ra / rb;
+    if (af) r.af = a.af * Affine::reciprocal(b->af, next_symbol_++);
+    break;
+  }
+  r.has_af = af && r.af.bounded();
+  if (e->type == ir::Scalar::Real)
+    r.sym = syms_.op(e->op, a.sym, b ? b->sym : -1, r.range());
+  if (pricing_ && e->type == ir::Scalar::Real) {
+    const double p = price_of(e), pa = price_of(e->args[0]), pb = b ? price_of(e->args[1]) : 0;
+    const double eb = b ? b->err : 0;
+    switch (e->op) {
+    case ir::Op::Neg: r.err = a.err; break;
+    case ir::Op::Add:
+    case ir::Op::Sub: r.err = a.err + eb + requant(pa, p) + requant(pb, p); break;
+    case ir::Op::Mul:
+      r.err = ra.mag() * eb + rb.mag() * a.err + a.err * eb + requant(pa * pb, p);
+      break;
+    default: {
+      const double den = rb.mig() - eb;
+      r.err = den > 0 ? (a.err + r.range().mag() * eb) / den + requant(0, p) : INFINITY;
+    }
+    }
+  }
+  return r;
+}
+
+AVal Interp::math(const ir::Expr *e, const AVal &a, const AVal *b) {
+  const Interval ra = a.range();
+  const double p = price_of(e);
+  const double rt = pricing_ ? pricing_->trig_err_lsb * p : 0;
+  auto fresh = [&](const Interval &iv) {
+    AVal r = make(iv, a.assumed || (b && b->assumed));
+    r.sym = syms_.op(e->op, a.sym, b ? b->sym : -1, iv);
+    return r;
+  };
+  switch (e->op) {
+  case ir::Op::Sin:
+  case ir::Op::Cos: {
+    AVal r = fresh(e->op == ir::Op::Sin ? sin(ra) : cos(ra));
+    r.err = a.err + rt;
+    return r;
+  }
+  case ir::Op::Sqrt: {
+    if (ra.lo < 0)
+      domain(e, "sqrt of a range reaching below zero " + ra.str());
+    AVal r = fresh(sqrt(ra));
+    const double lo = std::max(0.0, ra.lo);
+    r.err = std::min(std::sqrt(a.err), lo > 0 ? a.err / std::sqrt(lo) : INFINITY) + rt;
+    return r;
+  }
+  case ir::Op::Fabs: {
+    if (ra.lo >= 0) return a;
+    AVal r;
+    if (ra.hi <= 0) {
+      r = a;
+      r.vid = next_vid_++;
+      r.iv = -ra;
+      r.af = -a.af;
+      r.sym = syms_.op(ir::Op::Neg, a.sym, -1, r.iv);
+    } else {
+      r = fresh(fabs(ra));
+    }
+    r.err = a.err;
+    return r;
+  }
+  default: { // Min, Max
+    const Interval rb = b->range();
+    const bool mn = e->op == ir::Op::Min;
+    if (ra.hi <= rb.lo) return mn ? a : *b;
+    if (rb.hi <= ra.lo) return mn ? *b : a;
+    AVal r = fresh(mn ? min(ra, rb) : max(ra, rb));
+    r.err = std::max(a.err, b->err);
+    return r;
+  }
+  }
+}
+
+} // namespace fx::range

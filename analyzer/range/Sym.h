@@ -1,0 +1,58 @@
+// Sym.h: the symbolic expression DAG the range stage keeps beside each abstract value, so
+// Z3 can be asked about a value in terms of the entry values it came from.
+//
+// A node is a leaf (an entry cell, a join of two branches, a clamped assumption: any value
+// known only by its interval) or an operation on earlier nodes. Every node also records
+// the interval the analysis found for it, which the Z3 encoding adds as a (sound) lemma.
+#ifndef FX_RANGE_SYM_H
+#define FX_RANGE_SYM_H
+
+#include "ir/IR.h"
+#include "range/Interval.h"
+
+#include <vector>
+
+namespace fx::range {
+
+struct SymNode {
+  ir::Op op = ir::Op::Const; // Const: a constant; Load: a leaf; others: the operation
+  int a = -1, b = -1;
+  double value = 0;
+  Interval iv;
+};
+
+class SymGraph {
+public:
+  int leaf(const Interval &iv) { return push({ir::Op::Load, -1, -1, 0, iv}); }
+  int constant(double v) { return push({ir::Op::Const, -1, -1, v, Interval::point(v)}); }
+  int op(ir::Op o, int a, int b, const Interval &iv) { return push({o, a, b, 0, iv}); }
+  const SymNode &operator[](int i) const { return nodes_[i]; }
+  void clear() { nodes_.clear(); }
+  size_t size() const { return nodes_.size(); }
+
+private:
+  int push(const SymNode &n) {
+    nodes_.push_back(n);
+    return static_cast<int>(nodes_.size()) - 1;
+  }
+  std::vector<SymNode> nodes_;
+};
+
+// Z3 (nonlinear real arithmetic): is the value of node `root` provably inside [lo, hi]
+// for every assignment of the leaves within their intervals? Returns false on "no",
+// "unknown", timeout, or a DAG above max_nodes. Answers are cached by the DAG's shape.
+class Prover {
+public:
+  Prover(unsigned timeout_ms, unsigned max_nodes);
+  ~Prover();
+  bool proves_within(const SymGraph &g, int root, double lo, double hi);
+  unsigned queries = 0, proved = 0, cached = 0;
+
+private:
+  struct Impl;
+  Impl *impl_;
+};
+
+} // namespace fx::range
+
+#endif // FX_RANGE_SYM_H

@@ -1,0 +1,192 @@
+// Json.cpp: the JSON report (contract: architecture.md, "fxscale analyze") and SARIF 2.1.0.
+//
+// JSON: {"tool", "word_bits", "rounding", "values": [{name, type, range, origin,
+// origin_reason?, price, exp?, dictated, word_bits, q_format?, headroom_bits, error}],
+// "diagnostics": [{file, line, column, id, severity, message, notes, fix?}],
+// "summary": {...}}. SARIF: one run, the finding table as rules, results with physical
+// locations and related locations for the notes.
+#include "report/Report.h"
+
+#include <llvm/Support/JSON.h>
+#include <llvm/Support/raw_ostream.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace fx::report {
+namespace js = llvm::json;
+
+std::string num(double v) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  // shortest form that round-trips
+  for (int prec = 1; prec <= 17; ++prec) {
+    std::snprintf(buf, sizeof buf, "%.*g", prec, v);
+    if (std::strtod(buf, nullptr) == v)
+      break;
+  }
+  return buf;
+}
+
+namespace {
+const char *severity(Severity s) {
+  return s == Severity::Error ? "error" : s == Severity::Warning ? "warning" : "note";
+}
+
+js::Value number(double v) {
+  if (std::isfinite(v))
+    return v;
+  return v > 0 ? "inf" : "-inf";
+}
+
+std::vector<int> sorted_keys(const range::Result &r) {
+  std::vector<int> keys;
+  for (size_t k = 0; k < r.values.size(); ++k)
+    if (r.values[k].seen)
+      keys.push_back(static_cast<int>(k));
+  std::sort(keys.begin(), keys.end(),
+            [&](int a, int b) { return r.values[a].name < r.values[b].name; });
+  return keys;
+}
+
+js::Object loc_obj(const ir::Module &m, ir::SrcLoc l) {
+  return js::Object{{"file", l.valid() ? m.files[l.file] : ""}, {"line", l.line}, {"column", l.col}};
+}
+} // namespace
+
+std::string json(const Input &in) {
+  js::Array values;
+  for (int k : sorted_keys(in.r)) {
+    const range::ValueRange &v = in.r.values[k];
+    const scale::Price &p = in.plan.keys[k];
+    js::Object o{{"name", v.name},
+                   {"type", v.scalar == ir::Scalar::Real ? "real" : v.scalar == ir::Scalar::Int ? "int" : "bool"},
+                   {"range", js::Array{number(v.range.lo), number(v.range.hi)}},
+                   {"origin", v.assumed ? "assumed" : "proven"},
+                   {"price", number(p.price)},
+                   {"dictated", p.dictated},
+                   {"word_bits", p.word_bits},
+                   {"headroom_bits", p.headroom_bits},
+                   {"error", number(v.err)}};
+    if (v.assumed)
+      o["origin_reason"] = v.origin_reason;
+    if (p.pow2 && v.scalar == ir::Scalar::Real) {
+      o["exp"] = p.exp;
+      o["q_format"] = scale::q_format(p, p.word_bits);
+    }
+    if (v.global)
+      o["constant_table"] = true;
+    values.push_back(std::move(o));
+  }
+  js::Array diags;
+  int errors = 0, warnings = 0;
+  for (const Diag &d : in.diags.items) {
+    js::Object o = loc_obj(in.m, d.loc);
+    o["id"] = finding_name(d.id);
+    o["severity"] = severity(d.severity);
+    o["message"] = d.message;
+    js::Array notes;
+    for (const DiagNote &n : d.notes) {
+      js::Object no = loc_obj(in.m, n.loc);
+      no["message"] = n.message;
+      notes.push_back(std::move(no));
+    }
+    o["notes"] = std::move(notes);
+    if (!d.fix.empty())
+      o["fix"] = d.fix;
+    errors += d.severity == Severity::Error;
+    warnings += d.severity == Severity::Warning;
+    diags.push_back(std::move(o));
+  }
+  js::Array inputs;
+  for (const std::string &f : in.inputs)
+    inputs.push_back(f);
+  int assumed = 0;
+  for (const auto &v : in.r.values)
+    assumed += v.seen && v.assumed;
+  js::Object root{
+      {"tool", "fxscale"},
+      {"word_bits", in.plan.word_bits},
+      {"rounding", in.rounding == range::Rounding::Nearest ? "nearest" : "truncate"},
+      {"inputs", std::move(inputs)},
+      {"values", std::move(values)},
+      {"diagnostics", std::move(diags)},
+      {"summary", js::Object{{"errors", errors},
+                               {"warnings", warnings},
+                               {"assumed_values", assumed},
+                               {"z3_queries", static_cast<int64_t>(in.r.stats.z3_queries)},
+                               {"z3_proved", static_cast<int64_t>(in.r.stats.z3_proved)},
+                               {"abstract_ops", static_cast<int64_t>(in.r.stats.ops)}}}};
+  std::string out;
+  llvm::raw_string_ostream os(out);
+  os << llvm::formatv("{0:2}", js::Value(std::move(root)));
+  os.flush();
+  return out + "\n";
+}
+
+std::string sarif(const Input &in) {
+  js::Array rules;
+#define FX_FINDING(E, ID, SEV, DOC)                                                            \
+  rules.push_back(js::Object{{"id", ID},                                                     \
+                               {"shortDescription", js::Object{{"text", DOC}}},              \
+                               {"defaultConfiguration",                                        \
+                                js::Object{{"level", severity(Severity::SEV)}}}});
+#include "ir/Findings.def"
+  auto phys = [&](ir::SrcLoc l) {
+    js::Object region{{"startLine", std::max(1u, l.line)}, {"startColumn", std::max(1u, l.col)}};
+    return js::Object{
+        {"physicalLocation",
+         js::Object{{"artifactLocation", js::Object{{"uri", l.valid() ? in.m.files[l.file] : ""}}},
+                      {"region", std::move(region)}}}};
+  };
+  js::Array results;
+  for (const Diag &d : in.diags.items) {
+    js::Array related;
+    int id = 0;
+    for (const DiagNote &n : d.notes) {
+      js::Object r = phys(n.loc);
+      r["id"] = id++;
+      r["message"] = js::Object{{"text", n.message}};
+      related.push_back(std::move(r));
+    }
+    js::Object res{{"ruleId", finding_name(d.id)},
+                     {"level", severity(d.severity)},
+                     {"message", js::Object{{"text", d.message + (d.fix.empty() ? "" : " Suggested fix: " + d.fix)}}},
+                     {"locations", js::Array{phys(d.loc)}}};
+    if (!related.empty())
+      res["relatedLocations"] = std::move(related);
+    results.push_back(std::move(res));
+  }
+  js::Object root{
+      {"$schema", "https://json.schemastore.org/sarif-2.1.0.json"},
+      {"version", "2.1.0"},
+      {"runs", js::Array{js::Object{
+                   {"tool", js::Object{{"driver", js::Object{{"name", "fxscale"},
+                                                                 {"informationUri", "https://example.invalid/fxscale"},
+                                                                 {"rules", std::move(rules)}}}}},
+                   {"results", std::move(results)}}}}};
+  std::string out;
+  llvm::raw_string_ostream os(out);
+  os << llvm::formatv("{0:2}", js::Value(std::move(root)));
+  os.flush();
+  return out + "\n";
+}
+
+std::string table(const Input &in) {
+  std::string out = "| value | range | origin | price | Q format | headroom (bits) | error bound |\n"
+                    "|---|---|---|---|---|---|---|\n";
+  for (int k : sorted_keys(in.r)) {
+    const range::ValueRange &v = in.r.values[k];
+    if (v.scalar != ir::Scalar::Real || v.global)
+      continue;
+    const scale::Price &p = in.plan.keys[k];
+    out += "| `" + v.name + "` | [" + num(v.range.lo) + ", " + num(v.range.hi) + "] | " +
+           (v.assumed ? "assumed" : "proven") + " | " + scale::price_str(p) + (p.dictated ? " (dictated)" : "") +
+           " | " + scale::q_format(p, p.word_bits) + " | " + std::to_string(p.headroom_bits) + " | " +
+           num(v.err) + " |\n";
+  }
+  return out;
+}
+
+} // namespace fx::report

@@ -1,0 +1,155 @@
+// Scale.cpp: price selection (see Scale.h). Worked example: max|x| = 0.24 in 32 bits:
+// 0.24 / (2^31 − 1) = 1.118e-10, log2 = −33.06, so Exp = −33 (2^-33 = 1.164e-10) and the
+// raw maximum is 0.24 / 2^-33 = 2.06e9 < 2^31 − 1: one bit finer (Exp −34) would overflow.
+#include "scale/Scale.h"
+
+#include <cmath>
+#include <cstdio>
+
+namespace fx::scale {
+
+namespace {
+double word_max(int bits) { return std::ldexp(1.0, bits - 1) - 1.0; }
+int headroom(double raw, int bits) {
+  if (raw < 1)
+    return bits - 1;
+  return std::max(0, static_cast<int>(std::floor(std::log2(word_max(bits) / raw))));
+}
+} // namespace
+
+Price pow2_price(double mag, int bits) {
+  Price p;
+  p.word_bits = bits;
+  if (!std::isfinite(mag)) {
+    p.unbounded = true;
+    p.price = 0;
+    return p;
+  }
+  if (mag == 0) {
+    p.zero = true;
+    p.exp = -(bits - 1);
+    p.price = std::ldexp(1.0, p.exp);
+    return p;
+  }
+  // Rounding to nearest can add half an LSB: require mag/2^e + 0.5 <= max.
+  int e = static_cast<int>(std::ceil(std::log2(mag / word_max(bits))));
+  while (mag / std::ldexp(1.0, e) + 0.5 > word_max(bits))
+    ++e;
+  while (mag / std::ldexp(1.0, e - 1) + 0.5 <= word_max(bits))
+    --e;
+  p.exp = e;
+  p.price = std::ldexp(1.0, e);
+  p.raw_max = mag / p.price;
+  p.headroom_bits = headroom(p.raw_max, bits);
+  return p;
+}
+
+Price dictated_price(double price, double mag, int bits) {
+  Price p;
+  p.word_bits = bits;
+  p.dictated = true;
+  p.price = price;
+  int e = 0;
+  p.pow2 = std::frexp(price, &e) == 0.5;
+  p.exp = e - 1;
+  p.unbounded = !std::isfinite(mag);
+  p.raw_max = mag / price;
+  p.headroom_bits = headroom(p.raw_max, bits);
+  return p;
+}
+
+std::string price_str(const Price &p) {
+  char buf[64];
+  if (p.pow2)
+    std::snprintf(buf, sizeof buf, "2^%d", p.exp);
+  else
+    std::snprintf(buf, sizeof buf, "%.6g", p.price);
+  return buf;
+}
+
+std::string q_format(const Price &p, int bits) {
+  if (!p.pow2)
+    return "-";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "Q%d.%d", bits - 1 + p.exp, -p.exp);
+  return buf;
+}
+
+Plan choose(const ir::Module &m, const range::Result &r, DiagList &diags, int bits) {
+  Plan plan;
+  plan.word_bits = bits;
+  plan.keys.resize(r.values.size());
+  for (size_t k = 0; k < r.values.size(); ++k) {
+    const range::ValueRange &v = r.values[k];
+    if (!v.seen)
+      continue;
+    const double mag = v.range.mag();
+    Price p;
+    if (v.scalar != ir::Scalar::Real) {
+      p = dictated_price(1.0, mag, bits);
+      p.dictated = false;
+      if (p.raw_max > word_max(bits))
+        diags.add(FindingId::Overflow, v.decl_loc,
+                  "integer '" + v.name + "' with range " + v.range.str() + " exceeds a " +
+                      std::to_string(bits) + "-bit word");
+    } else if (v.annot && v.annot->has_price) {
+      p = dictated_price(v.annot->price, mag, bits);
+      if (p.unbounded || p.raw_max > word_max(bits)) {
+        Diag &d = diags.add(FindingId::Overflow, v.annot->price_loc,
+                            "'" + v.name + "' with range " + v.range.str() + " does not fit a " +
+                                std::to_string(bits) + "-bit word at its dictated price " +
+                                price_str(p) + " (needs " +
+                                std::to_string(static_cast<int>(std::ceil(std::log2(p.raw_max + 1))) + 1) +
+                                " bits)");
+        d.fix = "a coarser dictated price, or a narrower range";
+      }
+    } else {
+      p = pow2_price(mag, bits);
+      if (p.unbounded)
+        diags.add(FindingId::Overflow, v.decl_loc,
+                  "'" + v.name + "' has no finite range: no price is safe");
+    }
+    plan.keys[k] = p;
+  }
+  plan.exprs.resize(m.expr_count());
+  for (int i = 0; i < m.expr_count(); ++i) {
+    const ir::Expr *e = m.expr(i);
+    const range::ExprRange &er = r.exprs[i];
+    if (!er.seen || e->type != ir::Scalar::Real)
+      continue;
+    Price p;
+    bool dict = e->op == ir::Op::Load && !er.keys.empty();
+    for (int k : er.keys)
+      dict = dict && plan.keys[k].dictated && plan.keys[k].price == plan.keys[er.keys[0]].price;
+    if (dict)
+      p = plan.keys[er.keys[0]];
+    else if (e->op == ir::Op::Load && er.keys.size() == 1)
+      p = plan.keys[er.keys[0]];
+    else
+      p = pow2_price(er.range.mag(), bits);
+    if (e->op == ir::Op::Mul || e->op == ir::Op::Div)
+      p.word_bits = 2 * bits; // formed in the wide intermediate, then rounded to `price`
+    plan.exprs[i] = p;
+    if (p.unbounded) {
+      bool root_cause = true;
+      for (const ir::Expr *a : e->args)
+        root_cause = root_cause && r.exprs[a->id].range.bounded();
+      if (root_cause && e->op != ir::Op::Load && e->op != ir::Op::Call)
+        diags.add(FindingId::Overflow, e->loc,
+                  std::string("the result of '") + ir::op_name(e->op) + "' has no finite range: no price is safe");
+    }
+  }
+  return plan;
+}
+
+range::Pricing to_pricing(const Plan &plan, range::Rounding rounding) {
+  range::Pricing p;
+  p.rounding = rounding;
+  for (const Price &k : plan.keys)
+    p.key_price.push_back(k.price);
+  for (const Price &e : plan.exprs)
+    p.expr_price.push_back(e.price);
+  return p;
+}
+
+} // namespace fx::scale

@@ -1,0 +1,54 @@
+// Scale.h: price selection.
+//
+// In: the ranges of the range stage. Out: a price per value (key) and per IR expression.
+// One convention inside the tool: a power-of-two price is its exponent Exp (value =
+// raw × 2^Exp); a dictated price (FX_PRICE) is kept as given, power of two or not.
+// The chosen price is the finest that cannot overflow the word: the smallest Exp with
+// round(max|range| / 2^Exp) ≤ 2^(W−1) − 1. Products and quotients are formed in a 2W-bit
+// intermediate (raw_a · raw_b at price pa·pb; a dividend pre-shifted), then rounded to the
+// result's own price. Integers keep price 1. Findings: fx-overflow when a dictated price
+// cannot hold its range, when a range is unbounded, or an integer exceeds the word.
+#ifndef FX_SCALE_SCALE_H
+#define FX_SCALE_SCALE_H
+
+#include "ir/Diag.h"
+#include "range/Analysis.h"
+
+#include <string>
+#include <vector>
+
+namespace fx::scale {
+
+struct Price {
+  double price = 0;   // value of one LSB (0: not priced: bool, unused)
+  int exp = 0;        // price = 2^exp when pow2
+  bool pow2 = true;
+  bool dictated = false;
+  bool zero = false;      // the value is identically 0
+  bool unbounded = false; // no finite range: no safe price exists
+  double raw_max = 0;     // max |raw integer|
+  int headroom_bits = 0;  // free high bits of the word at max|range|
+  int word_bits = 32;     // 64 for a product/quotient intermediate
+};
+
+struct Plan {
+  int word_bits = 32;
+  std::vector<Price> keys;  // by key
+  std::vector<Price> exprs; // by expr id
+};
+
+// The finest power-of-two price for a magnitude in a word of `bits` bits.
+Price pow2_price(double mag, int bits);
+// Check a dictated price against a magnitude.
+Price dictated_price(double price, double mag, int bits);
+// Human notation: "2^-33", or the decimal for a non-power-of-two price.
+std::string price_str(const Price &p);
+// Qm.n notation of a power-of-two price in a word (m integer bits, n fractional).
+std::string q_format(const Price &p, int bits);
+
+Plan choose(const ir::Module &m, const range::Result &r, DiagList &diags, int word_bits = 32);
+range::Pricing to_pricing(const Plan &plan, range::Rounding rounding);
+
+} // namespace fx::scale
+
+#endif // FX_SCALE_SCALE_H
