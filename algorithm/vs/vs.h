@@ -24,25 +24,32 @@
 #include "fx/annotate.h"
 #include "vs_config.h"
 
+#include <cmath>
+
 namespace vs {
 
 constexpr int kIterations = 3; // measurement re-linearisations per cycle (block 4.2)
 
 // Largest prior standard deviation of each group (the 60' case), for the range of P.
 constexpr double kMaxSigMisalign = 60.0 * kArcmin / 3.0;
-constexpr double kMaxVar = kMaxSigMisalign * kMaxSigMisalign;
+constexpr double kMaxVar = kMaxSigMisalign * kMaxSigMisalign * kMargin;
 
 // Tuning of one run: prior sigmas (block 4.0) and the measurement noise sigma (R = ms^2).
+// The ranges are the envelope the fixed-point build supports: the paper's values with
+// room either way. The noise-free simulation's meas_sigma (1e-9, conditioning only) is
+// outside it on purpose: a 32-bit target runs the filter with its real noise model
+// (algorithm/README.md, "Fixed point").
 struct VsConfig {
   // Prior sigma of alpha_k, beta_k: 20'/3 or 60'/3 (the two paper cases).
   double sig_misalign FX_RANGE(1.0 * kArcmin, kMaxSigMisalign);
-  // Prior sigma of delta_k: 0.01 %/3 (paper); the range allows a 10x looser prior.
-  double sig_scale FX_RANGE(1e-7, 10.0 * 0.01e-2 / 3.0);
-  // Prior sigma of eps_k: 0.01 arcsec/s / 3 (paper); 10x looser allowed.
-  double sig_bias FX_RANGE(1e-10, 10.0 * 0.01 * kArcsec / 3.0);
-  // Sigma of one cycle's residual z_k (rad). Noise-free runs still use a small one for
-  // conditioning; with sensor noise it models ARW and quantisation (algorithm/README.md).
-  double meas_sigma FX_RANGE(1e-12, 1e-4);
+  // Prior sigma of delta_k: at most 0.01 %/3 (paper). The estimates' bounds (VsParams)
+  // are kMaxNormErr times these maxima, so the two must change together.
+  double sig_scale FX_RANGE(1e-6, 0.01e-2 / 3.0);
+  // Prior sigma of eps_k: at most 0.01 arcsec/s / 3 (paper).
+  double sig_bias FX_RANGE(1e-9, 0.01 * kArcsec / 3.0);
+  // Sigma of one cycle's residual z_k (rad): ARW and quantisation (2.5e-6 with the
+  // default sensors; algorithm/README.md).
+  double meas_sigma FX_RANGE(1e-6, 1e-4);
 };
 
 // What arrives every T0 = 0.06 s: 15 gyro increments per gyro, then the GSP angles
@@ -79,9 +86,11 @@ struct VsState {
   VsAxes actual[kGyros];  // O'_k(x̂): e, ey, ez with the current estimates (block 4.3)
   VsParams xhat;          // current estimates of the 16 parameters
   // Prior sigma per group (alpha, beta, delta, eps) and 1 / meas_sigma (block 0.3).
-  double sig0[4] FX_RANGE(1e-10, kMaxSigMisalign);
-  double inv_meas_sigma FX_RANGE(1e4, 1e12);
-  double meas_var FX_RANGE(1e-24, 1e-8);
+  double sig0[4] FX_RANGE(1e-9, kMaxSigMisalign);
+  // 1 / meas_sigma and meas_sigma^2 over VsConfig's range; the bounds are widened by
+  // 1e-9 because 1 / double(1e-12) is above 1e12 by a few ulps in exact arithmetic.
+  double inv_meas_sigma FX_RANGE(1e4 / kMargin, 1e6 * kMargin);
+  double meas_var FX_RANGE(1e-12 / kMargin, 1e-8 * kMargin);
   // The last kStencil GSP samples, oldest first: [sample][psi, theta, gamma].
   double q_hist[kStencil][3] FX_RANGE(-kPi, kPi);
   // Gyro sums of the last kDelay T0 intervals, waiting for their path integral.
@@ -89,9 +98,9 @@ struct VsState {
   // Over the current cycle: W = ∫ω dt in case axes (GSP), Sig_k = ΣΔΓ_k (gyros).
   double W[3] FX_RANGE(-kMaxCycleAngle, kMaxCycleAngle);
   double Sig[kGyros] FX_RANGE(-kMaxCycleAngle, kMaxCycleAngle);
-  int n_samples;   // GSP samples seen, saturating at kStencil (warm-up)
-  int n_intervals; // GSP intervals integrated in the current cycle, 0..kT0PerCycle
-  int n_cycles;    // estimation cycles done
+  int n_samples FX_RANGE(0, kStencil);     // GSP samples seen, saturating (warm-up)
+  int n_intervals FX_RANGE(0, kT0PerCycle); // GSP intervals integrated this cycle
+  int n_cycles FX_RANGE(0, kMaxCycles);     // estimation cycles done, saturating
 };
 
 // The paper's 16-state filter: covariance of x - x̂ in raw units, state order
@@ -100,6 +109,10 @@ struct VsState {
 struct VsDense {
   double P[kParams][kParams] FX_RANGE(-kMaxVar, kMaxVar);
 };
+
+// The normalised error estimate (x - x̂) / sig0 of the split filter: the draws are
+// truncated at 5 sigma; the estimate saturates at twice that.
+constexpr double kMaxNormErr = 10.0;
 
 // Four 4-state filters. S[k] is the square-root factor of the covariance of gyro k's
 // parameters normalised by their prior sigmas: P_k = diag(sig0) S S^T diag(sig0). It
@@ -133,6 +146,10 @@ extern const double kPathLag[kGauss][kStencil];         // L_m(tau_g), nodes tau
 extern const double kPathDer[kGauss][kStencil];         // L_m'(tau_g)
 
 // ---- Helpers shared by the blocks (also used by the tests) ----
+// Saturation to a physical bound, written fmin(fmax(v, lo), hi) in place (a shared helper
+// would give its parameter one price for values of very different sizes). In a healthy run
+// it never acts; it is what a fixed-point implementation does anyway, and it makes the
+// bound of a loop-carried value provable instead of assumed.
 // Columns of O'_k = O_k M_y(a) M_z(b) (spec section 3, eq. 1).
 void actual_axes(const VsAxes &nominal, double a, double b, VsAxes &out);
 

@@ -51,9 +51,11 @@ void actual_axes(const VsAxes &nominal, double a, double b, VsAxes &out) {
   const double ca = cos(a), sa = sin(a), cb = cos(b), sb = sin(b);
   for (int i = 0; i < 3; ++i) {
     const double ox = nominal.v[0][i], oy = nominal.v[1][i], oz = nominal.v[2][i];
-    out.v[0][i] = ca * cb * ox + sb * oy - sa * cb * oz;  // e  = O M_y M_z (1,0,0)
-    out.v[1][i] = -ca * sb * ox + cb * oy + sa * sb * oz; // ey = O M_y M_z (0,1,0)
-    out.v[2][i] = sa * ox + ca * oz;                      // ez = O M_y M_z (0,0,1)
+    // Components of unit vectors (a rotation of the orthonormal O_k): |.| <= 1. Intervals
+    // cannot see the orthonormality, so the bound is enforced by saturation.
+    out.v[0][i] = fmin(fmax(ca * cb * ox + sb * oy - sa * cb * oz, -1.0), 1.0);  // e  = O M_y M_z (1,0,0)
+    out.v[1][i] = fmin(fmax(-ca * sb * ox + cb * oy + sa * sb * oz, -1.0), 1.0); // ey = O M_y M_z (0,1,0)
+    out.v[2][i] = fmin(fmax(sa * ox + ca * oz, -1.0), 1.0);                      // ez = O M_y M_z (0,0,1)
   }
 }
 
@@ -145,32 +147,39 @@ FX_KERNEL void block41_influence(VsState &s, const VsInput &in) {
         q[c] += kPathLag[g][m] * s.q_hist[m][c];
         dq[c] += kPathDer[g][m] * s.q_hist[m][c];
       }
+      // dq = dq/dtau: the gimbal angle's rate times T0. The samples' ranges alone allow
+      // |dq| up to ~8 rad; the gimbal-rate bound (vs_config.h) is an assumption here.
+      dq[c] = fx::range(dq[c], -kMaxT0GimbalStep, kMaxT0GimbalStep);
     }
     // ω = A(q) q' (spec section 4): rotation sequence X (psi), Y (theta), Z (gamma).
     const double st = sin(q[1]), ct = cos(q[1]), sg = sin(q[2]), cg = cos(q[2]);
-    s.W[0] += kPathGaussW[g] * (dq[1] * sg + dq[0] * ct * cg);
-    s.W[1] += kPathGaussW[g] * (dq[1] * cg - dq[0] * ct * sg);
-    s.W[2] += kPathGaussW[g] * (dq[2] + dq[0] * st);
+    // Accumulators of one cycle, saturated at what a cycle can integrate (vs_config.h).
+    s.W[0] = fmin(fmax(s.W[0] + kPathGaussW[g] * (dq[1] * sg + dq[0] * ct * cg), -kMaxCycleAngle), kMaxCycleAngle);
+    s.W[1] = fmin(fmax(s.W[1] + kPathGaussW[g] * (dq[1] * cg - dq[0] * ct * sg), -kMaxCycleAngle), kMaxCycleAngle);
+    s.W[2] = fmin(fmax(s.W[2] + kPathGaussW[g] * (dq[2] + dq[0] * st), -kMaxCycleAngle), kMaxCycleAngle);
   }
   for (int k = 0; k < kGyros; ++k)
-    s.Sig[k] += ready[k];
-  s.n_intervals = s.n_intervals + 1;
+    s.Sig[k] = fmin(fmax(s.Sig[k] + ready[k], -kMaxCycleAngle), kMaxCycleAngle);
+  if (s.n_intervals < kT0PerCycle)
+    s.n_intervals = s.n_intervals + 1;
 }
 
 // Block 4.3: feedback correction x̂ <- x̂ + dx, new actual axes, and a fresh cycle.
 FX_KERNEL void block43_correct(VsState &s, const VsParams &dx) {
   for (int k = 0; k < kGyros; ++k) {
-    s.xhat.alpha[k] += dx.alpha[k];
-    s.xhat.beta[k] += dx.beta[k];
-    s.xhat.delta[k] += dx.delta[k];
-    s.xhat.eps[k] += dx.eps[k];
+    // Estimates saturate at their bounds (vs.h VsParams): inactive unless the filter diverges.
+    s.xhat.alpha[k] = fmin(fmax(s.xhat.alpha[k] + dx.alpha[k], -kMaxMisalign), kMaxMisalign);
+    s.xhat.beta[k] = fmin(fmax(s.xhat.beta[k] + dx.beta[k], -kMaxMisalign), kMaxMisalign);
+    s.xhat.delta[k] = fmin(fmax(s.xhat.delta[k] + dx.delta[k], -kMaxScale), kMaxScale);
+    s.xhat.eps[k] = fmin(fmax(s.xhat.eps[k] + dx.eps[k], -kMaxBias), kMaxBias);
     actual_axes(s.nominal[k], s.xhat.alpha[k], s.xhat.beta[k], s.actual[k]);
     s.Sig[k] = 0.0;
   }
   for (int i = 0; i < 3; ++i)
     s.W[i] = 0.0;
   s.n_intervals = 0;
-  s.n_cycles = s.n_cycles + 1;
+  if (s.n_cycles < kMaxCycles)
+    s.n_cycles = s.n_cycles + 1;
 }
 
 FX_KERNEL void vs_start_dense(VsState &s, VsDense &f, const VsConfig &cfg) {

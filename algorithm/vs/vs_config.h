@@ -64,9 +64,20 @@ constexpr double kMaxScale = 2.0 * 5.0 * (0.01e-2 / 3.0);
 // Bias: 3 sigma = 0.01 arcmin/min = 0.01 arcsec/s; 5 sigma, estimate bound 2x.
 constexpr double kMaxBias = 2.0 * 5.0 * (0.01 * kArcsec / 3.0);
 
-// One estimation cycle integrates at most kMaxRate * T of angle about any axis.
-constexpr double kMaxCycleAngle = kMaxRate * kTcycle; // 0.24 rad
-constexpr double kMaxT0Angle = kMaxRate * kT0;        // 0.015 rad
+// One estimation cycle integrates at most kMaxRate * T of angle about any axis. Sums of
+// kMaxInc in double are a few ulps above the product, so the sums' bounds carry a
+// relative margin of 1e-9 (fxscale proves ranges in exact real arithmetic).
+constexpr double kMargin = 1.0 + 1e-9;
+constexpr double kMaxCycleAngle = kMaxRate * kTcycle * kMargin; // 0.24 rad
+constexpr double kMaxT0Angle = kMaxRate * kT0 * kMargin;        // 0.015 rad
+// Gimbal-angle rates: the body rate bound divided by cos of the middle gimbal's travel
+// (psi' = (w_X cos g - w_Y sin g) / cos theta); the increment of a gimbal angle over one
+// GSP interval is at most that times T0 (used as an fx::range assumption in block 4.1).
+constexpr double kMaxGimbalRate = 2.0 * kMaxRate / 0.17364817766693041; // cos 80 deg
+constexpr double kMaxT0GimbalStep = kMaxGimbalRate * kT0;
+
+// Counters: saturate, so their ranges are proven. 2^20 cycles of 0.96 s = 11.6 days.
+constexpr int kMaxCycles = 1 << 20;
 
 } // namespace vs
 

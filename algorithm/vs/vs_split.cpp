@@ -6,7 +6,7 @@
 // the scalar measurement is y' = h' u + v' with h'_j = h_j sig0_j / ms, v' ~ N(0, 1). The
 // covariance of u is S S^T, S = I at the start (block 4.0). Potter's update for one scalar
 // measurement (no process noise):
-//   phi = S^T h',  a = 1 / (phi·phi + 1),  g = a / (1 + sqrt(a)),
+//   phi = S^T h',  a = 1 / (phi·phi + 1),  g = a / (1 + sqrt(a)) (computed as g / a),
 //   K = a S phi,   u += K (y' - h' u),     S <- S - g (S phi) phi^T,
 // which gives exactly P - K h P for P = S S^T. a is in (0, 1] and g in (0, 1/2], and S
 // stays in [-1, 1]: the whole update lives near unit size (spec section 9).
@@ -61,16 +61,26 @@ FX_KERNEL void block42_estimate_split(const VsState &s, VsSplit &f, VsParams &dx
         pp += phi[j] * phi[j];
       }
       const double an = 1.0 / (pp + 1.0);
-      const double gn = an / (1.0 + sqrt(an));
+      const double ga = 1.0 / (1.0 + sqrt(an)); // Potter's g / a, in [1/2, 1]
       for (int i = 0; i < 4; ++i) {
         sphi[i] = 0.0;
         for (int j = 0; j < 4; ++j)
           sphi[i] += Sw[i][j] * phi[j];
       }
       for (int i = 0; i < 4; ++i) {
-        u[i] = an * sphi[i] * y; // new estimate from a zero start: K y'
-        for (int j = 0; j < 4; ++j)
-          Sw[i][j] -= gn * sphi[i] * phi[j];
+        // The normalised gain K_i = a (S phi)_i: |S phi| <= |phi| (S S^T <= I), so
+        // |K| <= |phi| / (1 + |phi|^2) <= 1/2; and |K_i phi_j| <= |phi|^2 / (1 + |phi|^2) < 1.
+        // Intervals cannot see either (they treat phi and a as unrelated): both bounds are
+        // stated as assumptions, which the verification build checks at run time.
+        const double kg = fx::range(an * sphi[i], -0.5, 0.5);
+        // new estimate from a zero start: K y'. Saturations (never active in a healthy
+        // run): u at kMaxNormErr; S at 1, since S S^T <= I keeps every entry in [-1, 1].
+        u[i] = fmin(fmax(kg * y, -kMaxNormErr), kMaxNormErr);
+        for (int j = 0; j < 4; ++j) {
+          // g (S phi)_i phi_j = (g / a) K_i phi_j
+          const double kphi = fx::range(kg * phi[j], -1.0, 1.0);
+          Sw[i][j] = fmin(fmax(Sw[i][j] - ga * kphi, -1.0), 1.0);
+        }
       }
     }
     for (int i = 0; i < 4; ++i)

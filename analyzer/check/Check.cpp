@@ -44,6 +44,8 @@ void additions(const ir::Module &m, const range::Result &r, const scale::Plan &p
       const double mag = xr.range.mag();
       if (mag == 0)
         continue; // an exact zero addend costs nothing
+      if (x->op == ir::Op::Const && std::fmod(x->value, pr.price) == 0)
+        continue; // a constant the result's price holds exactly loses nothing
       const double lost = std::log2(pr.price / px.price);
       const double err = opt.rounding == range::Rounding::Nearest ? 0.5 * pr.price : pr.price;
       const std::string side_s = side == 0 ? "left" : "right";

@@ -22,6 +22,7 @@
 #include <llvm/Support/CommandLine.h>
 #include <llvm/Support/FileSystem.h>
 #include <llvm/Support/Process.h>
+#include <llvm/Support/Regex.h>
 #include <llvm/Support/raw_ostream.h>
 
 #include <cstdio>
@@ -58,6 +59,10 @@ static cl::opt<int> MinLostBits("min-lost-bits",
 static cl::opt<int> MinSigBits("min-significant-bits",
                                cl::desc("fx-dynamic-range below this many significant bits (default 8)"),
                                cl::init(8), cl::cat(Cat));
+static cl::opt<std::string> Kernels("kernels",
+                                    cl::desc("analyse only the FX_KERNEL entry points whose name matches "
+                                             "this regular expression (default: all)"),
+                                    cl::value_desc("regex"), cl::cat(Cat));
 static cl::opt<unsigned> WordBits("word-bits", cl::desc("target word size (default 32)"), cl::init(32),
                                   cl::cat(Cat));
 
@@ -163,6 +168,20 @@ int main(int argc, const char **argv) {
     return 0;
   }
 
+  if (!Kernels.empty()) {
+    llvm::Regex re(Kernels);
+    std::string why;
+    if (!re.isValid(why))
+      return usage(("--kernels: " + why).c_str());
+    int kept = 0;
+    for (auto &f : m.functions)
+      if (f->is_kernel) {
+        f->is_kernel = re.match(f->name);
+        kept += f->is_kernel;
+      }
+    if (kept == 0)
+      return usage("--kernels matches no FX_KERNEL function");
+  }
   range::Options ropt;
   ropt.use_z3 = !NoZ3;
   ropt.z3_timeout_ms = Z3Timeout;

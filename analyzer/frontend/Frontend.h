@@ -13,6 +13,9 @@
 #include "ir/Diag.h"
 #include "ir/IR.h"
 
+#include <memory>
+#include <vector>
+
 namespace clang {
 class ASTContext;
 }
@@ -27,11 +30,14 @@ public:
   ~Frontend();
   // Lowers the kernels of one translation unit; returns how many kernels it found.
   int lower(clang::ASTContext &ctx);
-  // After the last translation unit: report calls to functions defined nowhere.
+  // After the last translation unit: lower functions called in one translation unit and
+  // defined in another, then report calls to functions defined nowhere. The ASTContexts
+  // passed to lower() must still be alive.
   void finish();
 
 private:
   std::unique_ptr<Session> session_;
+  std::vector<clang::ASTContext *> contexts_; // kept alive by the caller until finish()
   ir::Module &m_;
   DiagList &diags_;
 };

@@ -353,16 +353,50 @@ int Lowerer::lower_kernels() {
   return kernels;
 }
 
+int Lowerer::lower_missing() {
+  class Finder : public RecursiveASTVisitor<Finder> {
+  public:
+    std::vector<const FunctionDecl *> found;
+    bool VisitFunctionDecl(FunctionDecl *fd) {
+      if (fd->doesThisDeclarationHaveABody())
+        found.push_back(fd);
+      return true;
+    }
+  } finder;
+  finder.TraverseDecl(ctx_.getTranslationUnitDecl());
+  int lowered = 0;
+  ASTNameGenerator gen(ctx_);
+  for (const FunctionDecl *fd : finder.found) {
+    auto it = s_.functions.find(gen.getName(fd));
+    if (it == s_.functions.end() || it->second->defined || s_.broken.count(it->second))
+      continue;
+    try {
+      lower_body(fd, it->second);
+      ++lowered;
+    } catch (Unsupported &) {
+    }
+  }
+  return lowered;
+}
+
 Frontend::Frontend(ir::Module &m, DiagList &diags)
     : session_(std::make_unique<Session>()), m_(m), diags_(diags) {}
 Frontend::~Frontend() = default;
 
 int Frontend::lower(ASTContext &ctx) {
+  contexts_.push_back(&ctx);
   Lowerer l(ctx, m_, diags_, *session_);
   return l.lower_kernels();
 }
 
 void Frontend::finish() {
+  for (bool progress = true; progress;) {
+    progress = false;
+    for (clang::ASTContext *ctx : contexts_) {
+      Lowerer l(*ctx, m_, diags_, *session_);
+      progress = l.lower_missing() > 0 || progress;
+    }
+  }
   for (auto &[call, f] : session_->calls)
     if (!f->defined && !session_->broken.count(f)) {
       diags_.add(FindingId::Unsupported, call->loc,

@@ -226,8 +226,6 @@ const ir::Expr *Lowerer::expr(const Expr *e) {
     }
     ir::Expr *x = m_.new_expr(op, scalar_of(e->getType()), loc(bo->getOperatorLoc()));
     x->args = {expr(bo->getLHS()), expr(bo->getRHS())};
-    if (op == ir::Op::Div && x->type == ir::Scalar::Int)
-      unsupported(bo->getOperatorLoc(), "integer division");
     return x;
   }
   if (const auto *uo = dyn_cast<UnaryOperator>(e)) {
@@ -255,8 +253,15 @@ const ir::Expr *Lowerer::expr(const Expr *e) {
     return expr(mt->getSubExpr());
   if (const auto *ew = dyn_cast<ExprWithCleanups>(e))
     return expr(ew->getSubExpr());
-  if (isa<ConditionalOperator>(e))
-    unsupported(e->getExprLoc(), "the conditional operator '?:' (use if/else)");
+  if (const auto *co = dyn_cast<ConditionalOperator>(e)) {
+    ir::Expr *x = m_.new_expr(ir::Op::Select, scalar_of(e->getType()), loc(co->getQuestionLoc()));
+    x->args = {expr(co->getCond()), expr(co->getTrueExpr()), expr(co->getFalseExpr())};
+    if (x->type == ir::Scalar::Real) {
+      x->args[1] = as_real(x->args[1]);
+      x->args[2] = as_real(x->args[2]);
+    }
+    return x;
+  }
   unsupported(e->getExprLoc(), std::string("an expression of kind '") + e->getStmtClassName() + "'");
 }
 

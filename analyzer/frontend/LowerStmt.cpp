@@ -159,7 +159,11 @@ void Lowerer::stmt(const Stmt *st, std::vector<const ir::Stmt *> &out) {
         unsupported(vd->getLocation(), "a local reference");
       ir::Stmt *s = m_.new_stmt(ir::Stmt::Decl, loc(vd->getLocation()));
       s->var = v;
-      if (const Expr *init = vd->getInit()) {
+      const Expr *init = vd->getInit();
+      if (const auto *cce = dyn_cast_or_null<CXXConstructExpr>(init))
+        if (cce->getNumArgs() == 0 && cce->getConstructor()->isTrivial())
+          init = nullptr; // `VsParams dx;`: default construction of a plain struct
+      if (init) {
         if (v->type->kind != ir::Type::ScalarT)
           unsupported(vd->getLocation(), "an initialised local array or struct");
         const ir::Expr *val = expr(init);
@@ -228,6 +232,20 @@ void Lowerer::stmt(const Stmt *st, std::vector<const ir::Stmt *> &out) {
                                     loc(uo->getOperatorLoc()));
         bin->args = {ld, one};
         return assign(uo->getSubExpr(), bin, uo->getOperatorLoc(), out);
+      }
+    }
+    if (const auto *oc = dyn_cast<CXXOperatorCallExpr>(x)) {
+      // `a = b` for a plain struct: the implicit trivial copy assignment.
+      const auto *md = dyn_cast_or_null<CXXMethodDecl>(oc->getDirectCallee());
+      if (oc->getOperator() == OO_Equal && md && md->isTrivial() && oc->getNumArgs() == 2) {
+        ir::Stmt *s = m_.new_stmt(ir::Stmt::Copy, loc(oc->getOperatorLoc()));
+        s->lhs = place(oc->getArg(0));
+        const Expr *src = oc->getArg(1)->IgnoreParenImpCasts();
+        s->src = place(src);
+        if (s->lhs.root->is_const)
+          unsupported(oc->getOperatorLoc(), "assigning to a constant");
+        out.push_back(s);
+        return;
       }
     }
     if (const auto *ce = dyn_cast<CallExpr>(x)) {

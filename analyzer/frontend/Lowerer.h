@@ -40,6 +40,9 @@ public:
       : ctx_(ctx), sm_(ctx.getSourceManager()), m_(m), diags_(diags), s_(s) {}
 
   int lower_kernels();
+  // Lower the bodies of functions the session knows but has no definition for; returns
+  // how many were found in this translation unit.
+  int lower_missing();
 
   // ---- LowerDecl.cpp ----
   ir::SrcLoc loc(clang::SourceLocation l);

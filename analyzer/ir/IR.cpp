@@ -33,6 +33,7 @@ const char *op_name(Op op) {
   case Op::ToInt: return "toint";
   case Op::Call: return "call";
   case Op::Assume: return "assume";
+  case Op::Select: return "select";
   }
   return "?";
 }

@@ -95,6 +95,7 @@ enum class Op {
   Lt, Le, Gt, Ge, Eq, Ne, And, Or, Not,
   ToReal, ToInt, // conversions int <-> real (ToInt truncates toward zero, as C)
   Call, Assume,
+  Select, // args[0] ? args[1] : args[2]
 };
 const char *op_name(Op op);
 
@@ -112,10 +113,11 @@ struct Expr {
 };
 
 struct Stmt {
-  enum Kind { Assign, Decl, For, If, Return, CallStmt, Block } kind = Block;
+  enum Kind { Assign, Copy, Decl, For, If, Return, CallStmt, Block } kind = Block;
   int id = 0;
   SrcLoc loc;
-  Place lhs;                       // Assign
+  Place lhs;                       // Assign, Copy (destination)
+  Place src;                       // Copy: a whole struct or array, same type as lhs
   const Var *var = nullptr;        // Decl (the local), For (the induction variable)
   const Expr *value = nullptr;     // Assign rhs, Decl init (may be null), Return value, CallStmt
   int64_t from = 0, to = 0, step = 1; // For: var = from; var < to (step > 0) or > to (step < 0)

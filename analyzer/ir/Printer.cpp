@@ -99,6 +99,7 @@ public:
   void stmt(const Stmt *s, int d) {
     switch (s->kind) {
     case Stmt::Assign: line(d, place(s->lhs) + " = " + expr(s->value), s->loc); break;
+    case Stmt::Copy: line(d, place(s->lhs) + " = copy " + place(s->src), s->loc); break;
     case Stmt::Decl:
       line(d, "var " + s->var->name + ": " + type_str(s->var->type) + annot_str(s->var->annot) +
                   (s->value ? " = " + expr(s->value) : ""),

@@ -131,8 +131,7 @@ Affine operator*(const Affine &a, const Affine &b) {
   return r;
 }
 
-Affine Affine::reciprocal(const Affine &b, int new_symbol) {
-  const Interval iv = b.range();
+Affine Affine::reciprocal(const Affine &b, const Interval &iv, int new_symbol) {
   const bool neg = iv.hi < 0;
   const double l = neg ? -iv.hi : iv.lo, h = neg ? -iv.lo : iv.hi;
   // For x in [l, h], 0 < l: 1/x = alpha x + g(x) with alpha = -1/h^2, and

@@ -37,9 +37,10 @@ public:
   friend Affine operator-(const Affine &a);
   Affine scaled(double k) const;
   friend Affine operator*(const Affine &a, const Affine &b);
-  // 1/b by the min-range linearisation (b must exclude zero); new_symbol carries the
-  // approximation error so that later uses stay correlated.
-  static Affine reciprocal(const Affine &b, int new_symbol);
+  // 1/b by the min-range linearisation over b's true range `range` (which must exclude
+  // zero, and may be tighter than b.range()); new_symbol carries the approximation error
+  // so that later uses stay correlated.
+  static Affine reciprocal(const Affine &b, const Interval &range, int new_symbol);
 
 private:
   void round_and_cap();

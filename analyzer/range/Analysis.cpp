@@ -7,6 +7,8 @@
 #include "range/Analysis.h"
 #include "range/Interp.h"
 
+#include <map>
+
 namespace fx::range {
 namespace {
 
@@ -25,25 +27,36 @@ void run_pass(const ir::Module &m, const Options &opt, DiagList &diags, Result &
   }
 }
 
-void report_violations(const ir::Module &m, const PassState &ps, const Result &res, DiagList &diags) {
-  (void)m;
-  for (auto &[k, v] : ps.violations) {
-    if (v.is_assume) {
-      Diag &d = diags.add(FindingId::UnprovenRange, v.loc,
-                          "fx::range assumption not proven: the value's range is " + v.value.str() +
+// The name of a cell without its indices: "VsSplit::S[1][2][3]" -> "VsSplit::S".
+std::string base_name(const std::string &n) { return n.substr(0, n.find('[')); }
+
+// One finding per statement (or fx::range), however many cells it stores.
+void report_violations(const PassState &ps, const Result &res, DiagList &diags) {
+  std::map<int, std::vector<std::pair<int, PassState::Violation>>> by_node;
+  for (auto &[k, v] : ps.violations)
+    by_node[v.is_assume ? -2 - k.first : k.first].push_back({k.second, v});
+  for (auto &[node, list] : by_node) {
+    const PassState::Violation &v0 = list.front().second;
+    Interval all = v0.value;
+    for (auto &kv : list)
+      all = hull(all, kv.second.value);
+    if (v0.is_assume) {
+      Diag &d = diags.add(FindingId::UnprovenRange, v0.loc,
+                          "fx::range assumption not proven: the value's range is " + all.str() +
                               "; the analysis assumes it (checked at run time by the verification build)");
       d.fix = "a tighter range on the inputs it comes from would let the tool prove it";
       continue;
     }
-    const ValueRange &vr = res.values[k.second];
-    Diag &d = diags.add(FindingId::UnprovenRange, v.loc,
-                        "cannot prove '" + vr.name + "' stays inside its annotation [" +
-                            Interval(vr.annot->lo, vr.annot->hi).str().substr(1));
-    d.message.pop_back();
-    d.message += "]: the stored value's range is " + v.value.str() + "; the range is assumed";
-    d.notes.push_back({vr.annot->range_loc, "annotation of '" + vr.name + "' here"});
-    d.fix = "annotate the inputs it is computed from more tightly, or restate the bound with "
-            "fx::range where a physical argument keeps it";
+    const ValueRange &vr = res.values[list.front().first];
+    const std::string ann = "[" + Interval(vr.annot->lo, vr.annot->hi).str().substr(1);
+    std::string what = list.size() == 1 ? "'" + vr.name + "' stays"
+                                        : std::to_string(list.size()) + " cells of '" + base_name(vr.name) + "' stay";
+    Diag &d = diags.add(FindingId::UnprovenRange, v0.loc,
+                        "cannot prove " + what + " inside the annotation " + ann +
+                            ": the stored values' range is " + all.str() + "; the range is assumed");
+    d.notes.push_back({vr.annot->range_loc, "annotation of '" + base_name(vr.name) + "' here"});
+    d.fix = "annotate the inputs it is computed from more tightly, saturate it where a physical "
+            "bound holds, or restate the bound with fx::range";
   }
 }
 
@@ -67,7 +80,7 @@ Result analyze(const ir::Module &m, const Options &opt, DiagList &diags) {
         p2.entry[key] = hull;
     }
   run_pass(m, opt, diags, res, &prover, p2, nullptr, ops);
-  report_violations(m, p2, res, diags);
+  report_violations(p2, res, diags);
   res.stats.ops = ops;
   res.stats.z3_queries = prover.queries;
   res.stats.z3_proved = prover.proved;

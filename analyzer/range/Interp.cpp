@@ -274,6 +274,21 @@ void Interp::exec(const ir::Stmt *s, Frame &f) {
       store(c, v, s, cells.size() > 1);
     return;
   }
+  case ir::Stmt::Copy: {
+    std::vector<int64_t> dst = resolve(s->lhs, f, s->loc), src = resolve(s->src, f, s->loc);
+    if (dst.size() != 1 || src.size() != 1) {
+      abort_ = true;
+      return;
+    }
+    for (int64_t i = 0; i < s->lhs.type->cells(); ++i) {
+      if (!mem_[src[0] + i].init) {
+        mem_[dst[0] + i] = mem_[src[0] + i];
+        continue;
+      }
+      store(dst[0] + i, load(src[0] + i, nullptr), s, false);
+    }
+    return;
+  }
   case ir::Stmt::Decl: {
     const int64_t base = f.base.at(s->var->id);
     for (int64_t i = 0; i < s->var->type->cells(); ++i) {

@@ -166,6 +166,15 @@ AVal Interp::eval_op(const ir::Expr *e, Frame &f) {
     r.vid = next_vid_++;
     return r;
   }
+  case ir::Op::Select: {
+    const Interval c = eval(e->args[0], f).range();
+    if (c.lo > 0)
+      return eval(e->args[1], f);
+    if (c.hi <= 0 && c.lo >= 0)
+      return eval(e->args[2], f);
+    const AVal a = eval(e->args[1], f), b = eval(e->args[2], f);
+    return join(a, b);
+  }
   case ir::Op::Call: {
     std::optional<AVal> r = call(e, f);
     return r ? *r : make(Interval::top(), true);
@@ -213,10 +222,20 @@ AVal Interp::arith(const ir::Expr *e, const AVal &a, const AVal *b) {
     if (af) r.af = a.af - b->af;
     break;
   case ir::Op::Mul:
-    r.iv = ra * rb;
+    r.iv = a.vid == b->vid ? sqr(ra) : ra * rb; // x·x is a square: never negative
     if (af) r.af = a.af * b->af;
     break;
   default: // Div
+    if (e->type == ir::Scalar::Int) {
+      if (rb.contains_zero()) {
+        domain(e, "integer divisor range " + rb.str() + " contains zero");
+        r.iv = Interval::top();
+        return r;
+      }
+      const Interval q = ra / rb;
+      r.iv = Interval(std::trunc(q.lo), std::trunc(q.hi));
+      return r;
+    }
     if (rb.contains_zero()) {
       domain(e, "divisor range " + rb.str() + " contains zero");
       r.iv = Interval::top();
@@ -225,9 +244,11 @@ AVal Interp::arith(const ir::Expr *e, const AVal &a, const AVal *b) {
       return r;
     }
     r.iv = ra / rb;
-    if (af) r.af = a.af * Affine::reciprocal(b->af, next_symbol_++);
+    if (af) r.af = a.af * Affine::reciprocal(b->af, rb, next_symbol_++);
     break;
   }
+  if (e->type == ir::Scalar::Int && r.iv.bounded()) // integer results are integers
+    r.iv = Interval(std::ceil(r.iv.lo), std::floor(r.iv.hi));
   r.has_af = af && r.af.bounded();
   if (e->type == ir::Scalar::Real)
     r.sym = syms_.op(e->op, a.sym, b ? b->sym : -1, r.range());
@@ -295,6 +316,11 @@ AVal Interp::math(const ir::Expr *e, const AVal &a, const AVal *b) {
     if (ra.hi <= rb.lo) return mn ? a : *b;
     if (rb.hi <= ra.lo) return mn ? *b : a;
     AVal r = fresh(mn ? min(ra, rb) : max(ra, rb));
+    // The range rests on an assumption only if the operand supplying a bound does:
+    // min's upper bound comes from the smaller hi, its lower from the smaller lo.
+    const AVal &lo_src = (mn ? ra.lo <= rb.lo : ra.lo >= rb.lo) ? a : *b;
+    const AVal &hi_src = (mn ? ra.hi <= rb.hi : ra.hi >= rb.hi) ? a : *b;
+    r.assumed = lo_src.assumed || hi_src.assumed;
     r.err = std::max(a.err, b->err);
     return r;
   }

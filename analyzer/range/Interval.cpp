@@ -20,35 +20,86 @@ Interval meet(const Interval &a, const Interval &b) {
   return r.lo <= r.hi ? r : b;
 }
 
-Interval operator+(const Interval &a, const Interval &b) { return {down(a.lo + b.lo), up(a.hi + b.hi)}; }
-Interval operator-(const Interval &a, const Interval &b) { return {down(a.lo - b.hi), up(a.hi - b.lo)}; }
-Interval operator-(const Interval &a) { return {-a.hi, -a.lo}; }
-
 namespace {
+// Directed rounding from the exact error of each double operation (TwoSum, FMA): the
+// result is moved one ulp outward only when the rounded value lies on the wrong side of
+// the exact one, so exact results (1/1, 0.5 + 0.25) stay exact.
+bool finite(double x) { return std::isfinite(x); }
+double add_rd(double x, double y) {
+  const double s = x + y;
+  if (!finite(s)) return s;
+  const double bb = s - x, err = (x - (s - bb)) + (y - bb); // exact sum = s + err
+  return err < 0 ? std::nextafter(s, -INFINITY) : s;
+}
+double add_ru(double x, double y) {
+  const double s = x + y;
+  if (!finite(s)) return s;
+  const double bb = s - x, err = (x - (s - bb)) + (y - bb);
+  return err > 0 ? std::nextafter(s, INFINITY) : s;
+}
 // 0 * inf is taken as 0: an unbounded factor times an exact zero is zero.
-double mul0(double x, double y) { return (x == 0 || y == 0) ? 0.0 : x * y; }
+double mul_rd(double x, double y) {
+  if (x == 0 || y == 0) return 0;
+  const double p = x * y;
+  if (!finite(p)) return p;
+  const double e = std::fma(x, y, -p); // exact product = p + e (barring underflow)
+  if (std::fabs(p) < 1e-290) return std::nextafter(p, -INFINITY);
+  return e < 0 ? std::nextafter(p, -INFINITY) : p;
+}
+double mul_ru(double x, double y) {
+  if (x == 0 || y == 0) return 0;
+  const double p = x * y;
+  if (!finite(p)) return p;
+  const double e = std::fma(x, y, -p);
+  if (std::fabs(p) < 1e-290) return std::nextafter(p, INFINITY);
+  return e > 0 ? std::nextafter(p, INFINITY) : p;
+}
+// q - x/y = r / y with r = q*y - x exact (FMA).
+double div_rd(double x, double y) {
+  const double q = x / y;
+  if (!finite(q) || x == 0) return q;
+  const double r = std::fma(q, y, -x);
+  if (std::fabs(q) < 1e-290) return std::nextafter(q, -INFINITY);
+  return (r > 0) == (y > 0) && r != 0 ? std::nextafter(q, -INFINITY) : q;
+}
+double div_ru(double x, double y) {
+  const double q = x / y;
+  if (!finite(q) || x == 0) return q;
+  const double r = std::fma(q, y, -x);
+  if (std::fabs(q) < 1e-290) return std::nextafter(q, INFINITY);
+  return (r < 0) == (y > 0) && r != 0 ? std::nextafter(q, INFINITY) : q;
+}
 } // namespace
 
+Interval operator+(const Interval &a, const Interval &b) { return {add_rd(a.lo, b.lo), add_ru(a.hi, b.hi)}; }
+Interval operator-(const Interval &a, const Interval &b) { return {add_rd(a.lo, -b.hi), add_ru(a.hi, -b.lo)}; }
+Interval operator-(const Interval &a) { return {-a.hi, -a.lo}; }
+
 Interval operator*(const Interval &a, const Interval &b) {
-  const double p[4] = {mul0(a.lo, b.lo), mul0(a.lo, b.hi), mul0(a.hi, b.lo), mul0(a.hi, b.hi)};
-  return {down(*std::min_element(p, p + 4)), up(*std::max_element(p, p + 4))};
+  const double lo = std::min({mul_rd(a.lo, b.lo), mul_rd(a.lo, b.hi), mul_rd(a.hi, b.lo), mul_rd(a.hi, b.hi)});
+  const double hi = std::max({mul_ru(a.lo, b.lo), mul_ru(a.lo, b.hi), mul_ru(a.hi, b.lo), mul_ru(a.hi, b.hi)});
+  return {lo, hi};
 }
 
 Interval operator/(const Interval &a, const Interval &b) {
   if (b.contains_zero())
     return Interval::top();
-  const double p[4] = {a.lo / b.lo, a.lo / b.hi, a.hi / b.lo, a.hi / b.hi};
-  return {down(*std::min_element(p, p + 4)), up(*std::max_element(p, p + 4))};
+  const double lo = std::min({div_rd(a.lo, b.lo), div_rd(a.lo, b.hi), div_rd(a.hi, b.lo), div_rd(a.hi, b.hi)});
+  const double hi = std::max({div_ru(a.lo, b.lo), div_ru(a.lo, b.hi), div_ru(a.hi, b.lo), div_ru(a.hi, b.hi)});
+  return {lo, hi};
 }
 
 Interval sqr(const Interval &a) {
   const double l = a.mig(), h = a.mag();
-  return {std::max(0.0, down(l * l)), up(h * h)};
+  return {std::max(0.0, mul_rd(l, l)), mul_ru(h, h)};
 }
 
 Interval sqrt(const Interval &a) {
   const double l = std::max(0.0, a.lo), h = std::max(0.0, a.hi);
-  return {std::max(0.0, down(std::sqrt(l))), up(std::sqrt(h))};
+  double sl = std::sqrt(l), sh = std::sqrt(h);
+  if (std::fma(sl, sl, -l) > 0) sl = std::nextafter(sl, 0.0); // sl^2 > l: sl too big
+  if (std::fma(sh, sh, -h) < 0) sh = std::nextafter(sh, INFINITY);
+  return {std::max(0.0, sl), sh};
 }
 
 namespace {

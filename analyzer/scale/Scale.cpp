@@ -5,6 +5,8 @@
 
 #include <cmath>
 #include <cstdio>
+#include <map>
+#include <tuple>
 
 namespace fx::scale {
 
@@ -79,6 +81,7 @@ Plan choose(const ir::Module &m, const range::Result &r, DiagList &diags, int bi
   Plan plan;
   plan.word_bits = bits;
   plan.keys.resize(r.values.size());
+  std::map<std::tuple<int, unsigned, unsigned, std::string>, int> unbounded; // per declaration
   for (size_t k = 0; k < r.values.size(); ++k) {
     const range::ValueRange &v = r.values[k];
     if (!v.seen)
@@ -106,10 +109,18 @@ Plan choose(const ir::Module &m, const range::Result &r, DiagList &diags, int bi
     } else {
       p = pow2_price(mag, bits);
       if (p.unbounded)
-        diags.add(FindingId::Overflow, v.decl_loc,
-                  "'" + v.name + "' has no finite range: no price is safe");
+        ++unbounded[{v.decl_loc.file, v.decl_loc.line, v.decl_loc.col, v.name.substr(0, v.name.find('['))}];
     }
     plan.keys[k] = p;
+  }
+  for (auto &[decl, cells] : unbounded) {
+    ir::SrcLoc l;
+    l.file = std::get<0>(decl);
+    l.line = std::get<1>(decl);
+    l.col = std::get<2>(decl);
+    diags.add(FindingId::Overflow, l,
+              "'" + std::get<3>(decl) + "'" + (cells > 1 ? " (" + std::to_string(cells) + " cells)" : "") +
+                  " has no finite range: no price is safe");
   }
   plan.exprs.resize(m.expr_count());
   for (int i = 0; i < m.expr_count(); ++i) {
