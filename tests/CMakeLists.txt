@@ -18,5 +18,8 @@ add_test(NAME vs_sim_bad_input
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/algorithm/bad_input.sh $<TARGET_FILE:vs-sim>)
 
 # lit suites (tests/*/ with .cpp, .c goldens).
-configure_file(lit.site.cfg.py.in ${CMAKE_CURRENT_BINARY_DIR}/lit.site.cfg.py @ONLY)
+set(FX_FXSCALE $<TARGET_FILE:fxscale>)
+configure_file(lit.site.cfg.py.in ${CMAKE_CURRENT_BINARY_DIR}/lit.site.cfg.py.configured @ONLY)
+file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/lit.site.cfg.py
+     INPUT ${CMAKE_CURRENT_BINARY_DIR}/lit.site.cfg.py.configured)
 add_test(NAME lit COMMAND ${Python3_EXECUTABLE} ${FX_LIT} -sv ${CMAKE_CURRENT_BINARY_DIR})

@@ -187,6 +187,19 @@ int main(int argc, const char **argv) {
   ropt.z3_timeout_ms = Z3Timeout;
   ropt.refine_state = !NoRefine;
   range::Result res = range::analyze(m, ropt, diags);
+  for (const fx::Diag &d : diags.items)
+    if (d.id == fx::FindingId::Annotation || d.id == fx::FindingId::Unsupported) {
+      // The input is outside what fxscale accepts: report why, and nothing else.
+      fx::DiagList input;
+      for (const fx::Diag &e : diags.items)
+        if (e.id == fx::FindingId::Annotation || e.id == fx::FindingId::Unsupported)
+          input.items.push_back(e);
+      input.sort();
+      scale::Plan none;
+      report::Input in{m, res, none, input, rounding, parsed->getSourcePathList()};
+      report::text(in, errs(), sys::Process::StandardErrHasColors());
+      return 2;
+    }
   scale::Plan plan = scale::choose(m, res, diags, static_cast<int>(WordBits));
   check::Options copt;
   copt.min_lost_bits = MinLostBits;
@@ -220,10 +233,13 @@ int main(int argc, const char **argv) {
   } else if (!write_atomically(Out, body)) {
     return 2;
   }
-  int errors = 0, findings = 0;
+  int errors = 0, findings = 0, input_errors = 0;
   for (const fx::Diag &d : diags.items) {
+    input_errors += d.id == fx::FindingId::Annotation || d.id == fx::FindingId::Unsupported;
     errors += d.severity == fx::Severity::Error;
     findings += d.severity != fx::Severity::Note;
   }
+  if (input_errors > 0)
+    return 2; // the input is outside what fxscale accepts: its report is incomplete
   return errors > 0 || (Werror && findings > 0) ? 1 : 0;
 }

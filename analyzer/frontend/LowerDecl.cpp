@@ -260,6 +260,7 @@ ir::Function *Lowerer::function_for(const FunctionDecl *fd) {
   ir::Function *raw = f.get();
   m_.functions.push_back(std::move(f));
   s_.functions[key] = raw;
+  s_.broken.insert(raw); // until its signature is lowered completely
   QualType rt = fd->getReturnType();
   if (!rt->isVoidType()) {
     if (!rt->isArithmeticType())
@@ -290,11 +291,13 @@ ir::Function *Lowerer::function_for(const FunctionDecl *fd) {
     v->annot = read_annot(p, true);
     raw->params.push_back(v);
   }
+  s_.broken.erase(raw);
   return raw;
 }
 
 void Lowerer::lower_body(const FunctionDecl *def, ir::Function *f) {
-  if (f->defined || lowering_.count(def->getCanonicalDecl()))
+  if (f->defined || lowering_.count(def->getCanonicalDecl()) || s_.broken.count(f) ||
+      f->params.size() != def->getNumParams())
     return;
   lowering_.insert(def->getCanonicalDecl());
   ir::Function *saved = cur_;

@@ -149,10 +149,10 @@ AVal Interp::load(int64_t cell, const ir::Expr *at) {
   const int key = cell_key_[cell];
   ValueRange &vr = res_.values[key];
   if (!v.init) {
-    if (ps_.emit && reported_.insert({-3, key}).second)
-      diags_.add(FindingId::Annotation, at ? at->loc : vr.decl_loc,
-                 "'" + vr.name + "' is read before it is written and has no range: annotate "
-                 "it with FX_RANGE(lo, hi) or write it first");
+    if (ps_.emit && !reported_.count({-1, key}) && reported_.insert({-3, key}).second)
+      diags_.add(FindingId::Annotation, vr.decl_loc,
+                 "'" + vr.name + "' is read but has no range and is not written first: annotate "
+                 "it with FX_RANGE(lo, hi)");
     v = make(Interval::top(), true);
     v.init = true;
   }
