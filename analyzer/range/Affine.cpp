@@ -28,13 +28,15 @@ double Affine::radius() const {
   double r = e_;
   for (auto &p : t_)
     r += std::fabs(p.second);
-  return up(r * (1 + kRel));
+  return r == 0 ? 0.0 : up(r * (1 + kRel));
 }
 
 bool Affine::bounded() const { return std::isfinite(c_) && std::isfinite(radius()); }
 
 Interval Affine::range() const {
   const double r = radius();
+  if (r == 0)
+    return Interval::point(c_);
   return {down(c_ - r), up(c_ + r)};
 }
 
@@ -57,7 +59,7 @@ void Affine::round_and_cap() {
     }
     t_ = std::move(kept);
   }
-  e_ = up(e_ + err);
+  e_ = e_ + err == 0 ? 0.0 : up(e_ + err);
 }
 
 namespace {

@@ -19,6 +19,10 @@ namespace js = llvm::json;
 
 std::string num(double v) {
   char buf[40];
+  if (std::isfinite(v) && v == std::floor(v) && std::fabs(v) < 1e15) {
+    std::snprintf(buf, sizeof buf, "%.0f", v);
+    return buf;
+  }
   std::snprintf(buf, sizeof buf, "%.17g", v);
   // shortest form that round-trips
   for (int prec = 1; prec <= 17; ++prec) {
@@ -71,7 +75,7 @@ std::string json(const Input &in) {
                    {"error", number(v.err)}};
     if (v.assumed)
       o["origin_reason"] = v.origin_reason;
-    if (p.pow2 && v.scalar == ir::Scalar::Real) {
+    if (p.pow2 && !p.zero && !p.unbounded && v.scalar == ir::Scalar::Real) {
       o["exp"] = p.exp;
       o["q_format"] = scale::q_format(p, p.word_bits);
     }

@@ -70,7 +70,7 @@ std::string price_str(const Price &p) {
 }
 
 std::string q_format(const Price &p, int bits) {
-  if (!p.pow2)
+  if (!p.pow2 || p.zero || p.unbounded)
     return "-";
   char buf[32];
   std::snprintf(buf, sizeof buf, "Q%d.%d", bits - 1 + p.exp, -p.exp);
@@ -145,7 +145,9 @@ Plan choose(const ir::Module &m, const range::Result &r, DiagList &diags, int bi
       bool root_cause = true;
       for (const ir::Expr *a : e->args)
         root_cause = root_cause && r.exprs[a->id].range.bounded();
-      if (root_cause && e->op != ir::Op::Load && e->op != ir::Op::Call)
+      // A division by a range containing zero is already an fx-domain finding.
+      const bool domain = e->op == ir::Op::Div && r.exprs[e->args[1]->id].range.contains_zero();
+      if (root_cause && !domain && e->op != ir::Op::Load && e->op != ir::Op::Call)
         diags.add(FindingId::Overflow, e->loc,
                   std::string("the result of '") + ir::op_name(e->op) + "' has no finite range: no price is safe");
     }
