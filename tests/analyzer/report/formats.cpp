@@ -1,0 +1,51 @@
+// The report formats: JSON with the contract fields, SARIF 2.1.0, the price table, and
+// -o writing a complete file. Both JSON documents must parse.
+// RUN: %fxscale analyze --format=json %s -o %t.json --
+// RUN: python3 -c "import json,sys; json.load(open(sys.argv[1]))" %t.json
+// RUN: FileCheck %s --check-prefix=JSON < %t.json
+// RUN: %fxscale analyze --format=sarif %s -- > %t.sarif
+// RUN: python3 -c "import json,sys; d=json.load(open(sys.argv[1])); assert d['version']=='2.1.0'; r=d['runs'][0]; assert r['tool']['driver']['name']=='fxscale'; assert all(x['ruleId'].startswith('fx-') for x in r['results']); print(len(r['results']), 'results')" %t.sarif | FileCheck %s --check-prefix=SARIFPY
+// RUN: FileCheck %s --check-prefix=SARIF < %t.sarif
+// RUN: %fxscale analyze --format=table %s -- | FileCheck %s --check-prefix=TABLE
+// RUN: %exitcode %fxscale analyze --werror %s -- 2>&1 | FileCheck %s --check-prefix=WERROR
+#include "fx/annotate.h"
+
+struct S {
+  double acc FX_RANGE(-1.0, 1.0);
+};
+FX_KERNEL double k(S &s, double x FX_RANGE(-1e-3, 1e-3)) {
+  s.acc = s.acc + x;
+  return s.acc;
+}
+// JSON: "diagnostics": [
+// JSON:   "column": 9,
+// JSON:   "file": "{{.*}}formats.cpp",
+// JSON:   "id": "fx-unproven-range",
+// JSON:   "line": 17,
+// JSON:   "message": "cannot prove 'S::acc' stays inside the annotation [-1, 1]
+// JSON:   "severity": "warning"
+// JSON:   "id": "fx-precision-loss",
+// JSON: "values": [
+// JSON:      "error": {{[0-9.e+-]+}},
+// JSON:      "name": "S::acc",
+// JSON:      "origin": "assumed",
+// JSON:      "origin_reason": "{{.+}}",
+// JSON:      "price": 9.3132257461547852e-10,
+// JSON:      "range": [
+// JSON-NEXT:   -1,
+// JSON-NEXT:   1
+// JSON:      "word_bits": 32
+// JSON:      "name": "k::return",
+// JSON:      "name": "k::x",
+// JSON:      "origin": "proven",
+// SARIFPY: 2 results
+// SARIF: "$schema": "https://json.schemastore.org/sarif-2.1.0.json",
+// SARIF: "level": "warning",
+// SARIF: "physicalLocation": {
+// SARIF: "startLine": 17
+// SARIF: "ruleId": "fx-precision-loss"
+// SARIF: "id": "fx-unsupported",
+// SARIF: "version": "2.1.0"
+// TABLE: | value | range | origin | price | Q format | headroom (bits) | error bound |
+// TABLE: | `S::acc` | [-1, 1] | assumed | 2^-30 | Q1.30 |
+// WERROR: exit: 1
