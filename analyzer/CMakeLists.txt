@@ -22,6 +22,9 @@ target_link_libraries(fx_scale PUBLIC fx_range)
 add_library(fx_check STATIC check/Check.cpp)
 target_link_libraries(fx_check PUBLIC fx_scale)
 
+add_library(fx_exec STATIC exec/Exec.cpp exec/ExecEval.cpp)
+target_link_libraries(fx_exec PUBLIC fx_range)
+
 add_library(fx_report STATIC report/Text.cpp report/Json.cpp)
 target_include_directories(fx_report SYSTEM PUBLIC ${LLVM_INCLUDE_DIRS} ${CLANG_INCLUDE_DIRS})
 target_link_libraries(fx_report PUBLIC fx_scale clang-cpp LLVM)
@@ -30,4 +33,4 @@ add_executable(fxscale driver/main.cpp)
 target_compile_definitions(fxscale PRIVATE
   FX_CLANG_RESOURCE_DIR="${FX_CLANG_RESOURCE_DIR}"
   FX_ANNOTATIONS_DIR="${PROJECT_SOURCE_DIR}/annotations")
-target_link_libraries(fxscale PRIVATE fx_frontend fx_check fx_report)
+target_link_libraries(fxscale PRIVATE fx_frontend fx_check fx_report fx_exec)

@@ -103,28 +103,29 @@ Interval sqrt(const Interval &a) {
 }
 
 namespace {
-// sin over [lo, hi]: the extremes are at the ends or at the crest/trough points
-// pi/2 + k pi inside the interval.
-Interval sin_impl(double lo, double hi, double phase) {
+// sin or cos over [lo, hi]: the extremes are at the ends or at the crests / troughs inside.
+// For sin the crests are at pi/2 + 2k pi and the troughs at -pi/2 + 2k pi; for cos at 2k pi
+// and pi + 2k pi. The end values come from libm on the exact (double) ends.
+Interval trig(double lo, double hi, bool is_cos) {
   if (!std::isfinite(lo) || !std::isfinite(hi) || hi - lo >= 2 * M_PI)
     return {-1, 1};
-  double a = std::sin(lo + phase), b = std::sin(hi + phase);
+  const double a = is_cos ? std::cos(lo) : std::sin(lo), b = is_cos ? std::cos(hi) : std::sin(hi);
   double l = std::min(a, b), h = std::max(a, b);
-  // crest at x + phase = pi/2 + 2k pi, trough at -pi/2 + 2k pi
-  const double k1 = std::ceil((lo + phase - M_PI / 2) / (2 * M_PI));
-  if (M_PI / 2 + 2 * M_PI * k1 - phase <= hi)
+  const double crest = is_cos ? 0.0 : M_PI / 2, trough = is_cos ? M_PI : -M_PI / 2;
+  const double kc = std::ceil((lo - crest) / (2 * M_PI));
+  if (crest + 2 * M_PI * kc <= hi)
     h = 1;
-  const double k2 = std::ceil((lo + phase + M_PI / 2) / (2 * M_PI));
-  if (-M_PI / 2 + 2 * M_PI * k2 - phase <= hi)
+  const double kt = std::ceil((lo - trough) / (2 * M_PI));
+  if (trough + 2 * M_PI * kt <= hi)
     l = -1;
-  // libm sin is faithful to within an ulp or two; widen by a few ulps.
-  const double eps = 4e-16;
+  // libm's sin and cos are within an ulp or two of the exact value: widen by a few ulps.
+  const double eps = 4.5e-16;
   return {std::max(-1.0, l - eps), std::min(1.0, h + eps)};
 }
 } // namespace
 
-Interval sin(const Interval &a) { return sin_impl(a.lo, a.hi, 0.0); }
-Interval cos(const Interval &a) { return sin_impl(a.lo, a.hi, M_PI / 2); }
+Interval sin(const Interval &a) { return trig(a.lo, a.hi, false); }
+Interval cos(const Interval &a) { return trig(a.lo, a.hi, true); }
 
 Interval fabs(const Interval &a) { return {a.mig(), a.mag()}; }
 Interval min(const Interval &a, const Interval &b) { return {std::min(a.lo, b.lo), std::min(a.hi, b.hi)}; }

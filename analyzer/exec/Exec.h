@@ -1,0 +1,123 @@
+// Exec.h: the reference interpreter of the IR, in float or in fixed point.
+//
+// Float mode runs the IR in double, as the compiled float source does (same operations in
+// the same order), and observes every value: the instrumented float run that checks the
+// static ranges (soundness, tightness) and counts violated assumptions. Fixed mode runs the
+// IR on integers at the prices of a scale::Plan with the target's rounding: every operation
+// result is rounded to its own price, products are formed exactly (64-bit raw product,
+// then a rounding shift), quotients from a pre-shifted dividend, sqrt/sin/cos rounded to
+// nearest from the exact function of the fixed input. This is the semantics the emitted C
+// implements; measured against long double it checks the roundoff bounds.
+//
+// Objects (a kernel's reference arguments) persist across calls: state lives in them.
+#ifndef FX_EXEC_EXEC_H
+#define FX_EXEC_EXEC_H
+
+#include "ir/IR.h"
+#include "range/Analysis.h"
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace fx::exec {
+
+// Float: double, as the compiled source. Exact: long double, the reference for roundoff.
+// Fixed: integers at the plan's prices.
+enum class Mode { Float, Exact, Fixed };
+
+struct Observed {
+  double lo = 0, hi = 0;
+  bool seen = false;
+  long long outside_annotation = 0; // values outside the key's FX_RANGE
+  void add(double v) {
+    if (!seen || v < lo) lo = v;
+    if (!seen || v > hi) hi = v;
+    seen = true;
+  }
+};
+
+class Machine {
+public:
+  // keys: the analysis result whose key numbering prices and observations use (the names
+  // are matched, so the same IR gives the same keys). pricing: required in Fixed mode.
+  Machine(const ir::Module &m, const range::Result &keys, Mode mode,
+          const range::Pricing *pricing = nullptr, int word_bits = 32);
+
+  // An object of a struct type, to pass by reference; returns its handle.
+  int object(const std::string &struct_name);
+  // Set / get a scalar cell of an object by its name below the object ("psi",
+  // "dgamma[3][1]", "xhat.alpha[2]"), in physical units (fixed mode converts).
+  void set(int obj, const std::string &path, double value);
+  double get(int obj, const std::string &path) const;
+  // Call a function: reference parameters take objects in order, value parameters the
+  // scalars in order. Returns the result (0 for void).
+  double call(const std::string &function, const std::vector<int> &objects,
+              const std::vector<double> &scalars = {});
+
+  // Observations (float and fixed): per key, and the counts of run-time checks.
+  const std::vector<Observed> &observed() const { return obs_; }
+  long long assumption_violations() const { return assume_viol_; }
+  std::map<int, long long> assumption_violations_by_expr() const { return assume_by_expr_; }
+  long long overflows() const { return overflows_; }
+  unsigned long long ops() const { return ops_; }
+
+private:
+  struct V { // a value: double (float mode) or raw integer at its node's price (fixed mode)
+    long double f = 0;
+    long long raw = 0;
+  };
+  struct Frame {
+    std::map<int, int64_t> base; // var id -> first cell
+    V ret;
+    double ret_price = 1.0;
+    bool returned = false;
+  };
+  V eval(const ir::Expr *e, Frame &f);
+  V eval_op(const ir::Expr *e, Frame &f);
+  void exec(const std::vector<const ir::Stmt *> &body, Frame &f);
+  bool exec(const ir::Stmt *s, Frame &f); // false: returned
+  int64_t cell_of(const ir::Place &p, Frame &f);
+  V load(int64_t cell, const ir::Expr *at);
+  void store(int64_t cell, V v, double from_price);
+  V run(const ir::Function *fn, std::vector<int64_t> ref_bases, std::vector<V> args,
+        std::vector<double> arg_prices);
+  
+  long long to_raw(long double x, double price) const;
+  long long rescale(long long raw, double from, double to) const;
+  long long div_round(__int128 num, __int128 den) const;
+  double eprice(const ir::Expr *e) const;
+  void check_word(long long raw, int bits);
+  int key_for(const ir::Var *root, int64_t cell);
+  int64_t alloc(const ir::Var *v);
+  int64_t alloc_type(const ir::Type *t, const std::string &root_name, const ir::Var *as);
+
+  const ir::Module &m_;
+  const range::Result &keys_;
+  Mode mode_;
+  const range::Pricing *pricing_;
+  int word_bits_;
+  std::vector<V> mem_;
+  std::vector<int> cell_key_;
+  std::vector<double> cell_price_; // fixed mode: the key's price (1 for integers)
+  std::vector<ir::Scalar> cell_scalar_;
+  struct Obj {
+    const ir::StructType *st;
+    int64_t base;
+    std::map<std::string, int64_t> cells; // path -> cell
+  };
+  std::vector<Obj> objects_;
+  std::map<int, int64_t> global_base_;
+  std::vector<Observed> obs_;
+  std::vector<std::unique_ptr<ir::Var>> object_vars_;
+  long long assume_viol_ = 0, overflows_ = 0;
+  std::map<int, long long> assume_by_expr_;
+  unsigned long long ops_ = 0;
+  int depth_ = 0;
+  double last_ret_price_ = 1.0; // price of the last returned value (fixed mode)
+};
+
+} // namespace fx::exec
+
+#endif // FX_EXEC_EXEC_H

@@ -1,0 +1,114 @@
+// roundoff_test.cpp: the static error bound of every kernel's result is sound: never below
+// the error the fixed-point execution shows against the exact (long double) result on
+// random inputs inside the annotated ranges, under both roundings. Inputs are quantised
+// to their prices, as a device would deliver them.
+#include "exec/Exec.h"
+#include "support.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+namespace {
+
+struct Case {
+  const char *name;
+  const char *code;
+  int nargs;
+};
+
+const Case kCases[] = {
+    {"horner", R"(FX_KERNEL double k(double x FX_RANGE(-1.0, 1.0)) {
+        return ((0.3 * x - 0.7) * x + 1.1) * x - 0.2; })", 1},
+    {"bilinear", R"(FX_KERNEL double k(double x FX_RANGE(-2.0, 2.0), double y FX_RANGE(0.0, 3.0)) {
+        return x * y + 0.5 * x - 0.25 * y + 1.0; })", 2},
+    {"dot", R"(FX_KERNEL double k(double x FX_RANGE(-1.0, 1.0), double y FX_RANGE(-1.0, 1.0)) {
+        double acc = 0.0;
+        for (int i = 0; i < 8; ++i)
+          acc += (x - 0.1 * i) * (y + 0.05 * i);
+        return acc; })", 2},
+    {"quotient", R"(FX_KERNEL double k(double x FX_RANGE(-1.0, 1.0), double r FX_RANGE(0.5, 2.0)) {
+        return x / r + sqrt(r); })", 2},
+    {"trig", R"(FX_KERNEL double k(double a FX_RANGE(-0.5, 0.5), double b FX_RANGE(-0.5, 0.5)) {
+        return cos(a) * sin(b) - sin(a) * cos(b); })", 2},
+};
+
+void check_sound(const Case &c, fx::range::Rounding rounding) {
+  auto a = fxtest::analyse(c.code, rounding);
+  ASSERT_TRUE(a->ok) << c.name;
+  const int ret = a->key("k::return");
+  ASSERT_GE(ret, 0);
+  const double bound = a->r.values[ret].err;
+  ASSERT_TRUE(std::isfinite(bound)) << c.name;
+  fx::exec::Machine exact(*a->m, a->r, fx::exec::Mode::Exact);
+  fx::exec::Machine fixed(*a->m, a->r, fx::exec::Mode::Fixed, &a->pricing);
+  const fx::ir::Function *k = nullptr;
+  for (auto &f : a->m->functions)
+    if (f->name == "k") k = f.get();
+  ASSERT_NE(k, nullptr);
+  std::mt19937_64 g(11);
+  double worst = 0;
+  for (int t = 0; t < 10000; ++t) {
+    std::vector<double> args;
+    for (const fx::ir::Var *p : k->params) {
+      std::uniform_real_distribution<double> u(p->annot.lo, p->annot.hi);
+      args.push_back(t == 0 ? p->annot.lo : t == 1 ? p->annot.hi : u(g));
+    }
+    const double e = exact.call("k", {}, args), q = fixed.call("k", {}, args);
+    worst = std::max(worst, std::fabs(q - e));
+  }
+  EXPECT_LE(worst, bound) << c.name << (rounding == fx::range::Rounding::Nearest ? " nearest" : " truncate");
+  EXPECT_GT(worst, 0.0) << c.name; // the fixed execution really rounds
+  EXPECT_EQ(fixed.overflows(), 0) << c.name;
+}
+
+TEST(Roundoff, BoundIsSoundUnderRoundToNearest) {
+  for (const Case &c : kCases)
+    check_sound(c, fx::range::Rounding::Nearest);
+}
+
+TEST(Roundoff, BoundIsSoundUnderTruncation) {
+  for (const Case &c : kCases)
+    check_sound(c, fx::range::Rounding::Truncate);
+}
+
+TEST(Exec, FloatModeMatchesCompiledDouble) {
+  auto a = fxtest::analyse(R"(FX_KERNEL double k(double x FX_RANGE(-1.0, 1.0), double y FX_RANGE(0.5, 2.0)) {
+      double acc = 0.0;
+      for (int i = 0; i < 5; ++i)
+        acc += sin(x * i) / y - sqrt(y) * 0.1;
+      return acc; })");
+  ASSERT_TRUE(a->ok);
+  fx::exec::Machine fl(*a->m, a->r, fx::exec::Mode::Float);
+  for (double x = -1; x <= 1; x += 0.125)
+    for (double y = 0.5; y <= 2; y += 0.25) {
+      double acc = 0.0;
+      for (int i = 0; i < 5; ++i)
+        acc += std::sin(x * i) / y - std::sqrt(y) * 0.1;
+      EXPECT_NEAR(fl.call("k", {}, {x, y}), acc, 1e-15);
+    }
+}
+
+TEST(Exec, ObservedValuesStayInsideProvenRanges) {
+  auto a = fxtest::analyse(R"(struct S { double v[3] FX_RANGE(-4.0, 4.0); };
+    FX_KERNEL void k(S &s, double x FX_RANGE(-1.0, 1.0)) {
+      for (int i = 0; i < 3; ++i)
+        s.v[i] = fmin(fmax(s.v[i] * 0.5 + x * (i + 1), -4.0), 4.0);
+    })");
+  ASSERT_TRUE(a->ok);
+  fx::exec::Machine fl(*a->m, a->r, fx::exec::Mode::Float);
+  const int s = fl.object("S");
+  std::mt19937_64 g(5);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (int t = 0; t < 1000; ++t)
+    fl.call("k", {s}, {u(g)});
+  for (size_t key = 0; key < a->r.values.size(); ++key) {
+    const auto &o = fl.observed()[key];
+    if (!o.seen) continue;
+    EXPECT_LE(a->r.values[key].range.lo, o.lo) << a->r.values[key].name;
+    EXPECT_GE(a->r.values[key].range.hi, o.hi) << a->r.values[key].name;
+  }
+}
+
+} // namespace

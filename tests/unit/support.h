@@ -1,0 +1,38 @@
+// support.h: helpers for the analyzer's unit tests: lower a C++ snippet through the real
+// frontend (Clang parses it in memory), then analyse and price it.
+#ifndef FX_TESTS_UNIT_SUPPORT_H
+#define FX_TESTS_UNIT_SUPPORT_H
+
+#include "check/Check.h"
+#include "frontend/Frontend.h"
+#include "ir/IR.h"
+#include "range/Analysis.h"
+#include "scale/Scale.h"
+
+#include <memory>
+#include <string>
+
+namespace fxtest {
+
+struct Analysed {
+  std::unique_ptr<fx::ir::Module> m = std::make_unique<fx::ir::Module>();
+  fx::DiagList diags;
+  fx::range::Result r;
+  fx::scale::Plan plan;
+  fx::range::Pricing pricing;
+  bool ok = false;
+  // the analysis key of a value by name (-1 if absent)
+  int key(const std::string &name) const {
+    auto it = r.key_of.find(name);
+    return it == r.key_of.end() ? -1 : it->second;
+  }
+};
+
+// Parse `code` (annotate.h is included first), lower, analyse, price, check, roundoff.
+std::unique_ptr<Analysed> analyse(const std::string &code,
+                                  fx::range::Rounding rounding = fx::range::Rounding::Nearest,
+                                  bool use_z3 = true);
+
+} // namespace fxtest
+
+#endif
