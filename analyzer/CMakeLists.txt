@@ -29,8 +29,11 @@ add_library(fx_report STATIC report/Text.cpp report/Json.cpp)
 target_include_directories(fx_report SYSTEM PUBLIC ${LLVM_INCLUDE_DIRS} ${CLANG_INCLUDE_DIRS})
 target_link_libraries(fx_report PUBLIC fx_scale clang-cpp LLVM)
 
-add_executable(fxscale driver/main.cpp)
-target_compile_definitions(fxscale PRIVATE
+add_library(fx_pipeline STATIC driver/Pipeline.cpp)
+target_compile_definitions(fx_pipeline PRIVATE
   FX_CLANG_RESOURCE_DIR="${FX_CLANG_RESOURCE_DIR}"
   FX_ANNOTATIONS_DIR="${PROJECT_SOURCE_DIR}/annotations")
-target_link_libraries(fxscale PRIVATE fx_frontend fx_check fx_report fx_exec)
+target_link_libraries(fx_pipeline PUBLIC fx_frontend fx_check)
+
+add_executable(fxscale driver/main.cpp)
+target_link_libraries(fxscale PRIVATE fx_pipeline fx_report)

@@ -12,6 +12,8 @@
 #include "vs.h"
 
 #include <cstdint>
+#include <functional>
+#include <memory>
 #include <random>
 #include <string>
 #include <vector>
@@ -63,6 +65,22 @@ Eigen::Matrix3d actual_matrix(int k, double alpha, double beta);
 // The distortion, inverse of eq. 2: what gyro k outputs for a true axis increment.
 double distort(double true_increment, double delta, double eps, double dt);
 
+// An implementation of the VS algorithm the simulation drives, as the on-board dispatcher
+// sees it: the compiled float code (make_compiled), or another execution of the same
+// source (fxscale's interpreter of its IR, in float or fixed point; bench/).
+class Impl {
+public:
+  virtual ~Impl() = default;
+  virtual void start(const vs::VsConfig &cfg) = 0;
+  virtual void step(const vs::VsInput &in) = 0;
+  virtual vs::VsParams estimate() const = 0;
+  virtual double sigma_ratio(int i) const = 0; // final sigma / prior sigma, paper order
+  virtual int cycles() const = 0;
+};
+std::unique_ptr<Impl> make_compiled(Estimator e);
+// Makes one Impl per run (called from the Monte Carlo's worker threads).
+using ImplFactory = std::function<std::unique_ptr<Impl>(const SimOptions &)>;
+
 struct RunResult {
   vs::VsParams truth;
   vs::VsParams estimate;
@@ -70,6 +88,7 @@ struct RunResult {
   int cycles = 0;
 };
 RunResult run_one(const Truth &truth, const SimOptions &opt, int run_index);
+RunResult run_one(const Truth &truth, const SimOptions &opt, int run_index, Impl &impl);
 
 // The paper's statistic per group: max_k 3 sqrt(m^2 + s^2) of (x_k - x̂_k) over the runs,
 // in report units (arcsec, arcsec, percent, arcsec/s).
@@ -82,7 +101,8 @@ struct MonteCarloResult {
   double sigma_ratio_mean[vs::kParams];
   double wall_s = 0.0;
 };
-MonteCarloResult monte_carlo(const Truth &truth, const SimOptions &opt);
+MonteCarloResult monte_carlo(const Truth &truth, const SimOptions &opt,
+                             const ImplFactory &factory = ImplFactory());
 GroupStat group_stat(const std::vector<RunResult> &runs);
 
 std::string to_json(const SimOptions &opt, const MonteCarloResult &r);

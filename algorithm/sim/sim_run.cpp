@@ -12,32 +12,46 @@
 namespace vssim {
 namespace {
 
-// The estimator behind one interface, as the on-board dispatcher sees it.
-struct Filter {
-  Estimator kind;
-  vs::VsDense dense;
-  vs::VsSplit split;
-  void start(vs::VsState &s, const vs::VsConfig &cfg) {
-    if (kind == Estimator::Dense)
-      vs::vs_start_dense(s, dense, cfg);
+// The compiled float code, either estimator.
+class Compiled : public Impl {
+public:
+  explicit Compiled(Estimator kind) : kind_(kind) {}
+  void start(const vs::VsConfig &cfg) override {
+    if (kind_ == Estimator::Dense)
+      vs::vs_start_dense(s_, dense_, cfg);
     else
-      vs::vs_start_split(s, split, cfg);
+      vs::vs_start_split(s_, split_, cfg);
   }
-  int step(vs::VsState &s, const vs::VsInput &in) {
-    return kind == Estimator::Dense ? vs::vs_step_dense(s, dense, in)
-                                    : vs::vs_step_split(s, split, in);
+  void step(const vs::VsInput &in) override {
+    if (kind_ == Estimator::Dense)
+      vs::vs_step_dense(s_, dense_, in);
+    else
+      vs::vs_step_split(s_, split_, in);
   }
-  // Final sigma of parameter i (paper order) over its prior sigma.
-  double sigma_ratio(const vs::VsState &s, int i) const {
+  vs::VsParams estimate() const override { return s_.xhat; }
+  int cycles() const override { return s_.n_cycles; }
+  double sigma_ratio(int i) const override {
     const int group = i / vs::kGyros, k = i % vs::kGyros;
-    if (kind == Estimator::Dense)
-      return std::sqrt(dense.P[i][i]) / s.sig0[group];
+    if (kind_ == Estimator::Dense)
+      return std::sqrt(dense_.P[i][i]) / s_.sig0[group];
     double r2 = 0.0;
     for (int j = 0; j < 4; ++j)
-      r2 += split.S[k][group][j] * split.S[k][group][j];
+      r2 += split_.S[k][group][j] * split_.S[k][group][j];
     return std::sqrt(r2);
   }
+
+private:
+  Estimator kind_;
+  vs::VsState s_{};
+  vs::VsDense dense_{};
+  vs::VsSplit split_{};
 };
+
+} // namespace
+
+std::unique_ptr<Impl> make_compiled(Estimator e) { return std::make_unique<Compiled>(e); }
+
+namespace {
 
 std::uint64_t run_seed(std::uint64_t seed, int run) {
   // splitmix64 of (seed, run): independent streams, same for any thread count.
@@ -52,6 +66,11 @@ double quantise(double v, double lsb) { return std::nearbyint(v / lsb) * lsb; }
 } // namespace
 
 RunResult run_one(const Truth &truth, const SimOptions &opt, int run_index) {
+  Compiled impl(opt.estimator);
+  return run_one(truth, opt, run_index, impl);
+}
+
+RunResult run_one(const Truth &truth, const SimOptions &opt, int run_index, Impl &f) {
   std::mt19937_64 rng(run_seed(opt.seed, run_index));
   RunResult res;
   res.truth = draw_errors(opt.error_case, rng);
@@ -65,9 +84,7 @@ RunResult run_one(const Truth &truth, const SimOptions &opt, int run_index) {
   vs::VsConfig cfg = config_for(opt.error_case, opt.noise);
   if (opt.meas_sigma > 0.0)
     cfg.meas_sigma = opt.meas_sigma;
-  vs::VsState s;
-  Filter f{opt.estimator, {}, {}};
-  f.start(s, cfg);
+  f.start(cfg);
 
   // Gyro output with the residual carried: the cumulative output angle is quantised, the
   // increment is the difference of successive quantised values.
@@ -99,12 +116,12 @@ RunResult run_one(const Truth &truth, const SimOptions &opt, int run_index) {
     in.psi = quantise_gsp ? quantise(q[0], vs::kGspLsb) : q[0];
     in.theta = quantise_gsp ? quantise(q[1], vs::kGspLsb) : q[1];
     in.gamma = quantise_gsp ? quantise(q[2], vs::kGspLsb) : q[2];
-    f.step(s, in);
+    f.step(in);
   }
-  res.estimate = s.xhat;
-  res.cycles = s.n_cycles;
+  res.estimate = f.estimate();
+  res.cycles = f.cycles();
   for (int i = 0; i < vs::kParams; ++i)
-    res.sigma_ratio[i] = f.sigma_ratio(s, i);
+    res.sigma_ratio[i] = f.sigma_ratio(i);
   return res;
 }
 
@@ -133,7 +150,7 @@ GroupStat group_stat(const std::vector<RunResult> &runs) {
   return g;
 }
 
-MonteCarloResult monte_carlo(const Truth &truth, const SimOptions &opt) {
+MonteCarloResult monte_carlo(const Truth &truth, const SimOptions &opt, const ImplFactory &factory) {
   MonteCarloResult out;
   out.runs.resize(opt.runs);
   const auto t0 = std::chrono::steady_clock::now();
@@ -144,7 +161,12 @@ MonteCarloResult monte_carlo(const Truth &truth, const SimOptions &opt) {
   std::atomic<int> next{0}, done{0};
   auto worker = [&] {
     for (int i; (i = next.fetch_add(1)) < opt.runs;) {
-      out.runs[i] = run_one(truth, opt, i);
+      if (factory) {
+        std::unique_ptr<Impl> impl = factory(opt);
+        out.runs[i] = run_one(truth, opt, i, *impl);
+      } else {
+        out.runs[i] = run_one(truth, opt, i);
+      }
       const int d = done.fetch_add(1) + 1;
       if (opt.progress && (d % 10 == 0 || d == opt.runs))
         std::fprintf(stderr, "\r  %s %s %s: run %d/%d", case_name(opt.error_case),

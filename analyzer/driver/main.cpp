@@ -9,11 +9,8 @@
 // any finding with --werror), 2 usage or input error (syntax errors, unsupported constructs,
 // malformed annotations, no kernel found). On exit 2 no output file is written; -o writes
 // through a temporary file renamed into place, so OUT is never left half-written.
-#include "check/Check.h"
-#include "frontend/Frontend.h"
-#include "range/Analysis.h"
+#include "driver/Pipeline.h"
 #include "report/Report.h"
-#include "scale/Scale.h"
 
 #include <clang/Frontend/ASTUnit.h>
 #include <clang/Tooling/ArgumentsAdjusters.h>
@@ -131,85 +128,35 @@ int main(int argc, const char **argv) {
     return usage("--word-bits must be in 8..32");
   const range::Rounding rounding = RoundingOpt == "nearest" ? range::Rounding::Nearest : range::Rounding::Truncate;
 
-  ct::ClangTool tool(parsed->getCompilations(), parsed->getSourcePathList());
-  tool.appendArgumentsAdjuster(ct::getInsertArgumentAdjuster(
-      {"-resource-dir", FX_CLANG_RESOURCE_DIR}, ct::ArgumentInsertPosition::BEGIN));
-  tool.appendArgumentsAdjuster(ct::getInsertArgumentAdjuster(
-      {"-idirafter", FX_ANNOTATIONS_DIR, "-Wno-unknown-warning-option"}, ct::ArgumentInsertPosition::END));
-  std::vector<std::unique_ptr<clang::ASTUnit>> asts;
-  const int built = tool.buildASTs(asts);
-  bool parse_errors = built != 0;
-  for (auto &ast : asts)
-    parse_errors = parse_errors || ast->getDiagnostics().hasErrorOccurred();
-  if (parse_errors || asts.size() != parsed->getSourcePathList().size()) {
-    errs() << "fxscale: the input does not parse; nothing was analysed\n";
+  driver::Config cfg;
+  cfg.rounding = rounding;
+  cfg.word_bits = static_cast<int>(WordBits);
+  cfg.kernels = Kernels;
+  cfg.range.use_z3 = !NoZ3;
+  cfg.range.z3_timeout_ms = Z3Timeout;
+  cfg.range.refine_state = !NoRefine;
+  cfg.check.min_lost_bits = MinLostBits;
+  cfg.check.min_significant_bits = MinSigBits;
+  cfg.check.rounding = rounding;
+  auto a = driver::analyse(parsed->getCompilations(), parsed->getSourcePathList(), cfg, DumpIR);
+  switch (a->status) {
+  case driver::Status::ParseError:
+  case driver::Status::NoKernel:
+    errs() << "fxscale: " << a->error << "\n";
+    return 2;
+  case driver::Status::InputError: {
+    report::Input in{*a->m, a->r, a->plan, a->diags, rounding, parsed->getSourcePathList()};
+    report::text(in, errs(), sys::Process::StandardErrHasColors());
     return 2;
   }
-
-  ir::Module m;
-  fx::DiagList diags;
-  fx::frontend::Frontend fe(m, diags);
-  int kernels = 0;
-  for (auto &ast : asts)
-    kernels += fe.lower(ast->getASTContext());
-  fe.finish();
-  if (diags.has_errors() || kernels == 0) {
-    diags.sort();
-    range::Result empty;
-    scale::Plan plan;
-    report::Input in{m, empty, plan, diags, rounding, parsed->getSourcePathList()};
-    report::text(in, errs(), sys::Process::StandardErrHasColors());
-    if (kernels == 0)
-      errs() << "fxscale: no FX_KERNEL function in the input; nothing to analyse\n";
-    return 2;
+  case driver::Status::Ok: break;
   }
   if (DumpIR) {
-    outs() << ir::print(m);
+    outs() << ir::print(*a->m);
     return 0;
   }
-
-  if (!Kernels.empty()) {
-    llvm::Regex re(Kernels);
-    std::string why;
-    if (!re.isValid(why))
-      return usage(("--kernels: " + why).c_str());
-    int kept = 0;
-    for (auto &f : m.functions)
-      if (f->is_kernel) {
-        f->is_kernel = re.match(f->name);
-        kept += f->is_kernel;
-      }
-    if (kept == 0)
-      return usage("--kernels matches no FX_KERNEL function");
-  }
-  range::Options ropt;
-  ropt.use_z3 = !NoZ3;
-  ropt.z3_timeout_ms = Z3Timeout;
-  ropt.refine_state = !NoRefine;
-  range::Result res = range::analyze(m, ropt, diags);
-  for (const fx::Diag &d : diags.items)
-    if (d.id == fx::FindingId::Annotation || d.id == fx::FindingId::Unsupported) {
-      // The input is outside what fxscale accepts: report why, and nothing else.
-      fx::DiagList input;
-      for (const fx::Diag &e : diags.items)
-        if (e.id == fx::FindingId::Annotation || e.id == fx::FindingId::Unsupported)
-          input.items.push_back(e);
-      input.sort();
-      scale::Plan none;
-      report::Input in{m, res, none, input, rounding, parsed->getSourcePathList()};
-      report::text(in, errs(), sys::Process::StandardErrHasColors());
-      return 2;
-    }
-  scale::Plan plan = scale::choose(m, res, diags, static_cast<int>(WordBits));
-  check::Options copt;
-  copt.min_lost_bits = MinLostBits;
-  copt.min_significant_bits = MinSigBits;
-  copt.rounding = rounding;
-  check::run(m, res, plan, copt, diags);
-  range::roundoff(m, ropt, scale::to_pricing(plan, rounding), res);
-  diags.sort();
-
-  report::Input in{m, res, plan, diags, rounding, parsed->getSourcePathList()};
+  const fx::DiagList &diags = a->diags;
+  report::Input in{*a->m, a->r, a->plan, diags, rounding, parsed->getSourcePathList()};
   std::string body;
   if (Format == "json")
     body = report::json(in);
@@ -233,13 +180,10 @@ int main(int argc, const char **argv) {
   } else if (!write_atomically(Out, body)) {
     return 2;
   }
-  int errors = 0, findings = 0, input_errors = 0;
+  int errors = 0, findings = 0;
   for (const fx::Diag &d : diags.items) {
-    input_errors += d.id == fx::FindingId::Annotation || d.id == fx::FindingId::Unsupported;
     errors += d.severity == fx::Severity::Error;
     findings += d.severity != fx::Severity::Note;
   }
-  if (input_errors > 0)
-    return 2; // the input is outside what fxscale accepts: its report is incomplete
   return errors > 0 || (Werror && findings > 0) ? 1 : 0;
 }

@@ -1,0 +1,108 @@
+// Pipeline.cpp: see Pipeline.h.
+#include "driver/Pipeline.h"
+
+#include "frontend/Frontend.h"
+
+#include <clang/Frontend/ASTUnit.h>
+#include <clang/Tooling/ArgumentsAdjusters.h>
+#include <clang/Tooling/CompilationDatabase.h>
+#include <clang/Tooling/Tooling.h>
+#include <llvm/Support/Regex.h>
+
+namespace fx::driver {
+namespace ct = clang::tooling;
+
+namespace {
+bool input_error(const DiagList &d) {
+  for (const Diag &x : d.items)
+    if (x.id == FindingId::Annotation || x.id == FindingId::Unsupported)
+      return true;
+  return false;
+}
+// Keep only the input errors: when the input is outside what fxscale accepts, its report
+// says why and nothing else.
+void keep_input_errors(DiagList &d) {
+  DiagList only;
+  for (const Diag &x : d.items)
+    if (x.id == FindingId::Annotation || x.id == FindingId::Unsupported)
+      only.items.push_back(x);
+  d = std::move(only);
+  d.sort();
+}
+} // namespace
+
+std::unique_ptr<Analysis> analyse(const ct::CompilationDatabase &db, const std::vector<std::string> &files,
+                                  const Config &cfg, bool stop_after_frontend) {
+  auto a = std::make_unique<Analysis>();
+  ct::ClangTool tool(db, files);
+  tool.appendArgumentsAdjuster(ct::getInsertArgumentAdjuster({"-resource-dir", FX_CLANG_RESOURCE_DIR},
+                                                             ct::ArgumentInsertPosition::BEGIN));
+  tool.appendArgumentsAdjuster(ct::getInsertArgumentAdjuster(
+      {"-idirafter", FX_ANNOTATIONS_DIR, "-Wno-unknown-warning-option"}, ct::ArgumentInsertPosition::END));
+  std::vector<std::unique_ptr<clang::ASTUnit>> asts;
+  bool bad = tool.buildASTs(asts) != 0 || asts.size() != files.size();
+  for (auto &ast : asts)
+    bad = bad || ast->getDiagnostics().hasErrorOccurred();
+  if (bad) {
+    a->status = Status::ParseError;
+    a->error = "the input does not parse; nothing was analysed";
+    return a;
+  }
+  frontend::Frontend fe(*a->m, a->diags);
+  int kernels = 0;
+  for (auto &ast : asts)
+    kernels += fe.lower(ast->getASTContext());
+  fe.finish();
+  if (input_error(a->diags)) {
+    keep_input_errors(a->diags);
+    a->status = Status::InputError;
+    return a;
+  }
+  if (kernels == 0) {
+    a->status = Status::NoKernel;
+    a->error = "no FX_KERNEL function in the input; nothing to analyse";
+    return a;
+  }
+  if (!cfg.kernels.empty()) {
+    llvm::Regex re(cfg.kernels);
+    std::string why;
+    if (!re.isValid(why)) {
+      a->status = Status::NoKernel;
+      a->error = "--kernels: " + why;
+      return a;
+    }
+    int kept = 0;
+    for (auto &f : a->m->functions)
+      if (f->is_kernel) {
+        f->is_kernel = re.match(f->name);
+        kept += f->is_kernel;
+      }
+    if (kept == 0) {
+      a->status = Status::NoKernel;
+      a->error = "--kernels matches no FX_KERNEL function";
+      return a;
+    }
+  }
+  if (stop_after_frontend)
+    return a;
+  a->r = range::analyze(*a->m, cfg.range, a->diags);
+  if (input_error(a->diags)) {
+    keep_input_errors(a->diags);
+    a->status = Status::InputError;
+    return a;
+  }
+  a->plan = scale::choose(*a->m, a->r, a->diags, cfg.word_bits);
+  check::run(*a->m, a->r, a->plan, cfg.check, a->diags);
+  a->pricing = scale::to_pricing(a->plan, cfg.rounding);
+  range::roundoff(*a->m, cfg.range, a->pricing, a->r);
+  a->diags.sort();
+  return a;
+}
+
+std::unique_ptr<Analysis> analyse(const std::vector<std::string> &files, const std::vector<std::string> &flags,
+                                  const Config &cfg) {
+  ct::FixedCompilationDatabase db(".", flags);
+  return analyse(db, files, cfg);
+}
+
+} // namespace fx::driver

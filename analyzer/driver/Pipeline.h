@@ -1,0 +1,57 @@
+// Pipeline.h: the whole analysis as one call, for the driver and for programs that build
+// on its results (the VS benchmarks, the verification harness).
+//
+// parse (Clang, through a compilation database) -> frontend -> range -> scale -> check
+// -> roundoff. Status: Ok; InputError (the input does not parse, uses constructs outside the
+// subset, has malformed annotations, or no kernel): diags say why and later stages did not
+// run.
+#ifndef FX_DRIVER_PIPELINE_H
+#define FX_DRIVER_PIPELINE_H
+
+#include "check/Check.h"
+#include "ir/Diag.h"
+#include "ir/IR.h"
+#include "range/Analysis.h"
+#include "scale/Scale.h"
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace clang::tooling {
+class CompilationDatabase;
+}
+
+namespace fx::driver {
+
+struct Config {
+  range::Options range;
+  check::Options check;
+  range::Rounding rounding = range::Rounding::Nearest;
+  int word_bits = 32;
+  std::string kernels; // regex of entry points ("" = all)
+};
+
+enum class Status { Ok, ParseError, InputError, NoKernel };
+
+struct Analysis {
+  std::unique_ptr<ir::Module> m = std::make_unique<ir::Module>();
+  DiagList diags;
+  range::Result r;
+  scale::Plan plan;
+  range::Pricing pricing;
+  Status status = Status::Ok;
+  std::string error; // for ParseError / NoKernel / a bad --kernels
+};
+
+// Analyse `files`. Clang's own diagnostics (parse errors) go to stderr.
+std::unique_ptr<Analysis> analyse(const clang::tooling::CompilationDatabase &db,
+                                  const std::vector<std::string> &files, const Config &cfg,
+                                  bool stop_after_frontend = false);
+// Convenience: the same with fixed compile flags (e.g. {"-std=c++17", "-Ialgorithm/vs"}).
+std::unique_ptr<Analysis> analyse(const std::vector<std::string> &files,
+                                  const std::vector<std::string> &flags, const Config &cfg);
+
+} // namespace fx::driver
+
+#endif
