@@ -22,6 +22,7 @@ target_include_directories(fx_annotations INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/
 
 add_subdirectory(analyzer)
 add_subdirectory(algorithm)
+add_subdirectory(bench)
 
 enable_testing()
 add_subdirectory(tests)

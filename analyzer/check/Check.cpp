@@ -25,7 +25,7 @@ std::string describe(const ir::Expr *e) {
   }
 }
 
-void additions(const ir::Module &m, const range::Result &r, const scale::Plan &plan,
+void additions(const ir::Module &m, const ranges::Result &r, const scale::Plan &plan,
                const Options &opt, DiagList &diags) {
   for (int i = 0; i < m.expr_count(); ++i) {
     const ir::Expr *e = m.expr(i);
@@ -37,7 +37,7 @@ void additions(const ir::Module &m, const range::Result &r, const scale::Plan &p
       continue;
     for (int side = 0; side < 2; ++side) {
       const ir::Expr *x = e->args[side];
-      const range::ExprRange &xr = r.exprs[x->id];
+      const ranges::ExprRange &xr = r.exprs[x->id];
       const scale::Price &px = plan.exprs[x->id];
       if (!xr.seen || px.unbounded || px.price <= 0 || px.price >= pr.price)
         continue;
@@ -47,7 +47,7 @@ void additions(const ir::Module &m, const range::Result &r, const scale::Plan &p
       if (x->op == ir::Op::Const && std::fmod(x->value, pr.price) == 0)
         continue; // a constant the result's price holds exactly loses nothing
       const double lost = std::log2(pr.price / px.price);
-      const double err = opt.rounding == range::Rounding::Nearest ? 0.5 * pr.price : pr.price;
+      const double err = opt.rounding == ranges::Rounding::Nearest ? 0.5 * pr.price : pr.price;
       const std::string side_s = side == 0 ? "left" : "right";
       if (mag < pr.price) {
         Diag &d = diags.add(FindingId::OperandLost, x->loc,
@@ -80,11 +80,11 @@ int significant_bits(double mig, double price) {
   return mig < price ? 0 : static_cast<int>(std::floor(std::log2(mig / price))) + 1;
 }
 
-void dynamic_range(const ir::Module &m, const range::Result &r, const scale::Plan &plan,
+void dynamic_range(const ir::Module &m, const ranges::Result &r, const scale::Plan &plan,
                    const Options &opt, DiagList &diags) {
   (void)m;
   for (size_t k = 0; k < r.values.size(); ++k) {
-    const range::ValueRange &v = r.values[k];
+    const ranges::ValueRange &v = r.values[k];
     const scale::Price &p = plan.keys[k];
     if (!v.seen || v.scalar != ir::Scalar::Real || v.range.contains_zero() || p.price <= 0 ||
         p.unbounded || v.global)
@@ -101,12 +101,12 @@ void dynamic_range(const ir::Module &m, const range::Result &r, const scale::Pla
   struct Worst {
     int bits = 1 << 30;
     int key = -1;
-    range::Interval value;
+    ranges::Interval value;
     int cells = 0;
   };
   std::map<int, Worst> per_stmt;
   for (auto &[sk, hullv] : r.stores) {
-    const range::ValueRange &v = r.values[sk.second];
+    const ranges::ValueRange &v = r.values[sk.second];
     const scale::Price &p = plan.keys[sk.second];
     if (v.scalar != ir::Scalar::Real || hullv.contains_zero() || p.price <= 0 || p.unbounded)
       continue;
@@ -124,7 +124,7 @@ void dynamic_range(const ir::Module &m, const range::Result &r, const scale::Pla
   // Locations of statements: find them through the stores' keys (statement ids are dense
   // in the module, but the IR keeps no table of statements: use the first expr location).
   for (auto &[sid, w] : per_stmt) {
-    const range::ValueRange &v = r.values[w.key];
+    const ranges::ValueRange &v = r.values[w.key];
     const scale::Price &p = plan.keys[w.key];
     ir::SrcLoc loc = r.store_locs.count(sid) ? r.store_locs.at(sid) : v.decl_loc;
     Diag &d = diags.add(FindingId::DynamicRange, loc,
@@ -142,7 +142,7 @@ void dynamic_range(const ir::Module &m, const range::Result &r, const scale::Pla
 
 } // namespace
 
-void run(const ir::Module &m, const range::Result &r, const scale::Plan &plan, const Options &opt,
+void run(const ir::Module &m, const ranges::Result &r, const scale::Plan &plan, const Options &opt,
          DiagList &diags) {
   additions(m, r, plan, opt, diags);
   dynamic_range(m, r, plan, opt, diags);

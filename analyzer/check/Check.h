@@ -27,10 +27,10 @@ namespace fx::check {
 struct Options {
   int min_lost_bits = 4;
   int min_significant_bits = 8;
-  range::Rounding rounding = range::Rounding::Nearest;
+  ranges::Rounding rounding = ranges::Rounding::Nearest;
 };
 
-void run(const ir::Module &m, const range::Result &r, const scale::Plan &plan, const Options &opt,
+void run(const ir::Module &m, const ranges::Result &r, const scale::Plan &plan, const Options &opt,
          DiagList &diags);
 
 } // namespace fx::check

@@ -85,7 +85,7 @@ std::unique_ptr<Analysis> analyse(const ct::CompilationDatabase &db, const std::
   }
   if (stop_after_frontend)
     return a;
-  a->r = range::analyze(*a->m, cfg.range, a->diags);
+  a->r = ranges::analyze(*a->m, cfg.range, a->diags);
   if (input_error(a->diags)) {
     keep_input_errors(a->diags);
     a->status = Status::InputError;
@@ -94,7 +94,7 @@ std::unique_ptr<Analysis> analyse(const ct::CompilationDatabase &db, const std::
   a->plan = scale::choose(*a->m, a->r, a->diags, cfg.word_bits);
   check::run(*a->m, a->r, a->plan, cfg.check, a->diags);
   a->pricing = scale::to_pricing(a->plan, cfg.rounding);
-  range::roundoff(*a->m, cfg.range, a->pricing, a->r);
+  ranges::roundoff(*a->m, cfg.range, a->pricing, a->r);
   a->diags.sort();
   return a;
 }

@@ -25,9 +25,9 @@ class CompilationDatabase;
 namespace fx::driver {
 
 struct Config {
-  range::Options range;
+  ranges::Options range;
   check::Options check;
-  range::Rounding rounding = range::Rounding::Nearest;
+  ranges::Rounding rounding = ranges::Rounding::Nearest;
   int word_bits = 32;
   std::string kernels; // regex of entry points ("" = all)
 };
@@ -37,9 +37,9 @@ enum class Status { Ok, ParseError, InputError, NoKernel };
 struct Analysis {
   std::unique_ptr<ir::Module> m = std::make_unique<ir::Module>();
   DiagList diags;
-  range::Result r;
+  ranges::Result r;
   scale::Plan plan;
-  range::Pricing pricing;
+  ranges::Pricing pricing;
   Status status = Status::Ok;
   std::string error; // for ParseError / NoKernel / a bad --kernels
 };

@@ -44,8 +44,10 @@ static cl::opt<bool> Werror("werror", cl::desc("exit 1 on any finding (default: 
 static cl::opt<bool> DumpIR("dump-ir", cl::desc("print the IR and stop"), cl::cat(Cat));
 static cl::opt<bool> NoZ3("no-z3", cl::desc("do not ask Z3 (intervals and affine forms only)"),
                           cl::cat(Cat));
-static cl::opt<unsigned> Z3Timeout("z3-timeout", cl::desc("Z3 time limit per query, ms (default 2000)"),
-                                   cl::init(2000), cl::cat(Cat));
+static cl::opt<unsigned> Z3Timeout("z3-timeout", cl::desc("Z3 time limit per query, ms (default 300)"),
+                                   cl::init(300), cl::cat(Cat));
+static cl::opt<unsigned> Z3Budget("z3-budget", cl::desc("Z3 time limit for all queries, ms (default 3000)"),
+                                  cl::init(3000), cl::cat(Cat));
 static cl::opt<bool> NoRefine("no-refine-state",
                               cl::desc("analyse state from its annotations only (default: from the "
                                        "proven hull of its stores)"),
@@ -126,7 +128,7 @@ int main(int argc, const char **argv) {
     return usage(("unknown --rounding '" + RoundingOpt + "' (nearest, truncate)").c_str());
   if (WordBits < 8 || WordBits > 32)
     return usage("--word-bits must be in 8..32");
-  const range::Rounding rounding = RoundingOpt == "nearest" ? range::Rounding::Nearest : range::Rounding::Truncate;
+  const ranges::Rounding rounding = RoundingOpt == "nearest" ? ranges::Rounding::Nearest : ranges::Rounding::Truncate;
 
   driver::Config cfg;
   cfg.rounding = rounding;
@@ -134,6 +136,7 @@ int main(int argc, const char **argv) {
   cfg.kernels = Kernels;
   cfg.range.use_z3 = !NoZ3;
   cfg.range.z3_timeout_ms = Z3Timeout;
+  cfg.range.z3_budget_ms = Z3Budget;
   cfg.range.refine_state = !NoRefine;
   cfg.check.min_lost_bits = MinLostBits;
   cfg.check.min_significant_bits = MinSigBits;

@@ -42,12 +42,20 @@ std::string path_of(const ir::Type *t, int64_t cell) {
 }
 } // namespace
 
-Machine::Machine(const ir::Module &m, const range::Result &keys, Mode mode,
-                 const range::Pricing *pricing, int word_bits)
+Machine::Machine(const ir::Module &m, const ranges::Result &keys, Mode mode,
+                 const ranges::Pricing *pricing, int word_bits)
     : m_(m), keys_(keys), mode_(mode), pricing_(pricing), word_bits_(word_bits) {
   if (mode == Mode::Fixed && !pricing)
     throw std::invalid_argument("fixed mode needs prices");
   obs_.resize(keys.values.size());
+  // Constant tables first, below every frame (a call's return truncates the arena).
+  Frame none;
+  for (const ir::Var *g : m_.globals) {
+    ir::Place p;
+    p.root = g;
+    p.type = g->type;
+    cell_of(p, none);
+  }
 }
 
 int Machine::key_for(const ir::Var *root, int64_t cell) {
@@ -120,7 +128,7 @@ long long Machine::div_round(__int128 num, __int128 den) const {
   __int128 q = num / den, r = num % den; // C: q truncated toward zero
   if (r != 0 && num < 0)
     q -= 1, r += den; // floor
-  if (pricing_ && pricing_->rounding == range::Rounding::Nearest && 2 * r >= den)
+  if (pricing_ && pricing_->rounding == ranges::Rounding::Nearest && 2 * r >= den)
     q += 1;
   return static_cast<long long>(q);
 }
@@ -136,7 +144,7 @@ long long Machine::rescale(long long raw, double from, double to) const {
   }
   // A non-power-of-two ratio: multiply by the constant from / to, rounded once.
   const long double x = static_cast<long double>(raw) * from / to;
-  if (pricing_->rounding == range::Rounding::Nearest)
+  if (pricing_->rounding == ranges::Rounding::Nearest)
     return static_cast<long long>(std::llround(x));
   return static_cast<long long>(std::floor(x));
 }

@@ -42,8 +42,8 @@ class Machine {
 public:
   // keys: the analysis result whose key numbering prices and observations use (the names
   // are matched, so the same IR gives the same keys). pricing: required in Fixed mode.
-  Machine(const ir::Module &m, const range::Result &keys, Mode mode,
-          const range::Pricing *pricing = nullptr, int word_bits = 32);
+  Machine(const ir::Module &m, const ranges::Result &keys, Mode mode,
+          const ranges::Pricing *pricing = nullptr, int word_bits = 32);
 
   // An object of a struct type, to pass by reference; returns its handle.
   int object(const std::string &struct_name);
@@ -94,9 +94,9 @@ private:
   int64_t alloc_type(const ir::Type *t, const std::string &root_name, const ir::Var *as);
 
   const ir::Module &m_;
-  const range::Result &keys_;
+  const ranges::Result &keys_;
   Mode mode_;
-  const range::Pricing *pricing_;
+  const ranges::Pricing *pricing_;
   int word_bits_;
   std::vector<V> mem_;
   std::vector<int> cell_key_;

@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace fx::range {
+namespace fx::ranges {
 namespace {
 constexpr double kRel = 2.3e-16; // > 2^-52: bounds the rounding of one double operation
 }
@@ -150,4 +150,4 @@ Affine Affine::reciprocal(const Affine &b, const Interval &iv, int new_symbol) {
   return neg ? -r : r;
 }
 
-} // namespace fx::range
+} // namespace fx::ranges

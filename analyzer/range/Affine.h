@@ -15,7 +15,7 @@
 #include <utility>
 #include <vector>
 
-namespace fx::range {
+namespace fx::ranges {
 
 class Affine {
 public:
@@ -49,6 +49,6 @@ private:
   double e_ = 0;
 };
 
-} // namespace fx::range
+} // namespace fx::ranges
 
 #endif // FX_RANGE_AFFINE_H

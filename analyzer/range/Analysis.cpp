@@ -9,7 +9,7 @@
 
 #include <map>
 
-namespace fx::range {
+namespace fx::ranges {
 namespace {
 
 void run_pass(const ir::Module &m, const Options &opt, DiagList &diags, Result &res, Prover *prover,
@@ -64,30 +64,41 @@ void report_violations(const PassState &ps, const Result &res, DiagList &diags) 
 
 Result analyze(const ir::Module &m, const Options &opt, DiagList &diags) {
   Result res;
-  Prover prover(opt.z3_timeout_ms, opt.z3_max_nodes);
+  Prover prover(opt.z3_timeout_ms, opt.z3_max_nodes, opt.z3_budget_ms);
   DiagList scratch;
   PassState p1;
   unsigned long long ops = 0;
   run_pass(m, opt, scratch, res, &prover, p1, nullptr, ops);
 
+  // Pass 2: state from the proven hull of pass 1's stores; entry values of keys pass 1
+  // could not prove are assumed.
   PassState p2;
-  p2.emit = true;
-  p2.unproven = p1.unproven;
+  p2.entry_assumed = p1.unproven;
   if (opt.refine_state)
     for (auto &[key, hull] : p1.store_hull) {
       const ValueRange &vr = res.values[key];
       if (vr.annot && vr.annot->has_range && !p1.unproven.count(key) && !vr.global)
         p2.entry[key] = hull;
     }
-  run_pass(m, opt, diags, res, &prover, p2, nullptr, ops);
-  report_violations(p2, res, diags);
+  run_pass(m, opt, scratch, res, &prover, p2, nullptr, ops);
+  // Pass 3 (reported): the same entry; only keys pass 2 still could not prove are assumed
+  // (the others are kept inside their annotation from this entry: an inductive invariant).
+  PassState p3;
+  p3.emit = true;
+  p3.entry = p2.entry;
+  p3.entry_assumed = p2.unproven;
+  run_pass(m, opt, diags, res, &prover, p3, nullptr, ops);
+  report_violations(p3, res, diags);
+  PassState &p2ref = p3;
   res.stats.ops = ops;
   res.stats.z3_queries = prover.queries;
   res.stats.z3_proved = prover.proved;
   res.stats.z3_cached = prover.cached;
+  res.stats.z3_skipped = prover.skipped;
+  res.stats.z3_ms = prover.spent_ms;
   // Keep the pass-2 entry configuration for the roundoff pass.
-  res.refined_entry = p2.entry;
-  res.unproven_entry = p2.unproven;
+  res.refined_entry = p2ref.entry;
+  res.unproven_entry = p2ref.entry_assumed;
   return res;
 }
 
@@ -96,11 +107,11 @@ void roundoff(const ir::Module &m, const Options &opt, const Pricing &p, Result 
   DiagList scratch;
   PassState ps;
   ps.entry = r.refined_entry;
-  ps.unproven = r.unproven_entry;
+  ps.entry_assumed = r.unproven_entry;
   Options o = opt;
   o.use_z3 = false; // ranges are the same as pass 2; clamps reproduce them
   unsigned long long ops = 0;
-  Prover prover(opt.z3_timeout_ms, opt.z3_max_nodes);
+  Prover prover(opt.z3_timeout_ms, opt.z3_max_nodes, opt.z3_budget_ms);
   run_pass(m, o, scratch, res, &prover, ps, &p, ops);
   for (auto &[name, key] : r.key_of) {
     auto it = res.key_of.find(name);
@@ -111,4 +122,4 @@ void roundoff(const ir::Module &m, const Options &opt, const Pricing &p, Result 
     r.exprs[i].err = res.exprs[i].err;
 }
 
-} // namespace fx::range
+} // namespace fx::ranges

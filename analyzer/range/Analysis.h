@@ -30,7 +30,7 @@
 #include <string>
 #include <vector>
 
-namespace fx::range {
+namespace fx::ranges {
 
 enum class Rounding { Nearest, Truncate };
 
@@ -64,14 +64,16 @@ struct Pricing {
 };
 
 struct Options {
-  unsigned z3_timeout_ms = 2000;
+  unsigned z3_timeout_ms = 300;   // per query
+  unsigned z3_budget_ms = 3000;   // all queries of one run together
   unsigned z3_max_nodes = 400;
   bool use_z3 = true;
   bool refine_state = true;
 };
 
 struct Stats {
-  unsigned z3_queries = 0, z3_proved = 0, z3_cached = 0;
+  unsigned z3_queries = 0, z3_proved = 0, z3_cached = 0, z3_skipped = 0;
+  double z3_ms = 0;
   unsigned long long ops = 0; // abstract operations evaluated (last pass)
 };
 
@@ -91,6 +93,6 @@ Result analyze(const ir::Module &m, const Options &opt, DiagList &diags);
 // Error bounds under prices: re-runs the final pass with errors; fills err fields.
 void roundoff(const ir::Module &m, const Options &opt, const Pricing &p, Result &r);
 
-} // namespace fx::range
+} // namespace fx::ranges
 
 #endif // FX_RANGE_ANALYSIS_H

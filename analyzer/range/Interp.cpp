@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-namespace fx::range {
+namespace fx::ranges {
 
 Interp::Interp(const ir::Module &m, const Options &opt, DiagList &diags, Result &res,
                Prover *prover, PassState &ps, const Pricing *pricing)
@@ -50,7 +50,7 @@ int64_t Interp::alloc(const ir::Var *v) {
 AVal Interp::make(const Interval &iv, bool assumed) {
   AVal a;
   a.iv = iv;
-  a.assumed = assumed;
+  a.set_assumed(assumed);
   a.vid = next_vid_++;
   if (iv.bounded()) {
     a.af = Affine::fresh(iv, next_symbol_++);
@@ -75,7 +75,7 @@ void Interp::init_entry(const ir::Var *v, int64_t base, bool input) {
     auto e = ps_.entry.find(key);
     if (e != ps_.entry.end())
       iv = e->second;
-    AVal a = make(iv, ps_.unproven.count(key) > 0);
+    AVal a = make(iv, ps_.entry_assumed.count(key) > 0);
     if (pricing_)
       a.err = requant(0, pricing_->key_price[key]);
     mem_[base + i] = a;
@@ -158,7 +158,7 @@ AVal Interp::load(int64_t cell, const ir::Expr *at) {
   }
   vr.range = vr.seen ? hull(vr.range, v.range()) : v.range();
   vr.seen = true;
-  if (v.assumed && !vr.assumed) {
+  if (v.assumed() && !vr.assumed) {
     vr.assumed = true;
     vr.origin_reason = "its entry range is an annotation the kernels could not be shown to keep";
   }
@@ -177,7 +177,7 @@ void Interp::store(int64_t cell, AVal v, const ir::Stmt *at, bool weak) {
     if (!ann.contains(r)) {
       bool proven = false;
       if (prover_ && opt_.use_z3 && v.sym >= 0 && r.bounded())
-        proven = prover_->proves_within(syms_, v.sym, ann.lo, ann.hi);
+        proven = prover_->proves_within(syms_, v.sym, ann.lo, ann.hi, at ? at->id : -1);
       if (proven) {
         v.iv = meet(r, ann);
       } else {
@@ -205,7 +205,7 @@ void Interp::store(int64_t cell, AVal v, const ir::Stmt *at, bool weak) {
   vr.range = vr.seen ? hull(vr.range, r) : r;
   vr.seen = true;
   vr.written = true;
-  if (v.assumed && !vr.assumed) {
+  if (v.assumed() && !vr.assumed) {
     vr.assumed = true;
     vr.origin_reason = "computed from assumed ranges";
   }
@@ -234,7 +234,9 @@ AVal Interp::join(const AVal &a, const AVal &b) {
     AVal u = a.init ? b : a;
     return u;
   }
-  AVal j = make(hull(a.range(), b.range()), a.assumed || b.assumed);
+  AVal j = make(hull(a.range(), b.range()), false);
+  j.assumed_lo = a.assumed_lo || b.assumed_lo;
+  j.assumed_hi = a.assumed_hi || b.assumed_hi;
   j.err = std::max(a.err, b.err);
   return j;
 }
@@ -489,6 +491,14 @@ void Interp::run_kernel(const ir::Function *k) {
   abort_ = false;
   Frame f;
   f.fn = k;
+  // Constant tables first, below every frame, so that returning from a call (which
+  // truncates the arena to its entry size) never frees them.
+  for (const ir::Var *g : m_.globals) {
+    ir::Place p;
+    p.root = g;
+    p.type = g->type;
+    resolve(p, f, g->loc);
+  }
   for (const ir::Var *p : k->params) {
     const int64_t b = alloc(p);
     f.base[p->id] = b;
@@ -505,4 +515,4 @@ void Interp::run_kernel(const ir::Function *k) {
     returned(k, *f.ret);
 }
 
-} // namespace fx::range
+} // namespace fx::ranges

@@ -16,13 +16,17 @@
 #include <optional>
 #include <set>
 
-namespace fx::range {
+namespace fx::ranges {
 
 struct AVal {
   Interval iv;
   Affine af;
   bool has_af = false;
-  bool assumed = false;
+  // The range's bounds rest on an assumption (each bound separately, so that a saturation
+  // to proven constants makes its bound proven again).
+  bool assumed_lo = false, assumed_hi = false;
+  bool assumed() const { return assumed_lo || assumed_hi; }
+  void set_assumed(bool b) { assumed_lo = assumed_hi = b; }
   bool init = true;
   int sym = -1;          // node in the SymGraph (-1: none)
   long long vid = 0;     // identity: equal vids are the same abstract value
@@ -33,7 +37,8 @@ struct AVal {
 // Per-pass configuration and what survives between passes.
 struct PassState {
   std::map<int, Interval> entry;   // key -> refined entry range (pass 2)
-  std::set<int> unproven;          // keys whose annotation a store could not keep
+  std::set<int> entry_assumed;     // keys whose entry range is an assumption (input)
+  std::set<int> unproven;          // keys whose annotation a store could not keep (output)
   std::map<int, std::string> unproven_reason;
   std::map<int, Interval> store_hull; // key -> hull of all stores (for the next pass)
   struct Violation {
@@ -110,6 +115,6 @@ private:
   std::set<std::pair<int, int>> reported_; // (finding kind, node id) already reported
 };
 
-} // namespace fx::range
+} // namespace fx::ranges
 
 #endif // FX_RANGE_INTERP_H

@@ -16,7 +16,7 @@
 
 #include <cmath>
 
-namespace fx::range {
+namespace fx::ranges {
 
 double Interp::price_of(const ir::Expr *e) const {
   return pricing_ && e->id < static_cast<int>(pricing_->expr_price.size()) ? pricing_->expr_price[e->id] : 0.0;
@@ -39,7 +39,7 @@ void Interp::record(const ir::Expr *e, const AVal &v) {
   const Interval rg = v.range();
   r.range = r.seen ? hull(r.range, rg) : rg;
   r.seen = true;
-  r.assumed = r.assumed || v.assumed;
+  r.assumed = r.assumed || v.assumed();
   r.err = std::max(r.err, v.err);
 }
 
@@ -162,7 +162,8 @@ AVal Interp::eval_op(const ir::Expr *e, Frame &f) {
     const AVal a = eval(e->args[0], f);
     AVal r;
     r.iv = Interval(std::trunc(a.range().lo), std::trunc(a.range().hi));
-    r.assumed = a.assumed;
+    r.assumed_lo = a.assumed_lo;
+    r.assumed_hi = a.assumed_hi;
     r.vid = next_vid_++;
     return r;
   }
@@ -184,7 +185,7 @@ AVal Interp::eval_op(const ir::Expr *e, Frame &f) {
     const Interval ann(e->lo, e->hi), r = a.range();
     bool proven = ann.contains(r);
     if (!proven && prover_ && opt_.use_z3 && a.sym >= 0 && r.bounded())
-      proven = prover_->proves_within(syms_, a.sym, ann.lo, ann.hi);
+      proven = prover_->proves_within(syms_, a.sym, ann.lo, ann.hi, 1000000 + e->id);
     if (proven) {
       a.iv = meet(r, ann);
       return a;
@@ -205,7 +206,11 @@ AVal Interp::eval_op(const ir::Expr *e, Frame &f) {
 AVal Interp::arith(const ir::Expr *e, const AVal &a, const AVal *b) {
   AVal r;
   r.vid = next_vid_++;
-  r.assumed = a.assumed || (b && b->assumed);
+  r.set_assumed(a.assumed() || (b && b->assumed()));
+  if (e->op == ir::Op::Neg) { // -[lo, hi] = [-hi, -lo]
+    r.assumed_lo = a.assumed_hi;
+    r.assumed_hi = a.assumed_lo;
+  }
   const Interval ra = a.range(), rb = b ? b->range() : Interval();
   const bool af = e->type == ir::Scalar::Real && a.has_af && (!b || b->has_af);
   switch (e->op) {
@@ -276,7 +281,7 @@ AVal Interp::math(const ir::Expr *e, const AVal &a, const AVal *b) {
   const double p = price_of(e);
   const double rt = pricing_ ? pricing_->trig_err_lsb * p : 0;
   auto fresh = [&](const Interval &iv) {
-    AVal r = make(iv, a.assumed || (b && b->assumed));
+    AVal r = make(iv, a.assumed() || (b && b->assumed()));
     r.sym = syms_.op(e->op, a.sym, b ? b->sym : -1, iv);
     return r;
   };
@@ -320,11 +325,12 @@ AVal Interp::math(const ir::Expr *e, const AVal &a, const AVal *b) {
     // min's upper bound comes from the smaller hi, its lower from the smaller lo.
     const AVal &lo_src = (mn ? ra.lo <= rb.lo : ra.lo >= rb.lo) ? a : *b;
     const AVal &hi_src = (mn ? ra.hi <= rb.hi : ra.hi >= rb.hi) ? a : *b;
-    r.assumed = lo_src.assumed || hi_src.assumed;
+    r.assumed_lo = lo_src.assumed_lo;
+    r.assumed_hi = hi_src.assumed_hi;
     r.err = std::max(a.err, b->err);
     return r;
   }
   }
 }
 
-} // namespace fx::range
+} // namespace fx::ranges

@@ -3,7 +3,7 @@
 
 #include <cstdio>
 
-namespace fx::range {
+namespace fx::ranges {
 
 std::string Interval::str() const {
   char buf[80];
@@ -131,4 +131,4 @@ Interval fabs(const Interval &a) { return {a.mig(), a.mag()}; }
 Interval min(const Interval &a, const Interval &b) { return {std::min(a.lo, b.lo), std::min(a.hi, b.hi)}; }
 Interval max(const Interval &a, const Interval &b) { return {std::max(a.lo, b.lo), std::max(a.hi, b.hi)}; }
 
-} // namespace fx::range
+} // namespace fx::ranges

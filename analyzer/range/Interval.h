@@ -12,7 +12,7 @@
 #include <limits>
 #include <string>
 
-namespace fx::range {
+namespace fx::ranges {
 
 struct Interval {
   double lo = 0, hi = 0;
@@ -56,6 +56,6 @@ Interval fabs(const Interval &a);
 Interval min(const Interval &a, const Interval &b);
 Interval max(const Interval &a, const Interval &b);
 
-} // namespace fx::range
+} // namespace fx::ranges
 
 #endif // FX_RANGE_INTERVAL_H

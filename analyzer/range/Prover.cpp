@@ -10,19 +10,23 @@
 
 #include <z3++.h>
 
+#include <chrono>
 #include <cmath>
+#include <set>
 #include <map>
 #include <sstream>
 #include <unordered_map>
 
-namespace fx::range {
+namespace fx::ranges {
 
 struct Prover::Impl {
-  unsigned timeout_ms, max_nodes;
+  unsigned timeout_ms, max_nodes, budget_ms;
   std::unordered_map<std::string, bool> cache;
+  std::set<int> failed_sites;
 };
 
-Prover::Prover(unsigned timeout_ms, unsigned max_nodes) : impl_(new Impl{timeout_ms, max_nodes, {}}) {}
+Prover::Prover(unsigned timeout_ms, unsigned max_nodes, unsigned budget_ms)
+    : impl_(new Impl{timeout_ms, max_nodes, budget_ms, {}, {}}) {}
 Prover::~Prover() { delete impl_; }
 
 namespace {
@@ -69,9 +73,13 @@ z3::expr real_of(z3::context &c, double v) {
 
 } // namespace
 
-bool Prover::proves_within(const SymGraph &g, int root, double lo, double hi) {
+bool Prover::proves_within(const SymGraph &g, int root, double lo, double hi, int site) {
   if (root < 0 || !std::isfinite(lo) || !std::isfinite(hi))
     return false;
+  if (impl_->failed_sites.count(site) || spent_ms >= impl_->budget_ms) {
+    ++skipped;
+    return false;
+  }
   std::vector<int> order;
   if (!collect(g, root, impl_->max_nodes, order))
     return false;
@@ -94,6 +102,7 @@ bool Prover::proves_within(const SymGraph &g, int root, double lo, double hi) {
   }
   ++queries;
   bool ok = false;
+  const auto t0 = std::chrono::steady_clock::now();
   try {
     z3::context c;
     z3::solver s(c, "QF_NRA");
@@ -134,10 +143,13 @@ bool Prover::proves_within(const SymGraph &g, int root, double lo, double hi) {
   } catch (const z3::exception &) {
     ok = false;
   }
+  spent_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   if (ok)
     ++proved;
+  else
+    impl_->failed_sites.insert(site);
   impl_->cache[key.str()] = ok;
   return ok;
 }
 
-} // namespace fx::range
+} // namespace fx::ranges

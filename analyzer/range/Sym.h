@@ -12,7 +12,7 @@
 
 #include <vector>
 
-namespace fx::range {
+namespace fx::ranges {
 
 struct SymNode {
   ir::Op op = ir::Op::Const; // Const: a constant; Load: a leaf; others: the operation
@@ -41,18 +41,23 @@ private:
 // Z3 (nonlinear real arithmetic): is the value of node `root` provably inside [lo, hi]
 // for every assignment of the leaves within their intervals? Returns false on "no",
 // "unknown", timeout, or a DAG above max_nodes. Answers are cached by the DAG's shape.
+//
+// Cost control: a site (the IR node asking) whose query failed is not asked again (its other
+// unrolled instances would fail the same way), and all queries together stop after
+// budget_ms. Both only make the analysis report more assumptions, never fewer.
 class Prover {
 public:
-  Prover(unsigned timeout_ms, unsigned max_nodes);
+  Prover(unsigned timeout_ms, unsigned max_nodes, unsigned budget_ms);
   ~Prover();
-  bool proves_within(const SymGraph &g, int root, double lo, double hi);
-  unsigned queries = 0, proved = 0, cached = 0;
+  bool proves_within(const SymGraph &g, int root, double lo, double hi, int site);
+  unsigned queries = 0, proved = 0, cached = 0, skipped = 0;
+  double spent_ms = 0;
 
 private:
   struct Impl;
   Impl *impl_;
 };
 
-} // namespace fx::range
+} // namespace fx::ranges
 
 #endif // FX_RANGE_SYM_H

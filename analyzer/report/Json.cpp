@@ -44,7 +44,7 @@ js::Value number(double v) {
   return v > 0 ? "inf" : "-inf";
 }
 
-std::vector<int> sorted_keys(const range::Result &r) {
+std::vector<int> sorted_keys(const ranges::Result &r) {
   std::vector<int> keys;
   for (size_t k = 0; k < r.values.size(); ++k)
     if (r.values[k].seen)
@@ -62,7 +62,7 @@ js::Object loc_obj(const ir::Module &m, ir::SrcLoc l) {
 std::string json(const Input &in) {
   js::Array values;
   for (int k : sorted_keys(in.r)) {
-    const range::ValueRange &v = in.r.values[k];
+    const ranges::ValueRange &v = in.r.values[k];
     const scale::Price &p = in.plan.keys[k];
     js::Object o{{"name", v.name},
                    {"type", v.scalar == ir::Scalar::Real ? "real" : v.scalar == ir::Scalar::Int ? "int" : "bool"},
@@ -112,7 +112,7 @@ std::string json(const Input &in) {
   js::Object root{
       {"tool", "fxscale"},
       {"word_bits", in.plan.word_bits},
-      {"rounding", in.rounding == range::Rounding::Nearest ? "nearest" : "truncate"},
+      {"rounding", in.rounding == ranges::Rounding::Nearest ? "nearest" : "truncate"},
       {"inputs", std::move(inputs)},
       {"values", std::move(values)},
       {"diagnostics", std::move(diags)},
@@ -121,6 +121,8 @@ std::string json(const Input &in) {
                                {"assumed_values", assumed},
                                {"z3_queries", static_cast<int64_t>(in.r.stats.z3_queries)},
                                {"z3_proved", static_cast<int64_t>(in.r.stats.z3_proved)},
+                               {"z3_skipped", static_cast<int64_t>(in.r.stats.z3_skipped)},
+                               {"z3_ms", in.r.stats.z3_ms},
                                {"abstract_ops", static_cast<int64_t>(in.r.stats.ops)}}}};
   std::string out;
   llvm::raw_string_ostream os(out);
@@ -181,7 +183,7 @@ std::string table(const Input &in) {
   std::string out = "| value | range | origin | price | Q format | headroom (bits) | error bound |\n"
                     "|---|---|---|---|---|---|---|\n";
   for (int k : sorted_keys(in.r)) {
-    const range::ValueRange &v = in.r.values[k];
+    const ranges::ValueRange &v = in.r.values[k];
     if (v.scalar != ir::Scalar::Real || v.global)
       continue;
     const scale::Price &p = in.plan.keys[k];

@@ -19,10 +19,10 @@ namespace fx::report {
 
 struct Input {
   const ir::Module &m;
-  const range::Result &r;
+  const ranges::Result &r;
   const scale::Plan &plan;
   const DiagList &diags;
-  range::Rounding rounding = range::Rounding::Nearest;
+  ranges::Rounding rounding = ranges::Rounding::Nearest;
   std::vector<std::string> inputs; // the analysed files, as given
 };
 

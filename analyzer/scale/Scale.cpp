@@ -77,13 +77,13 @@ std::string q_format(const Price &p, int bits) {
   return buf;
 }
 
-Plan choose(const ir::Module &m, const range::Result &r, DiagList &diags, int bits) {
+Plan choose(const ir::Module &m, const ranges::Result &r, DiagList &diags, int bits) {
   Plan plan;
   plan.word_bits = bits;
   plan.keys.resize(r.values.size());
   std::map<std::tuple<int, unsigned, unsigned, std::string>, int> unbounded; // per declaration
   for (size_t k = 0; k < r.values.size(); ++k) {
-    const range::ValueRange &v = r.values[k];
+    const ranges::ValueRange &v = r.values[k];
     if (!v.seen)
       continue;
     const double mag = v.range.mag();
@@ -125,7 +125,7 @@ Plan choose(const ir::Module &m, const range::Result &r, DiagList &diags, int bi
   plan.exprs.resize(m.expr_count());
   for (int i = 0; i < m.expr_count(); ++i) {
     const ir::Expr *e = m.expr(i);
-    const range::ExprRange &er = r.exprs[i];
+    const ranges::ExprRange &er = r.exprs[i];
     if (!er.seen || e->type != ir::Scalar::Real)
       continue;
     Price p;
@@ -155,8 +155,8 @@ Plan choose(const ir::Module &m, const range::Result &r, DiagList &diags, int bi
   return plan;
 }
 
-range::Pricing to_pricing(const Plan &plan, range::Rounding rounding) {
-  range::Pricing p;
+ranges::Pricing to_pricing(const Plan &plan, ranges::Rounding rounding) {
+  ranges::Pricing p;
   p.rounding = rounding;
   for (const Price &k : plan.keys)
     p.key_price.push_back(k.price);

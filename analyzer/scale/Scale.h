@@ -46,8 +46,8 @@ std::string price_str(const Price &p);
 // Qm.n notation of a power-of-two price in a word (m integer bits, n fractional).
 std::string q_format(const Price &p, int bits);
 
-Plan choose(const ir::Module &m, const range::Result &r, DiagList &diags, int word_bits = 32);
-range::Pricing to_pricing(const Plan &plan, range::Rounding rounding);
+Plan choose(const ir::Module &m, const ranges::Result &r, DiagList &diags, int word_bits = 32);
+ranges::Pricing to_pricing(const Plan &plan, ranges::Rounding rounding);
 
 } // namespace fx::scale
 

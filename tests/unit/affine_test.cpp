@@ -5,8 +5,8 @@
 
 #include <random>
 
-using fx::range::Affine;
-using fx::range::Interval;
+using fx::ranges::Affine;
+using fx::ranges::Interval;
 
 TEST(Affine, XMinusXIsExactlyZero) {
   const Affine x = Affine::fresh(Interval(-1, 1), 1);

@@ -8,7 +8,7 @@
 #include <cmath>
 #include <random>
 
-using fx::range::Interval;
+using fx::ranges::Interval;
 
 namespace {
 

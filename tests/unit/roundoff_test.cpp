@@ -34,7 +34,7 @@ const Case kCases[] = {
         return cos(a) * sin(b) - sin(a) * cos(b); })", 2},
 };
 
-void check_sound(const Case &c, fx::range::Rounding rounding) {
+void check_sound(const Case &c, fx::ranges::Rounding rounding) {
   auto a = fxtest::analyse(c.code, rounding);
   ASSERT_TRUE(a->ok) << c.name;
   const int ret = a->key("k::return");
@@ -58,19 +58,19 @@ void check_sound(const Case &c, fx::range::Rounding rounding) {
     const double e = exact.call("k", {}, args), q = fixed.call("k", {}, args);
     worst = std::max(worst, std::fabs(q - e));
   }
-  EXPECT_LE(worst, bound) << c.name << (rounding == fx::range::Rounding::Nearest ? " nearest" : " truncate");
+  EXPECT_LE(worst, bound) << c.name << (rounding == fx::ranges::Rounding::Nearest ? " nearest" : " truncate");
   EXPECT_GT(worst, 0.0) << c.name; // the fixed execution really rounds
   EXPECT_EQ(fixed.overflows(), 0) << c.name;
 }
 
 TEST(Roundoff, BoundIsSoundUnderRoundToNearest) {
   for (const Case &c : kCases)
-    check_sound(c, fx::range::Rounding::Nearest);
+    check_sound(c, fx::ranges::Rounding::Nearest);
 }
 
 TEST(Roundoff, BoundIsSoundUnderTruncation) {
   for (const Case &c : kCases)
-    check_sound(c, fx::range::Rounding::Truncate);
+    check_sound(c, fx::ranges::Rounding::Truncate);
 }
 
 TEST(Exec, FloatModeMatchesCompiledDouble) {

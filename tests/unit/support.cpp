@@ -6,7 +6,7 @@
 
 namespace fxtest {
 
-std::unique_ptr<Analysed> analyse(const std::string &code, fx::range::Rounding rounding, bool use_z3) {
+std::unique_ptr<Analysed> analyse(const std::string &code, fx::ranges::Rounding rounding, bool use_z3) {
   auto a = std::make_unique<Analysed>();
   const std::string src = "#include \"fx/annotate.h\"\n#include <cmath>\n" + code;
   std::unique_ptr<clang::ASTUnit> ast = clang::tooling::buildASTFromCodeWithArgs(
@@ -19,15 +19,15 @@ std::unique_ptr<Analysed> analyse(const std::string &code, fx::range::Rounding r
   fe.finish();
   if (a->diags.has_errors())
     return a;
-  fx::range::Options opt;
+  fx::ranges::Options opt;
   opt.use_z3 = use_z3;
-  a->r = fx::range::analyze(*a->m, opt, a->diags);
+  a->r = fx::ranges::analyze(*a->m, opt, a->diags);
   a->plan = fx::scale::choose(*a->m, a->r, a->diags);
   fx::check::Options copt;
   copt.rounding = rounding;
   fx::check::run(*a->m, a->r, a->plan, copt, a->diags);
   a->pricing = fx::scale::to_pricing(a->plan, rounding);
-  fx::range::roundoff(*a->m, opt, a->pricing, a->r);
+  fx::ranges::roundoff(*a->m, opt, a->pricing, a->r);
   a->ok = true;
   return a;
 }

@@ -17,9 +17,9 @@ namespace fxtest {
 struct Analysed {
   std::unique_ptr<fx::ir::Module> m = std::make_unique<fx::ir::Module>();
   fx::DiagList diags;
-  fx::range::Result r;
+  fx::ranges::Result r;
   fx::scale::Plan plan;
-  fx::range::Pricing pricing;
+  fx::ranges::Pricing pricing;
   bool ok = false;
   // the analysis key of a value by name (-1 if absent)
   int key(const std::string &name) const {
@@ -30,7 +30,7 @@ struct Analysed {
 
 // Parse `code` (annotate.h is included first), lower, analyse, price, check, roundoff.
 std::unique_ptr<Analysed> analyse(const std::string &code,
-                                  fx::range::Rounding rounding = fx::range::Rounding::Nearest,
+                                  fx::ranges::Rounding rounding = fx::ranges::Rounding::Nearest,
                                   bool use_z3 = true);
 
 } // namespace fxtest

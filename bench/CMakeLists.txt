@@ -1,0 +1,8 @@
+# bench: programs that measure fxscale on the VS algorithm and write reports/.
+add_library(vs_fx STATIC vs_fx.cpp)
+target_link_libraries(vs_fx PUBLIC vs_sim fx_pipeline fx_exec)
+target_include_directories(vs_fx PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(vs_fx PUBLIC FX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(vs-speedcheck vs_speedcheck.cpp)
+target_link_libraries(vs-speedcheck PRIVATE vs_fx)

@@ -1,0 +1,102 @@
+// vs_fx.cpp: see vs_fx.h.
+#include "vs_fx.h"
+
+#include <cmath>
+
+namespace vsfx {
+
+std::unique_ptr<fx::driver::Analysis> analyse_vs(vssim::Estimator e) {
+  const std::string src = FX_SOURCE_DIR "/algorithm/vs/";
+  fx::driver::Config cfg;
+  cfg.kernels = e == vssim::Estimator::Split ? "split|block0|block4[13]" : "dense|block0|block4[13]";
+  return fx::driver::analyse({src + "vs_blocks.cpp", src + "vs_dense.cpp", src + "vs_split.cpp"},
+                             {"-std=c++17", "-I" + src}, cfg);
+}
+
+void Observations::merge(const fx::exec::Machine &m) {
+  std::lock_guard<std::mutex> lock(mu);
+  const auto &o = m.observed();
+  if (keys.size() < o.size())
+    keys.resize(o.size());
+  for (size_t k = 0; k < o.size(); ++k) {
+    if (!o[k].seen)
+      continue;
+    keys[k].add(o[k].lo);
+    keys[k].add(o[k].hi);
+    keys[k].outside_annotation += o[k].outside_annotation;
+  }
+  assumption_violations += m.assumption_violations();
+  for (auto &[e, n] : m.assumption_violations_by_expr())
+    assumption_by_expr[e] += n;
+  overflows += m.overflows();
+  ops += m.ops();
+}
+
+IrImpl::IrImpl(const fx::driver::Analysis &a, vssim::Estimator e, fx::exec::Mode mode, Observations *obs)
+    : a_(a), e_(e), m_(*a.m, a.r, mode, mode == fx::exec::Mode::Fixed ? &a.pricing : nullptr),
+      obs_(obs) {
+  const bool split = e == vssim::Estimator::Split;
+  state_ = m_.object("VsState");
+  filter_ = m_.object(split ? "VsSplit" : "VsDense");
+  config_ = m_.object("VsConfig");
+  input_ = m_.object("VsInput");
+  start_fn_ = split ? "vs_start_split" : "vs_start_dense";
+  step_fn_ = split ? "vs_step_split" : "vs_step_dense";
+  for (int t = 0; t < vs::kTicksPerT0; ++t)
+    for (int k = 0; k < vs::kGyros; ++k)
+      dgamma_paths_.push_back("dgamma[" + std::to_string(t) + "][" + std::to_string(k) + "]");
+}
+
+IrImpl::~IrImpl() {
+  if (obs_)
+    obs_->merge(m_);
+}
+
+void IrImpl::start(const vs::VsConfig &cfg) {
+  m_.set(config_, "sig_misalign", cfg.sig_misalign);
+  m_.set(config_, "sig_scale", cfg.sig_scale);
+  m_.set(config_, "sig_bias", cfg.sig_bias);
+  m_.set(config_, "meas_sigma", cfg.meas_sigma);
+  m_.call(start_fn_, {state_, filter_, config_});
+}
+
+void IrImpl::step(const vs::VsInput &in) {
+  for (int t = 0; t < vs::kTicksPerT0; ++t)
+    for (int k = 0; k < vs::kGyros; ++k)
+      m_.set(input_, dgamma_paths_[t * vs::kGyros + k], in.dgamma[t][k]);
+  m_.set(input_, "psi", in.psi);
+  m_.set(input_, "theta", in.theta);
+  m_.set(input_, "gamma", in.gamma);
+  m_.call(step_fn_, {state_, filter_, input_});
+}
+
+vs::VsParams IrImpl::estimate() const {
+  vs::VsParams p;
+  for (int k = 0; k < vs::kGyros; ++k) {
+    const std::string i = "[" + std::to_string(k) + "]";
+    p.alpha[k] = m_.get(state_, "xhat.alpha" + i);
+    p.beta[k] = m_.get(state_, "xhat.beta" + i);
+    p.delta[k] = m_.get(state_, "xhat.delta" + i);
+    p.eps[k] = m_.get(state_, "xhat.eps" + i);
+  }
+  return p;
+}
+
+double IrImpl::sigma_ratio(int i) const {
+  const int group = i / vs::kGyros, k = i % vs::kGyros;
+  if (e_ == vssim::Estimator::Dense) {
+    const std::string c = "P[" + std::to_string(i) + "][" + std::to_string(i) + "]";
+    return std::sqrt(std::fmax(m_.get(filter_, c), 0.0)) / m_.get(state_, "sig0[" + std::to_string(group) + "]");
+  }
+  double r2 = 0;
+  for (int j = 0; j < 4; ++j) {
+    const double s = m_.get(filter_, "S[" + std::to_string(k) + "][" + std::to_string(group) + "][" +
+                                         std::to_string(j) + "]");
+    r2 += s * s;
+  }
+  return std::sqrt(r2);
+}
+
+int IrImpl::cycles() const { return static_cast<int>(m_.get(state_, "n_cycles")); }
+
+} // namespace vsfx

@@ -1,0 +1,52 @@
+// vs_fx.h: the VS algorithm as fxscale sees it: its sources analysed by the pipeline, and
+// an implementation for the simulation that runs the analysed IR in fxscale's reference
+// interpreter (float: the instrumented run; fixed: the fixed-point run at the plan's prices).
+#ifndef FX_BENCH_VS_FX_H
+#define FX_BENCH_VS_FX_H
+
+#include "driver/Pipeline.h"
+#include "exec/Exec.h"
+#include "sim.h"
+
+#include <memory>
+#include <mutex>
+
+namespace vsfx {
+
+// Analyse the VS sources for one estimator ("split" or "dense": the kernels of the other
+// estimator are left out so that its values do not widen the shared helpers' ranges).
+std::unique_ptr<fx::driver::Analysis> analyse_vs(vssim::Estimator e);
+
+// Observations merged over the runs of a Monte Carlo.
+struct Observations {
+  std::mutex mu;
+  std::vector<fx::exec::Observed> keys;
+  long long assumption_violations = 0, overflows = 0;
+  std::map<int, long long> assumption_by_expr;
+  unsigned long long ops = 0;
+  void merge(const fx::exec::Machine &m);
+};
+
+class IrImpl : public vssim::Impl {
+public:
+  IrImpl(const fx::driver::Analysis &a, vssim::Estimator e, fx::exec::Mode mode, Observations *obs);
+  ~IrImpl() override;
+  void start(const vs::VsConfig &cfg) override;
+  void step(const vs::VsInput &in) override;
+  vs::VsParams estimate() const override;
+  double sigma_ratio(int i) const override;
+  int cycles() const override;
+
+private:
+  const fx::driver::Analysis &a_;
+  vssim::Estimator e_;
+  fx::exec::Machine m_;
+  Observations *obs_;
+  int state_, filter_, config_, input_;
+  std::string step_fn_, start_fn_;
+  std::vector<std::string> dgamma_paths_;
+};
+
+} // namespace vsfx
+
+#endif
