@@ -6,3 +6,9 @@ target_compile_definitions(vs_fx PUBLIC FX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_executable(vs-speedcheck vs_speedcheck.cpp)
 target_link_libraries(vs-speedcheck PRIVATE vs_fx)
+
+add_executable(vs-analysis vs_analysis_main.cpp)
+target_link_libraries(vs-analysis PRIVATE vs_fx fx_report)
+
+add_executable(vs-ranges vs_ranges_main.cpp)
+target_link_libraries(vs-ranges PRIVATE vs_fx)

@@ -58,25 +58,32 @@ Machine::Machine(const ir::Module &m, const ranges::Result &keys, Mode mode,
   }
 }
 
-int Machine::key_for(const ir::Var *root, int64_t cell) {
-  auto it = keys_.key_of.find(ir::describe_cell(root, cell).name);
-  return it == keys_.key_of.end() ? -1 : it->second;
+const Machine::Layout &Machine::layout(const ir::Var *v) {
+  auto it = layouts_.find(v);
+  if (it != layouts_.end())
+    return it->second;
+  Layout l;
+  for (int64_t i = 0; i < v->type->cells(); ++i) {
+    const ir::CellInfo info = ir::describe_cell(v, i);
+    auto k = keys_.key_of.find(info.name);
+    const int key = k == keys_.key_of.end() ? -1 : k->second;
+    double price = 1.0;
+    if (mode_ == Mode::Fixed && info.scalar == ir::Scalar::Real && key >= 0 && pricing_->key_price[key] > 0)
+      price = pricing_->key_price[key];
+    l.key.push_back(key);
+    l.price.push_back(price);
+    l.scalar.push_back(info.scalar);
+  }
+  return layouts_.emplace(v, std::move(l)).first->second;
 }
 
 int64_t Machine::alloc_type(const ir::Type *t, const std::string &, const ir::Var *as) {
   const int64_t base = static_cast<int64_t>(mem_.size());
-  for (int64_t i = 0; i < t->cells(); ++i) {
-    const int key = key_for(as, i);
-    mem_.push_back(V{});
-    cell_key_.push_back(key);
-    ir::CellInfo info = ir::describe_cell(as, i);
-    cell_scalar_.push_back(info.scalar);
-    double price = 1.0;
-    if (mode_ == Mode::Fixed && info.scalar == ir::Scalar::Real && key >= 0 &&
-        pricing_->key_price[key] > 0)
-      price = pricing_->key_price[key];
-    cell_price_.push_back(price);
-  }
+  const Layout &l = layout(as);
+  mem_.resize(mem_.size() + t->cells());
+  cell_key_.insert(cell_key_.end(), l.key.begin(), l.key.end());
+  cell_price_.insert(cell_price_.end(), l.price.begin(), l.price.end());
+  cell_scalar_.insert(cell_scalar_.end(), l.scalar.begin(), l.scalar.end());
   return base;
 }
 
@@ -179,7 +186,7 @@ int64_t Machine::cell_of(const ir::Place &p, Frame &f) {
       base = it->second;
     }
   } else {
-    base = f.base.at(p.root->id);
+    base = f.base(p.root->id);
   }
   const ir::Type *t = p.root->type;
   for (const ir::PathStep &st : p.path) {
@@ -247,10 +254,10 @@ Machine::V Machine::run(const ir::Function *fn, std::vector<int64_t> ref_bases, 
   size_t ri = 0, ai = 0;
   for (const ir::Var *p : fn->params) {
     if (p->is_ref) {
-      f.base[p->id] = ref_bases.at(ri++);
+      f.bind(p->id, ref_bases.at(ri++));
     } else {
       const int64_t b = alloc(p);
-      f.base[p->id] = b;
+      f.bind(p->id, b);
       store(b, args.at(ai), arg_prices.at(ai));
       ++ai;
     }
@@ -258,7 +265,7 @@ Machine::V Machine::run(const ir::Function *fn, std::vector<int64_t> ref_bases, 
   std::vector<const ir::Var *> locals;
   collect_locals(fn->body, locals);
   for (const ir::Var *v : locals)
-    f.base[v->id] = alloc(v);
+    f.bind(v->id, alloc(v));
   exec(fn->body, f);
   V r = f.ret;
   last_ret_price_ = f.ret_price;
@@ -300,11 +307,7 @@ double Machine::call(const std::string &function, const std::vector<int> &object
       continue;
     const double s = scalars.at(si++);
     // A value argument arrives quantised to its parameter's own price (the input's).
-    const int key = key_for(p, 0);
-    double price = 1.0;
-    if (mode_ == Mode::Fixed && p->type->scalar == ir::Scalar::Real && key >= 0 &&
-        pricing_->key_price[key] > 0)
-      price = pricing_->key_price[key];
+    const double price = layout(p).price[0];
     V v;
     v.f = s;
     v.raw = mode_ == Mode::Fixed ? (p->type->scalar == ir::Scalar::Real ? to_raw(s, price)

@@ -18,6 +18,7 @@
 
 #include <map>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -69,7 +70,15 @@ private:
     long long raw = 0;
   };
   struct Frame {
-    std::map<int, int64_t> base; // var id -> first cell
+    // var id -> first cell; a function has few variables, so a flat list beats a map
+    std::vector<std::pair<int, int64_t>> vars;
+    int64_t base(int id) const {
+      for (auto &v : vars)
+        if (v.first == id)
+          return v.second;
+      throw std::logic_error("unbound variable");
+    }
+    void bind(int id, int64_t cell) { vars.push_back({id, cell}); }
     V ret;
     double ret_price = 1.0;
     bool returned = false;
@@ -89,7 +98,6 @@ private:
   long long div_round(__int128 num, __int128 den) const;
   double eprice(const ir::Expr *e) const;
   void check_word(long long raw, int bits);
-  int key_for(const ir::Var *root, int64_t cell);
   int64_t alloc(const ir::Var *v);
   int64_t alloc_type(const ir::Type *t, const std::string &root_name, const ir::Var *as);
 
@@ -111,6 +119,13 @@ private:
   std::map<int, int64_t> global_base_;
   std::vector<Observed> obs_;
   std::vector<std::unique_ptr<ir::Var>> object_vars_;
+  struct Layout { // per variable: each cell's key, price and scalar type (computed once)
+    std::vector<int> key;
+    std::vector<double> price;
+    std::vector<ir::Scalar> scalar;
+  };
+  std::map<const ir::Var *, Layout> layouts_;
+  const Layout &layout(const ir::Var *v);
   long long assume_viol_ = 0, overflows_ = 0;
   std::map<int, long long> assume_by_expr_;
   unsigned long long ops_ = 0;

@@ -36,11 +36,11 @@ bool Machine::exec(const ir::Stmt *s, Frame &f) {
   }
   case ir::Stmt::Decl: {
     if (s->value)
-      store(f.base.at(s->var->id), eval(s->value, f), mode_ == Mode::Fixed ? eprice(s->value) : 1.0);
+      store(f.base(s->var->id), eval(s->value, f), mode_ == Mode::Fixed ? eprice(s->value) : 1.0);
     return true;
   }
   case ir::Stmt::For: {
-    const int64_t c = f.base.at(s->var->id);
+    const int64_t c = f.base(s->var->id);
     for (int64_t i = s->from; s->step > 0 ? i < s->to : i > s->to; i += s->step) {
       mem_[c].f = static_cast<double>(i);
       mem_[c].raw = i;
