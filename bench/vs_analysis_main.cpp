@@ -43,19 +43,33 @@ std::string section(const char *name, const fx::driver::Analysis &a, Summary &su
     std::string msg = d.message;
     for (char &c : msg)
       if (c == '|') c = '/';
-    o << "| " << rel(a.m->files[d.loc.file]) << ":" << d.loc.line << " | `" << fx::finding_name(d.id)
+    o << "| " << a.m->files[d.loc.file] << ":" << d.loc.line << " | `" << fx::finding_name(d.id)
       << "` | " << msg << " |\n";
   }
   o << "\n### Assumed ranges (" << sum.assumed << " of " << sum.values << " real values)\n\n";
   if (sum.assumed == 0)
     o << "None: every range is proven.\n";
-  else
-    o << "| value | range | reason |\n|---|---|---|\n";
+  // Grouped by variable or field (cells of one array share a line): range hull, reason.
+  struct Group {
+    int cells = 0;
+    fx::ranges::Interval hull;
+    std::string reason;
+  };
+  std::map<std::string, Group> groups;
   for (size_t k = 0; k < a.r.values.size(); ++k) {
     const auto &v = a.r.values[k];
-    if (v.seen && v.assumed && v.scalar == fx::ir::Scalar::Real && !v.global)
-      o << "| `" << v.name << "` | " << v.range.str() << " | " << v.origin_reason << " |\n";
+    if (!(v.seen && v.assumed && v.scalar == fx::ir::Scalar::Real && !v.global))
+      continue;
+    Group &g = groups[v.name.substr(0, v.name.find('['))];
+    g.hull = g.cells ? fx::ranges::hull(g.hull, v.range) : v.range;
+    ++g.cells;
+    if (g.reason.empty())
+      g.reason = v.origin_reason;
   }
+  if (!groups.empty())
+    o << "| value | cells | range | reason |\n|---|---|---|---|\n";
+  for (auto &[name, g] : groups)
+    o << "| `" << name << "` | " << g.cells << " | " << g.hull.str() << " | " << g.reason << " |\n";
   (void)name;
   return o.str();
 }
@@ -97,6 +111,13 @@ int main(int argc, char **argv) {
     if (a->status != fx::driver::Status::Ok) {
       std::fprintf(stderr, "vs-analysis: %s: analysis failed: %s\n", run.name, a->error.c_str());
       return 1;
+    }
+    for (std::string &f : a->m->files) // reports name files relative to the repository
+      f = rel(f);
+    for (auto &v : a->r.values) {
+      const std::string root = FX_SOURCE_DIR "/";
+      for (size_t p; (p = v.origin_reason.find(root)) != std::string::npos;)
+        v.origin_reason.erase(p, root.size());
     }
     Summary sum;
     const std::string sec = section(run.name, *a, sum);

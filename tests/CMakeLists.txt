@@ -32,3 +32,8 @@ target_compile_definitions(analyzer_tests PRIVATE
   FX_CLANG_RESOURCE_DIR="${FX_CLANG_RESOURCE_DIR}"
   FX_ANNOTATIONS_DIR="${PROJECT_SOURCE_DIR}/annotations")
 gtest_discover_tests(analyzer_tests DISCOVERY_TIMEOUT 60)
+
+# The VS algorithm through fxscale's frontend and interpreter equals the compiled code.
+add_executable(vs_ir_tests unit/vs_ir_test.cpp)
+target_link_libraries(vs_ir_tests PRIVATE vs_fx GTest::gtest_main)
+gtest_discover_tests(vs_ir_tests DISCOVERY_TIMEOUT 60)

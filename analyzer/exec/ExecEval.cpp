@@ -108,7 +108,10 @@ Machine::V Machine::eval_op(const ir::Expr *e, Frame &f) {
   case ir::Op::Sub: {
     if (e->type != ir::Scalar::Real || !fx) { // float values, or integers (exact)
       const V a = eval(e->args[0], f), b = eval(e->args[1], f);
-      r.f = e->op == ir::Op::Add ? a.f + b.f : a.f - b.f;
+      if (mode_ == Mode::Float) // in double, as the compiled code (no double rounding)
+        r.f = e->op == ir::Op::Add ? double(a.f) + double(b.f) : double(a.f) - double(b.f);
+      else
+        r.f = e->op == ir::Op::Add ? a.f + b.f : a.f - b.f;
       r.raw = e->op == ir::Op::Add ? a.raw + b.raw : a.raw - b.raw;
       return r;
     }
@@ -120,7 +123,7 @@ Machine::V Machine::eval_op(const ir::Expr *e, Frame &f) {
   case ir::Op::Mul: {
     const V a = eval(e->args[0], f), b = eval(e->args[1], f);
     if (!fx || e->type != ir::Scalar::Real) {
-      r.f = a.f * b.f;
+      r.f = mode_ == Mode::Float ? static_cast<long double>(double(a.f) * double(b.f)) : a.f * b.f;
       r.raw = a.raw * b.raw;
       return r;
     }
@@ -152,7 +155,7 @@ Machine::V Machine::eval_op(const ir::Expr *e, Frame &f) {
         r.raw = q;
         return r;
       }
-      r.f = a.f / b.f;
+      r.f = mode_ == Mode::Float ? static_cast<long double>(double(a.f) / double(b.f)) : a.f / b.f;
       return r;
     }
     if (b.raw == 0)

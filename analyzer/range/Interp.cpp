@@ -207,7 +207,8 @@ void Interp::store(int64_t cell, AVal v, const ir::Stmt *at, bool weak) {
   vr.written = true;
   if (v.assumed() && !vr.assumed) {
     vr.assumed = true;
-    vr.origin_reason = "computed from assumed ranges";
+    vr.origin_reason = v.why >= 0 ? "rests on the fx::range assumption at " + m_.loc_str(m_.expr(v.why)->loc)
+                                  : "computed from assumed ranges";
   }
   if (pricing_)
     vr.err = std::max(vr.err, v.err);
@@ -235,6 +236,7 @@ AVal Interp::join(const AVal &a, const AVal &b) {
     return u;
   }
   AVal j = make(hull(a.range(), b.range()), false);
+  j.why = a.why >= 0 ? a.why : b.why;
   j.assumed_lo = a.assumed_lo || b.assumed_lo;
   j.assumed_hi = a.assumed_hi || b.assumed_hi;
   j.err = std::max(a.err, b.err);

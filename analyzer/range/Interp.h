@@ -27,6 +27,7 @@ struct AVal {
   bool assumed_lo = false, assumed_hi = false;
   bool assumed() const { return assumed_lo || assumed_hi; }
   void set_assumed(bool b) { assumed_lo = assumed_hi = b; }
+  int why = -1; // the fx::range (expr id) an assumed range rests on, if one (for reports)
   bool init = true;
   int sym = -1;          // node in the SymGraph (-1: none)
   long long vid = 0;     // identity: equal vids are the same abstract value

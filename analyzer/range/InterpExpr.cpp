@@ -197,6 +197,7 @@ AVal Interp::eval_op(const ir::Expr *e, Frame &f) {
     viol.is_assume = true;
     AVal c = make(meet(r, ann), true);
     c.err = a.err;
+    c.why = e->id;
     return c;
   }
   }
@@ -207,6 +208,7 @@ AVal Interp::arith(const ir::Expr *e, const AVal &a, const AVal *b) {
   AVal r;
   r.vid = next_vid_++;
   r.set_assumed(a.assumed() || (b && b->assumed()));
+  r.why = a.why >= 0 ? a.why : b ? b->why : -1;
   if (e->op == ir::Op::Neg) { // -[lo, hi] = [-hi, -lo]
     r.assumed_lo = a.assumed_hi;
     r.assumed_hi = a.assumed_lo;
@@ -282,6 +284,7 @@ AVal Interp::math(const ir::Expr *e, const AVal &a, const AVal *b) {
   const double rt = pricing_ ? pricing_->trig_err_lsb * p : 0;
   auto fresh = [&](const Interval &iv) {
     AVal r = make(iv, a.assumed() || (b && b->assumed()));
+    r.why = a.why >= 0 ? a.why : b ? b->why : -1;
     r.sym = syms_.op(e->op, a.sym, b ? b->sym : -1, iv);
     return r;
   };
