@@ -83,6 +83,40 @@ std::string json(const Input &in) {
       o["constant_table"] = true;
     values.push_back(std::move(o));
   }
+  // The alignment plan: per arithmetic operation, its result's price and how each operand
+  // is brought to it (a right shift of `shift` bits; negative: a left shift). A product is
+  // formed at pa * pb in the wide word, then shifted; a quotient's dividend is pre-shifted.
+  js::Array ops;
+  for (int i = 0; i < in.m.expr_count(); ++i) {
+    const ir::Expr *e = in.m.expr(i);
+    const ranges::ExprRange &er = in.r.exprs[i];
+    if (!er.seen || e->type != ir::Scalar::Real ||
+        (e->op != ir::Op::Add && e->op != ir::Op::Sub && e->op != ir::Op::Mul && e->op != ir::Op::Div))
+      continue;
+    const scale::Price &p = in.plan.exprs[i];
+    if (p.price <= 0)
+      continue;
+    js::Object o = loc_obj(in.m, e->loc);
+    o["op"] = ir::op_name(e->op);
+    o["range"] = js::Array{number(er.range.lo), number(er.range.hi)};
+    o["price"] = number(p.price);
+    o["word_bits"] = p.word_bits;
+    o["error"] = number(er.err);
+    js::Array operands;
+    const double pa = in.plan.exprs[e->args[0]->id].price, pb = in.plan.exprs[e->args[1]->id].price;
+    auto shift = [](double from, double to) { return from > 0 && to > 0 ? std::log2(to / from) : 0.0; };
+    if (e->op == ir::Op::Add || e->op == ir::Op::Sub) {
+      operands.push_back(js::Object{{"price", number(pa)}, {"shift", number(shift(pa, p.price))}});
+      operands.push_back(js::Object{{"price", number(pb)}, {"shift", number(shift(pb, p.price))}});
+    } else {
+      operands.push_back(js::Object{{"price", number(pa)}});
+      operands.push_back(js::Object{{"price", number(pb)}});
+      o[e->op == ir::Op::Mul ? "product_shift" : "dividend_preshift"] =
+          e->op == ir::Op::Mul ? number(shift(pa * pb, p.price)) : number(shift(p.price * pb, pa));
+    }
+    o["operands"] = std::move(operands);
+    ops.push_back(std::move(o));
+  }
   js::Array diags;
   int errors = 0, warnings = 0;
   for (const Diag &d : in.diags.items) {
@@ -115,6 +149,7 @@ std::string json(const Input &in) {
       {"rounding", in.rounding == ranges::Rounding::Nearest ? "nearest" : "truncate"},
       {"inputs", std::move(inputs)},
       {"values", std::move(values)},
+      {"operations", std::move(ops)},
       {"diagnostics", std::move(diags)},
       {"summary", js::Object{{"errors", errors},
                                {"warnings", warnings},

@@ -25,6 +25,15 @@ FX_KERNEL double k(S &s, double x FX_RANGE(-1e-3, 1e-3)) {
 // JSON:   "message": "cannot prove 'S::acc' stays inside the annotation [-1, 1]
 // JSON:   "severity": "warning"
 // JSON:   "id": "fx-precision-loss",
+// JSON: "operations": [
+// JSON:   "line": 17,
+// JSON:   "op": "add",
+// JSON:   "operands": [
+// JSON:       "price": 9.3132257461547852e-10,
+// JSON-NEXT:  "shift": 0
+// JSON:       "price": 9.0949470177292824e-13,
+// JSON-NEXT:  "shift": 10
+// JSON:   "price": 9.3132257461547852e-10,
 // JSON: "values": [
 // JSON:      "error": {{[0-9.e+-]+}},
 // JSON:      "name": "S::acc",
