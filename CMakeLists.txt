@@ -20,6 +20,7 @@ add_compile_options(-Wall -Wextra)
 add_library(fx_annotations INTERFACE)
 target_include_directories(fx_annotations INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/annotations)
 
+add_subdirectory(runtime)
 add_subdirectory(analyzer)
 add_subdirectory(algorithm)
 add_subdirectory(bench)

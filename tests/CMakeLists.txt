@@ -37,3 +37,10 @@ gtest_discover_tests(analyzer_tests DISCOVERY_TIMEOUT 60)
 add_executable(vs_ir_tests unit/vs_ir_test.cpp)
 target_link_libraries(vs_ir_tests PRIVATE vs_fx GTest::gtest_main)
 gtest_discover_tests(vs_ir_tests DISCOVERY_TIMEOUT 60)
+
+# The fixed-point runtime against exact references, under both roundings.
+foreach(mode nearest truncate)
+  add_executable(runtime_${mode}_tests runtime/runtime_${mode}_test.cpp)
+  target_link_libraries(runtime_${mode}_tests PRIVATE fx_runtime_${mode} GTest::gtest_main)
+  gtest_discover_tests(runtime_${mode}_tests DISCOVERY_TIMEOUT 60 TEST_PREFIX ${mode}.)
+endforeach()

@@ -60,7 +60,7 @@ struct Pricing {
   std::vector<double> key_price;  // by key
   std::vector<double> expr_price; // by expr id (0 = not priced: int/bool)
   Rounding rounding = Rounding::Nearest;
-  double trig_err_lsb = 1.0; // runtime sin/cos/sqrt error bound, in LSBs of the result
+  double trig_err_lsb = 3.0; // runtime sin/cos/sqrt error bound, in LSBs of the result (fx_runtime.h)
 };
 
 struct Options {

@@ -1,0 +1,163 @@
+/* fx_runtime.c: the out-of-line parts of the fixed-point runtime (see fx_runtime.h). */
+#include "fx_runtime.h"
+
+long fx_overflow_count = 0;
+
+static void overflow(void) {
+#ifdef FX_CHECKED
+  ++fx_overflow_count;
+#endif
+}
+
+/* Exact long division for pre-shifts over 31 bits: q = round(a * 2^s / b). The integer
+ * part |a| / |b| is shifted in bit by bit; the remainder stays below |b| < 2^32. */
+int32_t fx_div_long(int32_t a, int32_t b, int s) {
+  const int neg = (a < 0) != (b < 0);
+  uint64_t n = a < 0 ? (uint64_t)(-(int64_t)a) : (uint64_t)a;
+  const uint64_t d = b < 0 ? (uint64_t)(-(int64_t)b) : (uint64_t)b;
+  uint64_t q = n / d, r = n % d;
+  for (int i = 0; i < s; ++i) {
+    if (q > ((uint64_t)1 << 40)) { /* already far beyond a word */
+      overflow();
+      return neg ? INT32_MIN : INT32_MAX;
+    }
+    r <<= 1;
+    q <<= 1;
+    if (r >= d) {
+      r -= d;
+      q |= 1;
+    }
+  }
+  /* |a| 2^s / |b| = q + r / d; now the sign and the rounding of the exact quotient */
+  int64_t v;
+  if (!neg) {
+    v = (int64_t)q;
+#if FX_ROUNDING == FX_ROUND_NEAREST
+    if (2 * r >= d)
+      v += 1;
+#endif
+  } else {
+    /* -(q + r/d): floor is -q - 1 when r > 0 */
+    v = -(int64_t)q;
+    if (r > 0) {
+#if FX_ROUNDING == FX_ROUND_NEAREST
+      if (2 * r <= d) /* -q - r/d rounds (ties up) to -q when r/d <= 1/2 */
+        ;
+      else
+        v -= 1;
+#else
+      v -= 1;
+#endif
+    }
+  }
+  return fx_narrow(v);
+}
+
+/* floor(sqrt(y)) for y >= 0, exactly (bitwise method). */
+static uint64_t isqrt64(uint64_t y) {
+  uint64_t r = 0, bit = (uint64_t)1 << 62;
+  while (bit > y)
+    bit >>= 2;
+  while (bit != 0) {
+    if (y >= r + bit) {
+      y -= r + bit;
+      r = (r >> 1) + bit;
+    } else {
+      r >>= 1;
+    }
+    bit >>= 2;
+  }
+  return r;
+}
+
+/* sqrt(x 2^ex) / 2^er = sqrt(x 2^t), t = ex - 2 er. With Y = floor(x 2^(t+2)) and
+ * R = floor(sqrt(Y)) = floor(2 sqrt(x 2^t)): nearest = floor((R + 1) / 2), floor = R / 2. */
+int32_t fx_sqrt(int32_t x, int ex, int er) {
+  if (x < 0) {
+    overflow();
+    return 0;
+  }
+  if (x == 0)
+    return 0;
+  const int u = ex - 2 * er + 2;
+  uint64_t y;
+  if (u >= 0) {
+    if (u > 63 || (uint64_t)x > (UINT64_MAX >> u)) { /* Y must fit 64 bits */
+      overflow();
+      return INT32_MAX;
+    }
+    y = (uint64_t)x << u;
+  } else {
+    y = -u > 62 ? 0 : (uint64_t)x >> (-u);
+  }
+  const uint64_t r = isqrt64(y);
+#if FX_ROUNDING == FX_ROUND_NEAREST
+  return fx_narrow((int64_t)((r + 1) / 2));
+#else
+  return fx_narrow((int64_t)(r / 2));
+#endif
+}
+
+/* Q-format helpers for the polynomial core: values at 2^-31 in int64_t. */
+#define Q 31
+static int64_t qmul(int64_t a, int64_t b) { /* round(a b 2^-31), |a|, |b| < 2^31 */
+  return fx_floor_shr64(a * b + ((int64_t)1 << (Q - 1)), Q);
+}
+
+/* sin and cos of r in [-pi/4, pi/4] (r at 2^-31), Horner in r^2 at 2^-31. */
+static int64_t sin_core(int64_t r) {
+  static const int64_t c[] = { /* (-1)^k / (2k+1)! at 2^-31, k = 5..1 */
+      -54, 5918, -426088, 17895697, -357913941};
+  const int64_t r2 = qmul(r, r);
+  int64_t p = c[0];
+  for (int i = 1; i < 5; ++i)
+    p = qmul(p, r2) + c[i];
+  /* sin r = r + r r^2 p */
+  return r + qmul(r, qmul(r2, p));
+}
+static int64_t cos_core(int64_t r) {
+  static const int64_t c[] = { /* (-1)^k / (2k)! at 2^-31, k = 6..1 */
+      4, -592, 53261, -2982616, 89478485, -1073741824};
+  const int64_t r2 = qmul(r, r);
+  int64_t p = c[0];
+  for (int i = 1; i < 6; ++i)
+    p = qmul(p, r2) + c[i];
+  /* cos r = 1 + r^2 p, p = -1/2 + r^2/24 - ... */
+  return ((int64_t)1 << Q) + qmul(r2, p);
+}
+
+/* Reduce x 2^ex to r + k pi/2 with |r| <= pi/4 (at 2^-60, then 2^-31), then pick the core. */
+static int32_t trig(int32_t x, int ex, int er, int is_cos) {
+  static const int64_t half_pi_60 = 1811004864519280711LL; /* pi/2 at 2^-60, rounded */
+  const int sh = ex + 60;
+  int64_t th;
+  if (sh < 0 || sh > 62) {
+    overflow();
+    return 0;
+  }
+  if ((x > 0 ? (int64_t)x : -(int64_t)x) > (INT64_MAX >> sh)) {
+    overflow();
+    return 0;
+  }
+  th = (int64_t)x * ((int64_t)1 << sh);
+  /* |th| < 2^63, so |angle| < 8 rad, and |k| <= 5 keeps k pi/2 inside 64 bits */
+  /* k = round(th / (pi/2)) */
+  const int64_t k = th >= 0 ? (th + half_pi_60 / 2) / half_pi_60 : -((-th + half_pi_60 / 2) / half_pi_60);
+  const int64_t r60 = th - k * half_pi_60;
+  const int64_t r = fx_floor_shr64(r60 + ((int64_t)1 << 28), 29); /* to 2^-31 */
+  int quadrant = (int)(((k % 4) + 4) % 4);
+  if (is_cos)
+    quadrant = (quadrant + 1) % 4; /* cos x = sin(x + pi/2) */
+  int64_t v;
+  switch (quadrant) {
+  case 0: v = sin_core(r); break;
+  case 1: v = cos_core(r); break;
+  case 2: v = -sin_core(r); break;
+  default: v = -cos_core(r); break;
+  }
+  /* from 2^-31 to the result's price 2^er */
+  return fx_narrow(fx_scale64(v, er + Q));
+}
+
+int32_t fx_sin(int32_t x, int ex, int er) { return trig(x, ex, er, 0); }
+int32_t fx_cos(int32_t x, int ex, int er) { return trig(x, ex, er, 1); }

@@ -1,0 +1,149 @@
+/* fx_runtime.h: the fixed-point runtime that code emitted by fxscale includes.
+ *
+ * Values are int32_t raw integers at a price (the value of one LSB): a physical value A is
+ * stored as round(A / price). Products and quotients widen to int64_t. Every operation
+ * here is defined behaviour in C99: no left shift of a negative value, no right shift of
+ * a negative value (floor shifts are computed with division of non-negative values), no
+ * conversion of an out-of-range value to a narrower type.
+ *
+ * Rounding (FX_ROUNDING, set by the emitted header from the target description):
+ *   FX_ROUND_NEAREST  round to nearest, ties toward +infinity: floor(v / 2^s + 1/2)
+ *   FX_ROUND_TRUNCATE truncation as an arithmetic right shift does: floor(v / 2^s)
+ * Checked mode (FX_CHECKED defined): a result that does not fit its word is counted in
+ * fx_overflow_count and saturated, instead of being an error; without FX_CHECKED it is
+ * saturated silently (never wrapped).
+ *
+ * Stated accuracy (tests/runtime checks each):
+ *   fx_shr, fx_mul, fx_div, fx_rescale: exact rounding of the exact rational result;
+ *   fx_sqrt: exact rounding of sqrt (the integer square root, then rounded);
+ *   fx_sin, fx_cos: at most 3 LSB of the result for result prices of 2^-30 or coarser
+ *   (Horner evaluation at 2^-31 after an exact reduction to [-pi/4, pi/4]), for
+ *   |angle| < 8 rad (larger angles count as an overflow).
+ */
+#ifndef FX_RUNTIME_H
+#define FX_RUNTIME_H
+
+#include <stdint.h>
+
+#define FX_ROUND_NEAREST 0
+#define FX_ROUND_TRUNCATE 1
+#ifndef FX_ROUNDING
+#define FX_ROUNDING FX_ROUND_NEAREST
+#endif
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* Overflows counted in checked mode (defined in fx_runtime.c). */
+extern long fx_overflow_count;
+
+/* floor(v / 2^s), s in 0..62, for any int64_t v > INT64_MIN. */
+static inline int64_t fx_floor_shr64(int64_t v, int s) {
+  const int64_t d = (int64_t)1 << s;
+  if (v >= 0)
+    return v / d;
+  return -((-v + d - 1) / d);
+}
+
+/* Saturate a wide value to int32_t (counting in checked mode). */
+static inline int32_t fx_narrow(int64_t v) {
+  if (v > INT32_MAX) {
+#ifdef FX_CHECKED
+    ++fx_overflow_count;
+#endif
+    return INT32_MAX;
+  }
+  if (v < INT32_MIN) {
+#ifdef FX_CHECKED
+    ++fx_overflow_count;
+#endif
+    return INT32_MIN;
+  }
+  return (int32_t)v;
+}
+
+/* v * 2^-s rounded (s > 0), or v * 2^|s| (s <= 0), as a wide value. */
+static inline int64_t fx_scale64(int64_t v, int s) {
+  if (s <= 0) {
+    /* multiply instead of shifting a possibly negative value */
+    const int64_t m = (int64_t)1 << (-s);
+    if (v > INT64_MAX / m || v < -(INT64_MAX / m)) {
+#ifdef FX_CHECKED
+      ++fx_overflow_count;
+#endif
+      return v > 0 ? INT64_MAX / 2 : -(INT64_MAX / 2);
+    }
+    return v * m;
+  }
+#if FX_ROUNDING == FX_ROUND_NEAREST
+  return fx_floor_shr64(v + ((int64_t)1 << (s - 1)), s);
+#else
+  return fx_floor_shr64(v, s);
+#endif
+}
+
+/* Bring a raw value from price 2^e_from to price 2^e_to. */
+static inline int32_t fx_rescale(int32_t v, int e_from, int e_to) {
+  return fx_narrow(fx_scale64(v, e_to - e_from));
+}
+
+/* Multiply by the constant m * 2^-s (a non-power-of-two price ratio), rounded once. */
+static inline int32_t fx_rescale_const(int32_t v, int32_t m, int s) {
+  return fx_narrow(fx_scale64((int64_t)v * m, s));
+}
+
+/* a * b: the exact 64-bit product at price pa * pb, shifted by s to the result's price. */
+static inline int32_t fx_mul(int32_t a, int32_t b, int s) {
+  return fx_narrow(fx_scale64((int64_t)a * b, s));
+}
+
+/* Rounded quotient n / d of 64-bit values (d != 0) under FX_ROUNDING. */
+static inline int64_t fx_div64(int64_t n, int64_t d) {
+  if (d < 0) {
+    n = -n;
+    d = -d;
+  }
+  int64_t q = n / d, r = n % d; /* C99: q truncated toward zero, r has n's sign */
+  if (r < 0) {
+    q -= 1;
+    r += d;
+  }
+#if FX_ROUNDING == FX_ROUND_NEAREST
+  if (r >= d - r)
+    q += 1;
+#endif
+  return q;
+}
+
+/* a / b at the result's price: the dividend pre-shifted by s (s >= 0: a * 2^s / b;
+ * s < 0: a / (b * 2^-s)), rounded once. b == 0 counts as an overflow and saturates.
+ * Pre-shifts beyond 31 bits (a * 2^s no longer fits 64 bits) use long division. */
+int32_t fx_div_long(int32_t a, int32_t b, int s);
+static inline int32_t fx_div(int32_t a, int32_t b, int s) {
+  if (b == 0) {
+#ifdef FX_CHECKED
+    ++fx_overflow_count;
+#endif
+    return a >= 0 ? INT32_MAX : INT32_MIN;
+  }
+  if (s > 31)
+    return fx_div_long(a, b, s);
+  if (s >= 0)
+    return fx_narrow(fx_div64((int64_t)a * ((int64_t)1 << s), b));
+  if (-s > 31)
+    return fx_narrow(fx_div64(fx_div64(a, (int64_t)1 << 31), (int64_t)b * ((int64_t)1 << (-s - 31))));
+  return fx_narrow(fx_div64(a, (int64_t)b * ((int64_t)1 << (-s))));
+}
+
+/* sqrt(x * 2^ex) at price 2^er (x >= 0; a negative x counts as an overflow, result 0). */
+int32_t fx_sqrt(int32_t x, int ex, int er);
+/* sin and cos of the angle x * 2^ex (radians) at price 2^er. */
+int32_t fx_sin(int32_t x, int ex, int er);
+int32_t fx_cos(int32_t x, int ex, int er);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* FX_RUNTIME_H */

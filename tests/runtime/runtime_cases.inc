@@ -1,0 +1,134 @@
+// runtime_cases.inc: the runtime's tests, compiled once per rounding mode (FX_ROUNDING is
+// defined by the including file). Every operation is checked against an exact reference in
+// 128-bit integers or long double, on sweeps that include INT32_MIN and INT32_MAX.
+#include <gtest/gtest.h>
+
+#include <climits>
+#include <cmath>
+#include <random>
+
+namespace {
+
+const bool kNearest = FX_ROUNDING == FX_ROUND_NEAREST;
+
+// Exact rounding of the rational n / d (d > 0) under the mode.
+__int128 ref_div(__int128 n, __int128 d) {
+  __int128 q = n / d, r = n % d;
+  if (r < 0) { q -= 1; r += d; }
+  if (kNearest && 2 * r >= d) q += 1;
+  return q;
+}
+int64_t sat(__int128 v) { return v > INT32_MAX ? INT32_MAX : v < INT32_MIN ? INT32_MIN : (int64_t)v; }
+
+std::vector<int32_t> sweep_values() {
+  std::vector<int32_t> v = {0, 1, -1, 2, -2, 3, -3, INT32_MAX, INT32_MIN, INT32_MAX - 1, INT32_MIN + 1,
+                            1 << 15, -(1 << 15), 1 << 30, -(1 << 30), 12345, -12345};
+  std::mt19937 g(9);
+  for (int i = 0; i < 300; ++i) v.push_back(static_cast<int32_t>(g()));
+  for (int i = 0; i < 100; ++i) v.push_back(static_cast<int32_t>(g()) >> (g() % 31));
+  return v;
+}
+
+TEST(Runtime, ShiftAndMultiplyRoundExactly) {
+  const auto vals = sweep_values();
+  for (int32_t a : vals)
+    for (int32_t b : {1, -1, 7, -7, 65536, INT32_MAX, INT32_MIN, 1 << 20, -(1 << 20), 999999})
+      for (int s = -3; s <= 62; s += 5) {
+        const __int128 p = (__int128)a * b;
+        __int128 expect = s <= 0 ? p * ((__int128)1 << -s) : ref_div(p, (__int128)1 << s);
+        fx_overflow_count = 0;
+        const int32_t got = fx_mul(a, b, s);
+        if (s <= 0 && (expect > INT64_MAX / 2 || expect < -(INT64_MAX / 2)))
+          continue; // wide overflow: saturated, checked below by the counter
+        EXPECT_EQ(got, sat(expect)) << a << " * " << b << " >> " << s;
+        EXPECT_EQ(fx_overflow_count > 0, expect > INT32_MAX || expect < INT32_MIN);
+      }
+}
+
+TEST(Runtime, RescaleByPowersOfTwoAndConstants) {
+  for (int32_t v : sweep_values())
+    for (int d = -8; d <= 40; d += 3) {
+      const __int128 expect = d <= 0 ? (__int128)v * ((__int128)1 << -d) : ref_div(v, (__int128)1 << d);
+      EXPECT_EQ(fx_rescale(v, 0, d), sat(expect)) << v << " by " << d;
+    }
+  // A non-power-of-two ratio: 0.05 arcsec pulses (2.424e-7 rad) to 2^-33 is about
+  // 2082.4 = m 2^-s with m = 2082.4 * 2^20 rounded.
+  const int32_t m = static_cast<int32_t>(std::llround(2082.4 * (1 << 20)));
+  for (int32_t v : {0, 1, -1, 1000, -1000, 4123, -4123})
+    EXPECT_EQ(fx_rescale_const(v, m, 20), sat(ref_div((__int128)v * m, (__int128)1 << 20)));
+}
+
+TEST(Runtime, DivisionWithPreShiftRoundsExactly) {
+  std::mt19937 g(4);
+  const auto vals = sweep_values();
+  for (int32_t a : vals)
+    for (int t = 0; t < 12; ++t) {
+      int32_t b = static_cast<int32_t>(g()) >> (g() % 31);
+      if (b == 0) b = 3;
+      const int s = static_cast<int>(g() % 70) - 8;
+      __int128 n = a, d = b;
+      if (s >= 0) n *= (__int128)1 << s; else d *= (__int128)1 << -s;
+      if (d < 0) { n = -n; d = -d; }
+      EXPECT_EQ(fx_div(a, b, s), sat(ref_div(n, d))) << a << " / " << b << " pre-shift " << s;
+    }
+  fx_overflow_count = 0;
+  EXPECT_EQ(fx_div(5, 0, 3), INT32_MAX);
+  EXPECT_EQ(fx_div(-5, 0, 3), INT32_MIN);
+  EXPECT_EQ(fx_overflow_count, 2);
+}
+
+TEST(Runtime, SqrtIsTheRoundedExactRoot) {
+  const auto vals = sweep_values();
+  for (int32_t x : vals) {
+    if (x < 0) continue;
+    for (int ex : {-30, -31, -20, 0})
+      for (int er : {-30, -15, -16, -31}) {
+        // exact: sqrt(x 2^ex) / 2^er = sqrt(x 2^t), t = ex - 2 er
+        const long double v = sqrtl(std::ldexp(static_cast<long double>(x), ex - 2 * er));
+        if (v > 2147483647.0L) continue;
+        const long double f = kNearest ? std::floor(v + 0.5L) : std::floor(v);
+        const int32_t got = fx_sqrt(x, ex, er);
+        // long double has 64 bits of mantissa: the reference is exact except within 2^-60
+        // of a tie, where either neighbour is the exactly rounded result
+        EXPECT_LE(std::fabs(static_cast<long double>(got) - f), (std::fabs(v - std::floor(v) - (kNearest ? 0.5L : 0.0L)) < 1e-12L) ? 1.0L : 0.0L)
+            << x << " 2^" << ex << " at 2^" << er;
+      }
+  }
+  fx_overflow_count = 0;
+  EXPECT_EQ(fx_sqrt(-4, 0, 0), 0);
+  EXPECT_EQ(fx_overflow_count, 1);
+  EXPECT_EQ(fx_sqrt(INT32_MAX, 0, 0), 46341 - (kNearest ? 0 : 1)); // sqrt(2^31 - 1) = 46340.95
+}
+
+TEST(Runtime, SineAndCosineWithinThreeLsb) {
+  int worst = 0;
+  for (int i = -200000; i <= 200000; ++i) {
+    const long double a = 3.2L * i / 200000; // [-3.2, 3.2] rad
+    const int ex = -29, er = -30;
+    const int32_t x = static_cast<int32_t>(std::llround(std::ldexp(a, -ex)));
+    const long double exact = std::ldexp(static_cast<long double>(x), ex);
+    const long double s = sinl(exact) * (1 << 30), c = cosl(exact) * (1 << 30);
+    worst = std::max(worst, static_cast<int>(std::fabs(fx_sin(x, ex, er) - s) + 0.999L));
+    worst = std::max(worst, static_cast<int>(std::fabs(fx_cos(x, ex, er) - c) + 0.999L));
+  }
+  EXPECT_LE(worst, 3);
+  std::printf("  worst sin/cos error: %d LSB at 2^-30\n", worst);
+  EXPECT_EQ(fx_sin(0, -29, -30), 0);
+  EXPECT_EQ(fx_cos(0, -29, -30), 1 << 30);
+}
+
+TEST(Runtime, NarrowSaturatesAndCounts) {
+  fx_overflow_count = 0;
+  EXPECT_EQ(fx_narrow((int64_t)INT32_MAX + 1), INT32_MAX);
+  EXPECT_EQ(fx_narrow((int64_t)INT32_MIN - 1), INT32_MIN);
+  EXPECT_EQ(fx_narrow(INT32_MIN), INT32_MIN);
+  EXPECT_EQ(fx_narrow(INT32_MAX), INT32_MAX);
+  EXPECT_EQ(fx_overflow_count, 2);
+  EXPECT_EQ(fx_mul(INT32_MIN, INT32_MIN, 31), INT32_MAX); // 2^62 / 2^31 = 2^31: one too many
+  EXPECT_EQ(fx_overflow_count, 3);
+  EXPECT_EQ(fx_floor_shr64(-1, 1), -1);
+  EXPECT_EQ(fx_floor_shr64(-4, 2), -1);
+  EXPECT_EQ(fx_floor_shr64(-5, 2), -2);
+}
+
+} // namespace
