@@ -25,6 +25,9 @@ target_link_libraries(fx_check PUBLIC fx_scale)
 add_library(fx_exec STATIC exec/Exec.cpp exec/ExecEval.cpp)
 target_link_libraries(fx_exec PUBLIC fx_range)
 
+add_library(fx_emit STATIC emit/Emit.cpp emit/EmitCode.cpp)
+target_link_libraries(fx_emit PUBLIC fx_scale)
+
 add_library(fx_report STATIC report/Text.cpp report/Json.cpp)
 target_include_directories(fx_report SYSTEM PUBLIC ${LLVM_INCLUDE_DIRS} ${CLANG_INCLUDE_DIRS})
 target_link_libraries(fx_report PUBLIC fx_scale clang-cpp LLVM)
@@ -36,4 +39,5 @@ target_compile_definitions(fx_pipeline PRIVATE
 target_link_libraries(fx_pipeline PUBLIC fx_frontend fx_check)
 
 add_executable(fxscale driver/main.cpp)
-target_link_libraries(fxscale PRIVATE fx_pipeline fx_report)
+target_link_libraries(fxscale PRIVATE fx_pipeline fx_report fx_emit)
+target_compile_definitions(fxscale PRIVATE FX_RUNTIME_DIR="${PROJECT_SOURCE_DIR}/runtime")

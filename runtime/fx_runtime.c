@@ -2,6 +2,7 @@
 #include "fx_runtime.h"
 
 long fx_overflow_count = 0;
+long fx_assume_count = 0;
 
 static void overflow(void) {
 #ifdef FX_CHECKED

@@ -136,6 +136,34 @@ static inline int32_t fx_div(int32_t a, int32_t b, int s) {
   return fx_narrow(fx_div64(a, (int64_t)b * ((int64_t)1 << (-s))));
 }
 
+/* Helpers for values already at one price. */
+static inline int32_t fx_abs(int32_t a) { return a < 0 ? fx_narrow(-(int64_t)a) : a; }
+static inline int32_t fx_min(int32_t a, int32_t b) { return a < b ? a : b; }
+static inline int32_t fx_max(int32_t a, int32_t b) { return a > b ? a : b; }
+static inline int32_t fx_add(int32_t a, int32_t b) { return fx_narrow((int64_t)a + b); }
+static inline int32_t fx_sub(int32_t a, int32_t b) { return fx_narrow((int64_t)a - b); }
+static inline int32_t fx_neg(int32_t a) { return fx_narrow(-(int64_t)a); }
+/* The integer part (toward zero, as C's conversion) of a * 2^e. */
+static inline int32_t fx_trunc_int(int32_t a, int e) {
+  if (e >= 0)
+    return fx_narrow(fx_scale64(a, -e));
+  if (e < -31)
+    return 0;
+  return a >= 0 ? (int32_t)(a / ((int64_t)1 << -e)) : (int32_t)(-((-(int64_t)a) / ((int64_t)1 << -e)));
+}
+/* An fx::range assumption: counted in checked mode when violated; the value passes. */
+extern long fx_assume_count;
+static inline int32_t fx_assume(int32_t a, int32_t lo, int32_t hi) {
+#ifdef FX_CHECKED
+  if (a < lo || a > hi)
+    ++fx_assume_count;
+#else
+  (void)lo;
+  (void)hi;
+#endif
+  return a;
+}
+
 /* sqrt(x * 2^ex) at price 2^er (x >= 0; a negative x counts as an overflow, result 0). */
 int32_t fx_sqrt(int32_t x, int ex, int er);
 /* sin and cos of the angle x * 2^ex (radians) at price 2^er. */

@@ -10,6 +10,7 @@
 // malformed annotations, no kernel found). On exit 2 no output file is written; -o writes
 // through a temporary file renamed into place, so OUT is never left half-written.
 #include "driver/Pipeline.h"
+#include "emit/Emit.h"
 #include "report/Report.h"
 
 #include <clang/Frontend/ASTUnit.h>
@@ -23,6 +24,8 @@
 #include <llvm/Support/raw_ostream.h>
 
 #include <cstdio>
+#include <fstream>
+#include <map>
 #include <string>
 #include <unistd.h>
 
@@ -62,6 +65,10 @@ static cl::opt<std::string> Kernels("kernels",
                                     cl::desc("analyse only the FX_KERNEL entry points whose name matches "
                                              "this regular expression (default: all)"),
                                     cl::value_desc("regex"), cl::cat(Cat));
+static cl::opt<std::string> Target("target",
+                                   cl::desc("emit: the target description runtime/targets/NAME.target "
+                                            "(default malachite3); its rounding overrides --rounding"),
+                                   cl::init("malachite3"), cl::cat(Cat));
 static cl::opt<unsigned> WordBits("word-bits", cl::desc("target word size (default 32)"), cl::init(32),
                                   cl::cat(Cat));
 
@@ -72,6 +79,59 @@ int usage(const char *msg) {
          << "usage: fxscale analyze FILE... [-p BUILD] [--format text|json|sarif|table] [-o OUT] "
             "[-- FLAGS]\n       fxscale analyze --help\n";
   return 2;
+}
+
+// Read runtime/targets/NAME.target (key: value lines).
+bool read_target(const std::string &name, std::map<std::string, std::string> &kv) {
+  std::ifstream in(std::string(FX_RUNTIME_DIR) + "/targets/" + name + ".target");
+  if (!in)
+    return false;
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty() || line[0] == '#')
+      continue;
+    const size_t c = line.find(':');
+    if (c == std::string::npos)
+      continue;
+    std::string v = line.substr(c + 1);
+    v.erase(0, v.find_first_not_of(' '));
+    kv[line.substr(0, c)] = v;
+  }
+  return true;
+}
+
+// Write the files into DIR atomically: a fresh sibling directory, then renamed over DIR.
+bool write_dir(const std::string &dir, const std::vector<emit::File> &files) {
+  const std::string tmp = dir + ".tmp." + std::to_string(::getpid());
+  if (std::error_code ec = sys::fs::create_directories(tmp)) {
+    errs() << "fxscale: cannot create '" << tmp << "': " << ec.message() << "\n";
+    return false;
+  }
+  for (const emit::File &f : files) {
+    std::error_code ec;
+    raw_fd_ostream os(tmp + "/" + f.name, ec);
+    if (ec) {
+      errs() << "fxscale: cannot write '" << tmp << "/" << f.name << "': " << ec.message() << "\n";
+      sys::fs::remove_directories(tmp);
+      return false;
+    }
+    os << f.text;
+  }
+  const std::string old = dir + ".old." + std::to_string(::getpid());
+  const bool had = sys::fs::exists(dir);
+  if (had && sys::fs::rename(dir, old)) {
+    errs() << "fxscale: cannot replace '" << dir << "'\n";
+    sys::fs::remove_directories(tmp);
+    return false;
+  }
+  if (std::error_code ec = sys::fs::rename(tmp, dir)) {
+    errs() << "fxscale: cannot write '" << dir << "': " << ec.message() << "\n";
+    if (had)
+      sys::fs::rename(old, dir);
+    return false;
+  }
+  if (had)
+    sys::fs::remove_directories(old);
+  return true;
 }
 
 bool write_atomically(const std::string &path, const std::string &text) {
@@ -107,11 +167,13 @@ int main(int argc, const char **argv) {
   const std::string cmd = argv[1];
   if (cmd == "--help" || cmd == "-h") {
     outs() << "fxscale: automatic fixed-point scaling of annotated float C++\n"
-              "commands:\n  analyze   ranges, prices, findings (fxscale analyze --help)\n";
+              "commands:\n  analyze   ranges, prices, findings (fxscale analyze --help)\n"
+              "  emit      scaled C99 and its price sheet: fxscale emit FILE... -o DIR [--target NAME] -- FLAGS\n";
     return 0;
   }
-  if (cmd != "analyze")
+  if (cmd != "analyze" && cmd != "emit")
     return usage(("unknown command '" + cmd + "'").c_str());
+  const bool emitting = cmd == "emit";
   std::vector<const char *> args{argv[0]};
   for (int i = 2; i < argc; ++i)
     args.push_back(argv[i]);
@@ -159,6 +221,32 @@ int main(int argc, const char **argv) {
     return 0;
   }
   const fx::DiagList &diags = a->diags;
+  if (emitting) {
+    int errors = 0;
+    for (const fx::Diag &d : diags.items)
+      errors += d.severity == fx::Severity::Error;
+    if (errors > 0) {
+      report::Input in{*a->m, a->r, a->plan, diags, rounding, parsed->getSourcePathList()};
+      report::text(in, errs(), sys::Process::StandardErrHasColors());
+      errs() << "fxscale: emit refuses to write code: the analysis has " << errors
+             << " error-level finding(s), listed above\n";
+      return 1;
+    }
+    emit::Options eo;
+    eo.target = Target;
+    eo.rounding = rounding;
+    fx::DiagList ed;
+    std::vector<emit::File> files = emit::emit(*a->m, a->r, a->plan, eo, ed);
+    if (files.empty()) {
+      report::Input in{*a->m, a->r, a->plan, ed, rounding, parsed->getSourcePathList()};
+      report::text(in, errs(), false);
+      return 2;
+    }
+    if (!write_dir(Out, files))
+      return 2;
+    outs() << "fxscale: wrote " << files.size() << " files to " << Out << "\n";
+    return 0;
+  }
   report::Input in{*a->m, a->r, a->plan, diags, rounding, parsed->getSourcePathList()};
   std::string body;
   if (Format == "json")

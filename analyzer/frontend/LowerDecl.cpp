@@ -304,6 +304,7 @@ void Lowerer::lower_body(const FunctionDecl *def, ir::Function *f) {
   auto saved_vars = vars_;
   auto saved_loops = loop_vars_;
   cur_ = f;
+  f->loc = loc(def->getLocation()); // the definition's file is the function's unit
   vars_.clear();
   loop_vars_.clear();
   for (unsigned i = 0; i < def->getNumParams(); ++i) {

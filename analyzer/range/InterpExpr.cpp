@@ -25,12 +25,12 @@ double Interp::price_of(const ir::Expr *e) const {
 double Interp::requant(double from, double to) const {
   if (!pricing_ || to <= 0)
     return 0;
-  if (from > 0 && from >= to) {
-    int ex = 0;
-    const double r = std::frexp(from / to, &ex);
-    if (r == 0.5)
-      return 0; // exact: from = to * 2^k
-  }
+  int ex = 0;
+  const bool pow2_ratio = from > 0 && std::frexp(from / to, &ex) == 0.5;
+  if (pow2_ratio && from >= to)
+    return 0; // exact: from = to * 2^k, a left shift
+  if (from > 0 && !pow2_ratio) // times a 32-bit constant (m 2^-s): its error adds up to half an LSB
+    return pricing_->rounding == Rounding::Nearest ? to : 1.5 * to;
   return pricing_->rounding == Rounding::Nearest ? 0.5 * to : to;
 }
 

@@ -1,0 +1,318 @@
+// Emit.cpp: prices, exponent tables, the types header and the price sheet (see Emit.h).
+#include "emit/Emitter.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdio>
+
+namespace fx::emit {
+
+std::string c_name(const std::string &s) {
+  std::string o;
+  for (char c : s)
+    o += (std::isalnum(static_cast<unsigned char>(c)) || c == '_') ? c : '_';
+  for (size_t p; (p = o.find("__")) != std::string::npos;)
+    o.erase(p, 1);
+  return o;
+}
+
+namespace {
+// "{{a, b}, {c, d}}" for the flattened values of an array of shape dims.
+std::string nested(const std::vector<std::string> &vals, const std::vector<int64_t> &dims, size_t level = 0,
+                   size_t offset = 0) {
+  if (dims.empty())
+    return vals.empty() ? "0" : vals[0];
+  int64_t stride = 1;
+  for (size_t i = level + 1; i < dims.size(); ++i)
+    stride *= dims[i];
+  std::string o = "{";
+  for (int64_t i = 0; i < dims[level]; ++i) {
+    o += i ? ", " : "";
+    if (level + 1 == dims.size())
+      o += vals[offset + i];
+    else
+      o += nested(vals, dims, level + 1, offset + i * stride);
+  }
+  return o + "}";
+}
+std::string num(double v) {
+  char b[40];
+  std::snprintf(b, sizeof b, "%.17g", v);
+  return b;
+}
+std::string unit_of(const std::string &file) {
+  const size_t slash = file.rfind('/');
+  std::string b = slash == std::string::npos ? file : file.substr(slash + 1);
+  const size_t dot = b.rfind('.');
+  return c_name(dot == std::string::npos ? b : b.substr(0, dot));
+}
+} // namespace
+
+int Emitter::key_of(const std::string &name) const {
+  auto it = r_.key_of.find(name);
+  return it == r_.key_of.end() ? -1 : it->second;
+}
+bool Emitter::pow2_key(int key) const { return key < 0 || plan_.keys[key].pow2 || plan_.keys[key].price == 1.0; }
+int Emitter::exp_of_key(int key) const { return key < 0 ? 0 : plan_.keys[key].exp; }
+bool Emitter::expr_pow2(const ir::Expr *e) const { return plan_.exprs[e->id].pow2 || plan_.exprs[e->id].price == 0; }
+int Emitter::expr_exp(const ir::Expr *e) const { return plan_.exprs[e->id].exp; }
+
+// The name of the value a place's cells belong to, and the index steps below it: the
+// innermost struct field ("VsAxes::v", indices [a][i]) or the root variable.
+std::string Emitter::cell_name(const ir::Place &p, std::vector<const ir::PathStep *> &tail) {
+  std::string base = p.root->kind == ir::Var::Global
+                         ? p.root->name
+                         : (p.root->owner ? p.root->owner->name + "::" : std::string()) + p.root->name;
+  const ir::Type *t = p.root->type;
+  tail.clear();
+  for (const ir::PathStep &st : p.path) {
+    if (st.field >= 0) {
+      base = t->st->name + "::" + t->st->fields[st.field].name;
+      t = t->st->fields[st.field].type;
+      tail.clear();
+    } else {
+      tail.push_back(&st);
+      t = t->elem;
+    }
+  }
+  return base;
+}
+
+std::string Emitter::place_exp(const ir::Place &p, const std::vector<int> &keys) {
+  bool same = !keys.empty();
+  for (int k : keys)
+    same = same && exp_of_key(k) == exp_of_key(keys[0]);
+  if (same || keys.empty())
+    return std::to_string(keys.empty() ? 0 : exp_of_key(keys[0]));
+  // Elements differ: an exponent table over the value's array shape.
+  std::vector<const ir::PathStep *> tail;
+  const std::string base = cell_name(p, tail);
+  std::vector<int64_t> dims;
+  {
+    // the array type below `base`: walk the place again to find it
+    const ir::Type *t = p.root->type, *below = p.root->type;
+    for (const ir::PathStep &st : p.path) {
+      if (st.field >= 0) {
+        t = t->st->fields[st.field].type;
+        below = t;
+      } else {
+        t = t->elem;
+      }
+    }
+    for (const ir::Type *x = below; x->kind == ir::Type::ArrayT; x = x->elem)
+      dims.push_back(x->length);
+  }
+  const std::string table = "fxe_" + c_name(base);
+  if (!exp_tables_.count(table)) {
+    int64_t n = 1;
+    for (int64_t d : dims)
+      n *= d;
+    std::string def = "static const int8_t " + table;
+    for (int64_t d : dims)
+      def += "[" + std::to_string(d) + "]";
+    std::vector<std::string> vals;
+    for (int64_t i = 0; i < n; ++i) {
+      std::string idx;
+      int64_t rem = i, stride = n;
+      for (int64_t d : dims) {
+        stride /= d;
+        idx += "[" + std::to_string(rem / stride) + "]";
+        rem %= stride;
+      }
+      vals.push_back(std::to_string(exp_of_key(key_of(base + idx))));
+    }
+    def += " = " + nested(vals, dims) + "; /* price exponents of " + base + " */\n";
+    exp_tables_[table] = def;
+  }
+  used_tables_.insert(table);
+  std::string ref = table;
+  for (const ir::PathStep *st : tail)
+    ref += "[" + expr(st->index) + "]";
+  return ref;
+}
+
+std::string Emitter::loc_comment(ir::SrcLoc l) const {
+  if (!l.valid())
+    return "";
+  std::string f = m_.files[l.file];
+  const size_t slash = f.rfind('/');
+  return "/* " + (slash == std::string::npos ? f : f.substr(slash + 1)) + ":" + std::to_string(l.line) + " */";
+}
+
+
+std::string Emitter::type_decl(const ir::Type *t, const std::string &name) {
+  std::string dims;
+  while (t->kind == ir::Type::ArrayT) {
+    dims += "[" + std::to_string(t->length) + "]";
+    t = t->elem;
+  }
+  const std::string base = t->kind == ir::Type::StructT ? "struct " + t->st->name : "int32_t";
+  return base + " " + name + dims;
+}
+
+std::vector<File> Emitter::run() {
+  std::vector<File> out;
+  // Which structs are used by analysed code: every struct of the module.
+  std::ostringstream th, tc;
+  th << "/* fx_types.h: generated by fxscale emit; do not edit. Target: " << opt_.target << ", "
+     << (opt_.rounding == ranges::Rounding::Nearest ? "round to nearest" : "truncation")
+     << ". Every value is int32_t raw = round(physical / price). */\n#ifndef FX_TYPES_H\n#define FX_TYPES_H\n\n"
+     << "#define FX_ROUNDING " << (opt_.rounding == ranges::Rounding::Nearest ? "FX_ROUND_NEAREST" : "FX_ROUND_TRUNCATE")
+     << "\n#include \"fx_runtime.h\"\n\n";
+  tc << "/* fx_types.c: generated by fxscale emit; do not edit. The price of every struct field. */\n"
+        "#include \"fx_types.h\"\n\n";
+  for (auto &st : m_.structs) {
+    th << "struct " << st->name << " {\n";
+    for (const ir::Field &f : st->fields) {
+      th << "  " << type_decl(f.type, f.name) << ";";
+      const ir::Type *t = f.type;
+      while (t->kind == ir::Type::ArrayT)
+        t = t->elem;
+      if (t->kind == ir::Type::ScalarT) {
+        std::string first = st->name + "::" + f.name;
+        for (const ir::Type *x = f.type; x->kind == ir::Type::ArrayT; x = x->elem)
+          first += "[0]";
+        const int k = key_of(first);
+        if (k >= 0 && t->scalar == ir::Scalar::Real)
+          th << " /* " << r_.values[k].range.str() << ", price " << scale::price_str(plan_.keys[k])
+             << (plan_.keys[k].dictated ? " (dictated)" : "") << " */";
+      }
+      th << "\n";
+    }
+    th << "};\n";
+    // the price tables
+    for (const ir::Field &f : st->fields) {
+      const ir::Type *t = f.type;
+      std::vector<int64_t> dims;
+      while (t->kind == ir::Type::ArrayT) {
+        dims.push_back(t->length);
+        t = t->elem;
+      }
+      if (t->kind != ir::Type::ScalarT)
+        continue;
+      const std::string name = "fxp_" + c_name(st->name + "_" + f.name);
+      std::string decl = "const double " + name;
+      int64_t n = 1;
+      for (int64_t d : dims) {
+        decl += "[" + std::to_string(d) + "]";
+        n *= d;
+      }
+      th << "extern " << decl << "; /* price of each " << st->name << "::" << f.name << " */\n";
+      std::vector<std::string> vals;
+      for (int64_t i = 0; i < n; ++i) {
+        std::string idx;
+        int64_t rem = i, stride = n;
+        for (int64_t d : dims) {
+          stride /= d;
+          idx += "[" + std::to_string(rem / stride) + "]";
+          rem %= stride;
+        }
+        const int k = key_of(st->name + "::" + f.name + idx);
+        vals.push_back(num(k >= 0 && plan_.keys[k].price > 0 ? plan_.keys[k].price : 1.0));
+      }
+      tc << decl << " = " << (dims.empty() ? vals[0] : nested(vals, dims)) << ";\n";
+    }
+    th << "\n";
+  }
+  th << "#endif\n";
+  out.push_back({"fx_types.h", th.str()});
+  out.push_back({"fx_types.c", tc.str()});
+
+  // Functions by translation unit (the file that defines them), in module order.
+  std::map<std::string, std::vector<const ir::Function *>> units;
+  for (auto &f : m_.functions) {
+    if (!f->defined)
+      continue;
+    // reached by the analysis: some expression of its body was evaluated
+    bool seen = false;
+    std::vector<const ir::Stmt *> todo(f->body.begin(), f->body.end());
+    while (!todo.empty() && !seen) {
+      const ir::Stmt *s = todo.back();
+      todo.pop_back();
+      seen = (s->value && r_.exprs[s->value->id].seen) || (s->cond && r_.exprs[s->cond->id].seen);
+      todo.insert(todo.end(), s->body.begin(), s->body.end());
+      todo.insert(todo.end(), s->other.begin(), s->other.end());
+    }
+    if (seen && f->loc.valid())
+      units[unit_of(m_.files[f->loc.file])].push_back(f.get());
+  }
+  std::string all_headers;
+  for (auto &[u, fns] : units)
+    all_headers += "#include \"" + u + "_fx.h\"\n";
+  for (auto &[u, fns] : units) {
+    std::ostringstream c, h, body;
+    h << "/* " << u << "_fx.h: generated by fxscale emit; do not edit. */\n#ifndef FX_" << u
+      << "_H\n#define FX_" << u << "_H\n\n#include \"fx_types.h\"\n\n";
+    exp_tables_.clear();
+    used_tables_.clear();
+    used_globals_.clear();
+    for (const ir::Function *f : fns)
+      function(f, body, h);
+    h << "\n#endif\n";
+    c << "/* " << u << "_fx.c: generated by fxscale emit from " << u << "; do not edit. */\n"
+      << all_headers << "\n";
+    for (const ir::Var *g : m_.globals)
+      if (used_globals_.count(g))
+        c << global_def(g);
+    for (const std::string &t : used_tables_)
+      c << exp_tables_[t];
+    c << "\n" << body.str();
+    out.push_back({u + "_fx.h", h.str()});
+    out.push_back({u + "_fx.c", c.str()});
+  }
+
+  // The price sheet.
+  std::ostringstream md, csv;
+  md << "# Price sheet\n\nGenerated by fxscale emit; do not edit. Target " << opt_.target
+     << ", 32-bit words. raw = round(value / price).\n\n| value | range | price | raw range | headroom (bits) | error bound |\n|---|---|---|---|---|---|\n";
+  csv << "value,lo,hi,price,raw_lo,raw_hi,headroom_bits,error\n";
+  std::vector<int> keys;
+  for (size_t k = 0; k < r_.values.size(); ++k)
+    if (r_.values[k].seen && r_.values[k].scalar == ir::Scalar::Real && !r_.values[k].global)
+      keys.push_back(static_cast<int>(k));
+  std::sort(keys.begin(), keys.end(), [&](int a, int b) { return r_.values[a].name < r_.values[b].name; });
+  for (int k : keys) {
+    const auto &v = r_.values[k];
+    const auto &p = plan_.keys[k];
+    const double rl = std::nearbyint(v.range.lo / p.price), rh = std::nearbyint(v.range.hi / p.price);
+    md << "| `" << v.name << "` | [" << num(v.range.lo) << ", " << num(v.range.hi) << "] | " << scale::price_str(p)
+       << (p.dictated ? " (dictated)" : "") << " | [" << num(rl) << ", " << num(rh) << "] | " << p.headroom_bits
+       << " | " << num(v.err) << " |\n";
+    csv << v.name << "," << num(v.range.lo) << "," << num(v.range.hi) << "," << num(p.price) << "," << num(rl)
+        << "," << num(rh) << "," << p.headroom_bits << "," << num(v.err) << "\n";
+  }
+  out.push_back({"prices.md", md.str()});
+  out.push_back({"prices.csv", csv.str()});
+  if (failed_)
+    return {};
+  return out;
+}
+
+// A constant table, each element quantised at its own price.
+std::string Emitter::global_def(const ir::Var *g) {
+  std::vector<int64_t> dims;
+  const ir::Type *t = g->type;
+  for (; t->kind == ir::Type::ArrayT; t = t->elem)
+    dims.push_back(t->length);
+  std::vector<std::string> vals;
+  for (size_t i = 0; i < g->init.size(); ++i) {
+    const int k = key_of(ir::describe_cell(g, static_cast<int64_t>(i)).name);
+    const double p = k >= 0 && plan_.keys[k].price > 0 ? plan_.keys[k].price : 1.0;
+    vals.push_back("INT32_C(" + std::to_string(std::llround(g->init[i] / p)) + ")");
+  }
+  return "static const int32_t " + g->name + [&] {
+    std::string d;
+    for (int64_t x : dims)
+      d += "[" + std::to_string(x) + "]";
+    return d;
+  }() + " = " + (dims.empty() ? vals[0] : nested(vals, dims)) + ";\n";
+}
+
+std::vector<File> emit(const ir::Module &m, const ranges::Result &r, const scale::Plan &plan, const Options &opt,
+                       DiagList &diags) {
+  Emitter e(m, r, plan, opt, diags);
+  return e.run();
+}
+
+} // namespace fx::emit

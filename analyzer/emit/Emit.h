@@ -1,0 +1,43 @@
+// Emit.h: scaled C99 from the analysed IR.
+//
+// In: the IR, its ranges and a price plan without error-level findings. Out: files (name,
+// text), byte-identical for the same input:
+//   fx_types.h        the structs with int32_t fields, every field's price (a table of
+//                     doubles per field, for the integrator's conversions), exponent tables
+//                     where an array's elements have different prices;
+//   <unit>_fx.h/.c    per translation unit, its functions with their names and block
+//                     structure: loops kept (one price per operation; per-element prices
+//                     through exponent tables), each statement preceded by its source line;
+//   prices.md/.csv    the price sheet: value, range, price, integer range, headroom, error.
+// Arithmetic goes through runtime/fx_runtime.h (rounding shifts, 64-bit products, divide
+// with pre-shift, sqrt/sin/cos), so the emitted code is defined behaviour in C99.
+#ifndef FX_EMIT_EMIT_H
+#define FX_EMIT_EMIT_H
+
+#include "ir/Diag.h"
+#include "range/Analysis.h"
+#include "scale/Scale.h"
+
+#include <string>
+#include <vector>
+
+namespace fx::emit {
+
+struct File {
+  std::string name;
+  std::string text;
+};
+
+struct Options {
+  std::string target = "malachite3";
+  ranges::Rounding rounding = ranges::Rounding::Nearest;
+};
+
+// Returns the files; an emission problem (a construct the emitter cannot express) is a
+// diagnostic and no files.
+std::vector<File> emit(const ir::Module &m, const ranges::Result &r, const scale::Plan &plan,
+                       const Options &opt, DiagList &diags);
+
+} // namespace fx::emit
+
+#endif

@@ -1,0 +1,328 @@
+// EmitCode.cpp: C99 for expressions, statements and functions (see Emit.h).
+//
+// Every real expression becomes an int32_t expression at its node's price 2^e (dictated
+// non-power-of-two prices are converted to a power of two where they are combined):
+//   const          INT32_C(round(c / 2^e))
+//   load           fx_rescale(cell, e_cell, e)    (e_cell a constant or an exponent table)
+//   a ± b          fx_add(fx_rescale(a, ea, e), fx_rescale(b, eb, e))
+//   a · b          fx_mul(a, b, e - ea - eb)      (64-bit product, rounding shift)
+//   a / b          fx_div(a, b, ea - eb - e)      (pre-shifted dividend)
+//   sqrt, sin, cos fx_sqrt(a, ea, e), ...
+// Integers are plain int32_t C arithmetic (their ranges were checked against the word).
+#include "emit/Emitter.h"
+
+#include <cmath>
+
+namespace fx::emit {
+
+std::string Emitter::lvalue(const ir::Place &p) {
+  std::string s;
+  if (p.root->kind == ir::Var::Global)
+    used_globals_.insert(p.root);
+  const bool ptr = p.root->kind == ir::Var::Param && p.root->is_ref;
+  const bool arrow = ptr && !p.path.empty() && p.path[0].field >= 0;
+  if (ptr && !arrow)
+    s = "(*" + p.root->name + ")";
+  else
+    s = p.root->name;
+  const ir::Type *t = p.root->type;
+  for (size_t i = 0; i < p.path.size(); ++i) {
+    const ir::PathStep &st = p.path[i];
+    if (st.field >= 0) {
+      s += (i == 0 && arrow ? "->" : ".") + t->st->fields[st.field].name;
+      t = t->st->fields[st.field].type;
+    } else {
+      s += "[" + expr(st.index) + "]";
+      t = t->elem;
+    }
+  }
+  return s;
+}
+
+// A value at a price (pow2 2^from_exp, or a dictated price) to 2^to: shifts, or a
+// multiplication by the constant ratio m 2^-s for a non-power-of-two price.
+std::string Emitter::convert(const std::string &v, double from_price, bool from_pow2, int from_exp, double to_price) {
+  int to_exp = 0;
+  std::frexp(to_price, &to_exp);
+  to_exp -= 1;
+  if (from_pow2)
+    return from_exp == to_exp ? v : "fx_rescale(" + v + ", " + std::to_string(from_exp) + ", " + std::to_string(to_exp) + ")";
+  const double ratio = from_price / to_price;
+  int e = 0;
+  std::frexp(ratio, &e);
+  const int s = 30 - e; // m = ratio 2^s in [2^29, 2^30)
+  const long long m = std::llround(std::ldexp(ratio, s));
+  return "fx_rescale_const(" + v + ", INT32_C(" + std::to_string(m) + "), " + std::to_string(s) + ")";
+}
+
+// v (the C text of expression `from`) brought to 2^to_exp (a C expression).
+std::string Emitter::rescale(const std::string &v, const ir::Expr *from, const std::string &to_exp) {
+  if (!expr_pow2(from)) {
+    int te = 0;
+    try {
+      te = std::stoi(to_exp);
+    } catch (...) {
+      failed_ = true;
+      diags_.add(FindingId::Unsupported, from->loc, "emit: a dictated price meeting a per-element exponent table");
+      return v;
+    }
+    return convert(v, plan_.exprs[from->id].price, false, 0, std::ldexp(1.0, te));
+  }
+  const std::string fe = std::to_string(expr_exp(from));
+  return fe == to_exp ? v : "fx_rescale(" + v + ", " + fe + ", " + to_exp + ")";
+}
+
+std::string Emitter::expr(const ir::Expr *e) {
+  const ranges::ExprRange &er = r_.exprs[e->id];
+  if (!er.seen)
+    return "0 /* never evaluated */";
+  const bool real = e->type == ir::Scalar::Real;
+  const std::string E = real ? std::to_string(expr_exp(e)) : "0";
+  auto at_e = [&](const ir::Expr *a) { return rescale(expr(a), a, E); };
+  // an operand as a power-of-two value: its text and exponent
+  auto pow2_operand = [&](const ir::Expr *a, int &ex) {
+    if (expr_pow2(a)) {
+      ex = expr_exp(a);
+      return expr(a);
+    }
+    ex = expr_exp(e);
+    return rescale(expr(a), a, E);
+  };
+  switch (e->op) {
+  case ir::Op::Const:
+    if (!real)
+      return std::to_string(static_cast<long long>(e->value));
+    return "INT32_C(" + std::to_string(std::llround(e->value / plan_.exprs[e->id].price)) + ")";
+  case ir::Op::Load: {
+    const std::string lv = lvalue(e->place);
+    if (!real)
+      return lv;
+    if (!er.keys.empty() && !pow2_key(er.keys[0]))
+      return lv; // a dictated price: the node has the same price
+    const std::string ke = place_exp(e->place, er.keys);
+    return ke == E ? lv : "fx_rescale(" + lv + ", " + ke + ", " + E + ")";
+  }
+  case ir::Op::Neg:
+    return real ? "fx_neg(" + at_e(e->args[0]) + ")" : "(-" + expr(e->args[0]) + ")";
+  case ir::Op::Add:
+  case ir::Op::Sub:
+    if (!real)
+      return "(" + expr(e->args[0]) + (e->op == ir::Op::Add ? " + " : " - ") + expr(e->args[1]) + ")";
+    return std::string(e->op == ir::Op::Add ? "fx_add(" : "fx_sub(") + at_e(e->args[0]) + ", " + at_e(e->args[1]) + ")";
+  case ir::Op::Mul: {
+    if (!real)
+      return "(" + expr(e->args[0]) + " * " + expr(e->args[1]) + ")";
+    int ea = 0, eb = 0;
+    const std::string a = pow2_operand(e->args[0], ea), b = pow2_operand(e->args[1], eb);
+    return "fx_mul(" + a + ", " + b + ", " + std::to_string(expr_exp(e) - ea - eb) + ")";
+  }
+  case ir::Op::Div: {
+    if (!real)
+      return "(" + expr(e->args[0]) + " / " + expr(e->args[1]) + ")";
+    int ea = 0, eb = 0;
+    const std::string a = pow2_operand(e->args[0], ea), b = pow2_operand(e->args[1], eb);
+    return "fx_div(" + a + ", " + b + ", " + std::to_string(ea - eb - expr_exp(e)) + ")";
+  }
+  case ir::Op::Sin:
+  case ir::Op::Cos:
+  case ir::Op::Sqrt: {
+    int ea = 0;
+    const std::string a = pow2_operand(e->args[0], ea);
+    const char *fn = e->op == ir::Op::Sin ? "fx_sin(" : e->op == ir::Op::Cos ? "fx_cos(" : "fx_sqrt(";
+    return fn + a + ", " + std::to_string(ea) + ", " + E + ")";
+  }
+  case ir::Op::Fabs: return "fx_abs(" + at_e(e->args[0]) + ")";
+  case ir::Op::Min:
+  case ir::Op::Max:
+    return std::string(e->op == ir::Op::Min ? "fx_min(" : "fx_max(") + at_e(e->args[0]) + ", " + at_e(e->args[1]) + ")";
+  case ir::Op::Lt:
+  case ir::Op::Le:
+  case ir::Op::Gt:
+  case ir::Op::Ge:
+  case ir::Op::Eq:
+  case ir::Op::Ne: {
+    const char *op = e->op == ir::Op::Lt ? " < " : e->op == ir::Op::Le ? " <= " : e->op == ir::Op::Gt ? " > "
+                     : e->op == ir::Op::Ge ? " >= " : e->op == ir::Op::Eq ? " == " : " != ";
+    const ir::Expr *a = e->args[0], *b = e->args[1];
+    if (a->type != ir::Scalar::Real || b->type != ir::Scalar::Real)
+      return "(" + expr(a) + op + expr(b) + ")";
+    int ea = 0, eb = 0;
+    const std::string x = pow2_operand(a, ea), y = pow2_operand(b, eb);
+    const int em = std::min(ea, eb); // compare exactly, both at the finer price
+    return "(fx_scale64(" + x + ", " + std::to_string(em - ea) + ")" + op + "fx_scale64(" + y + ", " +
+           std::to_string(em - eb) + "))";
+  }
+  case ir::Op::And: return "(" + expr(e->args[0]) + " && " + expr(e->args[1]) + ")";
+  case ir::Op::Or: return "(" + expr(e->args[0]) + " || " + expr(e->args[1]) + ")";
+  case ir::Op::Not: return "(!" + expr(e->args[0]) + ")";
+  case ir::Op::ToReal: return "fx_rescale(" + expr(e->args[0]) + ", 0, " + E + ")";
+  case ir::Op::ToInt: {
+    int ea = 0;
+    const std::string a = pow2_operand(e->args[0], ea);
+    return "fx_trunc_int(" + a + ", " + std::to_string(ea) + ")";
+  }
+  case ir::Op::Select:
+    return "(" + expr(e->args[0]) + " ? " + (real ? at_e(e->args[1]) : expr(e->args[1])) + " : " +
+           (real ? at_e(e->args[2]) : expr(e->args[2])) + ")";
+  case ir::Op::Assume: {
+    const double p = plan_.exprs[e->id].price;
+    return "fx_assume(" + at_e(e->args[0]) + ", INT32_C(" + std::to_string(std::llround(std::ceil(e->lo / p))) +
+           "), INT32_C(" + std::to_string(std::llround(std::floor(e->hi / p))) + "))";
+  }
+  case ir::Op::Call: {
+    std::string s = e->callee->name + "(";
+    size_t ai = 0, ri = 0;
+    for (size_t i = 0; i < e->callee->params.size(); ++i) {
+      const ir::Var *p = e->callee->params[i];
+      s += i ? ", " : "";
+      if (p->is_ref) {
+        {
+          const std::string lv = lvalue(e->ref_args[ri++]);
+          // a whole pointer parameter passes on as it is
+          s += lv.size() > 3 && lv.rfind("(*", 0) == 0 && lv.back() == ')' && lv.find('[') == std::string::npos
+                   ? lv.substr(2, lv.size() - 3)
+                   : "&" + lv;
+        }
+      } else {
+        const ir::Expr *a = e->args[ai++];
+        if (a->type == ir::Scalar::Real)
+          s += rescale(expr(a), a, std::to_string(exp_of_key(key_of(ir::describe_cell(p, 0).name))));
+        else
+          s += expr(a);
+      }
+    }
+    s += ")";
+    if (!real)
+      return s;
+    return "fx_rescale(" + s + ", " + std::to_string(exp_of_key(key_of(e->callee->name + "::return"))) + ", " + E + ")";
+  }
+  }
+  return "0";
+}
+
+void Emitter::stmt(const ir::Stmt *s, int depth, std::ostringstream &o) {
+  const std::string ind(2 * depth, ' ');
+  const std::string lc = loc_comment(s->loc);
+  auto keys_of_stmt = [&](const ir::Stmt *st) {
+    std::vector<int> keys;
+    for (auto it = r_.stores.lower_bound({st->id, -1}); it != r_.stores.end() && it->first.first == st->id; ++it)
+      keys.push_back(it->first.second);
+    return keys;
+  };
+  switch (s->kind) {
+  case ir::Stmt::Assign: {
+    const std::string lv = lvalue(s->lhs);
+    if (s->lhs.type->scalar != ir::Scalar::Real) {
+      o << ind << lc << " " << lv << " = " << expr(s->value) << ";\n";
+      return;
+    }
+    const std::vector<int> keys = keys_of_stmt(s);
+    if (keys.empty()) {
+      o << ind << lc << " /* never executed */\n";
+      return;
+    }
+    if (!pow2_key(keys[0])) {
+      o << ind << lc << " " << lv << " = "
+        << convert(rescale(expr(s->value), s->value, std::to_string(expr_exp(s->value))), std::ldexp(1.0, expr_exp(s->value)),
+                   true, expr_exp(s->value), plan_.keys[keys[0]].price)
+        << ";\n";
+      return;
+    }
+    o << ind << lc << " " << lv << " = " << rescale(expr(s->value), s->value, place_exp(s->lhs, keys)) << ";\n";
+    return;
+  }
+  case ir::Stmt::Copy:
+    o << ind << lc << " " << lvalue(s->lhs) << " = " << lvalue(s->src) << ";\n";
+    return;
+  case ir::Stmt::Decl: {
+    o << ind << lc << " " << type_decl(s->var->type, s->var->name) << ";\n";
+    o << ind << "(void)" << s->var->name << ";\n";
+    if (s->value) {
+      ir::Place p;
+      p.root = s->var;
+      p.type = s->var->type;
+      const std::vector<int> keys = keys_of_stmt(s);
+      if (s->var->type->scalar != ir::Scalar::Real)
+        o << ind << s->var->name << " = " << expr(s->value) << ";\n";
+      else if (!keys.empty())
+        o << ind << s->var->name << " = " << rescale(expr(s->value), s->value, place_exp(p, keys)) << ";\n";
+    }
+    return;
+  }
+  case ir::Stmt::For:
+    o << ind << lc << " for (int32_t " << s->var->name << " = " << s->from << "; " << s->var->name
+      << (s->step > 0 ? " < " : " > ") << s->to << "; " << s->var->name << " += " << s->step << ") {\n";
+    for (const ir::Stmt *b : s->body)
+      stmt(b, depth + 1, o);
+    o << ind << "}\n";
+    return;
+  case ir::Stmt::If:
+    o << ind << lc << " if (" << expr(s->cond) << ") {\n";
+    for (const ir::Stmt *b : s->body)
+      stmt(b, depth + 1, o);
+    if (!s->other.empty()) {
+      o << ind << "} else {\n";
+      for (const ir::Stmt *b : s->other)
+        stmt(b, depth + 1, o);
+    }
+    o << ind << "}\n";
+    return;
+  case ir::Stmt::Return:
+    if (!s->value) {
+      o << ind << lc << " return;\n";
+    } else if (s->value->type == ir::Scalar::Real) {
+      o << ind << lc << " return "
+        << rescale(expr(s->value), s->value, std::to_string(exp_of_key(key_of(cur_->name + "::return")))) << ";\n";
+    } else {
+      o << ind << lc << " return " << expr(s->value) << ";\n";
+    }
+    return;
+  case ir::Stmt::CallStmt: o << ind << lc << " (void)" << expr(s->value) << ";\n"; return;
+  case ir::Stmt::Block:
+    o << ind << "{\n";
+    for (const ir::Stmt *b : s->body)
+      stmt(b, depth + 1, o);
+    o << ind << "}\n";
+    return;
+  }
+}
+
+void Emitter::function(const ir::Function *f, std::ostringstream &c, std::ostringstream &h) {
+  cur_ = f;
+  std::string sig = (f->ret ? "int32_t " : "void ") + f->name + "(";
+  for (size_t i = 0; i < f->params.size(); ++i) {
+    const ir::Var *p = f->params[i];
+    sig += i ? ", " : "";
+    if (p->is_ref)
+      sig += std::string(p->is_const ? "const " : "") + type_decl(p->type, "(*" + p->name + ")");
+    else
+      sig += "int32_t " + p->name;
+  }
+  if (f->params.empty())
+    sig += "void";
+  sig += ")";
+  // (*s) for a struct reads oddly: use a plain pointer for struct parameters
+  for (const ir::Var *p : f->params)
+    if (p->is_ref && p->type->kind == ir::Type::StructT) {
+      const std::string from = "struct " + p->type->st->name + " (*" + p->name + ")";
+      const size_t at = sig.find(from);
+      if (at != std::string::npos)
+        sig.replace(at, from.size(), "struct " + p->type->st->name + " *" + p->name);
+    }
+  std::string ret_price;
+  if (f->ret && f->ret->scalar == ir::Scalar::Real) {
+    const int k = key_of(f->name + "::return");
+    if (k >= 0)
+      ret_price = " /* returns at price " + scale::price_str(plan_.keys[k]) + " */";
+  }
+  h << loc_comment(f->loc) << (f->is_kernel ? " /* kernel */" : "") << ret_price << "\n" << sig << ";\n";
+  c << loc_comment(f->loc) << "\n" << sig << " {\n";
+  for (const ir::Var *p : f->params)
+    c << "  (void)" << p->name << ";\n";
+  for (const ir::Stmt *s : f->body)
+    stmt(s, 1, c);
+  c << "}\n\n";
+}
+
+
+} // namespace fx::emit

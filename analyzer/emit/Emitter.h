@@ -1,0 +1,57 @@
+// Emitter.h: internal to emit/: the state of one emission (see Emit.h).
+#ifndef FX_EMIT_EMITTER_H
+#define FX_EMIT_EMITTER_H
+
+#include "emit/Emit.h"
+
+#include <map>
+#include <set>
+#include <sstream>
+
+namespace fx::emit {
+
+class Emitter {
+public:
+  Emitter(const ir::Module &m, const ranges::Result &r, const scale::Plan &plan, const Options &opt,
+          DiagList &diags)
+      : m_(m), r_(r), plan_(plan), opt_(opt), diags_(diags) {}
+  std::vector<File> run();
+
+  // ---- prices (Emit.cpp) ----
+  int key_of(const std::string &name) const;
+  int exp_of_key(int key) const;               // the key's price as 2^exp (pow2 keys)
+  bool pow2_key(int key) const;
+  int expr_exp(const ir::Expr *e) const;       // the node's price as 2^exp
+  bool expr_pow2(const ir::Expr *e) const;
+  // C expression for the exponent of the cell a place designates ("-33" or a table lookup).
+  std::string place_exp(const ir::Place &p, const std::vector<int> &keys);
+  std::string cell_name(const ir::Place &p, std::vector<const ir::PathStep *> &tail);
+
+  // ---- expressions and statements (EmitCode.cpp) ----
+  std::string lvalue(const ir::Place &p);
+  std::string expr(const ir::Expr *e);          // int32_t at the node's price
+  std::string rescale(const std::string &v, const ir::Expr *from, const std::string &to_exp);
+  std::string convert(const std::string &v, double from_price, bool from_pow2, int from_exp, double to_price);
+  void stmt(const ir::Stmt *s, int depth, std::ostringstream &o);
+  void function(const ir::Function *f, std::ostringstream &c, std::ostringstream &h);
+  std::string type_decl(const ir::Type *t, const std::string &name);
+  std::string loc_comment(ir::SrcLoc l) const;
+
+  const ir::Module &m_;
+  const ranges::Result &r_;
+  const scale::Plan &plan_;
+  const Options &opt_;
+  DiagList &diags_;
+  const ir::Function *cur_ = nullptr;
+  std::map<std::string, std::string> exp_tables_; // table name -> definition
+  std::set<std::string> used_tables_;
+  std::set<const ir::Var *> used_globals_;
+  std::string global_def(const ir::Var *g);
+  bool failed_ = false;
+};
+
+std::string c_name(const std::string &s); // "VsState::W" -> "VsState_W"
+
+} // namespace fx::emit
+
+#endif

@@ -1,0 +1,15 @@
+/* fx_convert.h: for the integrator (host side, not the target): physical values to raw
+ * integers at a price and back. Emitted headers give every field's price (fx_types.h). */
+#ifndef FX_CONVERT_H
+#define FX_CONVERT_H
+
+#include <math.h>
+#include <stdint.h>
+
+static inline int32_t fx_from_double(double v, double price) {
+  const double r = nearbyint(v / price);
+  return r >= 2147483647.0 ? INT32_MAX : r <= -2147483648.0 ? INT32_MIN : (int32_t)r;
+}
+static inline double fx_to_double(int32_t raw, double price) { return raw * price; }
+
+#endif
