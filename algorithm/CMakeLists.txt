@@ -10,7 +10,7 @@ target_include_directories(vs_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/sim)
 target_link_libraries(vs_sim PUBLIC vs_algorithm Eigen3::Eigen Threads::Threads)
 
 add_executable(vs-sim sim/vs_sim_main.cpp)
-target_link_libraries(vs-sim PRIVATE vs_sim)
+target_link_libraries(vs-sim PRIVATE vs_sim vs_fixed)
 
 add_executable(vs-table2 sim/vs_table2_main.cpp)
 target_link_libraries(vs-table2 PRIVATE vs_sim)

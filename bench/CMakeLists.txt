@@ -18,3 +18,26 @@ target_link_libraries(fx-bench PRIVATE fx_pipeline fx_exec)
 target_compile_definitions(fx-bench PRIVATE FXSCALE_BIN="$<TARGET_FILE:fxscale>"
   FX_CLANGXX="${FX_CLANGXX}" FX_SOURCE_DIR="${PROJECT_SOURCE_DIR}" FX_BINARY_DIR="${PROJECT_BINARY_DIR}")
 add_dependencies(fx-bench fxscale)
+
+# The VS algorithm's fixed-point code, emitted by fxscale at build time (split estimator,
+# target malachite3), compiled in checked mode, and wrapped as a simulation implementation.
+set(VS_SRC ${PROJECT_SOURCE_DIR}/algorithm/vs)
+set(VS_EMIT_DIR ${CMAKE_CURRENT_BINARY_DIR}/vs_emitted)
+set(VS_EMITTED ${VS_EMIT_DIR}/fx_types.c ${VS_EMIT_DIR}/vs_blocks_fx.c ${VS_EMIT_DIR}/vs_split_fx.c)
+add_custom_command(
+  OUTPUT ${VS_EMITTED}
+  COMMAND fxscale emit ${VS_SRC}/vs_blocks.cpp ${VS_SRC}/vs_dense.cpp ${VS_SRC}/vs_split.cpp
+          --kernels=split|block0|block4[13] --target=malachite3 -o ${VS_EMIT_DIR}
+          -- -std=c++17 -I${VS_SRC} -I${PROJECT_SOURCE_DIR}/annotations
+  DEPENDS fxscale ${VS_SRC}/vs_blocks.cpp ${VS_SRC}/vs_dense.cpp ${VS_SRC}/vs_split.cpp
+          ${VS_SRC}/vs.h ${VS_SRC}/vs_config.h
+  COMMENT "fxscale emit: the VS algorithm in fixed point"
+  VERBATIM)
+add_library(vs_emitted STATIC ${VS_EMITTED})
+target_include_directories(vs_emitted PUBLIC ${VS_EMIT_DIR})
+target_compile_options(vs_emitted PRIVATE -std=c99 -Wall -Wextra -Werror -pedantic)
+target_link_libraries(vs_emitted PUBLIC fx_runtime_nearest)
+
+add_library(vs_fixed STATIC vs_fixed.cpp)
+target_link_libraries(vs_fixed PUBLIC vs_sim vs_emitted)
+target_include_directories(vs_fixed PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -8,6 +8,7 @@
 // Unknown flags or values: prints what is accepted and exits 2.
 #include "paper.h"
 #include "sim.h"
+#include "vs_fixed.h"
 
 #include <cstdio>
 #include <cstdlib>
@@ -22,7 +23,7 @@ namespace {
 const char kUsage[] =
     "usage: vs-sim [--runs N] [--seed S] [--case zero|20arcmin|60arcmin] [--noise off|on|gyro-only]\n"
     "              [--estimator dense|split] [--duration SEC] [--threads N] [--meas-sigma R]\n"
-    "              [--json FILE] [--quiet]\n"
+    "              [--impl float|fixed] [--json FILE] [--quiet]\n"
     "  --runs N        Monte Carlo runs, 1..100000 (default 100)\n"
     "  --seed S        seed, a non-negative integer (default 1)\n"
     "  --case C        error case (default 20arcmin)\n"
@@ -32,6 +33,8 @@ const char kUsage[] =
     "                  (default split)\n"
     "  --duration SEC  flight segment, 60..3600 s (default 600)\n"
     "  --threads N     worker threads, 0 = all cores (default 0)\n"
+    "  --impl I        float: the compiled float code (default); fixed: the fixed-point C\n"
+    "                  that fxscale emitted from it (split estimator, one thread)\n"
     "  --meas-sigma R  sigma of one cycle's residual (rad), 1e-12..1e-4 (default:\n"
     "                  1e-9 noise-free, 2.5e-6 with noise)\n"
     "  --json FILE     also write the result as JSON\n"
@@ -60,6 +63,7 @@ void print_row(const char *label, const GroupStat &g) {
 
 int main(int argc, char **argv) {
   SimOptions opt;
+  bool fixed = false;
   std::string json;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -101,6 +105,11 @@ int main(int argc, char **argv) {
         usage_error(std::string("invalid value '") + v + "' for --meas-sigma");
     } else if (a == "--json") {
       json = value();
+    } else if (a == "--impl") {
+      const std::string v = value();
+      if (v == "float") fixed = false;
+      else if (v == "fixed") fixed = true;
+      else usage_error("invalid value '" + v + "' for --impl");
     } else if (a == "--quiet") {
       opt.progress = false;
     } else if (a == "--help" || a == "-h") {
@@ -112,8 +121,20 @@ int main(int argc, char **argv) {
   }
 
   const Truth truth = make_truth(Trajectory(opt.duration_s));
-  const MonteCarloResult r = monte_carlo(truth, opt);
+  if (fixed && opt.estimator != Estimator::Split) {
+    std::fprintf(stderr, "vs-sim: the dense estimator has no fixed-point code: fxscale's analysis "
+                         "of it has error-level findings (reports/analysis.md); use --estimator split\n");
+    return 2;
+  }
+  if (fixed)
+    opt.threads = 1; // the checked build's counters are global
+  vsfixed::reset_counters();
+  const MonteCarloResult r = fixed ? monte_carlo(truth, opt, [](const SimOptions &) { return vsfixed::make_fixed(); })
+                                   : monte_carlo(truth, opt);
 
+  if (fixed)
+    std::printf("fixed point (fxscale emit, checked build): %ld overflows, %ld fx::range violations\n",
+                vsfixed::overflows(), vsfixed::assumption_violations());
   std::printf("VS Monte Carlo: case %s, noise %s, estimator %s, %d runs, seed %llu, %.0f s "
               "(%d cycles), %.2f s wall\n",
               case_name(opt.error_case), opt.noise ? (opt.gsp_exact ? "gyro-only" : "on") : "off",

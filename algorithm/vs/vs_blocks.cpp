@@ -141,15 +141,15 @@ FX_KERNEL void block41_influence(VsState &s, const VsInput &in) {
   for (int g = 0; g < kGauss; ++g) {
     double q[3], dq[3];
     for (int c = 0; c < 3; ++c) {
-      q[c] = 0.0;
-      dq[c] = 0.0;
+      double acc_q = 0.0, acc_dq = 0.0;
       for (int m = 0; m < kStencil; ++m) {
-        q[c] += kPathLag[g][m] * s.q_hist[m][c];
-        dq[c] += kPathDer[g][m] * s.q_hist[m][c];
+        acc_q += kPathLag[g][m] * s.q_hist[m][c];
+        acc_dq += kPathDer[g][m] * s.q_hist[m][c];
       }
+      q[c] = acc_q;
       // dq = dq/dtau: the gimbal angle's rate times T0. The samples' ranges alone allow
       // |dq| up to ~8 rad; the gimbal-rate bound (vs_config.h) is an assumption here.
-      dq[c] = fx::range(dq[c], -kMaxT0GimbalStep, kMaxT0GimbalStep);
+      dq[c] = fx::range(acc_dq, -kMaxT0GimbalStep, kMaxT0GimbalStep);
     }
     // ω = A(q) q' (spec section 4): rotation sequence X (psi), Y (theta), Z (gamma).
     const double st = sin(q[1]), ct = cos(q[1]), sg = sin(q[2]), cg = cos(q[2]);

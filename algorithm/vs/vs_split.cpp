@@ -46,12 +46,14 @@ FX_KERNEL void block42_estimate_split(const VsState &s, VsSplit &f, VsParams &dx
       VsGyroMeas m;
       measure_gyro(s, k, ax, b, dl, ep, m);
       double hn[4];
-      double y = m.z;
+      // The pseudo-measurement z(x_i) + H_i d_i in rad, then whitened: two variables, as
+      // the two differ by the factor 1/ms (~1e5) and each needs its own price.
+      double r = m.z;
       for (int j = 0; j < 4; ++j) {
         hn[j] = m.h[j] * s.sig0[j] * s.inv_meas_sigma;
-        y += m.h[j] * s.sig0[j] * u[j];
+        r += m.h[j] * s.sig0[j] * u[j];
       }
-      y = y * s.inv_meas_sigma;
+      const double y = r * s.inv_meas_sigma;
       double phi[4], sphi[4];
       double pp = 0.0;
       for (int j = 0; j < 4; ++j) {

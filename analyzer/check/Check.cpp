@@ -140,11 +140,65 @@ void dynamic_range(const ir::Module &m, const ranges::Result &r, const scale::Pl
   }
 }
 
+// Stores: a value rounded to a much coarser price by its destination (one variable used for
+// values of very different sizes) loses bits like an aligned addend does.
+void stores(const ir::Module &m, const ranges::Result &r, const scale::Plan &plan, const Options &opt,
+            DiagList &diags) {
+  std::map<int, const ir::Expr *> value_of; // stmt id -> its value expression
+  std::vector<const ir::Stmt *> todo;
+  for (auto &f : m.functions)
+    todo.insert(todo.end(), f->body.begin(), f->body.end());
+  while (!todo.empty()) {
+    const ir::Stmt *s = todo.back();
+    todo.pop_back();
+    if ((s->kind == ir::Stmt::Assign || s->kind == ir::Stmt::Decl) && s->value)
+      value_of[s->id] = s->value;
+    todo.insert(todo.end(), s->body.begin(), s->body.end());
+    todo.insert(todo.end(), s->other.begin(), s->other.end());
+  }
+  struct Worst {
+    double bits = 0;
+    int key = -1;
+  };
+  std::map<int, Worst> per_stmt;
+  for (auto &[sk, hullv] : r.stores) {
+    auto it = value_of.find(sk.first);
+    if (it == value_of.end() || it->second->type != ir::Scalar::Real)
+      continue;
+    const scale::Price &pv = plan.exprs[it->second->id], &pk = plan.keys[sk.second];
+    if (pv.price <= 0 || pk.price <= 0 || pv.unbounded || pk.unbounded || hullv.mag() == 0 || pk.price <= pv.price)
+      continue;
+    const double bits = std::log2(pk.price / pv.price);
+    Worst &w = per_stmt[sk.first];
+    if (bits > w.bits) {
+      w.bits = bits;
+      w.key = sk.second;
+    }
+  }
+  for (auto &[sid, w] : per_stmt) {
+    if (w.bits < opt.min_lost_bits)
+      continue;
+    const ir::Expr *v = value_of[sid];
+    const ranges::ValueRange &dst = r.values[w.key];
+    const scale::Price &pk = plan.keys[w.key];
+    const ir::SrcLoc loc = r.store_locs.count(sid) ? r.store_locs.at(sid) : v->loc;
+    Diag &d = diags.add(FindingId::PrecisionLoss, loc,
+                        "the value stored into '" + dst.name + "' loses " +
+                            std::to_string(static_cast<int>(std::floor(w.bits + 1e-9))) + " bits (price " +
+                            scale::price_str(plan.exprs[v->id]) + " -> " + scale::price_str(pk) +
+                            "): its range " + r.exprs[v->id].range.str() + " is stored at the price set by '" +
+                            dst.name + "''s whole range " + dst.range.str());
+    d.notes.push_back({dst.decl_loc, "'" + dst.name + "' holds values of very different sizes"});
+    d.fix = "use a separate variable for each magnitude (a variable per meaning), so each gets its own price";
+  }
+}
+
 } // namespace
 
 void run(const ir::Module &m, const ranges::Result &r, const scale::Plan &plan, const Options &opt,
          DiagList &diags) {
   additions(m, r, plan, opt, diags);
+  stores(m, r, plan, opt, diags);
   dynamic_range(m, r, plan, opt, diags);
 }
 

@@ -9,6 +9,8 @@
 //                      up to half a result LSB (nearest) or one LSB (truncation) of error.
 //                      Below the threshold it is quiet (one or two bits are the normal cost
 //                      of a sum growing).
+//  fx-precision-loss   also a store whose value is rounded to a price coarser by at least
+//                      min_lost_bits (its destination holds values of very different sizes).
 //  fx-dynamic-range    a value (or a store into a value) whose range excludes zero but whose
 //                      smallest magnitude keeps fewer than min_significant_bits bits at the
 //                      value's price: one price cannot hold both its largest and smallest

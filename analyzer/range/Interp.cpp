@@ -329,7 +329,7 @@ void Interp::exec(const ir::Stmt *s, Frame &f) {
     f.dead = true;
     return;
   }
-  case ir::Stmt::CallStmt: call(s->value, f); return;
+  case ir::Stmt::CallStmt: eval(s->value, f); return; // eval records the call node
   case ir::Stmt::Block: exec(s->body, f); return;
   }
 }

@@ -1,0 +1,76 @@
+// vs_fixed.cpp: see vs_fixed.h.
+#include "vs_fixed.h"
+
+#include "fx_convert.h"
+#include "vs_blocks_fx.h"
+#include "vs_split_fx.h"
+
+#include <cmath>
+#include <cstring>
+
+namespace vsfixed {
+namespace {
+
+class Fixed : public vssim::Impl {
+public:
+  Fixed() {
+    std::memset(&s_, 0, sizeof s_);
+    std::memset(&f_, 0, sizeof f_);
+    std::memset(&in_, 0, sizeof in_);
+    std::memset(&cfg_, 0, sizeof cfg_);
+  }
+  void start(const vs::VsConfig &c) override {
+    cfg_.sig_misalign = fx_from_double(c.sig_misalign, fxp_VsConfig_sig_misalign);
+    cfg_.sig_scale = fx_from_double(c.sig_scale, fxp_VsConfig_sig_scale);
+    cfg_.sig_bias = fx_from_double(c.sig_bias, fxp_VsConfig_sig_bias);
+    cfg_.meas_sigma = fx_from_double(c.meas_sigma, fxp_VsConfig_meas_sigma);
+    vs_start_split(&s_, &f_, &cfg_);
+  }
+  void step(const vs::VsInput &in) override {
+    for (int t = 0; t < vs::kTicksPerT0; ++t)
+      for (int k = 0; k < vs::kGyros; ++k)
+        in_.dgamma[t][k] = fx_from_double(in.dgamma[t][k], fxp_VsInput_dgamma[t][k]);
+    in_.psi = fx_from_double(in.psi, fxp_VsInput_psi);
+    in_.theta = fx_from_double(in.theta, fxp_VsInput_theta);
+    in_.gamma = fx_from_double(in.gamma, fxp_VsInput_gamma);
+    (void)vs_step_split(&s_, &f_, &in_);
+  }
+  vs::VsParams estimate() const override {
+    vs::VsParams p;
+    for (int k = 0; k < vs::kGyros; ++k) {
+      p.alpha[k] = fx_to_double(s_.xhat.alpha[k], fxp_VsParams_alpha[k]);
+      p.beta[k] = fx_to_double(s_.xhat.beta[k], fxp_VsParams_beta[k]);
+      p.delta[k] = fx_to_double(s_.xhat.delta[k], fxp_VsParams_delta[k]);
+      p.eps[k] = fx_to_double(s_.xhat.eps[k], fxp_VsParams_eps[k]);
+    }
+    return p;
+  }
+  double sigma_ratio(int i) const override {
+    const int group = i / vs::kGyros, k = i % vs::kGyros;
+    double r2 = 0;
+    for (int j = 0; j < 4; ++j) {
+      const double v = fx_to_double(f_.S[k][group][j], fxp_VsSplit_S[k][group][j]);
+      r2 += v * v;
+    }
+    return std::sqrt(r2);
+  }
+  int cycles() const override { return s_.n_cycles; }
+
+private:
+  struct VsState s_;
+  struct VsSplit f_;
+  struct VsInput in_;
+  struct VsConfig cfg_;
+};
+
+} // namespace
+
+std::unique_ptr<vssim::Impl> make_fixed() { return std::make_unique<Fixed>(); }
+long overflows() { return fx_overflow_count; }
+long assumption_violations() { return fx_assume_count; }
+void reset_counters() {
+  fx_overflow_count = 0;
+  fx_assume_count = 0;
+}
+
+} // namespace vsfixed

@@ -1,0 +1,24 @@
+// vs_fixed.h: the VS algorithm's emitted fixed-point code (split estimator, generated at
+// build time by `fxscale emit`) as an implementation the simulation drives: physical values
+// are converted to raw integers at the price sheet's prices on the way in, and back on the
+// way out; everything in between is the emitted C.
+#ifndef FX_BENCH_VS_FIXED_H
+#define FX_BENCH_VS_FIXED_H
+
+#include "sim.h"
+
+#include <memory>
+
+namespace vsfixed {
+
+std::unique_ptr<vssim::Impl> make_fixed();
+// Counters of the checked build (fx_runtime.h): overflows and fx::range violations since
+// the last reset. The emitted code is not thread-safe through these counters: fixed runs
+// use one thread.
+long overflows();
+long assumption_violations();
+void reset_counters();
+
+} // namespace vsfixed
+
+#endif
