@@ -41,3 +41,6 @@ target_link_libraries(vs_emitted PUBLIC fx_runtime_nearest)
 add_library(vs_fixed STATIC vs_fixed.cpp)
 target_link_libraries(vs_fixed PUBLIC vs_sim vs_emitted)
 target_include_directories(vs_fixed PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+
+add_executable(vs-verify vs_verify_main.cpp)
+target_link_libraries(vs-verify PRIVATE vs_fx vs_fixed)

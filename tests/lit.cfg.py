@@ -7,7 +7,7 @@ config.test_format = lit.formats.ShTest(execute_external=False)
 config.suffixes = [".cpp", ".c"]
 config.test_source_root = os.path.dirname(__file__)
 config.test_exec_root = os.path.join(config.fx_obj_root, "tests", "lit")
-config.excludes = ["algorithm", "unit", "tools", "inputs", "CMakeLists.txt"]
+config.excludes = ["algorithm", "unit", "tools", "inputs", "runtime", "emit_main.c", "CMakeLists.txt"]
 
 config.substitutions.append(("%clangxx", config.fx_clangxx))
 config.substitutions.append(("%fx_include", os.path.join(config.fx_src_root, "annotations")))
@@ -15,3 +15,4 @@ config.substitutions.append(("FileCheck", config.fx_filecheck))
 config.substitutions.append(("%fxscale", config.fx_fxscale))
 config.substitutions.append(("%exitcode", os.path.join(config.test_source_root, "tools", "exitcode.sh")))
 config.substitutions.append(("%inputs", os.path.join(config.test_source_root, "inputs")))
+config.substitutions.append(("%runtime", os.path.join(config.fx_src_root, "runtime")))

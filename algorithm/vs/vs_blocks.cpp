@@ -68,7 +68,9 @@ void measure_gyro(const VsState &s, int k, const VsAxes &ax, double b, double dl
     iz += ax.v[2][i] * s.W[i];
   }
   // eq. 2 with the parameters, then eq. 3: z = I^X - S.
-  const double corrected = (1.0 + dl) * s.Sig[k] + ep * kTcycle;
+  // Written Sig + dl Sig rather than (1 + dl) Sig: fxscale found that 1 + dl keeps only 19
+  // of dl's bits at the price 1 needs (fx-precision-loss); the product dl Sig keeps them.
+  const double corrected = s.Sig[k] + dl * s.Sig[k] + ep * kTcycle;
   m.z = ix - corrected;
   // eq. 4: dz/d(x - x̂) for alpha, beta, delta, eps.
   m.h[0] = cos(b) * iz;

@@ -190,7 +190,17 @@ int main(int argc, const char **argv) {
     return usage(("unknown --rounding '" + RoundingOpt + "' (nearest, truncate)").c_str());
   if (WordBits < 8 || WordBits > 32)
     return usage("--word-bits must be in 8..32");
-  const ranges::Rounding rounding = RoundingOpt == "nearest" ? ranges::Rounding::Nearest : ranges::Rounding::Truncate;
+  ranges::Rounding rounding = RoundingOpt == "nearest" ? ranges::Rounding::Nearest : ranges::Rounding::Truncate;
+  std::map<std::string, std::string> target;
+  if (emitting) {
+    if (Out.empty())
+      return usage("emit needs -o DIR");
+    if (!read_target(Target, target))
+      return usage(("no target description '" + Target + "' in " FX_RUNTIME_DIR "/targets").c_str());
+    if (target["word_bits"] != "32" || target["product_bits"] != "64")
+      return usage(("target '" + Target + "': fxscale emits for 32-bit words with 64-bit products").c_str());
+    rounding = target["rounding"] == "truncate" ? ranges::Rounding::Truncate : ranges::Rounding::Nearest;
+  }
 
   driver::Config cfg;
   cfg.rounding = rounding;

@@ -16,6 +16,7 @@
 #include "ir/IR.h"
 #include "range/Analysis.h"
 
+#include <algorithm>
 #include <map>
 #include <memory>
 #include <stdexcept>
@@ -63,6 +64,9 @@ public:
   std::map<int, long long> assumption_violations_by_expr() const { return assume_by_expr_; }
   long long overflows() const { return overflows_; }
   unsigned long long ops() const { return ops_; }
+  // Operations evaluated, by kind (ir::Op as index): machine-cost counts.
+  const std::vector<unsigned long long> &op_counts() const { return op_counts_; }
+  void reset_op_counts() { std::fill(op_counts_.begin(), op_counts_.end(), 0); }
 
 private:
   struct V { // a value: double (float mode) or raw integer at its node's price (fixed mode)
@@ -129,6 +133,7 @@ private:
   long long assume_viol_ = 0, overflows_ = 0;
   std::map<int, long long> assume_by_expr_;
   unsigned long long ops_ = 0;
+  std::vector<unsigned long long> op_counts_ = std::vector<unsigned long long>(32, 0);
   int depth_ = 0;
   double last_ret_price_ = 1.0; // price of the last returned value (fixed mode)
 };

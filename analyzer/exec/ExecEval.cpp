@@ -73,6 +73,7 @@ bool Machine::exec(const ir::Stmt *s, Frame &f) {
 
 Machine::V Machine::eval(const ir::Expr *e, Frame &f) {
   ++ops_;
+  ++op_counts_[static_cast<size_t>(e->op)];
   V r = eval_op(e, f);
   if (mode_ == Mode::Float)
     r.f = static_cast<double>(r.f); // each operation rounded to double, as compiled code
