@@ -168,6 +168,8 @@ void stores(const ir::Module &m, const ranges::Result &r, const scale::Plan &pla
     const scale::Price &pv = plan.exprs[it->second->id], &pk = plan.keys[sk.second];
     if (pv.price <= 0 || pk.price <= 0 || pv.unbounded || pk.unbounded || hullv.mag() == 0 || pk.price <= pv.price)
       continue;
+    if (!hullv.contains_zero())
+      continue; // a range away from zero is fx-dynamic-range's finding
     const double bits = std::log2(pk.price / pv.price);
     Worst &w = per_stmt[sk.first];
     if (bits > w.bits) {
