@@ -44,3 +44,17 @@ target_include_directories(vs_fixed PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
 add_executable(vs-verify vs_verify_main.cpp)
 target_link_libraries(vs-verify PRIVATE vs_fx vs_fixed)
+target_compile_definitions(vs-verify PRIVATE FX_VS_EMIT_DIR="${VS_EMIT_DIR}"
+  FX_RUNTIME_DIR="${PROJECT_SOURCE_DIR}/runtime")
+
+# The same emitted code under UBSan (a test runs it over every case).
+add_library(vs_emitted_ubsan STATIC ${VS_EMITTED} ${PROJECT_SOURCE_DIR}/runtime/fx_runtime.c)
+target_include_directories(vs_emitted_ubsan PUBLIC ${VS_EMIT_DIR} ${PROJECT_SOURCE_DIR}/runtime)
+target_compile_definitions(vs_emitted_ubsan PUBLIC FX_CHECKED=1)
+target_compile_options(vs_emitted_ubsan PRIVATE -std=c99 -Wall -Wextra -Werror -pedantic
+                       -fsanitize=undefined -fno-sanitize-recover=all)
+add_executable(vs-ubsan vs_ubsan_main.cpp vs_fixed.cpp)
+target_link_libraries(vs-ubsan PRIVATE vs_sim vs_emitted_ubsan)
+target_include_directories(vs-ubsan PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(vs-ubsan PRIVATE -fsanitize=undefined -fno-sanitize-recover=all)
+target_link_options(vs-ubsan PRIVATE -fsanitize=undefined)

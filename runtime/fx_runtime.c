@@ -101,8 +101,12 @@ int32_t fx_sqrt(int32_t x, int ex, int er) {
 
 /* Q-format helpers for the polynomial core: values at 2^-31 in int64_t. */
 #define Q 31
-static int64_t qmul(int64_t a, int64_t b) { /* round(a b 2^-31), |a|, |b| < 2^31 */
-  return fx_floor_shr64(a * b + ((int64_t)1 << (Q - 1)), Q);
+/* round(a b 2^-31). The operands are kept below 2^31 in magnitude (they are values of
+ * magnitude <= 1 at 2^-31; the clamp never acts and lets a sound analyzer see that a b
+ * fits 64 bits). */
+static int64_t q31(int64_t a) { return a > INT32_MAX ? INT32_MAX : a < -INT32_MAX ? -INT32_MAX : a; }
+static int64_t qmul(int64_t a, int64_t b) {
+  return fx_floor_shr64(q31(a) * q31(b) + ((int64_t)1 << (Q - 1)), Q);
 }
 
 /* sin and cos of r in [-pi/4, pi/4] (r at 2^-31), Horner in r^2 at 2^-31. */

@@ -38,16 +38,21 @@ extern "C" {
 /* Overflows counted in checked mode (defined in fx_runtime.c). */
 extern long fx_overflow_count;
 
-/* floor(v / 2^s), s in 0..62, for any int64_t v > INT64_MIN. */
+/* floor(v / 2^s), s in 0..62, for any int64_t v: C99 division truncates toward zero, so a
+ * negative v with a remainder is one below its truncated quotient. */
 static inline int64_t fx_floor_shr64(int64_t v, int s) {
   const int64_t d = (int64_t)1 << s;
-  if (v >= 0)
-    return v / d;
-  return -((-v + d - 1) / d);
+  const int64_t q = v / d;
+  return (v < 0 && q * d != v) ? q - 1 : q;
 }
 
-/* Saturate a wide value to int32_t (counting in checked mode). */
+/* Saturate a wide value to int32_t (counting in checked mode). Under FX_PROVE_NO_OVERFLOW
+ * (the Frama-C EVA build) it is a plain conversion, so that a value that may not fit its
+ * word is an alarm (-warn-signed-downcast) instead of a silent saturation. */
 static inline int32_t fx_narrow(int64_t v) {
+#ifdef FX_PROVE_NO_OVERFLOW
+  return (int32_t)v;
+#endif
   if (v > INT32_MAX) {
 #ifdef FX_CHECKED
     ++fx_overflow_count;
@@ -103,6 +108,12 @@ static inline int64_t fx_div64(int64_t n, int64_t d) {
   if (d < 0) {
     n = -n;
     d = -d;
+  }
+  if (d == 0) { /* callers never divide by zero; this keeps the function total */
+#ifdef FX_CHECKED
+    ++fx_overflow_count;
+#endif
+    return n >= 0 ? INT32_MAX : INT32_MIN;
   }
   int64_t q = n / d, r = n % d; /* C99: q truncated toward zero, r has n's sign */
   if (r < 0) {

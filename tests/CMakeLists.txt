@@ -44,3 +44,7 @@ foreach(mode nearest truncate)
   target_link_libraries(runtime_${mode}_tests PRIVATE fx_runtime_${mode} GTest::gtest_main)
   gtest_discover_tests(runtime_${mode}_tests DISCOVERY_TIMEOUT 60 TEST_PREFIX ${mode}.)
 endforeach()
+
+# The emitted fixed-point VS code under UBSan over every case: no undefined behaviour, no
+# overflow, no violated fx::range.
+add_test(NAME vs_emitted_ubsan COMMAND $<TARGET_FILE:vs-ubsan>)

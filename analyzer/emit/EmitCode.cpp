@@ -236,7 +236,6 @@ void Emitter::stmt(const ir::Stmt *s, int depth, std::ostringstream &o) {
     return;
   case ir::Stmt::Decl: {
     o << ind << lc << " " << type_decl(s->var->type, s->var->name) << ";\n";
-    o << ind << "(void)" << s->var->name << ";\n";
     if (s->value) {
       ir::Place p;
       p.root = s->var;

@@ -47,6 +47,9 @@ public:
   std::set<std::string> used_tables_;
   std::set<const ir::Var *> used_globals_;
   std::string global_def(const ir::Var *g);
+  std::string eva_driver(const std::string &unit, const std::vector<const ir::Function *> &kernels);
+  std::string cell_assignments(const std::string &lv, const ir::Type *t, const std::string &struct_name,
+                               const std::string &path, const ir::Var *root);
   bool failed_ = false;
 };
 
