@@ -3,7 +3,7 @@
 // runs, is byte-identical on a second run, and carries the price sheet.
 // RUN: rm -rf %t.dir %t.again
 // RUN: %fxscale emit %s -o %t.dir -- | FileCheck %s --check-prefix=WROTE
-// WROTE: fxscale: wrote 6 files to
+// WROTE: fxscale: wrote 7 files to
 // RUN: %fxscale emit %s -o %t.again --
 // RUN: diff -r %t.dir %t.again
 // RUN: gcc -std=c99 -Wall -Wextra -Werror -pedantic -I%runtime -c %t.dir/emit_fx.c -o %t.o
