@@ -42,9 +42,7 @@ int32_t fx_div_long(int32_t a, int32_t b, int s) {
     v = -(int64_t)q;
     if (r > 0) {
 #if FX_ROUNDING == FX_ROUND_NEAREST
-      if (2 * r <= d) /* -q - r/d rounds (ties up) to -q when r/d <= 1/2 */
-        ;
-      else
+      if (2 * r >= d) /* -q - r/d rounds to -q - 1 when r/d >= 1/2 (ties away from zero) */
         v -= 1;
 #else
       v -= 1;

@@ -7,7 +7,9 @@
  * conversion of an out-of-range value to a narrower type.
  *
  * Rounding (FX_ROUNDING, set by the emitted header from the target description):
- *   FX_ROUND_NEAREST  round to nearest, ties toward +infinity: floor(v / 2^s + 1/2)
+ *   FX_ROUND_NEAREST  round to nearest, ties away from zero (symmetric: no bias on
+ *                     zero-mean values, where ties toward +infinity would add a quarter LSB
+ *                     per one-bit shift on average)
  *   FX_ROUND_TRUNCATE truncation as an arithmetic right shift does: floor(v / 2^s)
  * Checked mode (FX_CHECKED defined): a result that does not fit its word is counted in
  * fx_overflow_count and saturated, instead of being an error; without FX_CHECKED it is
@@ -82,7 +84,10 @@ static inline int64_t fx_scale64(int64_t v, int s) {
     return v * m;
   }
 #if FX_ROUNDING == FX_ROUND_NEAREST
-  return fx_floor_shr64(v + ((int64_t)1 << (s - 1)), s);
+  {
+    const int64_t d = (int64_t)1 << s, q = fx_floor_shr64(v, s), r = v - q * d; /* 0 <= r < d */
+    return (r > d - r || (r == d - r && q >= 0)) ? q + 1 : q;
+  }
 #else
   return fx_floor_shr64(v, s);
 #endif
@@ -121,7 +126,7 @@ static inline int64_t fx_div64(int64_t n, int64_t d) {
     r += d;
   }
 #if FX_ROUNDING == FX_ROUND_NEAREST
-  if (r >= d - r)
+  if (r > d - r || (r == d - r && q >= 0)) /* ties away from zero */
     q += 1;
 #endif
   return q;

@@ -135,8 +135,8 @@ long long Machine::div_round(__int128 num, __int128 den) const {
   __int128 q = num / den, r = num % den; // C: q truncated toward zero
   if (r != 0 && num < 0)
     q -= 1, r += den; // floor
-  if (pricing_ && pricing_->rounding == ranges::Rounding::Nearest && 2 * r >= den)
-    q += 1;
+  if (pricing_ && pricing_->rounding == ranges::Rounding::Nearest && (2 * r > den || (2 * r == den && q >= 0)))
+    q += 1; // ties away from zero, as fx_runtime.h
   return static_cast<long long>(q);
 }
 

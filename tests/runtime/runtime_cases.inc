@@ -15,7 +15,7 @@ const bool kNearest = FX_ROUNDING == FX_ROUND_NEAREST;
 __int128 ref_div(__int128 n, __int128 d) {
   __int128 q = n / d, r = n % d;
   if (r < 0) { q -= 1; r += d; }
-  if (kNearest && 2 * r >= d) q += 1;
+  if (kNearest && (2 * r > d || (2 * r == d && q >= 0))) q += 1; // ties away from zero
   return q;
 }
 int64_t sat(__int128 v) { return v > INT32_MAX ? INT32_MAX : v < INT32_MIN ? INT32_MIN : (int64_t)v; }
