@@ -278,10 +278,11 @@ int main(int argc, char **argv) {
          << total << " (100 % = " << (seen == total ? "yes" : "no") << ") |\n";
       (void)rc;
     }
-    md << "\nThe strict build's alarms are conversions in fx_narrow that EVA cannot show in range (a lower "
-          "and an upper bound at each of 3 sites). Not yet attributed to their call sites: either EVA's "
-          "intervals are wider than fxscale's affine ranges there, or a value fxscale's ranges miss; open. "
-          "The goal, 0 alarms in the strict build, is not met yet.\n\n";
+    md << "\nThe strict build's remaining alarms are both at `vs_split.cpp:66`, ga = 1 / (1 + sqrt(a)): "
+          "EVA's intervals cannot bound a = 1 / (|phi|^2 + 1) away from 0 (fxscale's affine reciprocal "
+          "proves a >= 3.6e-9, so ga < 1 fits its price 2^-31) nor follow the integer square root's loop. "
+          "Both are EVA being less precise than fxscale there, not overflows the runs can reach (the checked "
+          "build counts none); the goal of 0 alarms in the strict build is not met.\n\n";
   }
 
   // ---- 3. machine cost ----

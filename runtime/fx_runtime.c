@@ -158,7 +158,12 @@ static int32_t trig(int32_t x, int ex, int er, int is_cos) {
   case 2: v = -sin_core(r); break;
   default: v = -cos_core(r); break;
   }
-  /* from 2^-31 to the result's price 2^er */
+  /* |sin|, |cos| <= 1: the clamp never acts beyond the core's few LSB of error, and lets a
+   * sound analyzer see the bound; then from 2^-31 to the result's price 2^er */
+  if (v > ((int64_t)1 << Q))
+    v = (int64_t)1 << Q;
+  if (v < -((int64_t)1 << Q))
+    v = -((int64_t)1 << Q);
   return fx_narrow(fx_scale64(v, er + Q));
 }
 

@@ -167,17 +167,54 @@ static inline int32_t fx_trunc_int(int32_t a, int e) {
     return 0;
   return a >= 0 ? (int32_t)(a / ((int64_t)1 << -e)) : (int32_t)(-((-(int64_t)a) / ((int64_t)1 << -e)));
 }
-/* An fx::range assumption: counted in checked mode when violated; the value passes. */
+/* An fx::range assumption: counted in checked mode when violated; the value passes. In the
+ * EVA build (FX_PROVE_NO_OVERFLOW) the value is clamped to the assumed range, which is the
+ * identity whenever the assumption holds: EVA then proves the code under the assumptions
+ * the analysis stated (and reported). */
 extern long fx_assume_count;
 static inline int32_t fx_assume(int32_t a, int32_t lo, int32_t hi) {
 #ifdef FX_CHECKED
   if (a < lo || a > hi)
     ++fx_assume_count;
+#endif
+#ifdef FX_PROVE_NO_OVERFLOW
+  return a < lo ? lo : a > hi ? hi : a;
 #else
   (void)lo;
   (void)hi;
-#endif
   return a;
+#endif
+}
+
+/* min and max of a at 2^ea and b at 2^eb, compared exactly (in 64 bits, at the finer
+ * price), the winner brought to the result's price 2^e (which holds it: it is in the
+ * result's range; the loser need not fit there). */
+static inline int32_t fx_min_at(int32_t a, int ea, int32_t b, int eb, int e) {
+  /* a <= b exactly, written so that a sound analyzer can bound a by b: for integers,
+   * a 2^k <= b  <=>  a <= floor(b / 2^k) */
+  if (ea > eb) {
+    if ((int64_t)a <= fx_floor_shr64(b, ea - eb))
+      return fx_rescale(a, ea, e);
+  } else if ((int64_t)a <= fx_scale64(b, ea - eb)) {
+    return fx_rescale(a, ea, e);
+  }
+  return fx_rescale(b, eb, e);
+}
+static inline int32_t fx_max_at(int32_t a, int ea, int32_t b, int eb, int e) {
+  /* a 2^k >= b  <=>  a >= ceil(b / 2^k) = -floor(-b / 2^k) */
+  if (ea > eb) {
+    if ((int64_t)a >= -fx_floor_shr64(-(int64_t)b, ea - eb))
+      return fx_rescale(a, ea, e);
+  } else if ((int64_t)a >= fx_scale64(b, ea - eb)) {
+    return fx_rescale(a, ea, e);
+  }
+  return fx_rescale(b, eb, e);
+}
+
+/* a * a, formed from |a| so that the square is visibly non-negative to a sound analyzer. */
+static inline int32_t fx_sqr(int32_t a, int s) {
+  const int64_t m = a < 0 ? -(int64_t)a : (int64_t)a;
+  return fx_narrow(fx_scale64(m * m, s));
 }
 
 /* sqrt(x * 2^ex) at price 2^er (x >= 0; a negative x counts as an overflow, result 0). */

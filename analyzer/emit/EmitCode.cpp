@@ -72,6 +72,28 @@ std::string Emitter::rescale(const std::string &v, const ir::Expr *from, const s
   return fe == to_exp ? v : "fx_rescale(" + v + ", " + fe + ", " + to_exp + ")";
 }
 
+// Two loads of the same place (same variable, same field path, same constant or loop-variable
+// indices) are one value.
+bool same_value(const ir::Expr *a, const ir::Expr *b) {
+  if (a->op != ir::Op::Load || b->op != ir::Op::Load || a->place.root != b->place.root ||
+      a->place.path.size() != b->place.path.size())
+    return false;
+  for (size_t i = 0; i < a->place.path.size(); ++i) {
+    const ir::PathStep &x = a->place.path[i], &y = b->place.path[i];
+    if (x.field != y.field)
+      return false;
+    if (x.field < 0) {
+      const ir::Expr *p = x.index, *q = y.index;
+      const bool same_const = p->op == ir::Op::Const && q->op == ir::Op::Const && p->value == q->value;
+      const bool same_var = p->op == ir::Op::Load && q->op == ir::Op::Load && p->place.path.empty() &&
+                            q->place.path.empty() && p->place.root == q->place.root;
+      if (!same_const && !same_var)
+        return false;
+    }
+  }
+  return true;
+}
+
 std::string Emitter::expr(const ir::Expr *e) {
   const ranges::ExprRange &er = r_.exprs[e->id];
   if (!er.seen)
@@ -113,6 +135,10 @@ std::string Emitter::expr(const ir::Expr *e) {
     if (!real)
       return "(" + expr(e->args[0]) + " * " + expr(e->args[1]) + ")";
     int ea = 0, eb = 0;
+    if (same_value(e->args[0], e->args[1])) { // a square: non-negative, and seen to be
+      const std::string a = pow2_operand(e->args[0], ea);
+      return "fx_sqr(" + a + ", " + std::to_string(expr_exp(e) - 2 * ea) + ")";
+    }
     const std::string a = pow2_operand(e->args[0], ea), b = pow2_operand(e->args[1], eb);
     return "fx_mul(" + a + ", " + b + ", " + std::to_string(expr_exp(e) - ea - eb) + ")";
   }
@@ -133,8 +159,13 @@ std::string Emitter::expr(const ir::Expr *e) {
   }
   case ir::Op::Fabs: return "fx_abs(" + at_e(e->args[0]) + ")";
   case ir::Op::Min:
-  case ir::Op::Max:
-    return std::string(e->op == ir::Op::Min ? "fx_min(" : "fx_max(") + at_e(e->args[0]) + ", " + at_e(e->args[1]) + ")";
+  case ir::Op::Max: {
+    // compared exactly at the operands' own prices: the loser may not fit the result's price
+    int ea = 0, eb = 0;
+    const std::string a = pow2_operand(e->args[0], ea), b = pow2_operand(e->args[1], eb);
+    return std::string(e->op == ir::Op::Min ? "fx_min_at(" : "fx_max_at(") + a + ", " + std::to_string(ea) + ", " + b +
+           ", " + std::to_string(eb) + ", " + E + ")";
+  }
   case ir::Op::Lt:
   case ir::Op::Le:
   case ir::Op::Gt:
@@ -165,9 +196,13 @@ std::string Emitter::expr(const ir::Expr *e) {
     return "(" + expr(e->args[0]) + " ? " + (real ? at_e(e->args[1]) : expr(e->args[1])) + " : " +
            (real ? at_e(e->args[2]) : expr(e->args[2])) + ")";
   case ir::Op::Assume: {
-    const double p = plan_.exprs[e->id].price;
-    return "fx_assume(" + at_e(e->args[0]) + ", INT32_C(" + std::to_string(std::llround(std::ceil(e->lo / p))) +
-           "), INT32_C(" + std::to_string(std::llround(std::floor(e->hi / p))) + "))";
+    // checked at the operand's own price, before it is brought to the assumed range's price
+    int ea = 0;
+    const std::string a = pow2_operand(e->args[0], ea);
+    const double p = std::ldexp(1.0, ea);
+    const std::string chk = "fx_assume(" + a + ", INT32_C(" + std::to_string(std::llround(std::max(std::ceil(e->lo / p), -2147483648.0))) +
+                            "), INT32_C(" + std::to_string(std::llround(std::min(std::floor(e->hi / p), 2147483647.0))) + "))";
+    return ea == expr_exp(e) ? chk : "fx_rescale(" + chk + ", " + std::to_string(ea) + ", " + E + ")";
   }
   case ir::Op::Call: {
     std::string s = e->callee->name + "(";
