@@ -36,6 +36,20 @@ std::string nested(const std::vector<std::string> &vals, const std::vector<int64
   }
   return o + "}";
 }
+// "[i][j]" of the flattened element `i` of an array of shape dims.
+std::string index_of(int64_t i, const std::vector<int64_t> &dims) {
+  int64_t n = 1;
+  for (int64_t d : dims)
+    n *= d;
+  std::string idx;
+  int64_t rem = i, stride = n;
+  for (int64_t d : dims) {
+    stride /= d;
+    idx += "[" + std::to_string(rem / stride) + "]";
+    rem %= stride;
+  }
+  return idx;
+}
 std::string num(double v) {
   char b[40];
   std::snprintf(b, sizeof b, "%.17g", v);
@@ -112,16 +126,8 @@ std::string Emitter::place_exp(const ir::Place &p, const std::vector<int> &keys)
     for (int64_t d : dims)
       def += "[" + std::to_string(d) + "]";
     std::vector<std::string> vals;
-    for (int64_t i = 0; i < n; ++i) {
-      std::string idx;
-      int64_t rem = i, stride = n;
-      for (int64_t d : dims) {
-        stride /= d;
-        idx += "[" + std::to_string(rem / stride) + "]";
-        rem %= stride;
-      }
-      vals.push_back(std::to_string(exp_of_key(key_of(base + idx))));
-    }
+    for (int64_t i = 0; i < n; ++i)
+      vals.push_back(std::to_string(exp_of_key(key_of(base + index_of(i, dims)))));
     def += " = " + nested(vals, dims) + "; /* price exponents of " + base + " */\n";
     exp_tables_[table] = def;
   }
@@ -201,14 +207,7 @@ std::vector<File> Emitter::run() {
       th << "extern " << decl << "; /* price of each " << st->name << "::" << f.name << " */\n";
       std::vector<std::string> vals;
       for (int64_t i = 0; i < n; ++i) {
-        std::string idx;
-        int64_t rem = i, stride = n;
-        for (int64_t d : dims) {
-          stride /= d;
-          idx += "[" + std::to_string(rem / stride) + "]";
-          rem %= stride;
-        }
-        const int k = key_of(st->name + "::" + f.name + idx);
+        const int k = key_of(st->name + "::" + f.name + index_of(i, dims));
         vals.push_back(num(k >= 0 && plan_.keys[k].price > 0 ? plan_.keys[k].price : 1.0));
       }
       tc << decl << " = " << (dims.empty() ? vals[0] : nested(vals, dims)) << ";\n";

@@ -232,16 +232,6 @@ void Machine::store(int64_t cell, V v, double from_price) {
     ++o.outside_annotation;
 }
 
-namespace {
-void collect_locals(const std::vector<const ir::Stmt *> &body, std::vector<const ir::Var *> &out) {
-  for (const ir::Stmt *s : body) {
-    if ((s->kind == ir::Stmt::Decl || s->kind == ir::Stmt::For) && s->var)
-      out.push_back(s->var);
-    collect_locals(s->body, out);
-    collect_locals(s->other, out);
-  }
-}
-} // namespace
 
 Machine::V Machine::run(const ir::Function *fn, std::vector<int64_t> ref_bases, std::vector<V> args,
                         std::vector<double> arg_prices) {
@@ -263,7 +253,7 @@ Machine::V Machine::run(const ir::Function *fn, std::vector<int64_t> ref_bases, 
     }
   }
   std::vector<const ir::Var *> locals;
-  collect_locals(fn->body, locals);
+  ir::collect_locals(fn->body, locals);
   for (const ir::Var *v : locals)
     f.bind(v->id, alloc(v));
   exec(fn->body, f);

@@ -162,4 +162,13 @@ CellInfo describe_cell(const Var *root, int64_t cell) {
   return info;
 }
 
+void collect_locals(const std::vector<const Stmt *> &body, std::vector<const Var *> &out) {
+  for (const Stmt *s : body) {
+    if ((s->kind == Stmt::Decl || s->kind == Stmt::For) && s->var)
+      out.push_back(s->var);
+    collect_locals(s->body, out);
+    collect_locals(s->other, out);
+  }
+}
+
 } // namespace fx::ir

@@ -181,6 +181,10 @@ struct CellInfo {
 };
 CellInfo describe_cell(const Var *root, int64_t cell);
 
+// Every local and loop variable a function body declares, at any depth (interpreters
+// allocate them all at the function's entry).
+void collect_locals(const std::vector<const Stmt *> &body, std::vector<const Var *> &out);
+
 } // namespace fx::ir
 
 #endif // FX_IR_IR_H

@@ -250,16 +250,6 @@ void Interp::join_into(std::vector<AVal> &into, const std::vector<AVal> &other) 
       into[i] = join(into[i], other[i]);
 }
 
-namespace {
-void collect_locals(const std::vector<const ir::Stmt *> &body, std::vector<const ir::Var *> &out) {
-  for (const ir::Stmt *s : body) {
-    if ((s->kind == ir::Stmt::Decl || s->kind == ir::Stmt::For) && s->var)
-      out.push_back(s->var);
-    collect_locals(s->body, out);
-    collect_locals(s->other, out);
-  }
-}
-} // namespace
 
 void Interp::exec(const std::vector<const ir::Stmt *> &body, Frame &f) {
   for (const ir::Stmt *s : body) {
@@ -441,7 +431,7 @@ std::optional<AVal> Interp::call(const ir::Expr *e, Frame &f) {
     }
   }
   std::vector<const ir::Var *> locals;
-  collect_locals(fn->body, locals);
+  ir::collect_locals(fn->body, locals);
   for (const ir::Var *v : locals)
     callee.base[v->id] = alloc(v);
   stack_.push_back(fn);
@@ -507,7 +497,7 @@ void Interp::run_kernel(const ir::Function *k) {
     init_entry(p, b, !p->is_ref || p->is_const);
   }
   std::vector<const ir::Var *> locals;
-  collect_locals(k->body, locals);
+  ir::collect_locals(k->body, locals);
   for (const ir::Var *v : locals)
     f.base[v->id] = alloc(v);
   stack_.push_back(k);
