@@ -13,4 +13,4 @@ add_executable(vs-sim sim/vs_sim_main.cpp)
 target_link_libraries(vs-sim PRIVATE vs_sim vs_fixed)
 
 add_executable(vs-table2 sim/vs_table2_main.cpp)
-target_link_libraries(vs-table2 PRIVATE vs_sim)
+target_link_libraries(vs-table2 PRIVATE vs_sim vs_fixed)

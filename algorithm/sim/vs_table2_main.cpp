@@ -7,6 +7,7 @@
 // Markdown report with each target and whether it is met. Generated: never edit the output.
 #include "paper.h"
 #include "sim.h"
+#include "vs_fixed.h"
 
 #include <chrono>
 #include <cmath>
@@ -39,6 +40,7 @@ std::string fmt(double v) {
 struct Cell {
   SimOptions opt;
   MonteCarloResult res;
+  bool fixed = false; // the fixed-point C that fxscale emitted (split estimator)
 };
 
 std::string noise_label(const SimOptions &o) {
@@ -94,6 +96,13 @@ int main(int argc, char **argv) {
         cell.opt.seed = seed;
         cell.res = monte_carlo(truth, cell.opt);
         cells.push_back(cell);
+        if (e == Estimator::Split && noise) { // and the same in fixed point, through fxscale emit
+          Cell fx = cell;
+          fx.fixed = true;
+          fx.opt.threads = 1; // the checked build's counters are global
+          fx.res = monte_carlo(truth, fx.opt, [](const SimOptions &) { return vsfixed::make_fixed(); });
+          cells.push_back(fx);
+        }
         if (!json_dir.empty()) {
           std::ofstream(json_dir + "/" + case_name(c) + "-" + (noise ? "on" : "off") + "-" +
                         estimator_name(e) + ".json")
@@ -147,7 +156,8 @@ int main(int argc, char **argv) {
      << "|---|---|---|---|---|---|---|\n";
   for (const Cell &c : cells)
     md << "| " << case_name(c.opt.error_case) << " | " << noise_label(c.opt) << " | "
-       << estimator_name(c.opt.estimator) << " | " << fmt(c.res.stat.alpha_arcsec) << " | "
+       << estimator_name(c.opt.estimator) << (c.fixed ? ", fixed point (fxscale emit)" : "") << " | "
+       << fmt(c.res.stat.alpha_arcsec) << " | "
        << fmt(c.res.stat.beta_arcsec) << " | " << fmt(c.res.stat.delta_percent) << " | "
        << fmt(c.res.stat.eps_arcsec_per_s) << " |\n";
   for (Case c : {Case::Zero, Case::Arcmin20, Case::Arcmin60}) {
@@ -170,7 +180,7 @@ int main(int argc, char **argv) {
   auto worst = [&](Case c, bool noise, int g) {
     double w = 0;
     for (const Cell &cell : cells)
-      if (cell.opt.error_case == c && cell.opt.noise == noise)
+      if (cell.opt.error_case == c && cell.opt.noise == noise && !cell.fixed)
         w = std::fmax(w, get(cell.res.stat, g));
     return w;
   };
@@ -196,13 +206,27 @@ int main(int argc, char **argv) {
                            " < Table 1 stability",
                        worst(c, true, g), get(t1, g), gunit[g]);
   row("100 runs of one 600 s case (noise on, truth included), wall", speed_wall, 60.0, " s");
+  // The fixed-point code fxscale emitted against the float split estimator, with noise.
+  for (Case c : {Case::Zero, Case::Arcmin20, Case::Arcmin60})
+    for (int g = 0; g < 4; ++g) {
+      const Cell *fl = nullptr, *fx = nullptr;
+      for (const Cell &cell : cells)
+        if (cell.opt.error_case == c && cell.opt.noise && cell.opt.estimator == Estimator::Split)
+          (cell.fixed ? fx : fl) = &cell;
+      if (!fl || !fx)
+        continue;
+      const double ratio = get(fx->res.stat, g) / get(fl->res.stat, g);
+      row(std::string("with noise, ") + case_name(c) + ", " + (g == 3 ? "ε" : gname[g]) +
+              ": fixed point within 10 % of float (split)",
+          100.0 * std::fabs(ratio - 1.0), 10.0, " %");
+    }
   (void)speed_res;
 
   md << "\n## Error budget with noise (20arcmin, split)\n\n"
      << "| sensor noise | α (″) | β (″) | δ (%) | ε (″/s) |\n|---|---|---|---|---|\n";
   auto find = [&](Case c, bool noise, Estimator e) -> const Cell & {
     for (const Cell &cell : cells)
-      if (cell.opt.error_case == c && cell.opt.noise == noise && cell.opt.estimator == e)
+      if (cell.opt.error_case == c && cell.opt.noise == noise && cell.opt.estimator == e && !cell.fixed)
         return cell;
     std::abort();
   };

@@ -110,6 +110,10 @@ struct VsDense {
   double P[kParams][kParams] FX_RANGE(-kMaxVar, kMaxVar);
 };
 
+// The largest residual of one cycle (vs_split.cpp, block 4.2).
+constexpr double kMaxResidual =
+    2.0 * kMaxMisalign * kMaxCycleAngle + kMaxScale * kMaxCycleAngle + kMaxBias * kTcycle + 1e-4;
+
 // The normalised error estimate (x - x̂) / sig0 of the split filter: the draws are
 // truncated at 5 sigma; the estimate saturates at twice that.
 constexpr double kMaxNormErr = 10.0;

@@ -53,7 +53,12 @@ FX_KERNEL void block42_estimate_split(const VsState &s, VsSplit &f, VsParams &dx
         hn[j] = m.h[j] * s.sig0[j] * s.inv_meas_sigma;
         r += m.h[j] * s.sig0[j] * u[j];
       }
-      const double y = r * s.inv_meas_sigma;
+      // |r| is the angle the axis, scale and bias errors make the gyro miss over one cycle
+      // (eq. 3), plus noise: at most 2 kMaxMisalign kMaxCycleAngle + kMaxScale kMaxCycleAngle
+      // + kMaxBias T + 1e-4 rad of noise (40 sigma). The static range of r (about 1 rad) cannot
+      // see that e.W and Sig measure the same rotation; stated as an assumption, it gives the
+      // whitened residual 6 more bits.
+      const double y = fx::range(r, -kMaxResidual, kMaxResidual) * s.inv_meas_sigma;
       double phi[4], sphi[4];
       double pp = 0.0;
       for (int j = 0; j < 4; ++j) {
@@ -74,7 +79,9 @@ FX_KERNEL void block42_estimate_split(const VsState &s, VsSplit &f, VsParams &dx
         // |K| <= |phi| / (1 + |phi|^2) <= 1/2; and |K_i phi_j| <= |phi|^2 / (1 + |phi|^2) < 1.
         // Intervals cannot see either (they treat phi and a as unrelated): both bounds are
         // stated as assumptions, which the verification build checks at run time.
-        const double kg = fx::range(an * sphi[i], -0.5, 0.5);
+        // Computed as sphi / (pp + 1) rather than a * sphi: a spans 28 bits (fxscale's
+        // fx-dynamic-range at the line of a), so a * sphi would keep only a few of them.
+        const double kg = fx::range(sphi[i] / (pp + 1.0), -0.5, 0.5);
         // new estimate from a zero start: K y'. Saturations (never active in a healthy
         // run): u at kMaxNormErr; S at 1, since S S^T <= I keeps every entry in [-1, 1].
         u[i] = fmin(fmax(kg * y, -kMaxNormErr), kMaxNormErr);

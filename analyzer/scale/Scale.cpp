@@ -123,11 +123,22 @@ Plan choose(const ir::Module &m, const ranges::Result &r, DiagList &diags, int b
                   " has no finite range: no price is safe");
   }
   plan.exprs.resize(m.expr_count());
+  // The operand of fx::range(e, lo, hi) is priced for the assumed range: the assumption is
+  // about e itself, so e is computed directly at the finer price (a violated assumption then
+  // overflows, which the checked build counts, instead of silently losing precision).
+  std::map<int, ranges::Interval> assumed;
   for (int i = 0; i < m.expr_count(); ++i) {
     const ir::Expr *e = m.expr(i);
-    const ranges::ExprRange &er = r.exprs[i];
+    if (e->op == ir::Op::Assume && r.exprs[i].seen)
+      assumed[e->args[0]->id] = ranges::Interval(e->lo, e->hi);
+  }
+  for (int i = 0; i < m.expr_count(); ++i) {
+    const ir::Expr *e = m.expr(i);
+    ranges::ExprRange er = r.exprs[i];
     if (!er.seen || e->type != ir::Scalar::Real)
       continue;
+    if (assumed.count(i) && e->op != ir::Op::Load)
+      er.range = ranges::meet(er.range, assumed[i]);
     Price p;
     bool dict = e->op == ir::Op::Load && !er.keys.empty();
     for (int k : er.keys)
