@@ -143,8 +143,8 @@ int main(int argc, char **argv) {
         "arithmetic cannot see, so the divisor's range contains zero (fx-domain) and every value "
         "downstream is unbounded (fx-overflow). The split form keeps every state near unit size "
         "(normalised by the prior sigma, whitened measurement, Potter square-root factor with "
-        "entries in [-1, 1]); its remaining assumptions are the three fx::range statements whose "
-        "proofs are written next to them in the source.\n\n";
+        "entries in [-1, 1]); its remaining assumptions are the fx::range statements listed below, "
+        "each with its argument written next to it in the source.\n\n";
   md << body.str();
   std::ofstream f(out_dir + "/analysis.md");
   f << md.str();

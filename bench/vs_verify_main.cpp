@@ -278,11 +278,13 @@ int main(int argc, char **argv) {
          << total << " (100 % = " << (seen == total ? "yes" : "no") << ") |\n";
       (void)rc;
     }
-    md << "\nThe strict build's remaining alarms are both at `vs_split.cpp:66`, ga = 1 / (1 + sqrt(a)): "
-          "EVA's intervals cannot bound a = 1 / (|phi|^2 + 1) away from 0 (fxscale's affine reciprocal "
-          "proves a >= 3.6e-9, so ga < 1 fits its price 2^-31) nor follow the integer square root's loop. "
-          "Both are EVA being less precise than fxscale there, not overflows the runs can reach (the checked "
-          "build counts none); the goal of 0 alarms in the strict build is not met.\n\n";
+    md << "\nThe strict build's remaining alarms (listed with their call stacks by `-eva-print-callstacks`; "
+          "the log is build/bench/vs_emitted/eva-strict.log) are in block 4.2's Potter update: the gain "
+          "sphi / (pp + 1), which is computed at the price of its fx::range statement (an assumption EVA is "
+          "not told), and ga = 1 / (1 + sqrt a), where EVA's intervals cannot bound a = 1 / (|phi|^2 + 1) "
+          "away from 0 nor follow the integer square root's loop, while fxscale's affine ranges can. The "
+          "checked build counts no overflow in any run; the goal of 0 alarms in the strict build is not "
+          "met.\n\n";
   }
 
   // ---- 3. machine cost ----
