@@ -4,8 +4,6 @@ target_link_libraries(vs_fx PUBLIC vs_sim fx_pipeline fx_exec)
 target_include_directories(vs_fx PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(vs_fx PUBLIC FX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-add_executable(vs-speedcheck vs_speedcheck.cpp)
-target_link_libraries(vs-speedcheck PRIVATE vs_fx vs_fixed)
 
 add_executable(vs-analysis vs_analysis_main.cpp)
 target_link_libraries(vs-analysis PRIVATE vs_fx fx_report)
