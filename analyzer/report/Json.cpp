@@ -157,7 +157,6 @@ std::string json(const Input &in) {
                                {"z3_queries", static_cast<int64_t>(in.r.stats.z3_queries)},
                                {"z3_proved", static_cast<int64_t>(in.r.stats.z3_proved)},
                                {"z3_skipped", static_cast<int64_t>(in.r.stats.z3_skipped)},
-                               {"z3_ms", in.r.stats.z3_ms},
                                {"abstract_ops", static_cast<int64_t>(in.r.stats.ops)}}}};
   std::string out;
   llvm::raw_string_ostream os(out);

@@ -2,6 +2,7 @@
 // -o writing a complete file. Both JSON documents must parse.
 // RUN: %fxscale analyze --format=json %s -o %t.json --
 // RUN: python3 -c "import json,sys; json.load(open(sys.argv[1]))" %t.json
+// RUN: %fxscale analyze --format=json %s -o %t.again.json -- && diff %t.json %t.again.json
 // RUN: FileCheck %s --check-prefix=JSON < %t.json
 // RUN: %fxscale analyze --format=sarif %s -- > %t.sarif
 // RUN: python3 -c "import json,sys; d=json.load(open(sys.argv[1])); assert d['version']=='2.1.0'; r=d['runs'][0]; assert r['tool']['driver']['name']=='fxscale'; assert all(x['ruleId'].startswith('fx-') for x in r['results']); print(len(r['results']), 'results')" %t.sarif | FileCheck %s --check-prefix=SARIFPY
