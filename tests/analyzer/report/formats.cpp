@@ -22,12 +22,12 @@ FX_KERNEL double k(S &s, double x FX_RANGE(-1e-3, 1e-3)) {
 // JSON:   "column": 9,
 // JSON:   "file": "{{.*}}formats.cpp",
 // JSON:   "id": "fx-unproven-range",
-// JSON:   "line": 17,
+// JSON:   "line": 18,
 // JSON:   "message": "cannot prove 'S::acc' stays inside the annotation [-1, 1]
 // JSON:   "severity": "warning"
 // JSON:   "id": "fx-precision-loss",
 // JSON: "operations": [
-// JSON:   "line": 17,
+// JSON:   "line": 18,
 // JSON:   "op": "add",
 // JSON:   "operands": [
 // JSON:       "price": 9.3132257461547852e-10,
@@ -52,7 +52,7 @@ FX_KERNEL double k(S &s, double x FX_RANGE(-1e-3, 1e-3)) {
 // SARIF: "$schema": "https://json.schemastore.org/sarif-2.1.0.json",
 // SARIF: "level": "warning",
 // SARIF: "physicalLocation": {
-// SARIF: "startLine": 17
+// SARIF: "startLine": 18
 // SARIF: "ruleId": "fx-precision-loss"
 // SARIF: "id": "fx-unsupported",
 // SARIF: "version": "2.1.0"
