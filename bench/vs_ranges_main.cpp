@@ -25,14 +25,17 @@
 int main(int argc, char **argv) {
   int runs = 100;
   std::string out = "reports/ranges.md";
+  bool list = false; // --list: every proven value's slack to stdout
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--runs" && i + 1 < argc)
       runs = std::atoi(argv[++i]);
     else if (a == "--out" && i + 1 < argc)
       out = argv[++i];
+    else if (a == "--list")
+      list = true;
     else {
-      std::fprintf(stderr, "usage: vs-ranges [--runs N] [--out FILE]\n");
+      std::fprintf(stderr, "usage: vs-ranges [--runs N] [--out FILE] [--list]\n");
       return 2;
     }
   }
@@ -116,6 +119,9 @@ int main(int argc, char **argv) {
     }
   }
   std::sort(slack.begin(), slack.end());
+  if (list)
+    for (const Worst &w : worst)
+      std::printf("%.3f %s\n", w.bits, w.name.c_str());
   std::sort(worst.begin(), worst.end(), [](const Worst &x, const Worst &y) { return x.bits > y.bits; });
   const double median = slack.empty() ? 0 : slack[slack.size() / 2];
   const double max_slack = slack.empty() ? 0 : slack.back();
