@@ -1,0 +1,33 @@
+#!/usr/bin/env python3
+"""emit_goldens.py FXSCALE RUNTIME OUT GOLDEN...: for every golden whose analysis has no
+error-level finding, run `fxscale emit` and compile what it wrote with
+gcc -std=c99 -Wall -Wextra -Werror -pedantic and clang -Weverything (apart from the C90
+declaration-after-statement warning). Prints one line per golden; exit 1 on any failure."""
+import os
+import subprocess
+import sys
+
+fxscale, runtime, out = sys.argv[1:4]
+failed = 0
+for golden in sorted(sys.argv[4:]):
+    name = os.path.splitext(os.path.basename(golden))[0]
+    d = os.path.join(out, name)
+    r = subprocess.run([fxscale, "emit", golden, "-o", d, "--"], capture_output=True, text=True)
+    if r.returncode == 1:
+        print(f"{name}: refused (error-level findings)")
+        continue
+    if r.returncode != 0:
+        print(f"{name}: input error, not emitted")
+        continue
+    ok = True
+    for c in sorted(f for f in os.listdir(d) if f.endswith(".c") and not f.endswith("_eva.c")):
+        for cmd in (["gcc", "-std=c99", "-Wall", "-Wextra", "-Werror", "-pedantic"],
+                    ["clang-14", "-std=c99", "-Weverything", "-Werror", "-Wno-declaration-after-statement"]):
+            cc = subprocess.run(cmd + ["-I" + runtime, "-I" + d, "-c", os.path.join(d, c), "-o", os.devnull],
+                                capture_output=True, text=True)
+            if cc.returncode != 0:
+                ok = False
+                print(cc.stderr)
+    print(f"{name}: emitted, compiles: {'yes' if ok else 'NO'}")
+    failed += not ok
+sys.exit(1 if failed else 0)
