@@ -279,12 +279,13 @@ int main(int argc, char **argv) {
       (void)rc;
     }
     md << "\nThe strict build's remaining alarms (listed with their call stacks by `-eva-print-callstacks`; "
-          "the log is build/bench/vs_emitted/eva-strict.log) are in block 4.2's Potter update: the gain "
-          "sphi / (pp + 1), which is computed at the price of its fx::range statement (an assumption EVA is "
-          "not told), and ga = 1 / (1 + sqrt a), where EVA's intervals cannot bound a = 1 / (|phi|^2 + 1) "
-          "away from 0 nor follow the integer square root's loop, while fxscale's affine ranges can. The "
-          "checked build counts no overflow in any run; the goal of 0 alarms in the strict build is not "
-          "met.\n\n";
+          "the log is build/bench/vs_emitted/eva-strict.log) are in block 4.2's Potter update, at "
+          "ga = 1 / (1 + sqrt a) (vs_split.cpp:66): EVA's intervals cannot follow the integer square "
+          "root's loop nor bound a = 1 / (|phi|^2 + 1) away from 0, so they let ga reach 1.0, one LSB "
+          "beyond its price 2^-31; fxscale's affine ranges prove ga < 1. The checked build counts no "
+          "overflow in any run; the goal of 0 alarms in the strict build is not met. (Products and "
+          "quotients stated with fx::range are assumed on their wide value before the conversion, so the "
+          "statement bounds them for EVA too.)\n\n";
   }
 
   // ---- 3. machine cost ----

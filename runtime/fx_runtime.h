@@ -217,6 +217,31 @@ static inline int32_t fx_sqr(int32_t a, int s) {
   return fx_narrow(fx_scale64(m * m, s));
 }
 
+/* The product and quotient before they are narrowed to the word, and an assumption on a
+ * wide value: fxscale emits fx_narrow(fx_assume64(fx_div_wide(...))) for fx::range(a / b, ...),
+ * so that the assumed range bounds the quotient before the conversion (for the EVA build). */
+static inline int64_t fx_div_wide(int32_t a, int32_t b, int s) {
+  if (b == 0 || s > 31 || s < -31)
+    return fx_div(a, b, s);
+  if (s >= 0)
+    return fx_div64((int64_t)a * ((int64_t)1 << s), b);
+  return fx_div64(a, (int64_t)b * ((int64_t)1 << (-s)));
+}
+static inline int64_t fx_mul_wide(int32_t a, int32_t b, int s) { return fx_scale64((int64_t)a * b, s); }
+static inline int64_t fx_assume64(int64_t a, int64_t lo, int64_t hi) {
+#ifdef FX_CHECKED
+  if (a < lo || a > hi)
+    ++fx_assume_count;
+#endif
+#ifdef FX_PROVE_NO_OVERFLOW
+  return a < lo ? lo : a > hi ? hi : a;
+#else
+  (void)lo;
+  (void)hi;
+  return a;
+#endif
+}
+
 /* sqrt(x * 2^ex) at price 2^er (x >= 0; a negative x counts as an overflow, result 0). */
 int32_t fx_sqrt(int32_t x, int ex, int er);
 /* sin and cos of the angle x * 2^ex (radians) at price 2^er. */

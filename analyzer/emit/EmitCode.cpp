@@ -200,8 +200,22 @@ std::string Emitter::expr(const ir::Expr *e) {
     int ea = 0;
     const std::string a = pow2_operand(e->args[0], ea);
     const double p = std::ldexp(1.0, ea);
-    const std::string chk = "fx_assume(" + a + ", INT32_C(" + std::to_string(std::llround(std::max(std::ceil(e->lo / p), -2147483648.0))) +
-                            "), INT32_C(" + std::to_string(std::llround(std::min(std::floor(e->hi / p), 2147483647.0))) + "))";
+    const std::string lo = std::to_string(std::llround(std::max(std::ceil(e->lo / p), -2147483648.0)));
+    const std::string hi = std::to_string(std::llround(std::min(std::floor(e->hi / p), 2147483647.0)));
+    const ir::Expr *x = e->args[0];
+    if ((x->op == ir::Op::Div || x->op == ir::Op::Mul) && x->type == ir::Scalar::Real && expr_pow2(x) &&
+        !same_value(x->args[0], x->args[1])) {
+      // a product or quotient computed at the assumed range's price: assume on the wide
+      // value, then narrow
+      int xa = 0, xb = 0;
+      const std::string n = pow2_operand(x->args[0], xa), d = pow2_operand(x->args[1], xb);
+      const bool div = x->op == ir::Op::Div;
+      const int sh = div ? xa - xb - expr_exp(x) : expr_exp(x) - xa - xb;
+      const std::string q = std::string("fx_narrow(fx_assume64(") + (div ? "fx_div_wide(" : "fx_mul_wide(") + n + ", " +
+                            d + ", " + std::to_string(sh) + "), " + lo + ", " + hi + "))";
+      return ea == expr_exp(e) ? q : "fx_rescale(" + q + ", " + std::to_string(ea) + ", " + E + ")";
+    }
+    const std::string chk = "fx_assume(" + a + ", INT32_C(" + lo + "), INT32_C(" + hi + "))";
     return ea == expr_exp(e) ? chk : "fx_rescale(" + chk + ", " + std::to_string(ea) + ", " + E + ")";
   }
   case ir::Op::Call: {
