@@ -26,7 +26,7 @@ struct Summary {
   int values = 0, assumed = 0, unbounded = 0;
 };
 
-std::string section(const char *name, const fx::driver::Analysis &a, Summary &sum) {
+std::string section(const fx::driver::Analysis &a, Summary &sum) {
   std::ostringstream o;
   for (const fx::Diag &d : a.diags.items)
     ++sum.by_id[fx::finding_name(d.id)];
@@ -70,7 +70,6 @@ std::string section(const char *name, const fx::driver::Analysis &a, Summary &su
     o << "| value | cells | range | reason |\n|---|---|---|---|\n";
   for (auto &[name, g] : groups)
     o << "| `" << name << "` | " << g.cells << " | " << g.hull.str() << " | " << g.reason << " |\n";
-  (void)name;
   return o.str();
 }
 
@@ -120,7 +119,7 @@ int main(int argc, char **argv) {
         v.origin_reason.erase(p, root.size());
     }
     Summary sum;
-    const std::string sec = section(run.name, *a, sum);
+    const std::string sec = section(*a, sum);
     md << "| " << run.name << " | " << sum.values << " | " << sum.assumed << " | " << sum.unbounded << " | "
        << a->diags.items.size() << " | " << secs << " |\n";
     body << "## " << run.title << "\n\nFindings by id:";

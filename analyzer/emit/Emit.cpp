@@ -353,7 +353,6 @@ std::string Emitter::eva_driver(const std::string &unit, const std::vector<const
     << "_fx.c:\n * frama-c -eva -eva-precision 1 -warn-signed-overflow -warn-signed-downcast -eva-warn-key "
        "alarm=error\n *   -main fx_eva_main_" << unit << " fx_types.c *_fx.c " << unit << "_eva.c fx_runtime.c */\n"
     << "#include \"__fc_builtin.h\"\n#include \"" << unit << "_fx.h\"\n\n";
-  int n = 0;
   for (const ir::Function *k : kernels) {
     o << "static void eva_" << k->name << "(void) {\n";
     std::string call = k->name + "(";
@@ -370,13 +369,11 @@ std::string Emitter::eva_driver(const std::string &unit, const std::vector<const
       }
     }
     o << "  (void)" << call << ");\n}\n\n";
-    ++n;
   }
   o << "int fx_eva_main_" << unit << "(void);\nint fx_eva_main_" << unit << "(void) {\n";
   for (const ir::Function *k : kernels)
     o << "  eva_" << k->name << "();\n";
   o << "  return 0;\n}\n";
-  (void)n;
   return o.str();
 }
 

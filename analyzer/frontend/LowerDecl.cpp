@@ -63,9 +63,8 @@ std::optional<double> Lowerer::eval_const(const Expr *e) {
   return std::nullopt;
 }
 
-ir::Annot Lowerer::read_annot(const Decl *d, bool is_real) {
+ir::Annot Lowerer::read_annot(const Decl *d) {
   ir::Annot a;
-  (void)is_real;
   for (const AnnotateAttr *at : d->specific_attrs<AnnotateAttr>()) {
     const StringRef name = at->getAnnotation();
     if (name != "fx.range" && name != "fx.price")
@@ -139,7 +138,7 @@ ir::StructType *Lowerer::lower_struct(const RecordDecl *rd) {
     ir::Field f;
     f.name = fd->getName().str();
     f.type = lower_type(fd->getType(), fd->getLocation());
-    f.annot = read_annot(fd, true);
+    f.annot = read_annot(fd);
     f.loc = loc(fd->getLocation());
     f.offset = st->cells;
     st->cells += f.type->cells();
@@ -222,7 +221,7 @@ ir::Var *Lowerer::global_for(const VarDecl *vd, SourceLocation use) {
     g->name = vd->getName().str();
     g->type = lower_type(vd->getType(), vd->getLocation());
     g->is_const = true;
-    g->annot = read_annot(vd, true);
+    g->annot = read_annot(vd);
     g->loc = loc(vd->getLocation());
     s_.globals[key] = g;
     m_.globals.push_back(g);
@@ -268,7 +267,7 @@ ir::Function *Lowerer::function_for(const FunctionDecl *fd) {
     raw->ret = m_.scalar(scalar_of(rt));
   }
   for (const FunctionDecl *r : fd->redecls()) {
-    ir::Annot a = read_annot(r, true);
+    ir::Annot a = read_annot(r);
     if (a.has_range || a.has_price)
       raw->ret_annot = a;
   }
@@ -288,7 +287,7 @@ ir::Function *Lowerer::function_for(const FunctionDecl *fd) {
                                         "' (pass structs and arrays by reference)");
     }
     v->type = lower_type(t, p->getLocation());
-    v->annot = read_annot(p, true);
+    v->annot = read_annot(p);
     raw->params.push_back(v);
   }
   s_.broken.erase(raw);
@@ -312,7 +311,7 @@ void Lowerer::lower_body(const FunctionDecl *def, ir::Function *f) {
     const ParmVarDecl *p = def->getParamDecl(i);
     if (!p->getName().empty())
       v->name = p->getName().str();
-    ir::Annot a = read_annot(p, true);
+    ir::Annot a = read_annot(p);
     if (a.has_range || a.has_price)
       v->annot = a;
     vars_[p] = v;

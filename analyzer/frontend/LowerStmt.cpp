@@ -153,7 +153,7 @@ void Lowerer::stmt(const Stmt *st, std::vector<const ir::Stmt *> &out) {
       v->name = vd->getName().str();
       v->type = lower_type(vd->getType(), vd->getLocation());
       v->is_const = vd->getType().isConstQualified();
-      v->annot = read_annot(vd, true);
+      v->annot = read_annot(vd);
       v->loc = loc(vd->getLocation());
       if (vd->getType()->isReferenceType())
         unsupported(vd->getLocation(), "a local reference");

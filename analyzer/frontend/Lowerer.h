@@ -48,7 +48,7 @@ public:
   ir::SrcLoc loc(clang::SourceLocation l);
   const ir::Type *lower_type(clang::QualType t, clang::SourceLocation where);
   ir::StructType *lower_struct(const clang::RecordDecl *rd);
-  ir::Annot read_annot(const clang::Decl *d, bool is_real);
+  ir::Annot read_annot(const clang::Decl *d);
   std::optional<double> eval_const(const clang::Expr *e);
   ir::Function *function_for(const clang::FunctionDecl *fd);
   void lower_body(const clang::FunctionDecl *fd, ir::Function *f);
