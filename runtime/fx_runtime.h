@@ -172,7 +172,7 @@ static inline int32_t fx_trunc_int(int32_t a, int e) {
  * identity whenever the assumption holds: EVA then proves the code under the assumptions
  * the analysis stated (and reported). */
 extern long fx_assume_count;
-static inline int32_t fx_assume(int32_t a, int32_t lo, int32_t hi) {
+static inline int64_t fx_assume64(int64_t a, int64_t lo, int64_t hi) {
 #ifdef FX_CHECKED
   if (a < lo || a > hi)
     ++fx_assume_count;
@@ -184,6 +184,9 @@ static inline int32_t fx_assume(int32_t a, int32_t lo, int32_t hi) {
   (void)hi;
   return a;
 #endif
+}
+static inline int32_t fx_assume(int32_t a, int32_t lo, int32_t hi) {
+  return (int32_t)fx_assume64(a, lo, hi); /* in [INT32_MIN, INT32_MAX]: a, lo and hi are */
 }
 
 /* min and max of a at 2^ea and b at 2^eb, compared exactly (in 64 bits, at the finer
@@ -228,19 +231,6 @@ static inline int64_t fx_div_wide(int32_t a, int32_t b, int s) {
   return fx_div64(a, (int64_t)b * ((int64_t)1 << (-s)));
 }
 static inline int64_t fx_mul_wide(int32_t a, int32_t b, int s) { return fx_scale64((int64_t)a * b, s); }
-static inline int64_t fx_assume64(int64_t a, int64_t lo, int64_t hi) {
-#ifdef FX_CHECKED
-  if (a < lo || a > hi)
-    ++fx_assume_count;
-#endif
-#ifdef FX_PROVE_NO_OVERFLOW
-  return a < lo ? lo : a > hi ? hi : a;
-#else
-  (void)lo;
-  (void)hi;
-  return a;
-#endif
-}
 
 /* sqrt(x * 2^ex) at price 2^er (x >= 0; a negative x counts as an overflow, result 0). */
 int32_t fx_sqrt(int32_t x, int ex, int er);
