@@ -91,10 +91,30 @@ std::unique_ptr<Analysis> analyse(const ct::CompilationDatabase &db, const std::
     a->status = Status::InputError;
     return a;
   }
-  a->plan = scale::choose(*a->m, a->r, a->diags, cfg.word_bits);
+  // Prices for the exact ranges; the roundoff pass then bounds the fixed-point values, which
+  // rounding can put outside those ranges; a price that cannot hold them is coarsened and
+  // the pass rerun (prices only get coarser, so this settles; rarely more than once).
+  DiagList scratch;
+  a->plan = scale::choose(*a->m, a->r, scratch, cfg.word_bits);
+  for (int round = 0;; ++round) {
+    a->pricing = scale::to_pricing(a->plan, cfg.rounding);
+    ranges::roundoff(*a->m, cfg.range, a->pricing, a->r);
+    a->price_rounds = round + 1;
+    if (round == kMaxPriceRounds - 1)
+      break;
+    scale::Plan next = scale::choose(*a->m, a->r, scratch, cfg.word_bits);
+    if (scale::same_prices(next, a->plan))
+      break;
+    a->plan = std::move(next);
+  }
+  {
+    DiagList found;
+    scale::Plan final_plan = scale::choose(*a->m, a->r, found, cfg.word_bits);
+    a->prices_settled = scale::same_prices(final_plan, a->plan);
+    for (Diag &d : found.items)
+      a->diags.items.push_back(std::move(d));
+  }
   check::run(*a->m, a->r, a->plan, cfg.check, a->diags);
-  a->pricing = scale::to_pricing(a->plan, cfg.rounding);
-  ranges::roundoff(*a->m, cfg.range, a->pricing, a->r);
   a->diags.sort();
   return a;
 }

@@ -42,7 +42,11 @@ struct Analysis {
   ranges::Pricing pricing;
   Status status = Status::Ok;
   std::string error; // for ParseError / NoKernel / a bad --kernels
+  int price_rounds = 0;       // roundoff passes run until the prices held every fixed value
+  bool prices_settled = true; // false: after kMaxPriceRounds some fixed value still may not fit
 };
+
+constexpr int kMaxPriceRounds = 4;
 
 // Analyse `files`. Clang's own diagnostics (parse errors) go to stderr.
 std::unique_ptr<Analysis> analyse(const clang::tooling::CompilationDatabase &db,

@@ -115,11 +115,17 @@ void roundoff(const ir::Module &m, const Options &opt, const Pricing &p, Result 
   run_pass(m, o, scratch, res, &prover, ps, &p, ops);
   for (auto &[name, key] : r.key_of) {
     auto it = res.key_of.find(name);
-    if (it != res.key_of.end())
+    if (it != res.key_of.end()) {
       r.values[key].err = res.values[it->second].err;
+      r.values[key].fixed = res.values[it->second].fixed;
+      r.values[key].has_fixed = res.values[it->second].has_fixed;
+    }
   }
-  for (size_t i = 0; i < r.exprs.size() && i < res.exprs.size(); ++i)
+  for (size_t i = 0; i < r.exprs.size() && i < res.exprs.size(); ++i) {
     r.exprs[i].err = res.exprs[i].err;
+    r.exprs[i].fixed = res.exprs[i].fixed;
+    r.exprs[i].has_fixed = res.exprs[i].has_fixed;
+  }
 }
 
 } // namespace fx::ranges

@@ -46,6 +46,8 @@ struct ValueRange {
   std::string origin_reason;
   bool global = false;     // a constant table
   double err = 0;          // roundoff pass: bound of |fixed - exact| over all its values
+  Interval fixed;          // roundoff pass: hull of the fixed-point values it holds
+  bool has_fixed = false;
 };
 
 struct ExprRange {
@@ -53,6 +55,8 @@ struct ExprRange {
   bool seen = false;
   bool assumed = false;
   double err = 0;
+  Interval fixed;        // roundoff pass: hull of its fixed-point values
+  bool has_fixed = false;
   std::vector<int> keys; // Load: the keys it reads
 };
 

@@ -76,8 +76,12 @@ void Interp::init_entry(const ir::Var *v, int64_t base, bool input) {
     if (e != ps_.entry.end())
       iv = e->second;
     AVal a = make(iv, ps_.entry_assumed.count(key) > 0);
-    if (pricing_)
+    if (pricing_ && vr.scalar == ir::Scalar::Real) { // quantised to its price on entry
       a.err = requant(0, pricing_->key_price[key]);
+      a.price = pricing_->key_price[key];
+      a.fx = convert(iv, 0, a.price);
+      a.has_fx = true;
+    }
     mem_[base + i] = a;
   }
 }
@@ -95,6 +99,15 @@ std::vector<int64_t> Interp::resolve(const ir::Place &p, Frame &f, ir::SrcLoc lo
         a.has_af = true;
         a.vid = next_vid_++;
         a.sym = syms_.constant(p.root->init[i]);
+        const int key = cell_key_[base + i];
+        if (pricing_ && res_.values[key].scalar == ir::Scalar::Real) { // the table as emitted
+          const double kp = pricing_->key_price[key];
+          const double q = kp > 0 ? std::nearbyint(p.root->init[i] / kp) * kp : p.root->init[i];
+          a.err = std::fabs(p.root->init[i] - q);
+          a.price = kp;
+          a.fx = Interval::point(q);
+          a.has_fx = true;
+        }
         mem_[base + i] = a;
       }
       global_base_[p.root->id] = base;
@@ -144,7 +157,7 @@ std::vector<int64_t> Interp::resolve(const ir::Place &p, Frame &f, ir::SrcLoc lo
   return offs;
 }
 
-AVal Interp::load(int64_t cell, const ir::Expr *at) {
+AVal Interp::load(int64_t cell, const ir::Expr * /*at*/) {
   AVal v = mem_[cell];
   const int key = cell_key_[cell];
   ValueRange &vr = res_.values[key];
@@ -162,8 +175,10 @@ AVal Interp::load(int64_t cell, const ir::Expr *at) {
     vr.assumed = true;
     vr.origin_reason = "its entry range is an annotation the kernels could not be shown to keep";
   }
-  if (pricing_)
+  if (pricing_) {
     vr.err = std::max(vr.err, v.err);
+    note_fixed(vr, v);
+  }
   return v;
 }
 
@@ -171,6 +186,8 @@ void Interp::store(int64_t cell, AVal v, const ir::Stmt *at, bool weak) {
   const int key = cell_key_[cell];
   ValueRange &vr = res_.values[key];
   const ir::SrcLoc loc = at ? at->loc : vr.decl_loc;
+  if (pricing_ && vr.scalar == ir::Scalar::Real) // rescaled to the cell's price on the store
+    to_price(v, pricing_->key_price[key]);
   if (vr.annot && vr.annot->has_range) {
     const Interval ann(vr.annot->lo, vr.annot->hi);
     Interval r = v.range();
@@ -189,6 +206,11 @@ void Interp::store(int64_t cell, AVal v, const ir::Stmt *at, bool weak) {
         const Interval clamped = meet(r, ann);
         AVal c = make(clamped, true);
         c.err = v.err;
+        if (pricing_) {
+          c.price = v.price;
+          c.fx = meet(fixed_of(v), widen_by(clamped, v.err));
+          c.has_fx = true;
+        }
         v = c;
         if (!vr.assumed) {
           vr.assumed = true;
@@ -210,8 +232,10 @@ void Interp::store(int64_t cell, AVal v, const ir::Stmt *at, bool weak) {
     vr.origin_reason = v.why >= 0 ? "rests on the fx::range assumption at " + m_.loc_str(m_.expr(v.why)->loc)
                                   : "computed from assumed ranges";
   }
-  if (pricing_)
+  if (pricing_) {
     vr.err = std::max(vr.err, v.err);
+    note_fixed(vr, v);
+  }
   auto sh = ps_.store_hull.find(key);
   if (sh == ps_.store_hull.end())
     ps_.store_hull[key] = r;
@@ -240,6 +264,11 @@ AVal Interp::join(const AVal &a, const AVal &b) {
   j.assumed_lo = a.assumed_lo || b.assumed_lo;
   j.assumed_hi = a.assumed_hi || b.assumed_hi;
   j.err = std::max(a.err, b.err);
+  if (pricing_) {
+    j.price = a.price == b.price ? a.price : 0;
+    j.fx = hull(fixed_of(a), fixed_of(b));
+    j.has_fx = true;
+  }
   return j;
 }
 

@@ -31,7 +31,13 @@ struct AVal {
   bool init = true;
   int sym = -1;          // node in the SymGraph (-1: none)
   long long vid = 0;     // identity: equal vids are the same abstract value
-  double err = 0;        // roundoff pass
+  // Roundoff pass: err bounds |fixed − exact|; fx (when has_fx) bounds the fixed-point value
+  // itself (on the grid of `price`, the price it is held at), which can leave the exact
+  // range by up to err and which the word must hold.
+  double err = 0;
+  Interval fx;
+  bool has_fx = false;
+  double price = 0;
   Interval range() const { return has_af && af.bounded() ? meet(iv, af.range()) : iv; }
 };
 
@@ -94,6 +100,13 @@ private:
   AVal math(const ir::Expr *e, const AVal &a, const AVal *b);  // sin cos sqrt fabs min max
   double price_of(const ir::Expr *e) const;
   double requant(double from, double to) const;
+  // Roundoff pass, fixed-point values (InterpExpr.cpp).
+  Interval fixed_of(const AVal &a) const;                       // fx, or range ± err
+  Interval convert(const Interval &x, double from, double to) const; // requantised to `to`
+  void settle(AVal &r, const Interval &computed) const;         // fx = computed ∩ (range ± err)
+  void to_price(AVal &v, double p) const;                       // held at price p from now on
+  void note_fixed(ValueRange &vr, const AVal &v) const;
+  static Interval widen_by(const Interval &x, double e);
   void record(const ir::Expr *e, const AVal &v);
   void domain(const ir::Expr *e, const std::string &msg);
 

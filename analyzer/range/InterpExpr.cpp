@@ -34,6 +34,85 @@ double Interp::requant(double from, double to) const {
   return pricing_->rounding == Rounding::Nearest ? 0.5 * to : to;
 }
 
+namespace {
+bool pow2(double x) {
+  int ex = 0;
+  return x > 0 && std::frexp(x, &ex) == 0.5;
+}
+Interval widen(const Interval &x, double e) {
+  if (e == 0)
+    return x;
+  if (!std::isfinite(e))
+    return Interval::top();
+  return Interval(down(x.lo - e), up(x.hi + e));
+}
+// Every value in x rounded (monotonically, either way) to a multiple of p: between the
+// multiples just outside x.
+Interval rounded(const Interval &x, double p) {
+  if (p <= 0 || !x.bounded())
+    return x;
+  if (pow2(p))
+    return Interval(std::floor(x.lo / p) * p, std::ceil(x.hi / p) * p);
+  return Interval(down(std::floor(down(x.lo / p)) * p), up(std::ceil(up(x.hi / p)) * p));
+}
+// The multiples of p inside x (a fixed-point value held at price p is one of them).
+Interval on_grid(const Interval &x, double p) {
+  if (p <= 0 || !x.bounded() || !pow2(p))
+    return x;
+  const Interval g(std::ceil(x.lo / p) * p, std::floor(x.hi / p) * p);
+  return g.lo <= g.hi ? g : x;
+}
+} // namespace
+
+Interval Interp::fixed_of(const AVal &a) const { return a.has_fx ? a.fx : widen(a.range(), a.err); }
+Interval Interp::widen_by(const Interval &x, double e) { return widen(x, e); }
+
+void Interp::note_fixed(ValueRange &vr, const AVal &v) const {
+  if (vr.scalar != ir::Scalar::Real)
+    return;
+  const Interval fx = fixed_of(v);
+  vr.fixed = vr.has_fixed ? hull(vr.fixed, fx) : fx;
+  vr.has_fixed = true;
+}
+
+Interval Interp::convert(const Interval &x, double from, double to) const {
+  if (!pricing_ || to <= 0)
+    return x;
+  if (from > 0 && pow2(from / to) && from >= to)
+    return x; // an exact left shift
+  // Through a 32-bit constant multiplier when the ratio is not a power of two: the
+  // constant's own error adds up to half an LSB (see requant).
+  const double extra = from > 0 && !pow2(from / to) ? 0.5 * to : 0.0;
+  return rounded(widen(x, extra), to);
+}
+
+void Interp::settle(AVal &r, const Interval &computed) const {
+  const Interval R = r.range();
+  Interval F = meet(widen(R, r.err), computed);
+  F = on_grid(F, r.price);
+  if (F.bounded() && R.bounded()) // both the fixed and the exact value are known to lie in ranges
+    r.err = std::min(r.err, up(std::max(F.hi - R.lo, R.hi - F.lo)));
+  r.fx = F;
+  r.has_fx = true;
+}
+
+void Interp::to_price(AVal &v, double p) const {
+  if (!pricing_ || p <= 0)
+    return;
+  if (v.price <= 0) { // a value just computed at p
+    v.price = p;
+    if (!v.has_fx)
+      settle(v, Interval::top());
+    return;
+  }
+  if (v.price == p)
+    return;
+  const Interval F = convert(fixed_of(v), v.price, p);
+  v.err += requant(v.price, p);
+  v.price = p;
+  settle(v, F);
+}
+
 void Interp::record(const ir::Expr *e, const AVal &v) {
   ExprRange &r = res_.exprs[e->id];
   const Interval rg = v.range();
@@ -41,6 +120,11 @@ void Interp::record(const ir::Expr *e, const AVal &v) {
   r.seen = true;
   r.assumed = r.assumed || v.assumed();
   r.err = std::max(r.err, v.err);
+  if (pricing_ && e->type == ir::Scalar::Real) {
+    const Interval fx = fixed_of(v);
+    r.fixed = r.has_fixed ? hull(r.fixed, fx) : fx;
+    r.has_fixed = true;
+  }
 }
 
 void Interp::domain(const ir::Expr *e, const std::string &msg) {
@@ -51,6 +135,8 @@ void Interp::domain(const ir::Expr *e, const std::string &msg) {
 AVal Interp::eval(const ir::Expr *e, Frame &f) {
   ++ops;
   AVal v = eval_op(e, f);
+  if (pricing_ && e->type == ir::Scalar::Real)
+    to_price(v, price_of(e));
   record(e, v);
   return v;
 }
@@ -73,8 +159,13 @@ AVal Interp::eval_op(const ir::Expr *e, Frame &f) {
     a.vid = next_vid_++;
     a.sym = syms_.constant(e->value);
     const double p = price_of(e);
-    if (pricing_ && p > 0)
-      a.err = std::fabs(e->value - std::nearbyint(e->value / p) * p);
+    if (pricing_ && p > 0) {
+      const double q = std::nearbyint(e->value / p) * p;
+      a.err = std::fabs(e->value - q);
+      a.price = p;
+      a.fx = Interval::point(q);
+      a.has_fx = true;
+    }
     return a;
   }
   case ir::Op::Load: {
@@ -89,7 +180,7 @@ AVal Interp::eval_op(const ir::Expr *e, Frame &f) {
       if (std::find(er.keys.begin(), er.keys.end(), key) == er.keys.end())
         er.keys.push_back(key);
       if (pricing_ && e->type == ir::Scalar::Real)
-        c.err += requant(pricing_->key_price[key], price_of(e));
+        to_price(c, price_of(e));
       v = i == 0 ? c : join(v, c);
     }
     return v;
@@ -155,7 +246,14 @@ AVal Interp::eval_op(const ir::Expr *e, Frame &f) {
     }
     if (r.sym < 0)
       r.sym = syms_.leaf(r.iv);
-    r.err = pricing_ ? requant(1.0, price_of(e)) : 0;
+    r.err = 0;
+    r.has_fx = false;
+    r.price = 0;
+    if (pricing_) {
+      r.err = requant(1.0, price_of(e));
+      r.price = price_of(e);
+      settle(r, convert(a.range(), 1.0, r.price));
+    }
     return r;
   }
   case ir::Op::ToInt: {
@@ -173,7 +271,11 @@ AVal Interp::eval_op(const ir::Expr *e, Frame &f) {
       return eval(e->args[1], f);
     if (c.hi <= 0 && c.lo >= 0)
       return eval(e->args[2], f);
-    const AVal a = eval(e->args[1], f), b = eval(e->args[2], f);
+    AVal a = eval(e->args[1], f), b = eval(e->args[2], f);
+    if (pricing_ && e->type == ir::Scalar::Real) { // both arms at the select's price, then joined
+      to_price(a, price_of(e));
+      to_price(b, price_of(e));
+    }
     return join(a, b);
   }
   case ir::Op::Call: {
@@ -198,6 +300,10 @@ AVal Interp::eval_op(const ir::Expr *e, Frame &f) {
     AVal c = make(meet(r, ann), true);
     c.err = a.err;
     c.why = e->id;
+    if (pricing_) { // the checked build tests the fixed value against [lo, hi]
+      c.price = a.price;
+      settle(c, meet(fixed_of(a), ann)); // both values in [lo, hi]: |fixed − exact| ≤ hi − lo
+    }
     return c;
   }
   }
@@ -262,18 +368,33 @@ AVal Interp::arith(const ir::Expr *e, const AVal &a, const AVal *b) {
   if (pricing_ && e->type == ir::Scalar::Real) {
     const double p = price_of(e), pa = price_of(e->args[0]), pb = b ? price_of(e->args[1]) : 0;
     const double eb = b ? b->err : 0;
+    const Interval fa = fixed_of(a), fb = b ? fixed_of(*b) : Interval();
+    Interval computed; // the fixed-point result from the fixed-point operands
     switch (e->op) {
-    case ir::Op::Neg: r.err = a.err; break;
+    case ir::Op::Neg:
+      r.err = a.err;
+      computed = -fa;
+      break;
     case ir::Op::Add:
-    case ir::Op::Sub: r.err = a.err + eb + requant(pa, p) + requant(pb, p); break;
+    case ir::Op::Sub: {
+      r.err = a.err + eb + requant(pa, p) + requant(pb, p);
+      const Interval ca = convert(fa, pa, p), cb = convert(fb, pb, p);
+      computed = e->op == ir::Op::Add ? ca + cb : ca - cb;
+      break;
+    }
     case ir::Op::Mul:
       r.err = ra.mag() * eb + rb.mag() * a.err + a.err * eb + requant(pa * pb, p);
+      computed = convert(a.vid == b->vid ? sqr(fa) : fa * fb, pa * pb, p);
       break;
     default: {
-      const double den = rb.mig() - eb;
+      // ã/b̃ − a/b = (ã − a)/b̃ + (a/b)(b − b̃)/b̃, and |b̃| is at least the fixed divisor's mig.
+      const double den = fb.mig();
       r.err = den > 0 ? (a.err + r.range().mag() * eb) / den + requant(0, p) : INFINITY;
+      computed = fb.contains_zero() ? Interval::top() : convert(fa / fb, 0, p);
     }
     }
+    r.price = p;
+    settle(r, computed);
   }
   return r;
 }
@@ -293,14 +414,26 @@ AVal Interp::math(const ir::Expr *e, const AVal &a, const AVal *b) {
   case ir::Op::Cos: {
     AVal r = fresh(e->op == ir::Op::Sin ? sin(ra) : cos(ra));
     r.err = a.err + rt;
+    if (pricing_) {
+      const Interval fa = fixed_of(a);
+      r.price = p;
+      settle(r, rounded(widen(e->op == ir::Op::Sin ? sin(fa) : cos(fa), rt), p));
+    }
     return r;
   }
   case ir::Op::Sqrt: {
     if (ra.lo < 0)
       domain(e, "sqrt of a range reaching below zero " + ra.str());
     AVal r = fresh(sqrt(ra));
-    const double lo = std::max(0.0, ra.lo);
-    r.err = std::min(std::sqrt(a.err), lo > 0 ? a.err / std::sqrt(lo) : INFINITY) + rt;
+    if (pricing_) {
+      // |√x̃ − √x| = |x̃ − x| / (√x̃ + √x) ≤ min(√|x̃ − x|, |x̃ − x| / (√min x̃ + √min x)).
+      const Interval fa = fixed_of(a);
+      const double den = std::sqrt(std::max(0.0, ra.lo)) + std::sqrt(std::max(0.0, fa.lo));
+      r.err = std::min(std::sqrt(a.err), den > 0 ? a.err / den : INFINITY) + rt;
+      r.price = p;
+      // The runtime's integer square root is never negative.
+      settle(r, meet(rounded(widen(sqrt(fa), rt), p), Interval(0, INFINITY)));
+    }
     return r;
   }
   case ir::Op::Fabs: {
@@ -312,10 +445,14 @@ AVal Interp::math(const ir::Expr *e, const AVal &a, const AVal *b) {
       r.iv = -ra;
       r.af = -a.af;
       r.sym = syms_.op(ir::Op::Neg, a.sym, -1, r.iv);
+      r.fx = -fixed_of(a);
     } else {
       r = fresh(fabs(ra));
+      r.fx = fabs(fixed_of(a));
     }
     r.err = a.err;
+    r.price = a.price;
+    r.has_fx = pricing_ != nullptr;
     return r;
   }
   default: { // Min, Max
@@ -331,6 +468,11 @@ AVal Interp::math(const ir::Expr *e, const AVal &a, const AVal *b) {
     r.assumed_lo = lo_src.assumed_lo;
     r.assumed_hi = hi_src.assumed_hi;
     r.err = std::max(a.err, b->err);
+    if (pricing_) { // each operand at the result's price, then the smaller (larger)
+      const Interval ca = convert(fixed_of(a), a.price, p), cb = convert(fixed_of(*b), b->price, p);
+      r.price = p;
+      settle(r, mn ? min(ca, cb) : max(ca, cb));
+    }
     return r;
   }
   }

@@ -1,7 +1,8 @@
 // Json.cpp: the JSON report (contract: architecture.md, "fxscale analyze") and SARIF 2.1.0.
 //
 // JSON: {"tool", "word_bits", "rounding", "values": [{name, type, range, origin,
-// origin_reason?, price, exp?, dictated, word_bits, q_format?, headroom_bits, error}],
+// origin_reason?, price, exp?, dictated, word_bits, q_format?, headroom_bits, error,
+// fixed_range?}],
 // "diagnostics": [{file, line, column, id, severity, message, notes, fix?}],
 // "summary": {...}}. SARIF: one run, the finding table as rules, results with physical
 // locations and related locations for the notes.
@@ -79,6 +80,8 @@ std::string json(const Input &in) {
       o["exp"] = p.exp;
       o["q_format"] = scale::q_format(p, p.word_bits);
     }
+    if (v.has_fixed) // the values the fixed-point code can hold (range widened by rounding)
+      o["fixed_range"] = js::Array{number(v.fixed.lo), number(v.fixed.hi)};
     if (v.global)
       o["constant_table"] = true;
     values.push_back(std::move(o));
@@ -102,6 +105,8 @@ std::string json(const Input &in) {
     o["price"] = number(p.price);
     o["word_bits"] = p.word_bits;
     o["error"] = number(er.err);
+    if (er.has_fixed)
+      o["fixed_range"] = js::Array{number(er.fixed.lo), number(er.fixed.hi)};
     js::Array operands;
     const double pa = in.plan.exprs[e->args[0]->id].price, pb = in.plan.exprs[e->args[1]->id].price;
     auto shift = [](double from, double to) { return from > 0 && to > 0 ? std::log2(to / from) : 0.0; };

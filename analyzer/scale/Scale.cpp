@@ -17,6 +17,16 @@ int headroom(double raw, int bits) {
     return bits - 1;
   return std::max(0, static_cast<int>(std::floor(std::log2(word_max(bits) / raw))));
 }
+// The magnitude a value's word must hold: its exact range, and, once the roundoff pass has
+// run, its fixed-point values, which rounding can put up to the error bound outside that
+// range (1/(1 + sqrt a) < 1 exactly, but reaches 1.0 when a rounds to 0). A fixed range
+// that is not bounded adds nothing: the word is then chosen for the exact range only.
+double held_mag(const ranges::Interval &range, bool has_fixed, const ranges::Interval &fixed) {
+  double mag = range.mag();
+  if (has_fixed && fixed.bounded())
+    mag = std::max(mag, fixed.mag());
+  return mag;
+}
 } // namespace
 
 Price pow2_price(double mag, int bits) {
@@ -86,7 +96,7 @@ Plan choose(const ir::Module &m, const ranges::Result &r, DiagList &diags, int b
     const ranges::ValueRange &v = r.values[k];
     if (!v.seen)
       continue;
-    const double mag = v.range.mag();
+    const double mag = held_mag(v.range, v.has_fixed, v.fixed);
     Price p;
     if (v.scalar != ir::Scalar::Real) {
       p = dictated_price(1.0, mag, bits);
@@ -137,8 +147,10 @@ Plan choose(const ir::Module &m, const ranges::Result &r, DiagList &diags, int b
     ranges::ExprRange er = r.exprs[i];
     if (!er.seen || e->type != ir::Scalar::Real)
       continue;
-    if (assumed.count(i) && e->op != ir::Op::Load)
+    if (assumed.count(i) && e->op != ir::Op::Load) {
       er.range = ranges::meet(er.range, assumed[i]);
+      er.fixed = ranges::meet(er.fixed, assumed[i]); // the checked build tests the fixed value
+    }
     Price p;
     bool dict = e->op == ir::Op::Load && !er.keys.empty();
     for (int k : er.keys)
@@ -148,7 +160,7 @@ Plan choose(const ir::Module &m, const ranges::Result &r, DiagList &diags, int b
     else if (e->op == ir::Op::Load && er.keys.size() == 1)
       p = plan.keys[er.keys[0]];
     else
-      p = pow2_price(er.range.mag(), bits);
+      p = pow2_price(held_mag(er.range, er.has_fixed, er.fixed), bits);
     if (e->op == ir::Op::Mul || e->op == ir::Op::Div)
       p.word_bits = 2 * bits; // formed in the wide intermediate, then rounded to `price`
     plan.exprs[i] = p;
@@ -176,4 +188,18 @@ ranges::Pricing to_pricing(const Plan &plan, ranges::Rounding rounding) {
   return p;
 }
 
+} // namespace fx::scale
+
+namespace fx::scale {
+bool same_prices(const Plan &a, const Plan &b) {
+  auto same = [](const std::vector<Price> &x, const std::vector<Price> &y) {
+    if (x.size() != y.size())
+      return false;
+    for (size_t i = 0; i < x.size(); ++i)
+      if (x[i].price != y[i].price)
+        return false;
+    return true;
+  };
+  return same(a.keys, b.keys) && same(a.exprs, b.exprs);
+}
 } // namespace fx::scale

@@ -6,7 +6,8 @@
 // The chosen price is the finest that cannot overflow the word: the smallest Exp with
 // round(max|range| / 2^Exp) ≤ 2^(W−1) − 1. Products and quotients are formed in a 2W-bit
 // intermediate (raw_a · raw_b at price pa·pb; a dividend pre-shifted), then rounded to the
-// result's own price. Integers keep price 1. Findings: fx-overflow when a dictated price
+// result's own price. Integers keep price 1. Once the roundoff pass has bounded the
+// fixed-point values (ranges::ValueRange::fixed), the word holds those too. Findings: fx-overflow when a dictated price
 // cannot hold its range, when a range is unbounded, or an integer exceeds the word.
 #ifndef FX_SCALE_SCALE_H
 #define FX_SCALE_SCALE_H
@@ -48,6 +49,8 @@ std::string q_format(const Price &p, int bits);
 
 Plan choose(const ir::Module &m, const ranges::Result &r, DiagList &diags, int word_bits = 32);
 ranges::Pricing to_pricing(const Plan &plan, ranges::Rounding rounding);
+// The same price for every value and expression.
+bool same_prices(const Plan &a, const Plan &b);
 
 } // namespace fx::scale
 

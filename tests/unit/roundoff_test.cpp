@@ -30,6 +30,13 @@ const Case kCases[] = {
         return acc; })", 2},
     {"quotient", R"(FX_KERNEL double k(double x FX_RANGE(-1.0, 1.0), double r FX_RANGE(0.5, 2.0)) {
         return x / r + sqrt(r); })", 2},
+    // The cell t holds a fine value and a coarse one, so its price is the coarse one: the
+    // store of x * 0.001 rounds to it, and small inherits that rounding times 1000.
+    {"coarse_cell", R"(FX_KERNEL double k(double x FX_RANGE(-1.0, 1.0), double y FX_RANGE(-1000.0, 1000.0)) {
+        double t = x * 0.001;
+        const double small = t * 1000.0;
+        t = y;
+        return small + t * 1e-6; })", 2},
     {"trig", R"(FX_KERNEL double k(double a FX_RANGE(-0.5, 0.5), double b FX_RANGE(-0.5, 0.5)) {
         return cos(a) * sin(b) - sin(a) * cos(b); })", 2},
 };
