@@ -89,7 +89,15 @@ int32_t fx_sqrt(int32_t x, int ex, int er) {
   } else {
     y = -u > 62 ? 0 : (uint64_t)x >> (-u);
   }
-  const uint64_t r = isqrt64(y);
+  uint64_t r = isqrt64(y);
+  {
+    /* floor(sqrt(y)) <= y / 2^32 + 2^30 (sqrt(y c) <= (y + c) / 2 with c = 2^62, over 2^31):
+     * a bound that never acts, so this min changes nothing, but unlike the loop above it is
+     * visible to an interval analyzer (Frama-C EVA), which then sees the result fit. */
+    const uint64_t bound = ((y >> 31) + 2) / 2 + ((uint64_t)1 << 30);
+    if (r > bound)
+      r = bound;
+  }
 #if FX_ROUNDING == FX_ROUND_NEAREST
   return fx_narrow((int64_t)((r + 1) / 2));
 #else

@@ -40,12 +40,21 @@ extern "C" {
 /* Overflows counted in checked mode (defined in fx_runtime.c). */
 extern long fx_overflow_count;
 
-/* floor(v / 2^s), s in 0..62, for any int64_t v: C99 division truncates toward zero, so a
- * negative v with a remainder is one below its truncated quotient. */
+/* floor(v / 2^s), s in 0..62, for any int64_t v. Written on |v| so that each bound of the
+ * result is one exact expression of the same bound of v (an interval analyzer such as
+ * Frama-C EVA then loses nothing here); the last line covers |v| near 2^63, where -v + d - 1
+ * would overflow: C99 division truncates toward zero, so a negative v with a remainder is
+ * one below its truncated quotient. */
 static inline int64_t fx_floor_shr64(int64_t v, int s) {
   const int64_t d = (int64_t)1 << s;
-  const int64_t q = v / d;
-  return (v < 0 && q * d != v) ? q - 1 : q;
+  if (v >= 0)
+    return v / d;
+  if (v >= -INT64_MAX + (d - 1))
+    return -((-v + (d - 1)) / d);
+  {
+    const int64_t q = v / d;
+    return q * d != v ? q - 1 : q;
+  }
 }
 
 /* Saturate a wide value to int32_t (counting in checked mode). Under FX_PROVE_NO_OVERFLOW
@@ -85,8 +94,17 @@ static inline int64_t fx_scale64(int64_t v, int s) {
   }
 #if FX_ROUNDING == FX_ROUND_NEAREST
   {
-    const int64_t d = (int64_t)1 << s, q = fx_floor_shr64(v, s), r = v - q * d; /* 0 <= r < d */
-    return (r > d - r || (r == d - r && q >= 0)) ? q + 1 : q;
+    /* Ties away from zero: (|v| + d/2) / d with the sign of v, exact per bound for an interval
+     * analyzer; the remainder form below only for |v| within d/2 of 2^63. */
+    const int64_t d = (int64_t)1 << s, h = d / 2;
+    if (v >= 0 && v <= INT64_MAX - h)
+      return (v + h) / d;
+    if (v < 0 && v >= -INT64_MAX + h)
+      return -((-v + h) / d);
+    {
+      const int64_t q = fx_floor_shr64(v, s), r = v - q * d; /* 0 <= r < d */
+      return (r > d - r || (r == d - r && q >= 0)) ? q + 1 : q;
+    }
   }
 #else
   return fx_floor_shr64(v, s);

@@ -114,6 +114,10 @@ struct VsDense {
 constexpr double kMaxResidual =
     2.0 * kMaxMisalign * kMaxCycleAngle + kMaxScale * kMaxCycleAngle + kMaxBias * kTcycle + 1e-4;
 
+// A floor for sqrt(a) in Potter's g / a = 1 / (1 + sqrt a) (vs_split.cpp): 2^-29, far
+// below the proven minimum of sqrt a; it keeps the denominator visibly above 1 for EVA.
+constexpr double kSqrtFloor = 1.0 / (1 << 29);
+
 // The normalised error estimate (x - x̂) / sig0 of the split filter: the draws are
 // truncated at 5 sigma; the estimate saturates at twice that.
 constexpr double kMaxNormErr = 10.0;

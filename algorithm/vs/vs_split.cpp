@@ -68,7 +68,11 @@ FX_KERNEL void block42_estimate_split(const VsState &s, VsSplit &f, VsParams &dx
         pp += phi[j] * phi[j];
       }
       const double an = 1.0 / (pp + 1.0);
-      const double ga = 1.0 / (1.0 + sqrt(an)); // Potter's g / a, in [1/2, 1]
+      // Potter's g / a, in [1/2, 1). sqrt(an) >= 5.9e-5 (fxscale proves it from the bound of
+      // |phi|), so the floor kSqrtFloor never acts, in float or in fixed point; it is there
+      // for Frama-C EVA, whose intervals cannot follow the integer square root's loop and
+      // would let the denominator be 1 and ga reach 1.0, one LSB past its price.
+      const double ga = 1.0 / (1.0 + fmax(sqrt(an), kSqrtFloor));
       for (int i = 0; i < 4; ++i) {
         sphi[i] = 0.0;
         for (int j = 0; j < 4; ++j)
