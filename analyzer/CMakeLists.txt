@@ -1,6 +1,6 @@
 # analyzer: the fxscale tool, one static library per pipeline stage and the driver.
 # Link graph: ir <- frontend (Clang); ir <- range (Z3) <- scale <- check; report (Clang's
-# diagnostics rendering, llvm::json) <- driver. Only frontend, report and driver include
+# diagnostics rendering, llvm::json) <- driver; verify (exec, emit, dlopen) <- driver. Only frontend, report and driver include
 # Clang or LLVM headers. The shared clang-cpp and LLVM libraries are linked, not the
 # static component libraries, to keep the build lean.
 
@@ -38,6 +38,10 @@ target_compile_definitions(fx_pipeline PRIVATE
   FX_ANNOTATIONS_DIR="${PROJECT_SOURCE_DIR}/annotations")
 target_link_libraries(fx_pipeline PUBLIC fx_frontend fx_check)
 
+add_library(fx_verify STATIC verify/Verify.cpp)
+target_include_directories(fx_verify SYSTEM PUBLIC ${LLVM_INCLUDE_DIRS})
+target_link_libraries(fx_verify PUBLIC fx_pipeline fx_exec fx_emit LLVM ${CMAKE_DL_LIBS})
+
 add_executable(fxscale driver/main.cpp)
-target_link_libraries(fxscale PRIVATE fx_pipeline fx_report fx_emit)
+target_link_libraries(fxscale PRIVATE fx_pipeline fx_report fx_emit fx_verify)
 target_compile_definitions(fxscale PRIVATE FX_RUNTIME_DIR="${PROJECT_SOURCE_DIR}/runtime")

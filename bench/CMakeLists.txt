@@ -41,7 +41,7 @@ target_link_libraries(vs_fixed PUBLIC vs_sim vs_emitted)
 target_include_directories(vs_fixed PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
 add_executable(vs-verify vs_verify_main.cpp)
-target_link_libraries(vs-verify PRIVATE vs_fx vs_fixed)
+target_link_libraries(vs-verify PRIVATE vs_fx vs_fixed fx_verify)
 target_compile_definitions(vs-verify PRIVATE FX_VS_EMIT_DIR="${VS_EMIT_DIR}"
   FX_RUNTIME_DIR="${PROJECT_SOURCE_DIR}/runtime")
 

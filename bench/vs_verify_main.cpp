@@ -16,6 +16,7 @@
 #include "vs_split_fx.h"
 
 #include "fx_convert.h"
+#include "verify/Verify.h"
 
 #include <cmath>
 #include <cstdio>
@@ -23,63 +24,8 @@
 #include <set>
 #include <sstream>
 
-namespace {
-
-struct CellMap {
-  std::vector<std::string> path;
-  std::vector<int> key;
-  std::vector<double> price;
-  std::vector<bool> real;
-};
-
-// The emitted structs hold int32_t cells in the IR's cell order.
-CellMap cells_of(const fx::driver::Analysis &a, const std::string &st_name) {
-  CellMap c;
-  for (auto &st : a.m->structs) {
-    if (st->name != st_name)
-      continue;
-    fx::ir::Var v;
-    v.name = st_name;
-    v.type = a.m->struct_type(st.get());
-    v.kind = fx::ir::Var::Param;
-    for (int64_t i = 0; i < v.type->cells(); ++i) {
-      const fx::ir::CellInfo info = fx::ir::describe_cell(&v, i);
-      auto k = a.r.key_of.find(info.name);
-      const int key = k == a.r.key_of.end() ? -1 : k->second;
-      c.key.push_back(key);
-      c.real.push_back(info.scalar == fx::ir::Scalar::Real);
-      c.price.push_back(key >= 0 && a.plan.keys[key].price > 0 && info.scalar == fx::ir::Scalar::Real
-                            ? a.plan.keys[key].price
-                            : 1.0);
-      // the path below the object, as the interpreter names it
-      std::string p;
-      const fx::ir::Type *t = v.type;
-      int64_t cell = i;
-      while (t->kind != fx::ir::Type::ScalarT) {
-        if (t->kind == fx::ir::Type::ArrayT) {
-          const int64_t per = t->elem->cells();
-          p += "[" + std::to_string(cell / per) + "]";
-          cell %= per;
-          t = t->elem;
-        } else {
-          const fx::ir::Field *f = &t->st->fields.back();
-          for (const fx::ir::Field &fd : t->st->fields)
-            if (cell >= fd.offset && cell < fd.offset + fd.type->cells()) {
-              f = &fd;
-              break;
-            }
-          p += (p.empty() ? "" : ".") + f->name;
-          cell -= f->offset;
-          t = f->type;
-        }
-      }
-      c.path.push_back(p);
-    }
-  }
-  return c;
-}
-
-} // namespace
+using fx::verify::CellMap;
+using fx::verify::cells_of;
 
 int main(int argc, char **argv) {
   int runs = 100;

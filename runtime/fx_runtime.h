@@ -176,6 +176,16 @@ static inline int32_t fx_min(int32_t a, int32_t b) { return a < b ? a : b; }
 static inline int32_t fx_max(int32_t a, int32_t b) { return a > b ? a : b; }
 static inline int32_t fx_add(int32_t a, int32_t b) { return fx_narrow((int64_t)a + b); }
 static inline int32_t fx_sub(int32_t a, int32_t b) { return fx_narrow((int64_t)a - b); }
+/* a ± b at 2^e, a at 2^ea and b at 2^eb, both brought to 2^e in 64 bits: the form for an
+ * operand larger than the result's word can hold (a cancelling difference), whose left
+ * shift to the result's price would not fit 32 bits. Each operand is rounded once, as by
+ * fx_rescale; the sum is narrowed once. */
+static inline int32_t fx_add_at(int32_t a, int ea, int32_t b, int eb, int e) {
+  return fx_narrow(fx_scale64(a, e - ea) + fx_scale64(b, e - eb));
+}
+static inline int32_t fx_sub_at(int32_t a, int ea, int32_t b, int eb, int e) {
+  return fx_narrow(fx_scale64(a, e - ea) - fx_scale64(b, e - eb));
+}
 static inline int32_t fx_neg(int32_t a) { return fx_narrow(-(int64_t)a); }
 /* The integer part (toward zero, as C's conversion) of a * 2^e. */
 static inline int32_t fx_trunc_int(int32_t a, int e) {

@@ -9,9 +9,19 @@
 // any finding with --werror), 2 usage or input error (syntax errors, unsupported constructs,
 // malformed annotations, no kernel found). On exit 2 no output file is written; -o writes
 // through a temporary file renamed into place, so OUT is never left half-written.
+//
+//   fxscale emit FILE... -o DIR [--target NAME] [-- FLAGS]
+//   fxscale verify FILE... [--trials N] [--seed S] [--cc CC] [--format text|json] [-o OUT]
+//                  [--target NAME] [-- FLAGS]
+//
+// verify emits the code, builds it with CC in checked mode and runs it against the float
+// original on the same quantised inputs (verify/Verify.h); exit 0 clean, 1 a value above its
+// error bound or outside its range, an overflow or a violated assumption (or error-level
+// findings: nothing is emitted then), 2 usage, input or build error.
 #include "driver/Pipeline.h"
 #include "emit/Emit.h"
 #include "report/Report.h"
+#include "verify/Verify.h"
 
 #include <clang/Frontend/ASTUnit.h>
 #include <clang/Tooling/ArgumentsAdjusters.h>
@@ -69,6 +79,11 @@ static cl::opt<std::string> Target("target",
                                    cl::desc("emit: the target description runtime/targets/NAME.target "
                                             "(default malachite3); its rounding overrides --rounding"),
                                    cl::init("malachite3"), cl::cat(Cat));
+static cl::opt<int> Trials("trials", cl::desc("verify: calls per kernel (default 1000)"), cl::init(1000),
+                           cl::cat(Cat));
+static cl::opt<unsigned> Seed("seed", cl::desc("verify: random seed (default 1)"), cl::init(1), cl::cat(Cat));
+static cl::opt<std::string> CC("cc", cl::desc("verify: C compiler for the emitted code (default cc)"),
+                               cl::init("cc"), cl::cat(Cat));
 static cl::opt<unsigned> WordBits("word-bits", cl::desc("target word size (default 32)"), cl::init(32),
                                   cl::cat(Cat));
 
@@ -168,12 +183,14 @@ int main(int argc, const char **argv) {
   if (cmd == "--help" || cmd == "-h") {
     outs() << "fxscale: automatic fixed-point scaling of annotated float C++\n"
               "commands:\n  analyze   ranges, prices, findings (fxscale analyze --help)\n"
-              "  emit      scaled C99 and its price sheet: fxscale emit FILE... -o DIR [--target NAME] -- FLAGS\n";
+              "  emit      scaled C99 and its price sheet: fxscale emit FILE... -o DIR [--target NAME] -- FLAGS\n"
+              "  verify    the emitted code against the float original: fxscale verify FILE... [--trials N] -- FLAGS\n";
     return 0;
   }
-  if (cmd != "analyze" && cmd != "emit")
+  if (cmd != "analyze" && cmd != "emit" && cmd != "verify")
     return usage(("unknown command '" + cmd + "'").c_str());
-  const bool emitting = cmd == "emit";
+  const bool verifying = cmd == "verify";
+  const bool emitting = cmd == "emit" || verifying;
   std::vector<const char *> args{argv[0]};
   for (int i = 2; i < argc; ++i)
     args.push_back(argv[i]);
@@ -192,8 +209,12 @@ int main(int argc, const char **argv) {
     return usage("--word-bits must be in 8..32");
   ranges::Rounding rounding = RoundingOpt == "nearest" ? ranges::Rounding::Nearest : ranges::Rounding::Truncate;
   std::map<std::string, std::string> target;
+  if (verifying && Format != "text" && Format != "json")
+    return usage("verify reports as text or json");
+  if (verifying && Trials < 1)
+    return usage("--trials must be at least 1");
   if (emitting) {
-    if (Out.empty())
+    if (Out.empty() && !verifying)
       return usage("emit needs -o DIR");
     if (!read_target(Target, target))
       return usage(("no target description '" + Target + "' in " FX_RUNTIME_DIR "/targets").c_str());
@@ -238,7 +259,7 @@ int main(int argc, const char **argv) {
     if (errors > 0) {
       report::Input in{*a->m, a->r, a->plan, diags, rounding, parsed->getSourcePathList()};
       report::text(in, errs(), sys::Process::StandardErrHasColors());
-      errs() << "fxscale: emit refuses to write code: the analysis has " << errors
+      errs() << "fxscale: " << cmd << " refuses to write code: the analysis has " << errors
              << " error-level finding(s), listed above\n";
       return 1;
     }
@@ -251,6 +272,24 @@ int main(int argc, const char **argv) {
       report::Input in{*a->m, a->r, a->plan, ed, rounding, parsed->getSourcePathList()};
       report::text(in, errs(), false);
       return 2;
+    }
+    if (verifying) {
+      verify::Options vo;
+      vo.trials = Trials;
+      vo.seed = Seed;
+      vo.cc = CC;
+      vo.runtime_dir = FX_RUNTIME_DIR;
+      const verify::Report vr = verify::run(*a, files, vo);
+      if (!vr.ok) {
+        errs() << verify::text(vr);
+        return 2;
+      }
+      const std::string body = Format == "json" ? verify::json(vr) : verify::text(vr);
+      if (Out.empty())
+        outs() << body;
+      else if (!write_atomically(Out, body))
+        return 2;
+      return vr.clean() ? 0 : 1;
     }
     if (!write_dir(Out, files))
       return 2;

@@ -58,6 +58,31 @@ TEST(Runtime, RescaleByPowersOfTwoAndConstants) {
     EXPECT_EQ(fx_rescale_const(v, m, 20), sat(ref_div((__int128)v * m, (__int128)1 << 20)));
 }
 
+TEST(Runtime, AlignedAdditionInWideWordsRoundsEachOperandOnce) {
+  // a at 2^ea and b at 2^eb, added at 2^e: each brought to 2^e exactly (left shifts up to 31
+  // bits do not overflow the 64-bit intermediate) or rounded once, then narrowed once.
+  auto scaled = [](int32_t v, int s) { return s <= 0 ? (__int128)v * ((__int128)1 << -s) : ref_div(v, (__int128)1 << s); };
+  const auto vals = sweep_values();
+  for (size_t i = 0; i < vals.size(); i += 3)
+    for (size_t j = 1; j < vals.size(); j += 7)
+      for (int ea : {-30, -20, -3})
+        for (int eb : {-31, -25, -10})
+          for (int e : {-60, -40, -31, -20, -1}) {
+            if (ea - e > 31 || eb - e > 31)
+              continue;
+            const int32_t a = vals[i], b = vals[j];
+            const __int128 sa = scaled(a, e - ea), sb = scaled(b, e - eb);
+            fx_overflow_count = 0;
+            EXPECT_EQ(fx_add_at(a, ea, b, eb, e), sat(sa + sb)) << a << "@" << ea << " + " << b << "@" << eb << " at " << e;
+            EXPECT_EQ(fx_overflow_count > 0, sa + sb > INT32_MAX || sa + sb < INT32_MIN);
+            EXPECT_EQ(fx_sub_at(a, ea, b, eb, e), sat(sa - sb)) << a << "@" << ea << " - " << b << "@" << eb << " at " << e;
+          }
+  // x - x at a price 30 bits finer than x's: exactly 0, with no overflow on the way.
+  fx_overflow_count = 0;
+  EXPECT_EQ(fx_sub_at(INT32_MAX, -30, INT32_MAX, -30, -60), 0);
+  EXPECT_EQ(fx_overflow_count, 0);
+}
+
 TEST(Runtime, DivisionWithPreShiftRoundsExactly) {
   std::mt19937 g(4);
   const auto vals = sweep_values();

@@ -2,7 +2,10 @@
 """emit_goldens.py FXSCALE RUNTIME OUT GOLDEN...: for every golden whose analysis has no
 error-level finding, run `fxscale emit` and compile what it wrote with
 gcc -std=c99 -Wall -Wextra -Werror -pedantic and clang -Weverything (apart from the C90
-declaration-after-statement warning). Prints one line per golden; exit 1 on any failure."""
+declaration-after-statement warning), then run it against its float original with
+`fxscale verify` (random inputs inside the ranges). Prints one line per golden; exit 1 when
+a golden does not compile (a failed verification is printed, and checked by the caller)."""
+import json
 import os
 import subprocess
 import sys
@@ -28,6 +31,19 @@ for golden in sorted(sys.argv[4:]):
             if cc.returncode != 0:
                 ok = False
                 print(cc.stderr)
-    print(f"{name}: emitted, compiles: {'yes' if ok else 'NO'}")
+    v = subprocess.run([fxscale, "verify", golden, "--trials", "300", "--format=json", "--"],
+                       capture_output=True, text=True)
+    if v.returncode == 2:
+        verdict = "not run: " + (v.stderr.strip().splitlines() or ["?"])[0]
+    else:
+        rep = json.loads(v.stdout)
+        ks = [k for k in rep["kernels"] if "skipped" not in k]
+        above = sum(k["above_bound"] for k in ks)
+        over = sum(k["overflows"] for k in ks)
+        outside = sum(k["outside_static_range"] for k in ks)
+        viol = sum(k["assumptions_violated_fixed"] + k["assumptions_violated_float"] for k in ks)
+        verdict = "clean" if rep["clean"] else (f"FAILED ({above} above bound, {outside} outside range, "
+                                                f"{over} overflows, {viol} fx::range violated)")
+    print(f"{name}: emitted, compiles: {'yes' if ok else 'NO'}, verify: {verdict}")
     failed += not ok
 sys.exit(1 if failed else 0)

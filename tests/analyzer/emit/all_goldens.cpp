@@ -1,17 +1,22 @@
-// Every analyzer golden that analyses without error-level findings is emitted, and the C it
+// Every analyzer golden that analyses without error-level findings is emitted, the C it
 // gets compiles warning-free under gcc -std=c99 -Wall -Wextra -Werror -pedantic and clang
-// -Weverything (apart from -Wdeclaration-after-statement, a C90 compatibility warning).
+// -Weverything (apart from -Wdeclaration-after-statement, a C90 compatibility warning), and
+// `fxscale verify` runs it against its float original: every result and state value within
+// its static error bound and range, no overflow, no fx::range violated.
 // RUN: rm -rf %t.dir && mkdir -p %t.dir
 // RUN: python3 %S/../../tools/emit_goldens.py %fxscale %runtime %t.dir %S/../range/*.cpp %S/../scale/*.cpp %S/../check/*.cpp %S/../report/*.cpp | FileCheck %s
-// CHECK-DAG: affine: emitted, compiles: yes
-// CHECK-DAG: loops: emitted, compiles: yes
-// CHECK-DAG: state: emitted, compiles: yes
-// CHECK-DAG: z3: emitted, compiles: yes
-// CHECK-DAG: assume: emitted, compiles: yes
-// CHECK-DAG: prices: emitted, compiles: yes
-// CHECK-DAG: additions: emitted, compiles: yes
-// CHECK-DAG: dynamic_range: emitted, compiles: yes
-// CHECK-DAG: formats: emitted, compiles: yes
+// CHECK-DAG: affine: emitted, compiles: yes, verify: clean
+// CHECK-DAG: loops: emitted, compiles: yes, verify: clean
+// CHECK-DAG: state: emitted, compiles: yes, verify: clean
+// CHECK-DAG: z3: emitted, compiles: yes, verify: clean
+// CHECK-DAG: prices: emitted, compiles: yes, verify: clean
+// CHECK-DAG: fixed_values: emitted, compiles: yes, verify: clean
+// CHECK-DAG: additions: emitted, compiles: yes, verify: clean
+// CHECK-DAG: dynamic_range: emitted, compiles: yes, verify: clean
+// CHECK-DAG: formats: emitted, compiles: yes, verify: clean
+// assume.cpp states fx::range(a - b, -0.1, 0.1) for a, b in [-1, 1] on purpose (the
+// unproven-assumption golden): random inputs break it, and verify says so.
+// CHECK-DAG: assume: emitted, compiles: yes, verify: FAILED ({{[0-9]+}} above bound, {{[0-9]+}} outside range, {{[1-9][0-9]*}} overflows, {{[1-9][0-9]*}} fx::range violated)
 // CHECK-DAG: domain: refused (error-level findings)
 // CHECK-DAG: dictated_overflow: refused (error-level findings)
 // CHECK-NOT: compiles: NO

@@ -1,0 +1,73 @@
+// Verify.h: `fxscale verify`: the emitted fixed-point code against its float original.
+//
+// The emitted C (what `fxscale emit` writes, compiled by the system C compiler in the
+// runtime's checked mode, loaded with dlopen) and the float original (fxscale's interpreter
+// of the same IR in double, which is the compiled float source operation for operation, and
+// in long double, the reference the static error bounds are stated against) run side by
+// side on the same inputs: each kernel, per trial, from inputs and state drawn inside their
+// ranges (the first two trials at the ranges' ends) and quantised to their prices, so all
+// three see the same numbers. Per kernel it reports every output and state cell against its
+// static error bound (largest difference in LSBs and in units, and as a fraction of the
+// bound), the fixed-vs-float difference, fixed and float values outside their static
+// ranges, overflows counted by the checked build, and fx::range assumptions violated.
+#ifndef FX_VERIFY_VERIFY_H
+#define FX_VERIFY_VERIFY_H
+
+#include "driver/Pipeline.h"
+#include "emit/Emit.h"
+
+#include <string>
+#include <vector>
+
+namespace fx::verify {
+
+// The cells of a struct, in the IR's cell order (which the emitted int32_t structs keep),
+// with the names the interpreter and the analysis use.
+struct CellMap {
+  std::vector<std::string> path; // below the object: "w[2]", "xhat.alpha[1]"
+  std::vector<int> key;           // analysis key (-1: never seen)
+  std::vector<double> price;      // the key's price (1 for integers)
+  std::vector<bool> real;
+};
+CellMap cells_of(const driver::Analysis &a, const std::string &struct_name);
+
+struct Options {
+  int trials = 1000;
+  unsigned seed = 1;
+  std::string cc = "cc";    // C compiler for the emitted code
+  std::string runtime_dir;  // runtime/ (fx_runtime.h, fx_runtime.c)
+  std::string work_dir;     // where the emitted code is built (a fresh temporary if empty)
+};
+
+struct KernelReport {
+  std::string name;
+  std::string skipped; // non-empty: why the kernel was not run
+  long trials = 0, compared = 0;
+  long above_bound = 0;      // |fixed − exact| above the static error bound
+  double worst_ratio = 0;    // largest |fixed − exact| / bound
+  std::string worst_ratio_cell;
+  double worst_lsb = 0;      // largest |fixed − exact| in LSBs of the cell's price
+  std::string worst_lsb_cell;
+  double worst_float_diff = 0; // largest |fixed − float|, physical units
+  std::string worst_float_cell;
+  long outside_range = 0;    // float or fixed values outside their static range (proven cells)
+  long overflows = 0;        // counted by the checked build
+  long assume_fixed = 0;     // fx::range violations, fixed code
+  long long assume_float = 0; // fx::range violations, float original
+};
+
+struct Report {
+  bool ok = false;     // built and ran
+  std::string error;   // why not
+  std::vector<KernelReport> kernels;
+  bool clean() const;  // ran, and nothing above its bound, outside its range, overflowed or violated
+};
+
+// Emit, build and run. `files` is what emit::emit returned for `a`.
+Report run(const driver::Analysis &a, const std::vector<emit::File> &files, const Options &opt);
+std::string text(const Report &r);
+std::string json(const Report &r);
+
+} // namespace fx::verify
+
+#endif // FX_VERIFY_VERIFY_H

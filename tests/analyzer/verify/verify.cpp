@@ -1,0 +1,42 @@
+// fxscale verify: the emitted code, built in checked mode, against the float original on the
+// same quantised inputs. A kernel named `step` (as glibc's legacy step()) is still the
+// emitted one. The second kernel's fx::range is false for most inputs: verify reports the
+// violations (in the fixed code and in the float original) and exits 1.
+// RUN: %exitcode %fxscale verify %s --kernels=step --trials=500 -- | FileCheck %s --check-prefix=CLEAN
+// RUN: %exitcode %fxscale verify %s --kernels=step --trials=50 --format=json -- | FileCheck %s --check-prefix=JSON
+// RUN: %exitcode %fxscale verify %s --trials=500 -- | FileCheck %s --check-prefix=BROKEN
+// RUN: %exitcode %fxscale verify %s --trials=0 -- 2>&1 | FileCheck %s --check-prefix=USAGE
+#include "fx/annotate.h"
+
+#include <cmath>
+
+struct Filt {
+  double y FX_RANGE(-2.0, 2.0);
+  double n FX_RANGE(0.0, 64.0);
+};
+
+FX_KERNEL double step(Filt &f, double x FX_RANGE(-1.0, 1.0)) {
+  f.y = fmin(fmax(0.75 * f.y + 0.5 * x, -2.0), 2.0);
+  f.n = fmin(f.n + 1.0, 64.0);
+  return f.y * f.y;
+}
+
+FX_KERNEL double wrong(double a FX_RANGE(-1.0, 1.0), double b FX_RANGE(-1.0, 1.0)) {
+  return fx::range(a + b, -0.5, 0.5) * 2.0;
+}
+// CLEAN: | `step` | 500 | 1500 | 0 |
+// CLEAN: verify: clean
+// CLEAN: exit: 0
+// JSON: "clean": true,
+// JSON: "above_bound": 0,
+// JSON: "assumptions_violated_fixed": 0,
+// JSON: "name": "step",
+// JSON: "overflows": 0,
+// JSON: exit: 0
+// BROKEN: | `step` | 500 | 1500 | 0 |
+// BROKEN: | `wrong` | 500 | 500 |
+// BROKEN-SAME: | {{[1-9][0-9]*}} / {{[1-9][0-9]*}} |
+// BROKEN: verify: FAILED
+// BROKEN: exit: 1
+// USAGE: --trials must be at least 1
+// USAGE: exit: 2
