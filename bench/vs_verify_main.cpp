@@ -16,6 +16,7 @@
 #include "vs_split_fx.h"
 
 #include "fx_convert.h"
+#include "emit/Emit.h"
 #include "verify/Verify.h"
 
 #include <cmath>
@@ -263,6 +264,28 @@ int main(int argc, char **argv) {
             "floors sqrt(a) at 2^-29 in ga = 1 / (1 + sqrt a) (fxscale proves sqrt a >= 5.9e-5, so the "
             "floor never acts), without which EVA lets ga reach 1.0.";
     md << "\n\n";
+  }
+
+  // ---- 2c. fxscale verify: every kernel from arbitrary inputs and state in the annotated box ----
+  {
+    fx::DiagList ed;
+    fx::emit::Options eo;
+    const std::vector<fx::emit::File> files = fx::emit::emit(*a->m, a->r, a->plan, eo, ed);
+    fx::verify::Options vo;
+    vo.trials = 300;
+    vo.runtime_dir = FX_RUNTIME_DIR;
+    const fx::verify::Report vr = fx::verify::run(*a, files, vo);
+    md << "## fxscale verify: each kernel from arbitrary inputs and state inside the ranges\n\n"
+          "`fxscale verify` (the same emitted code, built in checked mode) runs every kernel "
+       << vo.trials
+       << " times from inputs and state drawn anywhere inside their ranges (the flight above only "
+          "visits physically consistent ones), against the float original on the same quantised values:\n\n"
+       << fx::verify::text(vr)
+       << "\nKernels that rest on no fx::range are clean from every such start. Block 4.1 assumes that a "
+          "gimbal angle moves at most kMaxT0GimbalStep between two GSP samples, and block 4.2 that the "
+          "Potter gains stay below 1/2 and 1 (true when S S^T <= I, which a random S in [-1, 1] is not): "
+          "random starts break these assumptions, and then the fixed code overflows (and in block 4.1 "
+          "values leave their error bounds), as it should be reported. No flight run above violates them.\n\n";
   }
 
   // ---- 3. machine cost ----
