@@ -17,8 +17,10 @@ int log2i(double p) {
   std::frexp(p, &e);
   return e - 1;
 }
+} // namespace
+
 // The path of a cell below an object of type t: "xhat.alpha[2]".
-std::string path_of(const ir::Type *t, int64_t cell) {
+std::string cell_path(const ir::Type *t, int64_t cell) {
   std::string out;
   while (t->kind != ir::Type::ScalarT) {
     if (t->kind == ir::Type::ArrayT) {
@@ -40,7 +42,6 @@ std::string path_of(const ir::Type *t, int64_t cell) {
   }
   return out;
 }
-} // namespace
 
 Machine::Machine(const ir::Module &m, const ranges::Result &keys, Mode mode,
                  const ranges::Pricing *pricing, int word_bits)
@@ -100,7 +101,7 @@ int Machine::object(const std::string &struct_name) {
       o.st = st.get();
       o.base = alloc(var.get());
       for (int64_t i = 0; i < var->type->cells(); ++i)
-        o.cells[path_of(var->type, i)] = o.base + i;
+        o.cells[cell_path(var->type, i)] = o.base + i;
       object_vars_.push_back(std::move(var));
       objects_.push_back(o);
       return static_cast<int>(objects_.size()) - 1;

@@ -40,6 +40,9 @@ struct Observed {
   }
 };
 
+// The path of a cell below an object of type t, as Machine::set/get name it: "xhat.alpha[2]".
+std::string cell_path(const ir::Type *t, int64_t cell);
+
 class Machine {
 public:
   // keys: the analysis result whose key numbering prices and observations use (the names

@@ -38,29 +38,7 @@ CellMap cells_of(const driver::Analysis &a, const std::string &st_name) {
       c.key.push_back(key);
       c.real.push_back(real);
       c.price.push_back(key >= 0 && real && a.plan.keys[key].price > 0 ? a.plan.keys[key].price : 1.0);
-      // the path below the object, as the interpreter names it
-      std::string p;
-      const ir::Type *t = v.type;
-      int64_t cell = i;
-      while (t->kind != ir::Type::ScalarT) {
-        if (t->kind == ir::Type::ArrayT) {
-          const int64_t per = t->elem->cells();
-          p += "[" + std::to_string(cell / per) + "]";
-          cell %= per;
-          t = t->elem;
-        } else {
-          const ir::Field *f = &t->st->fields.back();
-          for (const ir::Field &fd : t->st->fields)
-            if (cell >= fd.offset && cell < fd.offset + fd.type->cells()) {
-              f = &fd;
-              break;
-            }
-          p += (p.empty() ? "" : ".") + f->name;
-          cell -= f->offset;
-          t = f->type;
-        }
-      }
-      c.path.push_back(p);
+      c.path.push_back(exec::cell_path(v.type, i));
     }
   }
   return c;
