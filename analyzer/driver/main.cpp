@@ -11,8 +11,8 @@
 // through a temporary file renamed into place, so OUT is never left half-written.
 //
 //   fxscale emit FILE... -o DIR [--target NAME] [-- FLAGS]
-//   fxscale verify FILE... [--trials N] [--seed S] [--cc CC] [--format text|json] [-o OUT]
-//                  [--target NAME] [-- FLAGS]
+//   fxscale verify FILE... [--trials N | --inputs CSV] [--seed S] [--cc CC]
+//                  [--format text|json] [-o OUT] [--target NAME] [-- FLAGS]
 //
 // verify emits the code, builds it with CC in checked mode and runs it against the float
 // original on the same quantised inputs (verify/Verify.h); exit 0 clean, 1 a value above its
@@ -82,6 +82,9 @@ static cl::opt<std::string> Target("target",
 static cl::opt<int> Trials("trials", cl::desc("verify: calls per kernel (default 1000)"), cl::init(1000),
                            cl::cat(Cat));
 static cl::opt<unsigned> Seed("seed", cl::desc("verify: random seed (default 1)"), cl::init(1), cl::cat(Cat));
+static cl::opt<std::string> InputsCsv("inputs", cl::desc("verify: given inputs, a CSV file: header "
+                                                        "kernel,NAME,... then one call per line"),
+                                      cl::value_desc("file"), cl::cat(Cat));
 static cl::opt<std::string> CC("cc", cl::desc("verify: C compiler for the emitted code (default cc)"),
                                cl::init("cc"), cl::cat(Cat));
 static cl::opt<unsigned> WordBits("word-bits", cl::desc("target word size (default 32)"), cl::init(32),
@@ -278,6 +281,7 @@ int main(int argc, const char **argv) {
       vo.trials = Trials;
       vo.seed = Seed;
       vo.cc = CC;
+      vo.inputs_csv = InputsCsv;
       vo.runtime_dir = FX_RUNTIME_DIR;
       const verify::Report vr = verify::run(*a, files, vo);
       if (!vr.ok) {

@@ -15,6 +15,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <map>
 #include <random>
 #include <set>
 #include <sstream>
@@ -122,6 +123,93 @@ struct Param {
   int key = -1;    // value parameters
   double price = 1;
 };
+
+std::vector<std::string> split_csv(const std::string &line) {
+  std::vector<std::string> out(1);
+  for (char c : line) {
+    if (c == ',')
+      out.emplace_back();
+    else if (c != '\r' && c != ' ' && c != '\t')
+      out.back() += c;
+  }
+  return out;
+}
+
+// The inputs file: a header `kernel,NAME,NAME,...` (NAME as in the JSON report: `k::x`,
+// `Filt::y`, `VsInput::dgamma[3][1]`), then one call per line: the kernel's name and the
+// values (physical units; an empty field is drawn inside its range). `#` starts a comment.
+bool read_inputs(const driver::Analysis &a, const std::vector<const ir::Function *> &kernels,
+                 const std::string &file, std::map<std::string, std::vector<std::map<int, double>>> &given,
+                 std::string &error) {
+  std::ifstream in(file);
+  if (!in) {
+    error = "cannot read the inputs file '" + file + "'";
+    return false;
+  }
+  std::set<std::string> names;
+  for (const ir::Function *k : kernels)
+    names.insert(k->name);
+  std::vector<int> cols;
+  std::string line;
+  int n = 0;
+  auto where = [&] { return file + ":" + std::to_string(n) + ": "; };
+  while (std::getline(in, line)) {
+    ++n;
+    if (line.empty() || line[0] == '#')
+      continue;
+    const std::vector<std::string> f = split_csv(line);
+    if (cols.empty()) {
+      if (f[0] != "kernel") {
+        error = where() + "the header must start with 'kernel'";
+        return false;
+      }
+      for (size_t i = 1; i < f.size(); ++i) {
+        auto k = a.r.key_of.find(f[i]);
+        if (k == a.r.key_of.end()) {
+          error = where() + "no value named '" + f[i] + "' (names as in the JSON report)";
+          return false;
+        }
+        cols.push_back(k->second);
+      }
+      if (cols.empty())
+        cols.push_back(-1); // a header without values: every value drawn
+      continue;
+    }
+    if (!names.count(f[0])) {
+      error = where() + "'" + f[0] + "' is not an analysed kernel";
+      return false;
+    }
+    if (f.size() > cols.size() + 1) {
+      error = where() + "more fields than the header names";
+      return false;
+    }
+    std::map<int, double> row;
+    for (size_t i = 1; i < f.size(); ++i) {
+      if (f[i].empty() || cols[i - 1] < 0)
+        continue;
+      char *end = nullptr;
+      const double v = std::strtod(f[i].c_str(), &end);
+      if (end == f[i].c_str() || *end != 0 || !std::isfinite(v)) {
+        error = where() + "'" + f[i] + "' is not a number";
+        return false;
+      }
+      const int key = cols[i - 1];
+      double lo = 0, hi = 0;
+      if (!entry_range(a, key, lo, hi) || v < lo || v > hi) {
+        error = where() + a.r.values[key].name + " = " + f[i] + " is outside the range the analysis covers" +
+                (entry_range(a, key, lo, hi) ? " [" + std::to_string(lo) + ", " + std::to_string(hi) + "]" : "");
+        return false;
+      }
+      row[key] = v;
+    }
+    given[f[0]].push_back(std::move(row));
+  }
+  if (cols.empty()) {
+    error = file + ": no header line";
+    return false;
+  }
+  return true;
+}
 
 } // namespace
 
@@ -242,6 +330,9 @@ Report run(const driver::Analysis &a, const std::vector<emit::File> &files, cons
     return rep;
   }
 
+  std::map<std::string, std::vector<std::map<int, double>>> given; // kernel -> rows (key -> value)
+  if (!opt.inputs_csv.empty() && !read_inputs(a, kernels, opt.inputs_csv, given, rep.error))
+    return rep;
   for (const ir::Function *fn : kernels) {
     KernelReport kr;
     kr.name = fn->name;
@@ -313,7 +404,32 @@ Report run(const driver::Analysis &a, const std::vector<emit::File> &files, cons
         kr.outside_range += flt < v.range.lo || flt > v.range.hi || fixed < fr.lo || fixed > fr.hi;
       }
     };
-    for (long t = 0; t < opt.trials; ++t) {
+    const std::vector<std::map<int, double>> *rows = nullptr;
+    if (!given.empty()) {
+      auto it = given.find(fn->name);
+      if (it == given.end()) {
+        kr.skipped = "no rows in the inputs file";
+        rep.kernels.push_back(kr);
+        continue;
+      }
+      rows = &it->second;
+    }
+    const long trials = rows ? static_cast<long>(rows->size()) : opt.trials;
+    for (long t = 0; t < trials; ++t) {
+      const std::map<int, double> *row = rows ? &(*rows)[t] : nullptr;
+      // A given value, quantised to its price; the others drawn (not at the ranges' ends).
+      auto pick = [&](int key, double lo, double hi, double price, bool real) {
+        if (row) {
+          auto v = row->find(key);
+          if (v != row->end()) {
+            Draw d;
+            d.raw = static_cast<int32_t>(real ? std::nearbyint(v->second / price) : std::round(v->second));
+            d.value = real ? d.raw * price : d.raw;
+            return d;
+          }
+        }
+        return draw(g, row ? t + 2 : t, lo, hi, price, real);
+      };
       std::vector<double> fscal;
       std::vector<int32_t> vals;
       size_t ri = 0;
@@ -328,7 +444,7 @@ Report run(const driver::Analysis &a, const std::vector<emit::File> &files, cons
               ex.set(eobj[ri], c.path[i], 0.0);
               continue;
             }
-            const Draw d = draw(g, t, lo, hi, c.price[i], c.real[i]);
+            const Draw d = pick(c.key[i], lo, hi, c.price[i], c.real[i]);
             raw[ri][i] = d.raw;
             fl.set(fobj[ri], c.path[i], d.value);
             ex.set(eobj[ri], c.path[i], d.value);
@@ -337,7 +453,7 @@ Report run(const driver::Analysis &a, const std::vector<emit::File> &files, cons
         } else {
           double lo = 0, hi = 0;
           const bool real = p.var->type->scalar == ir::Scalar::Real;
-          const Draw d = entry_range(a, p.key, lo, hi) ? draw(g, t, lo, hi, p.price, real) : Draw{};
+          const Draw d = entry_range(a, p.key, lo, hi) ? pick(p.key, lo, hi, p.price, real) : Draw{};
           vals.push_back(d.raw);
           fscal.push_back(d.value);
         }

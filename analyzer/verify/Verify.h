@@ -5,8 +5,8 @@
 // of the same IR in double, which is the compiled float source operation for operation, and
 // in long double, the reference the static error bounds are stated against) run side by
 // side on the same inputs: each kernel, per trial, from inputs and state drawn inside their
-// ranges (the first two trials at the ranges' ends) and quantised to their prices, so all
-// three see the same numbers. Per kernel it reports every output and state cell against its
+// ranges (the first two trials at the ranges' ends), or given in a CSV file (one call per
+// line), and quantised to their prices, so all three see the same numbers. Per kernel it reports every output and state cell against its
 // static error bound (largest difference in LSBs and in units, and as a fraction of the
 // bound), the fixed-vs-float difference, fixed and float values outside their static
 // ranges, overflows counted by the checked build, and fx::range assumptions violated.
@@ -37,6 +37,7 @@ struct Options {
   std::string cc = "cc";    // C compiler for the emitted code
   std::string runtime_dir;  // runtime/ (fx_runtime.h, fx_runtime.c)
   std::string work_dir;     // where the emitted code is built (a fresh temporary if empty)
+  std::string inputs_csv;   // given inputs, one call per line (see read_inputs in Verify.cpp)
 };
 
 struct KernelReport {

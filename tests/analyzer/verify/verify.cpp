@@ -6,6 +6,12 @@
 // RUN: %exitcode %fxscale verify %s --kernels=step --trials=50 --format=json -- | FileCheck %s --check-prefix=JSON
 // RUN: %exitcode %fxscale verify %s --trials=500 -- | FileCheck %s --check-prefix=BROKEN
 // RUN: %exitcode %fxscale verify %s --trials=0 -- 2>&1 | FileCheck %s --check-prefix=USAGE
+// Given inputs: one call per line (empty fields drawn); a value outside its range is an
+// input error at its line.
+// RUN: printf 'kernel,step::x,Filt::y,Filt::n\nstep,0.5,1.0,3\nstep,-1,,\n' > %t.csv
+// RUN: %exitcode %fxscale verify %s --inputs %t.csv -- | FileCheck %s --check-prefix=GIVEN
+// RUN: printf 'kernel,step::x\nstep,3\n' > %t.bad.csv
+// RUN: %exitcode %fxscale verify %s --inputs %t.bad.csv -- 2>&1 | FileCheck %s --check-prefix=OUTSIDE
 #include "fx/annotate.h"
 
 #include <cmath>
@@ -40,3 +46,8 @@ FX_KERNEL double wrong(double a FX_RANGE(-1.0, 1.0), double b FX_RANGE(-1.0, 1.0
 // BROKEN: exit: 1
 // USAGE: --trials must be at least 1
 // USAGE: exit: 2
+// GIVEN: | `step` | 2 | 6 | 0 |
+// GIVEN: | `wrong` | not run: no rows in the inputs file
+// GIVEN: exit: 0
+// OUTSIDE: .csv:2: step::x = 3 is outside the range the analysis covers
+// OUTSIDE: exit: 2
