@@ -196,7 +196,9 @@ int64_t Machine::cell_of(const ir::Place &p, Frame &f) {
       t = t->st->fields[st.field].type;
     } else {
       const V iv = eval(st.index, f);
-      const long long i = mode_ != Mode::Fixed ? static_cast<long long>(iv.f) : iv.raw;
+      // via double: an index is a small integer, and converting a long double to an integer
+      // goes through the x87 control word, which made this the interpreter's hot spot
+      const long long i = mode_ != Mode::Fixed ? static_cast<long long>(static_cast<double>(iv.f)) : iv.raw;
       if (i < 0 || i >= t->length)
         throw std::out_of_range("array index out of bounds");
       base += i * t->elem->cells();
