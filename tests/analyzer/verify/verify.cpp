@@ -6,6 +6,7 @@
 // RUN: %exitcode %fxscale verify %s --kernels=step --trials=50 --format=json -- | FileCheck %s --check-prefix=JSON
 // RUN: %exitcode %fxscale verify %s --trials=500 -- | FileCheck %s --check-prefix=BROKEN
 // RUN: %exitcode %fxscale verify %s --trials=0 -- 2>&1 | FileCheck %s --check-prefix=USAGE
+// RUN: %exitcode %fxscale verify %s --cc=/nonexistent/cc -- 2>&1 | FileCheck %s --check-prefix=NOCC
 // Given inputs: one call per line (empty fields drawn); a value outside its range is an
 // input error at its line.
 // RUN: printf 'kernel,step::x,Filt::y,Filt::n\nstep,0.5,1.0,3\nstep,-1,,\n' > %t.csv
@@ -51,3 +52,5 @@ FX_KERNEL double wrong(double a FX_RANGE(-1.0, 1.0), double b FX_RANGE(-1.0, 1.0
 // GIVEN: exit: 0
 // OUTSIDE: .csv:2: step::x = 3 is outside the range the analysis covers
 // OUTSIDE: exit: 2
+// NOCC: the emitted code does not build with '/nonexistent/cc'
+// NOCC: exit: 2
