@@ -1,7 +1,8 @@
 // Every analyzer golden that analyses without error-level findings is emitted, the C it
 // gets compiles warning-free under gcc -std=c99 -Wall -Wextra -Werror -pedantic and clang
 // -Weverything (apart from -Wdeclaration-after-statement, a C90 compatibility warning), and
-// `fxscale verify` runs it against its float original: every result and state value within
+// `fxscale verify` runs it against its float original, under round-to-nearest and under
+// truncation (the two targets): every result and state value within
 // its static error bound and range, no overflow, no fx::range violated.
 // RUN: rm -rf %t.dir && mkdir -p %t.dir
 // RUN: python3 %S/../../tools/emit_goldens.py %fxscale %runtime %t.dir %S/../range/*.cpp %S/../scale/*.cpp %S/../check/*.cpp %S/../report/*.cpp | FileCheck %s
