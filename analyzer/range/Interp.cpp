@@ -177,7 +177,8 @@ AVal Interp::load(int64_t cell, const ir::Expr * /*at*/) {
   }
   if (pricing_) {
     vr.err = std::max(vr.err, v.err);
-    note_fixed(vr, v);
+    if (vr.scalar == ir::Scalar::Real)
+      note_fixed(vr.fixed, vr.has_fixed, v);
   }
   return v;
 }
@@ -208,7 +209,7 @@ void Interp::store(int64_t cell, AVal v, const ir::Stmt *at, bool weak) {
         c.err = v.err;
         if (pricing_) {
           c.price = v.price;
-          c.fx = meet(fixed_of(v), widen_by(clamped, v.err));
+          c.fx = meet(fixed_of(v), widen(clamped, v.err));
           c.has_fx = true;
         }
         v = c;
@@ -234,7 +235,8 @@ void Interp::store(int64_t cell, AVal v, const ir::Stmt *at, bool weak) {
   }
   if (pricing_) {
     vr.err = std::max(vr.err, v.err);
-    note_fixed(vr, v);
+    if (vr.scalar == ir::Scalar::Real)
+      note_fixed(vr.fixed, vr.has_fixed, v);
   }
   auto sh = ps_.store_hull.find(key);
   if (sh == ps_.store_hull.end())

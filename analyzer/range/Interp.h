@@ -105,8 +105,7 @@ private:
   Interval convert(const Interval &x, double from, double to) const; // requantised to `to`
   void settle(AVal &r, const Interval &computed) const;         // fx = computed ∩ (range ± err)
   void to_price(AVal &v, double p) const;                       // held at price p from now on
-  void note_fixed(ValueRange &vr, const AVal &v) const;
-  static Interval widen_by(const Interval &x, double e);
+  void note_fixed(Interval &hull_of, bool &has, const AVal &v) const; // hull the fixed values in
   void record(const ir::Expr *e, const AVal &v);
   void domain(const ir::Expr *e, const std::string &msg);
 

@@ -7,11 +7,16 @@
 // a ± ea, b ± eb and result price p:
 //   a ± b   ea + eb + requant(pa → p) + requant(pb → p)
 //   a · b   |a| eb + |b| ea + ea eb + requant(pa·pb → p)     (64-bit product, then shift)
-//   a / b   (ea + |a/b| eb) / (min|b| − eb) + round(p)       (pre-shifted 64-bit dividend)
-//   sqrt a  min(√ea, ea/√min a) + runtime error
+//   a / b   (ea + |a/b| eb) / min|b̃| + round(p)            (pre-shifted 64-bit dividend)
+//   sqrt a  min(√ea, ea/(√min a + √min ã)) + runtime error
 //   sin, cos  ea + runtime error                            (Lipschitz 1)
 // requant(q → p) is 0 when p divides q by a power of two (an exact left shift), else one
 // rounding at p. The runtime error of sqrt/sin/cos is Pricing::trig_err_lsb LSBs of p.
+// The same pass bounds the fixed-point values ã themselves (AVal::fx): the operation on the
+// operands' fixed values, rounded to the grid of p (any monotone rounding stays between the
+// grid points around the exact result), met with range ± err and snapped to the grid. That
+// is the range the word must hold (scale), the divisor's min|b̃| above, and a cap on err:
+// |ã − a| ≤ max(ã_hi − a_lo, a_hi − ã_lo).
 #include "range/Interp.h"
 
 #include <cmath>
@@ -39,13 +44,6 @@ bool pow2(double x) {
   int ex = 0;
   return x > 0 && std::frexp(x, &ex) == 0.5;
 }
-Interval widen(const Interval &x, double e) {
-  if (e == 0)
-    return x;
-  if (!std::isfinite(e))
-    return Interval::top();
-  return Interval(down(x.lo - e), up(x.hi + e));
-}
 // Every value in x rounded (monotonically, either way) to a multiple of p: between the
 // multiples just outside x.
 Interval rounded(const Interval &x, double p) {
@@ -65,14 +63,11 @@ Interval on_grid(const Interval &x, double p) {
 } // namespace
 
 Interval Interp::fixed_of(const AVal &a) const { return a.has_fx ? a.fx : widen(a.range(), a.err); }
-Interval Interp::widen_by(const Interval &x, double e) { return widen(x, e); }
 
-void Interp::note_fixed(ValueRange &vr, const AVal &v) const {
-  if (vr.scalar != ir::Scalar::Real)
-    return;
+void Interp::note_fixed(Interval &hull_of, bool &has, const AVal &v) const {
   const Interval fx = fixed_of(v);
-  vr.fixed = vr.has_fixed ? hull(vr.fixed, fx) : fx;
-  vr.has_fixed = true;
+  hull_of = has ? hull(hull_of, fx) : fx;
+  has = true;
 }
 
 Interval Interp::convert(const Interval &x, double from, double to) const {
@@ -120,11 +115,8 @@ void Interp::record(const ir::Expr *e, const AVal &v) {
   r.seen = true;
   r.assumed = r.assumed || v.assumed();
   r.err = std::max(r.err, v.err);
-  if (pricing_ && e->type == ir::Scalar::Real) {
-    const Interval fx = fixed_of(v);
-    r.fixed = r.has_fixed ? hull(r.fixed, fx) : fx;
-    r.has_fixed = true;
-  }
+  if (pricing_ && e->type == ir::Scalar::Real)
+    note_fixed(r.fixed, r.has_fixed, v);
 }
 
 void Interp::domain(const ir::Expr *e, const std::string &msg) {

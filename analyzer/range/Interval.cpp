@@ -11,6 +11,14 @@ std::string Interval::str() const {
   return buf;
 }
 
+Interval widen(const Interval &a, double e) {
+  if (e == 0)
+    return a;
+  if (!std::isfinite(e))
+    return Interval::top();
+  return Interval(down(a.lo - e), up(a.hi + e));
+}
+
 Interval hull(const Interval &a, const Interval &b) {
   return {std::min(a.lo, b.lo), std::max(a.hi, b.hi)};
 }

@@ -42,6 +42,9 @@ Interval hull(const Interval &a, const Interval &b);
 // Intersection; if empty (only possible when the caller's facts contradict), returns b.
 Interval meet(const Interval &a, const Interval &b);
 
+// [lo − e, hi + e] rounded outward (e ≥ 0; an infinite e gives top()).
+Interval widen(const Interval &a, double e);
+
 Interval operator+(const Interval &a, const Interval &b);
 Interval operator-(const Interval &a, const Interval &b);
 Interval operator-(const Interval &a);

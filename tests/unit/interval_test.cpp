@@ -41,8 +41,9 @@ TEST(Interval, ArithmeticIsSoundAgainstLongDouble) {
     }
     const Interval sq = sqrt(Interval(std::fabs(a.lo) < std::fabs(a.hi) ? 0 : 0, std::fabs(a.hi)));
     const long double r = std::fabs(static_cast<double>(x));
-    if (r <= std::fabs(a.hi))
+    if (r <= std::fabs(a.hi)) {
       EXPECT_TRUE(sq.lo <= sqrtl(r) && sqrtl(r) <= sq.hi);
+    }
     const Interval sn = sin(a), cs = cos(a);
     EXPECT_TRUE(sn.lo <= sinl(x) + 1e-15 && sinl(x) - 1e-15 <= sn.hi);
     EXPECT_TRUE(cs.lo <= cosl(x) + 1e-15 && cosl(x) - 1e-15 <= cs.hi);
