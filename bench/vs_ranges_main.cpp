@@ -91,6 +91,12 @@ int main(int argc, char **argv) {
     double bits;
     std::string name;
   };
+  // Where a value's static bound comes from: an input's annotation (the user's envelope,
+  // never written by a kernel), loop-carried state (annotated, written: its annotation or
+  // the proven hull of its stores), or computation from those (locals, results).
+  const char *kClass[] = {"annotated inputs (never written)", "loop-carried state (annotated, written)",
+                          "computed (locals, results)"};
+  std::vector<double> by_class[3];
   std::vector<Worst> worst;
   std::ostringstream violations, assumed;
   for (size_t k = 0; k < a->r.values.size(); ++k) {
@@ -116,6 +122,8 @@ int main(int argc, char **argv) {
       const double b = std::log2(sm / om);
       slack.push_back(b);
       worst.push_back({b, v.name});
+      const bool annotated = v.annot && v.annot->has_range;
+      by_class[annotated ? (v.written ? 1 : 0) : 2].push_back(b);
     }
   }
   std::sort(slack.begin(), slack.end());
@@ -153,7 +161,16 @@ int main(int argc, char **argv) {
      << "| median of log2(static max / observed max) | " << median << " | ≤ 1 |\n"
      << "| worst | " << max_slack << " | ≤ 4 |\n\n"
      << "Targets met: " << (outside == 0 && median <= 1 && max_slack <= 4 ? "yes" : "no") << ".\n\n"
-     << "The 15 loosest values:\n\n| value | bits of slack |\n|---|---|\n";
+     << "By where the static bound comes from (the slack of an input is its annotation's envelope "
+        "against the flight's: the gyro's saturation, 14.3 °/s, against a profile below 5 °/s; the "
+        "analysis adds nothing there):\n\n| values | count | median slack (bits) | worst (bits) |\n|---|---|---|---|\n";
+  for (int c = 0; c < 3; ++c) {
+    std::vector<double> &v = by_class[c];
+    std::sort(v.begin(), v.end());
+    md << "| " << kClass[c] << " | " << v.size() << " | " << (v.empty() ? 0 : v[v.size() / 2]) << " | "
+       << (v.empty() ? 0 : v.back()) << " |\n";
+  }
+  md << "\nThe 15 loosest values:\n\n| value | bits of slack |\n|---|---|\n";
   for (size_t i = 0; i < worst.size() && i < 15; ++i)
     md << "| `" << worst[i].name << "` | " << worst[i].bits << " |\n";
   std::ofstream f(out);
