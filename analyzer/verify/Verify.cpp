@@ -195,9 +195,13 @@ bool read_inputs(const driver::Analysis &a, const std::vector<const ir::Function
       }
       const int key = cols[i - 1];
       double lo = 0, hi = 0;
-      if (!entry_range(a, key, lo, hi) || v < lo || v > hi) {
-        error = where() + a.r.values[key].name + " = " + f[i] + " is outside the range the analysis covers" +
-                (entry_range(a, key, lo, hi) ? " [" + std::to_string(lo) + ", " + std::to_string(hi) + "]" : "");
+      if (!entry_range(a, key, lo, hi)) {
+        error = where() + a.r.values[key].name + " is not an input or state value (a kernel computes it)";
+        return false;
+      }
+      if (v < lo || v > hi) {
+        error = where() + a.r.values[key].name + " = " + f[i] + " is outside the range the analysis covers [" +
+                std::to_string(lo) + ", " + std::to_string(hi) + "]";
         return false;
       }
       row[key] = v;

@@ -13,6 +13,8 @@
 // RUN: %exitcode %fxscale verify %s --inputs %t.csv -- | FileCheck %s --check-prefix=GIVEN
 // RUN: printf 'kernel,step::x\nstep,3\n' > %t.bad.csv
 // RUN: %exitcode %fxscale verify %s --inputs %t.bad.csv -- 2>&1 | FileCheck %s --check-prefix=OUTSIDE
+// RUN: printf 'kernel,step::return\nstep,1\n' > %t.computed.csv
+// RUN: %exitcode %fxscale verify %s --inputs %t.computed.csv -- 2>&1 | FileCheck %s --check-prefix=COMPUTED
 #include "fx/annotate.h"
 
 #include <cmath>
@@ -54,3 +56,5 @@ FX_KERNEL double wrong(double a FX_RANGE(-1.0, 1.0), double b FX_RANGE(-1.0, 1.0
 // OUTSIDE: exit: 2
 // NOCC: the emitted code does not build with '/nonexistent/cc'
 // NOCC: exit: 2
+// COMPUTED: .csv:2: step::return is not an input or state value
+// COMPUTED: exit: 2
