@@ -93,27 +93,37 @@ std::unique_ptr<Analysis> analyse(const ct::CompilationDatabase &db, const std::
   }
   // Prices for the exact ranges; the roundoff pass then bounds the fixed-point values, which
   // rounding can put outside those ranges; a price that cannot hold them is coarsened and
-  // the pass rerun (prices only get coarser, so this settles; rarely more than once).
-  DiagList scratch;
+  // the pass rerun (prices only get coarser, so this settles; rarely more than once). The
+  // findings are those of the plan the last pass confirmed.
+  DiagList scratch, found;
   a->plan = scale::choose(*a->m, a->r, scratch, cfg.word_bits);
-  for (int round = 0;; ++round) {
+  for (int round = 1;; ++round) {
     a->pricing = scale::to_pricing(a->plan, cfg.rounding);
     ranges::roundoff(*a->m, cfg.range, a->pricing, a->r);
-    a->price_rounds = round + 1;
-    if (round == kMaxPriceRounds - 1)
-      break;
-    scale::Plan next = scale::choose(*a->m, a->r, scratch, cfg.word_bits);
+    found = DiagList();
+    scale::Plan next = scale::choose(*a->m, a->r, found, cfg.word_bits);
     if (scale::same_prices(next, a->plan))
       break;
+    if (round == kMaxPriceRounds) {
+      // Sound or say so: the error bounds are those of a->plan, whose words may not hold
+      // every fixed-point value; name the first value whose price still had to change.
+      std::string name = "a value";
+      ir::SrcLoc loc;
+      for (size_t k = 0; k < next.keys.size(); ++k)
+        if (next.keys[k].price != a->plan.keys[k].price) {
+          name = "'" + a->r.values[k].name + "'";
+          loc = a->r.values[k].decl_loc;
+          break;
+        }
+      found.add(FindingId::Overflow, loc,
+                "after " + std::to_string(round) + " rounds of price selection the prices still change: the "
+                "fixed-point values of " + name + " may not fit its word");
+      break;
+    }
     a->plan = std::move(next);
   }
-  {
-    DiagList found;
-    scale::Plan final_plan = scale::choose(*a->m, a->r, found, cfg.word_bits);
-    a->prices_settled = scale::same_prices(final_plan, a->plan);
-    for (Diag &d : found.items)
-      a->diags.items.push_back(std::move(d));
-  }
+  for (Diag &d : found.items)
+    a->diags.items.push_back(std::move(d));
   check::run(*a->m, a->r, a->plan, cfg.check, a->diags);
   a->diags.sort();
   return a;

@@ -42,10 +42,9 @@ struct Analysis {
   ranges::Pricing pricing;
   Status status = Status::Ok;
   std::string error; // for ParseError / NoKernel / a bad --kernels
-  int price_rounds = 0;       // roundoff passes run until the prices held every fixed value
-  bool prices_settled = true; // false: after kMaxPriceRounds some fixed value still may not fit
 };
 
+// Roundoff passes at most, until the prices hold every fixed-point value (else fx-overflow).
 constexpr int kMaxPriceRounds = 4;
 
 // Analyse `files`. Clang's own diagnostics (parse errors) go to stderr.

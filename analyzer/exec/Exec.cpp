@@ -196,9 +196,7 @@ int64_t Machine::cell_of(const ir::Place &p, Frame &f) {
       t = t->st->fields[st.field].type;
     } else {
       const V iv = eval(st.index, f);
-      // via double: an index is a small integer, and converting a long double to an integer
-      // goes through the x87 control word, which made this the interpreter's hot spot
-      const long long i = mode_ != Mode::Fixed ? static_cast<long long>(static_cast<double>(iv.f)) : iv.raw;
+      const long long i = mode_ != Mode::Fixed ? int_of(iv.f) : iv.raw;
       if (i < 0 || i >= t->length)
         throw std::out_of_range("array index out of bounds");
       base += i * t->elem->cells();

@@ -100,6 +100,9 @@ private:
   V run(const ir::Function *fn, std::vector<int64_t> ref_bases, std::vector<V> args,
         std::vector<double> arg_prices);
   
+  // An integer value of float/exact mode. Through double: a long double to integer
+  // conversion switches the x87 control word, which made array indexing the hot spot.
+  static long long int_of(long double f) { return static_cast<long long>(static_cast<double>(f)); }
   long long to_raw(long double x, double price) const;
   long long rescale(long long raw, double from, double to) const;
   long long div_round(__int128 num, __int128 den) const;

@@ -148,8 +148,8 @@ Machine::V Machine::eval_op(const ir::Expr *e, Frame &f) {
     const V a = eval(e->args[0], f), b = eval(e->args[1], f);
     if (!fx || e->type != ir::Scalar::Real) {
       if (e->type == ir::Scalar::Int) {
-        const long long x = fx ? a.raw : static_cast<long long>(static_cast<double>(a.f));
-        const long long y = fx ? b.raw : static_cast<long long>(static_cast<double>(b.f));
+        const long long x = fx ? a.raw : int_of(a.f);
+        const long long y = fx ? b.raw : int_of(b.f);
         if (y == 0) throw std::domain_error("integer division by zero");
         const long long q = x / y;
         r.f = static_cast<double>(q);
@@ -253,7 +253,7 @@ Machine::V Machine::eval_op(const ir::Expr *e, Frame &f) {
   }
   case ir::Op::ToReal: {
     const V a = eval(e->args[0], f);
-    const long long i = fx ? a.raw : static_cast<long long>(static_cast<double>(a.f));
+    const long long i = fx ? a.raw : int_of(a.f);
     r.f = static_cast<double>(i);
     if (fx)
       r.raw = to_raw(static_cast<long double>(i), p);

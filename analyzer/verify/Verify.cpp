@@ -3,6 +3,7 @@
 
 #include "exec/Exec.h"
 
+#include <llvm/Support/FileSystem.h>
 #include <llvm/Support/FormatVariadic.h>
 #include <llvm/Support/JSON.h>
 
@@ -234,7 +235,7 @@ Report run(const driver::Analysis &a, const std::vector<emit::File> &files, cons
     bool on;
     ~Cleanup() {
       if (on)
-        std::system(("rm -rf " + quote(d)).c_str());
+        llvm::sys::fs::remove_directories(d);
     }
   } cleanup{dir, temp};
 
