@@ -8,8 +8,8 @@ target_compile_definitions(vs_fx PUBLIC FX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_executable(vs-analysis vs_analysis_main.cpp)
 target_link_libraries(vs-analysis PRIVATE vs_fx fx_report)
 
-add_executable(vs-ranges vs_ranges_main.cpp)
-target_link_libraries(vs-ranges PRIVATE vs_fx)
+add_executable(vs-ranges vs_ranges_main.cpp box_search.cpp)
+target_link_libraries(vs-ranges PRIVATE vs_fx fx_verify)
 
 add_executable(fx-bench fx_bench_main.cpp)
 target_link_libraries(fx-bench PRIVATE fx_pipeline fx_exec)

@@ -67,6 +67,8 @@ void IrImpl::step(const vs::VsInput &in) {
   m_.set(input_, "psi", in.psi);
   m_.set(input_, "theta", in.theta);
   m_.set(input_, "gamma", in.gamma);
+  if (before_step)
+    before_step(m_, state_, filter_, input_);
   m_.call(step_fn_, {state_, filter_, input_});
 }
 

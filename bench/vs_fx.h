@@ -8,6 +8,7 @@
 #include "exec/Exec.h"
 #include "sim.h"
 
+#include <functional>
 #include <memory>
 #include <mutex>
 
@@ -36,6 +37,10 @@ public:
   vs::VsParams estimate() const override;
   double sigma_ratio(int i) const override;
   int cycles() const override;
+
+  // Called before each step with the machine and the objects the step is called on (state,
+  // filter, input; the input already set): a look at real entry points of the step.
+  std::function<void(const fx::exec::Machine &, int state, int filter, int input)> before_step;
 
 private:
   const fx::driver::Analysis &a_;

@@ -12,7 +12,14 @@
 //  - the input contract: the noise-free runs use meas_sigma = 1e-6 (the floor of the
 //    fixed-point envelope of VsConfig) instead of the float table's 1e-9.
 //
-//   vs-ranges [--runs N] [--out FILE]
+// Then the slack against the flight is split in two by a search of the box the analysis
+// starts from (box_search.h): the envelope (how far the annotated inputs and state let a value
+// go beyond the flight, shown by witnesses: real calls of the kernels) and the analysis' own
+// over-approximation (static max against the largest witness).
+//
+//   vs-ranges [--runs N] [--box-calls N] [--out FILE] [--list]
+#include "box_search.h"
+#include "verify/Verify.h"
 #include "vs_fx.h"
 
 #include <algorithm>
@@ -20,27 +27,35 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <mutex>
 #include <sstream>
 
 int main(int argc, char **argv) {
   int runs = 100;
   std::string out = "reports/ranges.md";
   bool list = false; // --list: every proven value's slack to stdout
+  long box_calls = 20000; // per kernel, for the box search (0: no search)
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--runs" && i + 1 < argc)
       runs = std::atoi(argv[++i]);
     else if (a == "--out" && i + 1 < argc)
       out = argv[++i];
+    else if (a == "--box-calls" && i + 1 < argc)
+      box_calls = std::atol(argv[++i]);
     else if (a == "--list")
       list = true;
     else {
-      std::fprintf(stderr, "usage: vs-ranges [--runs N] [--out FILE] [--list]\n");
+      std::fprintf(stderr, "usage: vs-ranges [--runs N] [--box-calls N] [--out FILE] [--list]\n");
       return 2;
     }
   }
   if (runs < 1 || runs > 100000) {
     std::fprintf(stderr, "vs-ranges: --runs must be in 1..100000\n");
+    return 2;
+  }
+  if (box_calls < 0 || box_calls > 10000000) {
+    std::fprintf(stderr, "vs-ranges: --box-calls must be in 0..10000000\n");
     return 2;
   }
   const auto est = vssim::Estimator::Split;
@@ -51,6 +66,31 @@ int main(int argc, char **argv) {
   }
   const vssim::Truth truth = vssim::make_truth(vssim::Trajectory(600.0));
   vsfx::Observations obs;
+  // Seeds for the box search: the objects on entry to steps that run the estimator (the
+  // cycle's last interval), at a few cycles of every run.
+  const fx::verify::CellMap st_cells = fx::verify::cells_of(*a, "VsState"),
+                            f_cells = fx::verify::cells_of(*a, "VsSplit"),
+                            in_cells = fx::verify::cells_of(*a, "VsInput");
+  std::mutex seeds_mu;
+  std::vector<boxsearch::Seed> seeds;
+  auto capture = [&](const fx::exec::Machine &m, int state, int filter, int input) {
+    if (m.get(state, "n_intervals") != vs::kT0PerCycle - 1)
+      return;
+    const int c = static_cast<int>(m.get(state, "n_cycles"));
+    if (c != 2 && c != 20 && c != 100 && c != 300 && c != 600)
+      return;
+    boxsearch::Seed sd;
+    auto take = [&](const fx::verify::CellMap &cm, int obj, const char *name) {
+      std::vector<double> &v = sd.cells[name];
+      for (const std::string &p : cm.path)
+        v.push_back(m.get(obj, p));
+    };
+    take(st_cells, state, "VsState");
+    take(f_cells, filter, "VsSplit");
+    take(in_cells, input, "VsInput");
+    std::lock_guard<std::mutex> l(seeds_mu);
+    seeds.push_back(std::move(sd));
+  };
   double worst_mismatch = 0;
   std::ostringstream cond;
   const auto t0 = std::chrono::steady_clock::now();
@@ -65,7 +105,9 @@ int main(int argc, char **argv) {
       if (!noise)
         o.meas_sigma = 1e-6;
       const vssim::MonteCarloResult ir = vssim::monte_carlo(truth, o, [&](const vssim::SimOptions &) {
-        return std::make_unique<vsfx::IrImpl>(*a, est, fx::exec::Mode::Float, &obs);
+        auto impl = std::make_unique<vsfx::IrImpl>(*a, est, fx::exec::Mode::Float, &obs);
+        impl->before_step = capture;
+        return impl;
       });
       const vssim::MonteCarloResult compiled = vssim::monte_carlo(truth, [&] {
         vssim::SimOptions q = o;
@@ -134,6 +176,132 @@ int main(int argc, char **argv) {
   const double median = slack.empty() ? 0 : slack[slack.size() / 2];
   const double max_slack = slack.empty() ? 0 : slack.back();
 
+  // The box search: witnesses beyond the flight, and what is left to the analysis.
+  std::ostringstream box;
+  if (box_calls > 0) {
+    boxsearch::Options bo;
+    bo.max_calls = box_calls;
+    bo.random_points = box_calls / 3;
+    // In an order that does not depend on the threads' timing; evenly thinned.
+    std::sort(seeds.begin(), seeds.end(), [](const boxsearch::Seed &x, const boxsearch::Seed &y) {
+      return x.cells < y.cells;
+    });
+    const size_t want = static_cast<size_t>(box_calls / 4);
+    for (size_t i = 0; i < want && !seeds.empty(); ++i) {
+      const size_t j = seeds.size() <= want ? i : i * seeds.size() / want;
+      if (j >= seeds.size())
+        break;
+      bo.seeds.push_back(seeds[j]);
+    }
+    bo.known.assign(a->r.values.size(), 0.0);
+    for (size_t k = 0; k < obs.keys.size() && k < bo.known.size(); ++k)
+      if (obs.keys[k].seen)
+        bo.known[k] = std::max(std::fabs(obs.keys[k].lo), std::fabs(obs.keys[k].hi));
+    std::fprintf(stderr, "vs-ranges: searching the analysis' entry box (%ld calls per kernel)\n", box_calls);
+    const boxsearch::Result br = boxsearch::search(*a, bo);
+    struct Split {
+      double total, envelope, analysis;
+      std::string name;
+    };
+    std::vector<Split> sp;
+    std::vector<double> env_c[3], ana_c[3], env_all, ana_all;
+    int beyond_static = 0; // a witness above the static max: unsound (must be 0)
+    std::ostringstream above;
+    for (size_t k = 0; k < a->r.values.size(); ++k) {
+      const auto &v = a->r.values[k];
+      if (!v.seen || v.scalar != fx::ir::Scalar::Real || v.global || v.assumed || k >= obs.keys.size())
+        continue;
+      const double sm = v.range.mag();
+      const double bm = k < br.max_mag.size() && br.seen[k] ? br.max_mag[k] : 0.0;
+      if (bm > sm * (1 + 1e-12)) {
+        ++beyond_static;
+        above << "| `" << v.name << "` | " << v.range.str() << " | " << bm << " |\n";
+      }
+      const fx::exec::Observed &o = obs.keys[k];
+      if (!o.seen || !std::isfinite(sm))
+        continue;
+      const double om = std::max(std::fabs(o.lo), std::fabs(o.hi));
+      if (om <= 0)
+        continue;
+      const double w = std::max(om, bm);
+      const Split s{std::log2(sm / om), std::log2(w / om), std::log2(sm / w), v.name};
+      sp.push_back(s);
+      const bool annotated = v.annot && v.annot->has_range;
+      const int c = annotated ? (v.written ? 1 : 0) : 2;
+      env_c[c].push_back(s.envelope);
+      ana_c[c].push_back(s.analysis);
+      env_all.push_back(s.envelope);
+      ana_all.push_back(s.analysis);
+    }
+    auto med = [](std::vector<double> v) {
+      std::sort(v.begin(), v.end());
+      return v.empty() ? 0.0 : v[v.size() / 2];
+    };
+    auto mx = [](const std::vector<double> &v) { return v.empty() ? 0.0 : *std::max_element(v.begin(), v.end()); };
+    box << "## Where the slack comes from: the annotated envelope or the analysis\n\n"
+           "The static range of a value covers every call of every kernel from any inputs and state inside "
+           "the ranges the analysis starts them from (annotations; the refined entry of state), not only "
+           "the calls one flight profile makes. A search of that box (each kernel run in the reference "
+           "interpreter in float from "
+        << box_calls << " points per kernel at most: random points with each input at an end of its range, at "
+           "0 or uniform, then hill climbing for each value still loose; a call that violates an fx::range "
+           "assumption is discarded) finds witnesses: real calls in which a value goes beyond the flight. "
+           "With w = max(flight max, witness max) per value, the slack log2(static max / flight max) splits "
+           "into the envelope log2(w / flight max), which no sound analysis of these annotations can remove, "
+           "and the analysis' own slack log2(static max / w), an upper bound of its over-approximation (a "
+           "better search can only lower it). Search time: "
+        << br.seconds << " s.\n\n"
+        << "| measure | median (bits) | worst (bits) | values |\n|---|---|---|---|\n"
+        << "| slack against the flight (as above) | " << median << " | " << max_slack << " | " << sp.size() << " |\n"
+        << "| envelope: witness beyond the flight | " << med(env_all) << " | " << mx(env_all) << " | |\n"
+        << "| the analysis' own slack (static max / witness) | " << med(ana_all) << " | " << mx(ana_all)
+        << " | |\n\n"
+        << "Values whose own slack is above 1 bit: " << std::count_if(ana_all.begin(), ana_all.end(), [](double b) {
+             return b > 1;
+           })
+        << "; above 4 bits: " << std::count_if(ana_all.begin(), ana_all.end(), [](double b) { return b > 4; })
+        << " (of " << ana_all.size() << "). Against the witnesses, the tightness targets (median ≤ 1, worst ≤ 4) "
+        << (med(ana_all) <= 1 && mx(ana_all) <= 4 ? "are met" : med(ana_all) <= 1 ? "are met for the median, not shown for the worst" : "are not met")
+        << ".\n\n"
+        << "Witnesses above their static max (each would be a soundness bug; must be 0): " << beyond_static
+        << ".\n\n";
+    if (beyond_static)
+      box << "| value | static range | witness max |\n|---|---|---|\n" << above.str() << "\n";
+    box << "| values | envelope median | envelope worst | analysis median | analysis worst |\n"
+           "|---|---|---|---|---|\n";
+    for (int c = 0; c < 3; ++c)
+      box << "| " << kClass[c] << " | " << med(env_c[c]) << " | " << mx(env_c[c]) << " | " << med(ana_c[c])
+          << " | " << mx(ana_c[c]) << " |\n";
+    box << "\nThe search per kernel (rejected: an fx::range assumption of the kernel violated at that "
+           "point; errors: an index out of bounds or a value that is not finite):\n\n"
+           "| kernel | calls | from flight seeds | rejected | errors |\n|---|---|---|---|---|\n";
+    for (const boxsearch::KernelStats &ks : br.kernels) {
+      if (!ks.skipped.empty())
+        box << "| `" << ks.name << "` | not searched: " << ks.skipped << " | | | |\n";
+      else
+        box << "| `" << ks.name << "` | " << ks.calls << " | " << ks.seeded << " | " << ks.rejected << " | "
+            << ks.errors << " |\n";
+    }
+    std::sort(sp.begin(), sp.end(), [](const Split &x, const Split &y) { return x.total > y.total; });
+    box << "\nThe 15 values loosest against the flight, split:\n\n"
+           "| value | against the flight | envelope | the analysis' own |\n|---|---|---|---|\n";
+    for (size_t i = 0; i < sp.size() && i < 15; ++i)
+      box << "| `" << sp[i].name << "` | " << sp[i].total << " | " << sp[i].envelope << " | " << sp[i].analysis
+          << " |\n";
+    std::sort(sp.begin(), sp.end(), [](const Split &x, const Split &y) { return x.analysis > y.analysis; });
+    box << "\nThe 15 values with the most slack of the analysis' own:\n\n"
+           "| value | against the flight | envelope | the analysis' own |\n|---|---|---|---|\n";
+    for (size_t i = 0; i < sp.size() && i < 15; ++i)
+      box << "| `" << sp[i].name << "` | " << sp[i].total << " | " << sp[i].envelope << " | " << sp[i].analysis
+          << " |\n";
+    box << "\n";
+    if (list)
+      for (const Split &s : sp)
+        std::printf("split %.3f %.3f %.3f %s\n", s.total, s.envelope, s.analysis, s.name.c_str());
+    if (beyond_static)
+      outside += beyond_static; // a witness outside a proven range fails the run like an observation
+  }
+
   std::ostringstream md;
   md << "# Soundness and tightness of fxscale's ranges on the VS algorithm\n\n"
         "Generated by `vs-ranges --runs " << runs << "` (run by the README's main command); do not edit. "
@@ -173,6 +341,7 @@ int main(int argc, char **argv) {
   md << "\nThe 15 loosest values:\n\n| value | bits of slack |\n|---|---|\n";
   for (size_t i = 0; i < worst.size() && i < 15; ++i)
     md << "| `" << worst[i].name << "` | " << worst[i].bits << " |\n";
+  md << "\n" << box.str();
   std::ofstream f(out);
   f << md.str();
   if (!f) {

@@ -38,6 +38,12 @@ add_executable(vs_ir_tests unit/vs_ir_test.cpp)
 target_link_libraries(vs_ir_tests PRIVATE vs_fx GTest::gtest_main)
 gtest_discover_tests(vs_ir_tests DISCOVERY_TIMEOUT 60)
 
+# The box search that splits vs-ranges' slack into envelope and analysis.
+add_executable(box_search_tests unit/box_search_test.cpp ${PROJECT_SOURCE_DIR}/bench/box_search.cpp)
+target_link_libraries(box_search_tests PRIVATE fx_pipeline fx_exec fx_verify GTest::gtest_main)
+target_include_directories(box_search_tests PRIVATE ${PROJECT_SOURCE_DIR}/bench)
+gtest_discover_tests(box_search_tests DISCOVERY_TIMEOUT 60)
+
 # The fixed-point runtime against exact references, under both roundings.
 foreach(mode nearest truncate)
   add_executable(runtime_${mode}_tests runtime/runtime_${mode}_test.cpp)

@@ -63,6 +63,7 @@ public:
 
   // Observations (float and fixed): per key, and the counts of run-time checks.
   const std::vector<Observed> &observed() const { return obs_; }
+  void reset_observed() { std::fill(obs_.begin(), obs_.end(), Observed{}); }
   long long assumption_violations() const { return assume_viol_; }
   std::map<int, long long> assumption_violations_by_expr() const { return assume_by_expr_; }
   long long overflows() const { return overflows_; }

@@ -46,24 +46,6 @@ CellMap cells_of(const driver::Analysis &a, const std::string &st_name) {
   return c;
 }
 
-bool Report::clean() const {
-  if (!ok)
-    return false;
-  for (const KernelReport &k : kernels)
-    if (k.above_bound || k.outside_range || k.overflows || k.assume_fixed || k.assume_float)
-      return false;
-  return true;
-}
-
-namespace {
-
-std::string quote(const std::string &s) {
-  std::string q = "'";
-  for (char c : s)
-    q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
 // The range a cell's value is drawn from on entry: what the analysis started it from (the
 // refined entry of state, else the annotation).
 bool entry_range(const driver::Analysis &a, int key, double &lo, double &hi) {
@@ -81,6 +63,24 @@ bool entry_range(const driver::Analysis &a, int key, double &lo, double &hi) {
   lo = v.annot->lo;
   hi = v.annot->hi;
   return true;
+}
+
+bool Report::clean() const {
+  if (!ok)
+    return false;
+  for (const KernelReport &k : kernels)
+    if (k.above_bound || k.outside_range || k.overflows || k.assume_fixed || k.assume_float)
+      return false;
+  return true;
+}
+
+namespace {
+
+std::string quote(const std::string &s) {
+  std::string q = "'";
+  for (char c : s)
+    q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
 }
 
 // A value of the cell inside [lo, hi], on its price's grid (trial 0: lo, trial 1: hi).

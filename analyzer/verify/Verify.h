@@ -31,6 +31,11 @@ struct CellMap {
 };
 CellMap cells_of(const driver::Analysis &a, const std::string &struct_name);
 
+// The range an input or state cell (analysis key) holds on entry to a kernel: what the
+// analysis started it from (the refined entry of state, else the annotation). False for a
+// value a kernel computes before reading it.
+bool entry_range(const driver::Analysis &a, int key, double &lo, double &hi);
+
 struct Options {
   int trials = 1000;
   unsigned seed = 1;
