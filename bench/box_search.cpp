@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <map>
 #include <numeric>
 #include <random>
 
@@ -124,6 +125,74 @@ Result search(const fd::Analysis &a, const Options &o) {
     for (size_t i = 0; i < slots.size(); ++i)
       if (!slots[i].fixed)
         movable.push_back(i);
+    // Groups of cells of one array that a joint move keeps related: all cells of a field,
+    // and those along each one index (q_hist[*][c], S[k][*][j], ...). A constraint such as an
+    // fx::range on a difference of neighbours survives a common shift or scaling.
+    std::vector<std::vector<size_t>> groups;
+    {
+      std::map<std::string, std::vector<size_t>> by;
+      for (size_t i : movable) {
+        const Slot &sl = slots[i];
+        if (sl.obj < 0 || sl.integer)
+          continue;
+        std::vector<std::pair<size_t, size_t>> idx; // [ ... ] spans
+        for (size_t b = sl.path.find('['); b != std::string::npos; b = sl.path.find('[', b + 1))
+          idx.push_back({b, sl.path.find(']', b)});
+        if (idx.empty())
+          continue;
+        std::string all = sl.path;
+        for (size_t j = idx.size(); j-- > 0;)
+          all.replace(idx[j].first, idx[j].second - idx[j].first + 1, "[*]");
+        by[std::to_string(sl.obj) + ":" + all].push_back(i);
+        if (idx.size() > 1)
+          for (const auto &sp : idx) {
+            std::string one = sl.path;
+            one.replace(sp.first, sp.second - sp.first + 1, "[*]");
+            by[std::to_string(sl.obj) + ":" + one].push_back(i);
+          }
+      }
+      for (auto &e : by)
+        if (e.second.size() > 1)
+          groups.push_back(std::move(e.second));
+    }
+    // A joint move of group gi from point x: 0 shift up until a cell meets its hi, 1 down to
+    // a lo, 2 scale until a cell meets its bound, 3 scale by -1 (where the ranges allow),
+    // 4 a random common shift.
+    auto group_move = [&](std::vector<double> &y, size_t gi, int how) {
+      const std::vector<size_t> &gr = groups[gi];
+      double room = INFINITY;
+      switch (how) {
+      case 0:
+      case 1:
+        for (size_t i : gr)
+          room = std::min(room, how == 0 ? slots[i].hi - y[i] : y[i] - slots[i].lo);
+        for (size_t i : gr)
+          y[i] += how == 0 ? room : -room;
+        break;
+      case 2:
+        for (size_t i : gr)
+          if (y[i] != 0)
+            room = std::min(room, (y[i] > 0 ? slots[i].hi : slots[i].lo) / y[i]);
+        if (std::isfinite(room) && room > 0)
+          for (size_t i : gr)
+            y[i] *= room;
+        break;
+      case 3:
+        for (size_t i : gr)
+          y[i] = -y[i];
+        break;
+      default: {
+        double w = INFINITY;
+        for (size_t i : gr)
+          w = std::min(w, slots[i].hi - slots[i].lo);
+        const double d = std::normal_distribution<double>(0.0, 0.1 * w)(g);
+        for (size_t i : gr)
+          y[i] += d;
+      }
+      }
+      for (size_t i : gr)
+        y[i] = std::min(std::max(y[i], slots[i].lo), slots[i].hi);
+    };
 
     // One call from point x: false if rejected (an assumption violated, an error, a value
     // that is not finite); else mag holds every observed key's largest magnitude.
@@ -260,6 +329,18 @@ Result search(const fd::Analysis &a, const Options &o) {
         continue; // reached meanwhile
       std::vector<double> cur = best_at[k];
       double cur_val = best_val[k];
+      std::vector<size_t> rel_groups; // the groups holding an input that moves k
+      {
+        std::vector<char> in_moves(slots.size(), 0);
+        for (size_t i : moves[k])
+          in_moves[i] = 1;
+        for (size_t gi = 0; gi < groups.size(); ++gi)
+          for (size_t i : groups[gi])
+            if (in_moves[i]) {
+              rel_groups.push_back(gi);
+              break;
+            }
+      }
       for (int sweep = 0; sweep < 2; ++sweep) {
         bool better = false;
         for (size_t i : moves[k]) {
@@ -273,11 +354,30 @@ Result search(const fd::Analysis &a, const Options &o) {
             better = true;
           }
         }
+        for (size_t gi : rel_groups) {
+          for (int how = 0; how < 4 && ks.calls < o.max_calls; ++how) {
+            std::vector<double> y = cur;
+            group_move(y, gi, how);
+            if (y == cur || !eval(y) || !hit[k] || mag[k] <= cur_val)
+              continue;
+            cur_val = mag[k];
+            cur = std::move(y);
+            better = true;
+          }
+        }
         if (!better)
           break;
       }
       for (int s = 0; s < o.climb_steps && ks.calls < o.max_calls; ++s) {
         std::vector<double> y = cur;
+        if (!rel_groups.empty() && g() % 3 == 0) { // a joint move of one related group
+          group_move(y, rel_groups[g() % rel_groups.size()], static_cast<int>(g() % 5));
+          if (eval(y) && hit[k] && mag[k] >= cur_val) {
+            cur_val = mag[k];
+            cur = std::move(y);
+          }
+          continue;
+        }
         const int n = 1 + static_cast<int>(g() % 3);
         for (int j = 0; j < n; ++j) {
           const size_t i = movable[g() % movable.size()];
