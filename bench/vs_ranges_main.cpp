@@ -126,8 +126,33 @@ int main(int argc, char **argv) {
     }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
+  // Flights of the stress profile (vssim::Profile::Envelope: the GSP ranges swept at rates
+  // near the gyros' saturation): more real calls, near the annotated envelope, for the
+  // soundness check and as witnesses and seeds of the box search. Not part of the tightness
+  // figures against the flight above.
+  const int stress_runs = std::max(2, runs / 10);
+  vsfx::Observations stress;
+  {
+    const vssim::Truth st = vssim::make_truth(vssim::Trajectory(600.0, vssim::Profile::Envelope));
+    for (vssim::Case c : {vssim::Case::Zero, vssim::Case::Arcmin20, vssim::Case::Arcmin60})
+      for (bool noise : {false, true}) {
+        vssim::SimOptions o;
+        o.error_case = c;
+        o.noise = noise;
+        o.estimator = est;
+        o.runs = stress_runs;
+        if (!noise)
+          o.meas_sigma = 1e-6;
+        vssim::monte_carlo(st, o, [&](const vssim::SimOptions &) {
+          auto impl = std::make_unique<vsfx::IrImpl>(*a, est, fx::exec::Mode::Float, &stress);
+          impl->before_step = capture;
+          return impl;
+        });
+      }
+  }
+
   // Soundness and tightness over the proven values.
-  int proven = 0, outside = 0, assumed_keys = 0;
+  int proven = 0, outside = 0, assumed_keys = 0, stress_outside = 0;
   std::vector<double> slack;
   struct Worst {
     double bits;
@@ -148,16 +173,27 @@ int main(int argc, char **argv) {
     const fx::exec::Observed &o = obs.keys[k];
     if (!o.seen)
       continue;
+    const bool st_seen = k < stress.keys.size() && stress.keys[k].seen;
+    const fx::exec::Observed so = st_seen ? stress.keys[k] : fx::exec::Observed{};
+    auto inside = [&](const fx::exec::Observed &x) { return !x.seen || (v.range.lo <= x.lo && x.hi <= v.range.hi); };
     if (v.assumed) {
       ++assumed_keys;
       assumed << "| `" << v.name << "` | " << v.range.str() << " | [" << o.lo << ", " << o.hi << "] | "
-              << (v.range.lo <= o.lo && o.hi <= v.range.hi ? "held" : "**violated**") << " |\n";
+              << (inside(o) ? "held" : "**violated**") << " | ";
+      if (st_seen)
+        assumed << "[" << so.lo << ", " << so.hi << "] | " << (inside(so) ? "held" : "**violated**") << " |\n";
+      else
+        assumed << "not reached | |\n";
       continue;
     }
     ++proven;
-    if (o.lo < v.range.lo || o.hi > v.range.hi) {
+    if (!inside(o)) {
       ++outside;
-      violations << "| `" << v.name << "` | " << v.range.str() << " | [" << o.lo << ", " << o.hi << "] |\n";
+      violations << "| `" << v.name << "` | ascent | " << v.range.str() << " | [" << o.lo << ", " << o.hi << "] |\n";
+    }
+    if (!inside(so)) {
+      ++stress_outside;
+      violations << "| `" << v.name << "` | stress | " << v.range.str() << " | [" << so.lo << ", " << so.hi << "] |\n";
     }
     const double om = std::max(std::fabs(o.lo), std::fabs(o.hi)), sm = v.range.mag();
     if (om > 0 && std::isfinite(sm)) {
@@ -194,17 +230,18 @@ int main(int argc, char **argv) {
       bo.seeds.push_back(seeds[j]);
     }
     bo.known.assign(a->r.values.size(), 0.0);
-    for (size_t k = 0; k < obs.keys.size() && k < bo.known.size(); ++k)
-      if (obs.keys[k].seen)
-        bo.known[k] = std::max(std::fabs(obs.keys[k].lo), std::fabs(obs.keys[k].hi));
+    for (const vsfx::Observations *ob : {&obs, &stress})
+      for (size_t k = 0; k < ob->keys.size() && k < bo.known.size(); ++k)
+        if (ob->keys[k].seen)
+          bo.known[k] = std::max(bo.known[k], std::max(std::fabs(ob->keys[k].lo), std::fabs(ob->keys[k].hi)));
     std::fprintf(stderr, "vs-ranges: searching the analysis' entry box (%ld calls per kernel)\n", box_calls);
     const boxsearch::Result br = boxsearch::search(*a, bo);
     struct Split {
-      double total, envelope, analysis;
+      double total, envelope, analysis, stress; // stress: the part of the envelope a stress flight shows
       std::string name;
     };
     std::vector<Split> sp;
-    std::vector<double> env_c[3], ana_c[3], env_all, ana_all;
+    std::vector<double> env_c[3], ana_c[3], env_all, ana_all, stress_all;
     int beyond_static = 0; // a witness above the static max: unsound (must be 0)
     std::ostringstream above;
     for (size_t k = 0; k < a->r.values.size(); ++k) {
@@ -223,14 +260,19 @@ int main(int argc, char **argv) {
       const double om = std::max(std::fabs(o.lo), std::fabs(o.hi));
       if (om <= 0)
         continue;
-      const double w = std::max(om, bm);
-      const Split s{std::log2(sm / om), std::log2(w / om), std::log2(sm / w), v.name};
+      const double stm = k < stress.keys.size() && stress.keys[k].seen
+                             ? std::max(std::fabs(stress.keys[k].lo), std::fabs(stress.keys[k].hi))
+                             : 0.0;
+      const double w = std::max({om, stm, bm});
+      const Split s{std::log2(sm / om), std::log2(w / om), std::log2(sm / w), std::log2(std::max(om, stm) / om),
+                    v.name};
       sp.push_back(s);
       const bool annotated = v.annot && v.annot->has_range;
       const int c = annotated ? (v.written ? 1 : 0) : 2;
       env_c[c].push_back(s.envelope);
       ana_c[c].push_back(s.analysis);
       env_all.push_back(s.envelope);
+      stress_all.push_back(s.stress);
       ana_all.push_back(s.analysis);
     }
     auto med = [](std::vector<double> v) {
@@ -241,19 +283,24 @@ int main(int argc, char **argv) {
     box << "## Where the slack comes from: the annotated envelope or the analysis\n\n"
            "The static range of a value covers every call of every kernel from any inputs and state inside "
            "the ranges the analysis starts them from (annotations; the refined entry of state), not only "
-           "the calls one flight profile makes. A search of that box (each kernel run in the reference "
-           "interpreter in float from "
-        << box_calls << " points per kernel at most: random points with each input at an end of its range, at "
-           "0 or uniform, then hill climbing for each value still loose; a call that violates an fx::range "
-           "assumption is discarded) finds witnesses: real calls in which a value goes beyond the flight. "
-           "With w = max(flight max, witness max) per value, the slack log2(static max / flight max) splits "
-           "into the envelope log2(w / flight max), which no sound analysis of these annotations can remove, "
-           "and the analysis' own slack log2(static max / w), an upper bound of its over-approximation (a "
-           "better search can only lower it). Search time: "
+           "the calls one flight profile makes. Witnesses, real calls in which a value goes beyond the "
+           "ascent flights, come from two sources: flights of a stress profile (the GSP ranges swept at "
+           "rates near the gyros' saturation, "
+        << stress_runs << " runs of each of the 6 conditions) and a search of the box (each kernel run in "
+           "the reference interpreter in float from "
+        << box_calls << " points per kernel at most: states of the flights, random points with each input "
+           "at an end of its range, at 0 or uniform, then coordinate ascent and hill climbing for each value "
+           "still loose; a call that violates an fx::range assumption is discarded). With w = the largest of "
+           "the ascent's, the stress flights' and the search's maxima per value, the slack log2(static max / "
+           "ascent max) splits into the envelope log2(w / ascent max), which no sound analysis of these "
+           "annotations can remove, and the analysis' own slack log2(static max / w), an upper bound of its "
+           "over-approximation (a better search can only lower it). Search time: "
         << br.seconds << " s.\n\n"
         << "| measure | median (bits) | worst (bits) | values |\n|---|---|---|---|\n"
-        << "| slack against the flight (as above) | " << median << " | " << max_slack << " | " << sp.size() << " |\n"
-        << "| envelope: witness beyond the flight | " << med(env_all) << " | " << mx(env_all) << " | |\n"
+        << "| slack against the ascent flights (as above) | " << median << " | " << max_slack << " | " << sp.size()
+        << " |\n"
+        << "| envelope: witness beyond the ascent | " << med(env_all) << " | " << mx(env_all) << " | |\n"
+        << "| of which the stress flights show | " << med(stress_all) << " | " << mx(stress_all) << " | |\n"
         << "| the analysis' own slack (static max / witness) | " << med(ana_all) << " | " << mx(ana_all)
         << " | |\n\n"
         << "Values whose own slack is above 1 bit: " << std::count_if(ana_all.begin(), ana_all.end(), [](double b) {
@@ -283,17 +330,19 @@ int main(int argc, char **argv) {
             << ks.errors << " |\n";
     }
     std::sort(sp.begin(), sp.end(), [](const Split &x, const Split &y) { return x.total > y.total; });
-    box << "\nThe 15 values loosest against the flight, split:\n\n"
-           "| value | against the flight | envelope | the analysis' own |\n|---|---|---|---|\n";
+    box << "\nThe 15 values loosest against the ascent, split:\n\n"
+           "| value | against the ascent | envelope | of which stress flights | the analysis' own |\n"
+           "|---|---|---|---|---|\n";
     for (size_t i = 0; i < sp.size() && i < 15; ++i)
-      box << "| `" << sp[i].name << "` | " << sp[i].total << " | " << sp[i].envelope << " | " << sp[i].analysis
-          << " |\n";
+      box << "| `" << sp[i].name << "` | " << sp[i].total << " | " << sp[i].envelope << " | " << sp[i].stress
+          << " | " << sp[i].analysis << " |\n";
     std::sort(sp.begin(), sp.end(), [](const Split &x, const Split &y) { return x.analysis > y.analysis; });
     box << "\nThe 15 values with the most slack of the analysis' own:\n\n"
-           "| value | against the flight | envelope | the analysis' own |\n|---|---|---|---|\n";
+           "| value | against the ascent | envelope | of which stress flights | the analysis' own |\n"
+           "|---|---|---|---|---|\n";
     for (size_t i = 0; i < sp.size() && i < 15; ++i)
-      box << "| `" << sp[i].name << "` | " << sp[i].total << " | " << sp[i].envelope << " | " << sp[i].analysis
-          << " |\n";
+      box << "| `" << sp[i].name << "` | " << sp[i].total << " | " << sp[i].envelope << " | " << sp[i].stress
+          << " | " << sp[i].analysis << " |\n";
     box << "\n";
     if (list)
       for (const Split &s : sp)
@@ -316,13 +365,18 @@ int main(int argc, char **argv) {
   md << "## Soundness\n\n"
      << "| measure | value | target |\n|---|---|---|\n"
      << "| proven values observed | " << proven << " | |\n"
-     << "| observed outside their proven range | " << outside << " | 0 |\n"
-     << "| fx::range assumptions violated (evaluations) | " << obs.assumption_violations << " | reported |\n"
+     << "| observed outside their proven range (ascent flights) | " << outside << " | 0 |\n"
+     << "| observed outside their proven range (stress flights, " << stress_runs << " runs per condition) | "
+     << stress_outside << " | 0 |\n"
+     << "| fx::range assumptions violated (evaluations, ascent) | " << obs.assumption_violations << " | reported |\n"
+     << "| fx::range assumptions violated (evaluations, stress) | " << stress.assumption_violations
+     << " | reported |\n"
      << "| assumed values observed | " << assumed_keys << " | |\n\n";
-  if (outside)
-    md << "| value | static range | observed |\n|---|---|---|\n" << violations.str() << "\n";
+  if (outside || stress_outside)
+    md << "| value | flights | static range | observed |\n|---|---|---|---|\n" << violations.str() << "\n";
   md << "Assumed values (their ranges rest on the fx::range statements in the source), static range "
-        "against what the runs showed:\n\n| value | assumed range | observed | assumption |\n|---|---|---|---|\n"
+        "against what the runs showed:\n\n| value | assumed range | observed (ascent) | assumption | "
+        "observed (stress) | assumption |\n|---|---|---|---|---|---|\n"
      << assumed.str() << "\n";
   md << "## Tightness (proven values with a nonzero observed maximum)\n\n"
      << "| measure | bits | target |\n|---|---|---|\n"
@@ -350,5 +404,5 @@ int main(int argc, char **argv) {
   }
   std::printf("wrote %s: %d proven values, %d outside, median slack %.2f bits, worst %.2f bits\n", out.c_str(),
               proven, outside, median, max_slack);
-  return outside == 0 ? 0 : 1;
+  return outside == 0 && stress_outside == 0 ? 0 : 1;
 }

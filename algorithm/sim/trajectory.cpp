@@ -28,6 +28,20 @@ void oscillation(double t, double a, double f, double ph, double m, double tm, d
 AnglesAndRates Trajectory::at(double t) const {
   AnglesAndRates r;
   double v[3] = {0, 0, 0}, d[3] = {0, 0, 0};
+  if (profile_ == Profile::Envelope) {
+    // amplitude A and peak gimbal rate w: period 2 pi A / w
+    const double amp[3] = {170.0 * kDeg, 75.0 * kDeg, 160.0 * kDeg};
+    const double rate[3] = {0.08, 0.06, 0.08};
+    const double phase[3] = {0.4, 1.3, 2.2};
+    for (int c = 0; c < 3; ++c) {
+      const double w = rate[c] / amp[c];
+      v[c] = amp[c] * std::sin(w * t + phase[c]);
+      d[c] = rate[c] * std::cos(w * t + phase[c]);
+    }
+    r.q = Eigen::Vector3d(v[0], v[1], v[2]);
+    r.qdot = Eigen::Vector3d(d[0], d[1], d[2]);
+    return r;
+  }
   // psi (outer, about X): roll manoeuvre and its partial return.
   tanh_step(t, 20.0, 4.0, 30.0 * kDeg, v[0], d[0]);
   tanh_step(t, 300.0, 5.0, -20.0 * kDeg, v[0], d[0]);

@@ -22,16 +22,25 @@ struct AnglesAndRates {
   Eigen::Vector3d qdot; // their time derivatives (rad/s)
 };
 
+// Ascent: the default profile above. Envelope: a stress profile that sweeps the GSP
+// annotations' ranges at rates near the gyros' saturation, for range witnesses (vs-ranges):
+// psi and gamma swing +-170 and +-160 deg, theta +-75 deg, with gimbal rates up to 0.08,
+// 0.06 and 0.08 rad/s, so |ω| <= 0.22 rad/s (kMaxRate = 0.25) and |theta| < 80 deg.
+enum class Profile { Ascent, Envelope };
+
 class Trajectory {
 public:
-  explicit Trajectory(double duration_s = 600.0) : duration_(duration_s) {}
+  explicit Trajectory(double duration_s = 600.0, Profile p = Profile::Ascent)
+      : duration_(duration_s), profile_(p) {}
   double duration() const { return duration_; }
+  Profile profile() const { return profile_; }
   AnglesAndRates at(double t) const;
   // Body rate w.r.t. inertial space in case axes: ω = A(q) q' (spec section 4).
   Eigen::Vector3d rate(double t) const;
 
 private:
   double duration_;
+  Profile profile_;
 };
 
 // ω = A(q) q' for the X, Y, Z gimbal sequence.

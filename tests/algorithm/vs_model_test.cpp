@@ -208,8 +208,7 @@ TEST(PathRule, TablesMatchTheirDefinition) {
 
 // The simulation's ω = A(q) q' against the rotation matrix C = Rx(psi) Ry(theta) Rz(gamma):
 // C^T dC/dt = [ω x], by central differences of C along the trajectory.
-TEST(Truth, BodyRateMatchesRotationMatrixDerivative) {
-  const vssim::Trajectory traj;
+void body_rate_matches(const vssim::Trajectory &traj) {
   auto C = [&](double t) {
     const Eigen::Vector3d q = traj.at(t).q;
     return Eigen::Matrix3d(Eigen::AngleAxisd(q[0], Eigen::Vector3d::UnitX()) *
@@ -223,7 +222,36 @@ TEST(Truth, BodyRateMatchesRotationMatrixDerivative) {
     EXPECT_NEAR(skew(2, 1), w[0], 1e-8) << t;
     EXPECT_NEAR(skew(0, 2), w[1], 1e-8) << t;
     EXPECT_NEAR(skew(1, 0), w[2], 1e-8) << t;
+    // q' is the derivative of q
+    const Eigen::Vector3d dq = (traj.at(t + h).q - traj.at(t - h).q) / (2 * h);
+    EXPECT_NEAR((dq - traj.at(t).qdot).norm(), 0.0, 1e-8) << t;
   }
+}
+
+TEST(Truth, BodyRateMatchesRotationMatrixDerivative) {
+  body_rate_matches(vssim::Trajectory());
+  body_rate_matches(vssim::Trajectory(600.0, vssim::Profile::Envelope));
+}
+
+// The stress profile stays inside the envelope the annotations state (gyro saturation,
+// theta away from gimbal lock, psi and gamma within +-180 deg) and comes near it.
+TEST(Truth, EnvelopeProfileSweepsTheAnnotatedRanges) {
+  const vssim::Trajectory traj(600.0, vssim::Profile::Envelope);
+  double wmax = 0, qmax[3] = {0, 0, 0};
+  for (double t = 0; t <= 600.0; t += 0.01) {
+    wmax = std::max(wmax, traj.rate(t).norm());
+    const Eigen::Vector3d q = traj.at(t).q;
+    for (int c = 0; c < 3; ++c)
+      qmax[c] = std::max(qmax[c], std::fabs(q[c]));
+  }
+  EXPECT_LE(wmax, 0.9 * vs::kMaxRate);
+  EXPECT_GE(wmax, 0.5 * vs::kMaxRate);
+  EXPECT_LE(qmax[1], vs::kMaxMiddle);
+  EXPECT_GE(qmax[1], 0.9 * vs::kMaxMiddle);
+  EXPECT_LE(qmax[0], vs::kMaxOuter);
+  EXPECT_GE(qmax[0], 0.9 * vs::kMaxOuter);
+  EXPECT_LE(qmax[2], vs::kMaxInner);
+  EXPECT_GE(qmax[2], 0.85 * vs::kMaxInner);
 }
 
 } // namespace
