@@ -34,7 +34,7 @@ int main(int argc, char **argv) {
   int runs = 100;
   std::string out = "reports/ranges.md";
   bool list = false; // --list: every proven value's slack to stdout
-  long box_calls = 20000; // per kernel, for the box search (0: no search)
+  long box_calls = 40000; // per kernel, for the box search (0: no search)
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--runs" && i + 1 < argc)
@@ -72,7 +72,8 @@ int main(int argc, char **argv) {
                             f_cells = fx::verify::cells_of(*a, "VsSplit"),
                             in_cells = fx::verify::cells_of(*a, "VsInput");
   std::mutex seeds_mu;
-  std::vector<boxsearch::Seed> seeds;
+  std::vector<boxsearch::Seed> seeds, stress_seeds; // ascent, stress flights
+  bool stress_flight = false; // set while the stress flights run (before their threads start)
   auto capture = [&](const fx::exec::Machine &m, int state, int filter, int input) {
     if (m.get(state, "n_intervals") != vs::kT0PerCycle - 1)
       return;
@@ -89,7 +90,7 @@ int main(int argc, char **argv) {
     take(f_cells, filter, "VsSplit");
     take(in_cells, input, "VsInput");
     std::lock_guard<std::mutex> l(seeds_mu);
-    seeds.push_back(std::move(sd));
+    (stress_flight ? stress_seeds : seeds).push_back(std::move(sd));
   };
   double worst_mismatch = 0;
   std::ostringstream cond;
@@ -134,6 +135,7 @@ int main(int argc, char **argv) {
   vsfx::Observations stress;
   {
     const vssim::Truth st = vssim::make_truth(vssim::Trajectory(600.0, vssim::Profile::Envelope));
+    stress_flight = true;
     for (vssim::Case c : {vssim::Case::Zero, vssim::Case::Arcmin20, vssim::Case::Arcmin60})
       for (bool noise : {false, true}) {
         vssim::SimOptions o;
@@ -218,17 +220,17 @@ int main(int argc, char **argv) {
     boxsearch::Options bo;
     bo.max_calls = box_calls;
     bo.random_points = box_calls / 3;
-    // In an order that does not depend on the threads' timing; evenly thinned.
-    std::sort(seeds.begin(), seeds.end(), [](const boxsearch::Seed &x, const boxsearch::Seed &y) {
-      return x.cells < y.cells;
-    });
-    const size_t want = static_cast<size_t>(box_calls / 4);
-    for (size_t i = 0; i < want && !seeds.empty(); ++i) {
-      const size_t j = seeds.size() <= want ? i : i * seeds.size() / want;
-      if (j >= seeds.size())
-        break;
-      bo.seeds.push_back(seeds[j]);
-    }
+    // In an order that does not depend on the threads' timing: the stress flights' states
+    // first (nearest the envelope), then the ascent's, evenly thinned to an eighth of the calls.
+    auto by_value = [](const boxsearch::Seed &x, const boxsearch::Seed &y) { return x.cells < y.cells; };
+    std::sort(seeds.begin(), seeds.end(), by_value);
+    std::sort(stress_seeds.begin(), stress_seeds.end(), by_value);
+    const size_t want = static_cast<size_t>(box_calls / 8);
+    for (size_t i = 0; i < stress_seeds.size() && bo.seeds.size() < want; ++i)
+      bo.seeds.push_back(stress_seeds[i]);
+    const size_t room = want - bo.seeds.size();
+    for (size_t i = 0; i < room && i < seeds.size(); ++i)
+      bo.seeds.push_back(seeds[seeds.size() <= room ? i : i * seeds.size() / room]);
     bo.known.assign(a->r.values.size(), 0.0);
     for (const vsfx::Observations *ob : {&obs, &stress})
       for (size_t k = 0; k < ob->keys.size() && k < bo.known.size(); ++k)
