@@ -12,10 +12,12 @@
 //  - the input contract: the noise-free runs use meas_sigma = 1e-6 (the floor of the
 //    fixed-point envelope of VsConfig) instead of the float table's 1e-9.
 //
-// Then the slack against the flight is split in two by a search of the box the analysis
-// starts from (box_search.h): the envelope (how far the annotated inputs and state let a value
-// go beyond the flight, shown by witnesses: real calls of the kernels) and the analysis' own
-// over-approximation (static max against the largest witness).
+// Flights of a stress profile (vssim::Profile::Envelope) are checked for soundness too. Then
+// the slack against the ascent is split in two by witnesses, real calls of the kernels inside
+// the annotations: the stress flights, and a search of the box the analysis starts from
+// (box_search.h). The envelope (how far the annotated inputs and state let a value go beyond
+// the ascent) and the analysis' own over-approximation (static max against the largest
+// witness).
 //
 //   vs-ranges [--runs N] [--box-calls N] [--out FILE] [--list]
 #include "box_search.h"
@@ -65,6 +67,16 @@ int main(int argc, char **argv) {
     return 1;
   }
   const vssim::Truth truth = vssim::make_truth(vssim::Trajectory(600.0));
+  auto options = [&](vssim::Case c, bool noise, int n) {
+    vssim::SimOptions o;
+    o.error_case = c;
+    o.noise = noise;
+    o.estimator = est;
+    o.runs = n;
+    if (!noise)
+      o.meas_sigma = 1e-6;
+    return o;
+  };
   vsfx::Observations obs;
   // Seeds for the box search: the objects on entry to steps that run the estimator (the
   // cycle's last interval), at a few cycles of every run.
@@ -97,14 +109,8 @@ int main(int argc, char **argv) {
   const auto t0 = std::chrono::steady_clock::now();
   for (vssim::Case c : {vssim::Case::Zero, vssim::Case::Arcmin20, vssim::Case::Arcmin60})
     for (bool noise : {false, true}) {
-      vssim::SimOptions o;
-      o.error_case = c;
-      o.noise = noise;
-      o.estimator = est;
-      o.runs = runs;
+      vssim::SimOptions o = options(c, noise, runs);
       o.progress = true;
-      if (!noise)
-        o.meas_sigma = 1e-6;
       const vssim::MonteCarloResult ir = vssim::monte_carlo(truth, o, [&](const vssim::SimOptions &) {
         auto impl = std::make_unique<vsfx::IrImpl>(*a, est, fx::exec::Mode::Float, &obs);
         impl->before_step = capture;
@@ -138,14 +144,7 @@ int main(int argc, char **argv) {
     stress_flight = true;
     for (vssim::Case c : {vssim::Case::Zero, vssim::Case::Arcmin20, vssim::Case::Arcmin60})
       for (bool noise : {false, true}) {
-        vssim::SimOptions o;
-        o.error_case = c;
-        o.noise = noise;
-        o.estimator = est;
-        o.runs = stress_runs;
-        if (!noise)
-          o.meas_sigma = 1e-6;
-        vssim::monte_carlo(st, o, [&](const vssim::SimOptions &) {
+        vssim::monte_carlo(st, options(c, noise, stress_runs), [&](const vssim::SimOptions &) {
           auto impl = std::make_unique<vsfx::IrImpl>(*a, est, fx::exec::Mode::Float, &stress);
           impl->before_step = capture;
           return impl;
@@ -170,22 +169,25 @@ int main(int argc, char **argv) {
   std::ostringstream violations, assumed;
   for (size_t k = 0; k < a->r.values.size(); ++k) {
     const auto &v = a->r.values[k];
-    if (!v.seen || v.scalar != fx::ir::Scalar::Real || v.global || k >= obs.keys.size())
+    if (!v.seen || v.scalar != fx::ir::Scalar::Real || v.global)
       continue;
-    const fx::exec::Observed &o = obs.keys[k];
-    if (!o.seen)
+    // what the ascent and the stress flights observed (a value either reached is checked)
+    const fx::exec::Observed o = k < obs.keys.size() ? obs.keys[k] : fx::exec::Observed{};
+    const fx::exec::Observed so = k < stress.keys.size() ? stress.keys[k] : fx::exec::Observed{};
+    if (!o.seen && !so.seen)
       continue;
-    const bool st_seen = k < stress.keys.size() && stress.keys[k].seen;
-    const fx::exec::Observed so = st_seen ? stress.keys[k] : fx::exec::Observed{};
     auto inside = [&](const fx::exec::Observed &x) { return !x.seen || (v.range.lo <= x.lo && x.hi <= v.range.hi); };
+    auto observed = [&](const fx::exec::Observed &x) {
+      std::ostringstream c;
+      if (x.seen)
+        c << "[" << x.lo << ", " << x.hi << "] | " << (inside(x) ? "held" : "**violated**");
+      else
+        c << "not reached | ";
+      return c.str();
+    };
     if (v.assumed) {
       ++assumed_keys;
-      assumed << "| `" << v.name << "` | " << v.range.str() << " | [" << o.lo << ", " << o.hi << "] | "
-              << (inside(o) ? "held" : "**violated**") << " | ";
-      if (st_seen)
-        assumed << "[" << so.lo << ", " << so.hi << "] | " << (inside(so) ? "held" : "**violated**") << " |\n";
-      else
-        assumed << "not reached | |\n";
+      assumed << "| `" << v.name << "` | " << v.range.str() << " | " << observed(o) << " | " << observed(so) << " |\n";
       continue;
     }
     ++proven;
@@ -197,7 +199,7 @@ int main(int argc, char **argv) {
       ++stress_outside;
       violations << "| `" << v.name << "` | stress | " << v.range.str() << " | [" << so.lo << ", " << so.hi << "] |\n";
     }
-    const double om = std::max(std::fabs(o.lo), std::fabs(o.hi)), sm = v.range.mag();
+    const double om = o.seen ? std::max(std::fabs(o.lo), std::fabs(o.hi)) : 0.0, sm = v.range.mag();
     if (om > 0 && std::isfinite(sm)) {
       const double b = std::log2(sm / om);
       slack.push_back(b);
