@@ -8,12 +8,9 @@
 #include <chrono>
 #include <cmath>
 #include <map>
-#include <numeric>
 #include <random>
 
 namespace boxsearch {
-
-namespace fd = fx::driver;
 
 namespace {
 
@@ -54,7 +51,7 @@ double pick_in(std::mt19937_64 &g, const Slot &s, int how, double from) {
 
 } // namespace
 
-Result search(const fd::Analysis &a, const Options &o) {
+Result search(const fx::driver::Analysis &a, const Options &o) {
   const auto t0 = std::chrono::steady_clock::now();
   const size_t nkeys = a.r.values.size();
   Result res;
@@ -83,12 +80,7 @@ Result search(const fd::Analysis &a, const Options &o) {
       continue;
     KernelStats ks;
     ks.name = fn->name;
-    for (const fx::ir::Var *p : fn->params) {
-      if (p->is_ref && p->type->kind != fx::ir::Type::StructT)
-        ks.skipped = "a reference parameter that is not a struct ('" + p->name + "')";
-      if (!p->is_ref && p->type->kind != fx::ir::Type::ScalarT)
-        ks.skipped = "a parameter passed by value that is not a scalar ('" + p->name + "')";
-    }
+    ks.skipped = fx::verify::unsupported_params(*fn);
     if (!ks.skipped.empty()) {
       res.kernels.push_back(ks);
       continue;
@@ -341,28 +333,30 @@ Result search(const fd::Analysis &a, const Options &o) {
               break;
             }
       }
+      // Move to y if k is larger there (strict) or no smaller (a plateau is crossed).
+      auto take = [&](std::vector<double> &y, bool strict) {
+        if (!eval(y) || !hit[k] || (strict ? mag[k] <= cur_val : mag[k] < cur_val))
+          return false;
+        cur_val = mag[k];
+        cur = std::move(y);
+        return true;
+      };
       for (int sweep = 0; sweep < 2; ++sweep) {
         bool better = false;
         for (size_t i : moves[k]) {
           for (int end = 0; end < 2 && ks.calls < o.max_calls; ++end) {
             std::vector<double> y = cur;
             y[i] = pick_in(g, slots[i], end, cur[i]);
-            if (y[i] == cur[i] || !eval(y) || !hit[k] || mag[k] <= cur_val)
-              continue;
-            cur_val = mag[k];
-            cur = std::move(y);
-            better = true;
+            if (y[i] != cur[i] && take(y, true))
+              better = true;
           }
         }
         for (size_t gi : rel_groups) {
           for (int how = 0; how < 4 && ks.calls < o.max_calls; ++how) {
             std::vector<double> y = cur;
             group_move(y, gi, how);
-            if (y == cur || !eval(y) || !hit[k] || mag[k] <= cur_val)
-              continue;
-            cur_val = mag[k];
-            cur = std::move(y);
-            better = true;
+            if (y != cur && take(y, true))
+              better = true;
           }
         }
         if (!better)
@@ -372,10 +366,7 @@ Result search(const fd::Analysis &a, const Options &o) {
         std::vector<double> y = cur;
         if (!rel_groups.empty() && g() % 3 == 0) { // a joint move of one related group
           group_move(y, rel_groups[g() % rel_groups.size()], static_cast<int>(g() % 5));
-          if (eval(y) && hit[k] && mag[k] >= cur_val) {
-            cur_val = mag[k];
-            cur = std::move(y);
-          }
+          take(y, false);
           continue;
         }
         const int n = 1 + static_cast<int>(g() % 3);
@@ -384,12 +375,7 @@ Result search(const fd::Analysis &a, const Options &o) {
           const int h = static_cast<int>(g() % 6); // lo, hi, 0 or uniform, nudge (half)
           y[i] = pick_in(g, slots[i], h == 2 ? static_cast<int>(2 + 2 * (g() % 2)) : h > 3 ? 3 : h, cur[i]);
         }
-        if (!eval(y) || !hit[k])
-          continue;
-        if (mag[k] >= cur_val) {
-          cur_val = mag[k];
-          cur = std::move(y);
-        }
+        take(y, false);
       }
     }
     res.kernels.push_back(ks);

@@ -6,8 +6,10 @@
 // flight for two reasons: the annotated envelope is wider than the flight, or the analysis
 // over-approximates. This search separates them: it runs each kernel in fxscale's reference
 // interpreter (float) from points of the box and looks for the largest magnitude of every
-// value, first by random points (each input at an end of its range, at 0, or uniform), then
-// by hill climbing from the best point found for each value that is still loose. A call
+// value: first from seeds (states a flight held) and random points (each input at an end of
+// its range, at 0, or uniform), then, for each value still loose, from the best point found
+// for it, by coordinate ascent over the inputs that move it, joint moves of related array
+// cells (common shift, scaling to a bound, sign flip) and random hill climbing. A call
 // that violates an fx::range assumption is discarded: the analysis' ranges after that
 // statement hold only where it is true. Every point found is a witness: a real input the
 // static range must cover, so log2(static max / found max) bounds the analysis' own slack

@@ -333,20 +333,18 @@ int main(int argc, char **argv) {
         box << "| `" << ks.name << "` | " << ks.calls << " | " << ks.seeded << " | " << ks.rejected << " | "
             << ks.errors << " |\n";
     }
-    std::sort(sp.begin(), sp.end(), [](const Split &x, const Split &y) { return x.total > y.total; });
-    box << "\nThe 15 values loosest against the ascent, split:\n\n"
-           "| value | against the ascent | envelope | of which stress flights | the analysis' own |\n"
-           "|---|---|---|---|---|\n";
-    for (size_t i = 0; i < sp.size() && i < 15; ++i)
-      box << "| `" << sp[i].name << "` | " << sp[i].total << " | " << sp[i].envelope << " | " << sp[i].stress
-          << " | " << sp[i].analysis << " |\n";
-    std::sort(sp.begin(), sp.end(), [](const Split &x, const Split &y) { return x.analysis > y.analysis; });
-    box << "\nThe 15 values with the most slack of the analysis' own:\n\n"
-           "| value | against the ascent | envelope | of which stress flights | the analysis' own |\n"
-           "|---|---|---|---|---|\n";
-    for (size_t i = 0; i < sp.size() && i < 15; ++i)
-      box << "| `" << sp[i].name << "` | " << sp[i].total << " | " << sp[i].envelope << " | " << sp[i].stress
-          << " | " << sp[i].analysis << " |\n";
+    // The 15 values first by `by`, split.
+    auto top15 = [&](const char *title, double Split::*by) {
+      std::sort(sp.begin(), sp.end(), [&](const Split &x, const Split &y) { return x.*by > y.*by; });
+      box << "\nThe 15 values " << title << ":\n\n"
+          << "| value | against the ascent | envelope | of which stress flights | the analysis' own |\n"
+             "|---|---|---|---|---|\n";
+      for (size_t i = 0; i < sp.size() && i < 15; ++i)
+        box << "| `" << sp[i].name << "` | " << sp[i].total << " | " << sp[i].envelope << " | " << sp[i].stress
+            << " | " << sp[i].analysis << " |\n";
+    };
+    top15("loosest against the ascent, split", &Split::total);
+    top15("with the most slack of the analysis' own", &Split::analysis);
     box << "\n";
     if (list)
       for (const Split &s : sp)

@@ -65,6 +65,17 @@ bool entry_range(const driver::Analysis &a, int key, double &lo, double &hi) {
   return true;
 }
 
+std::string unsupported_params(const ir::Function &fn) {
+  std::string why;
+  for (const ir::Var *p : fn.params) {
+    if (p->is_ref && p->type->kind != ir::Type::StructT)
+      why = "a reference parameter that is not a struct ('" + p->name + "')";
+    if (!p->is_ref && p->type->kind != ir::Type::ScalarT)
+      why = "a parameter passed by value that is not a scalar ('" + p->name + "')";
+  }
+  return why;
+}
+
 bool Report::clean() const {
   if (!ok)
     return false;
@@ -266,14 +277,11 @@ Report run(const driver::Analysis &a, const std::vector<emit::File> &files, cons
     if (!fn->is_kernel || !fn->defined)
       continue;
     kernels.push_back(fn);
-    for (const ir::Var *p : fn->params) {
-      if (p->is_ref && p->type->kind != ir::Type::StructT)
-        skipped[fn] = "a reference parameter that is not a struct ('" + p->name + "')";
-      if (!p->is_ref && p->type->kind != ir::Type::ScalarT)
-        skipped[fn] = "a parameter passed by value that is not a scalar ('" + p->name + "')";
-    }
-    if (skipped.count(fn))
+    const std::string why = unsupported_params(*fn);
+    if (!why.empty()) {
+      skipped[fn] = why;
       continue;
+    }
     wrap << "int64_t fxv_" << fn->name << "(void *const *refs, const int32_t *vals);\n"
          << "int64_t fxv_" << fn->name << "(void *const *refs, const int32_t *vals) {\n  ";
     if (fn->ret)

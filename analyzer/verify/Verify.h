@@ -36,6 +36,10 @@ CellMap cells_of(const driver::Analysis &a, const std::string &struct_name);
 // value a kernel computes before reading it.
 bool entry_range(const driver::Analysis &a, int key, double &lo, double &hi);
 
+// Why a kernel cannot be called with drawn arguments (empty: it can): a reference parameter
+// that is not a struct, or a value parameter that is not a scalar.
+std::string unsupported_params(const ir::Function &fn);
+
 struct Options {
   int trials = 1000;
   unsigned seed = 1;

@@ -40,26 +40,27 @@ FX_KERNEL void assumed(const In &in, Out &o) {
 }
 )";
 
-std::unique_ptr<fx::driver::Analysis> analyse(const Source &s) {
-  fx::driver::Config cfg;
-  auto a = fx::driver::analyse({s.path}, {"-std=c++17"}, cfg);
-  return a;
-}
+// kCode, analysed by the real pipeline.
+class BoxSearch : public ::testing::Test {
+protected:
+  void SetUp() override {
+    a = fx::driver::analyse({src.path}, {"-std=c++17"}, fx::driver::Config{});
+    ASSERT_EQ(a->status, fx::driver::Status::Ok) << a->error;
+  }
+  int key(const std::string &n) const {
+    auto it = a->r.key_of.find(n);
+    return it == a->r.key_of.end() ? -1 : it->second;
+  }
+  Source src{kCode};
+  std::unique_ptr<fx::driver::Analysis> a;
+};
 
-int key(const fx::driver::Analysis &a, const std::string &n) {
-  auto it = a.r.key_of.find(n);
-  return it == a.r.key_of.end() ? -1 : it->second;
-}
-
-TEST(BoxSearch, FindsTheCornerOfAProduct) {
-  Source s(kCode);
-  auto a = analyse(s);
-  ASSERT_EQ(a->status, fx::driver::Status::Ok) << a->error;
+TEST_F(BoxSearch, FindsTheCornerOfAProduct) {
   boxsearch::Options o;
   o.max_calls = 2000;
   o.random_points = 50;
   const boxsearch::Result r = boxsearch::search(*a, o);
-  const int p = key(*a, "Out::p");
+  const int p = key("Out::p");
   ASSERT_GE(p, 0);
   ASSERT_TRUE(r.seen[p]);
   // |x y| peaks at x = 3, y = 4; the static range of p is [-8, 12] by intervals.
@@ -67,10 +68,7 @@ TEST(BoxSearch, FindsTheCornerOfAProduct) {
   EXPECT_LE(r.max_mag[p], a->r.values[p].range.mag());
 }
 
-TEST(BoxSearch, DiscardsCallsThatViolateAnAssumption) {
-  Source s(kCode);
-  auto a = analyse(s);
-  ASSERT_EQ(a->status, fx::driver::Status::Ok) << a->error;
+TEST_F(BoxSearch, DiscardsCallsThatViolateAnAssumption) {
   boxsearch::Options o;
   o.max_calls = 3000;
   const boxsearch::Result r = boxsearch::search(*a, o);
@@ -81,23 +79,20 @@ TEST(BoxSearch, DiscardsCallsThatViolateAnAssumption) {
   EXPECT_GT(rejected, 0);
   // Accepted calls have |x - y| <= 0.001, so |d| <= 1 + 3 (x <= 3): never the 1000 a
   // violating call reaches (x - y up to 4).
-  const int d = key(*a, "Out::d");
+  const int d = key("Out::d");
   ASSERT_GE(d, 0);
   if (r.seen[d]) {
     EXPECT_LE(r.max_mag[d], 4.0 + 1e-9);
   }
 }
 
-TEST(BoxSearch, SearchesAroundSeeds) {
-  Source s(kCode);
-  auto a = analyse(s);
-  ASSERT_EQ(a->status, fx::driver::Status::Ok) << a->error;
+TEST_F(BoxSearch, SearchesAroundSeeds) {
   boxsearch::Options o;
   o.max_calls = 400;
   o.random_points = 0;
   o.seeds.push_back({{{"In", {2.5, 2.5}}}});
   const boxsearch::Result r = boxsearch::search(*a, o);
-  const int d = key(*a, "Out::d");
+  const int d = key("Out::d");
   ASSERT_GE(d, 0);
   ASSERT_TRUE(r.seen[d]);
   EXPECT_GE(r.max_mag[d], 2.5);
