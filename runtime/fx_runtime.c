@@ -142,15 +142,20 @@ static int32_t trig(int32_t x, int ex, int er, int is_cos) {
   static const int64_t half_pi_60 = 1811004864519280711LL; /* pi/2 at 2^-60, rounded */
   const int sh = ex + 60;
   int64_t th;
-  if (sh < 0 || sh > 62) {
+  if (sh > 62) { /* |angle| may reach 8 rad: outside the exact reduction (fxscale refuses it) */
     overflow();
     return 0;
   }
-  if ((x > 0 ? (int64_t)x : -(int64_t)x) > (INT64_MAX >> sh)) {
-    overflow();
-    return 0;
+  if (sh < 0) { /* |angle| < 2^-29: the angle itself at 2^-60, rounded */
+    th = fx_scale64(x, -sh);
+  } else
+  {
+    if ((x > 0 ? (int64_t)x : -(int64_t)x) > (INT64_MAX >> sh)) {
+      overflow();
+      return 0;
+    }
+    th = (int64_t)x * ((int64_t)1 << sh);
   }
-  th = (int64_t)x * ((int64_t)1 << sh);
   /* |th| < 2^63, so |angle| < 8 rad, and |k| <= 5 keeps k pi/2 inside 64 bits */
   /* k = round(th / (pi/2)) */
   const int64_t k = th >= 0 ? (th + half_pi_60 / 2) / half_pi_60 : -((-th + half_pi_60 / 2) / half_pi_60);

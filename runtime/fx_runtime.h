@@ -18,9 +18,11 @@
  * Stated accuracy (tests/runtime checks each):
  *   fx_shr, fx_mul, fx_div, fx_rescale: exact rounding of the exact rational result;
  *   fx_sqrt: exact rounding of sqrt (the integer square root, then rounded);
- *   fx_sin, fx_cos: at most 3 LSB of the result for result prices of 2^-30 or coarser
- *   (Horner evaluation at 2^-31 after an exact reduction to [-pi/4, pi/4]), for
- *   |angle| < 8 rad (larger angles count as an overflow).
+ *   fx_sin, fx_cos: at most 3 LSB of the result for result prices of 2^-30 or coarser,
+ *   3 * 2^-30 at finer prices (Horner evaluation at 2^-31 after an exact reduction to
+ *   [-pi/4, pi/4]), for |angle| < 8 rad (larger angles count as an overflow; fxscale
+ *   refuses an argument range that reaches 8 rad).
+ * Shift amounts: every function taking a shift is defined for any int shift.
  */
 #ifndef FX_RUNTIME_H
 #define FX_RUNTIME_H
@@ -40,12 +42,14 @@ extern "C" {
 /* Overflows counted in checked mode (defined in fx_runtime.c). */
 extern long fx_overflow_count;
 
-/* floor(v / 2^s), s in 0..62, for any int64_t v. Written on |v| so that each bound of the
+/* floor(v / 2^s), s >= 0, for any int64_t v. Written on |v| so that each bound of the
  * result is one exact expression of the same bound of v (an interval analyzer such as
  * Frama-C EVA then loses nothing here); the last line covers |v| near 2^63, where -v + d - 1
  * would overflow: C99 division truncates toward zero, so a negative v with a remainder is
  * one below its truncated quotient. */
 static inline int64_t fx_floor_shr64(int64_t v, int s) {
+  if (s > 62) /* |v| < 2^63 <= 2^s */
+    return v < 0 ? -1 : 0;
   const int64_t d = (int64_t)1 << s;
   if (v >= 0)
     return v / d;
@@ -79,8 +83,28 @@ static inline int32_t fx_narrow(int64_t v) {
   return (int32_t)v;
 }
 
-/* v * 2^-s rounded (s > 0), or v * 2^|s| (s <= 0), as a wide value. */
+/* v * 2^-s rounded (s > 0), or v * 2^|s| (s <= 0), as a wide value. Defined for every
+ * shift: beyond 62 bits to the right every |v| < 2^63 rounds to 0 (or, truncating, a
+ * negative v to -1); beyond 62 bits to the left any v != 0 overflows. */
 static inline int64_t fx_scale64(int64_t v, int s) {
+  if (s > 62) {
+#if FX_ROUNDING == FX_ROUND_NEAREST
+    /* |v| / 2^63 < 1/2 only for |v| < 2^62, and at s = 63 |v| >= 2^62 rounds to +-1 */
+    if (s == 63 && (v >= ((int64_t)1 << 62) || v <= -((int64_t)1 << 62)))
+      return v > 0 ? 1 : -1;
+    return 0;
+#else
+    return v < 0 ? -1 : 0;
+#endif
+  }
+  if (s < -62) {
+    if (v == 0)
+      return 0;
+#ifdef FX_CHECKED
+    ++fx_overflow_count;
+#endif
+    return v > 0 ? INT64_MAX / 2 : -(INT64_MAX / 2);
+  }
   if (s <= 0) {
     /* multiply instead of shifting a possibly negative value */
     const int64_t m = (int64_t)1 << (-s);
@@ -165,8 +189,17 @@ static inline int32_t fx_div(int32_t a, int32_t b, int s) {
     return fx_div_long(a, b, s);
   if (s >= 0)
     return fx_narrow(fx_div64((int64_t)a * ((int64_t)1 << s), b));
-  if (-s > 31)
-    return fx_narrow(fx_div64(fx_div64(a, (int64_t)1 << 31), (int64_t)b * ((int64_t)1 << (-s - 31))));
+  if (-s > 31) {
+    /* |a 2^s / b| <= |a| 2^-32 <= 1/2, equal only for a = INT32_MIN, |b| = 1, s = -32:
+     * rounds to 0 (that tie away from zero), or (truncating) a negative quotient to -1 */
+#if FX_ROUNDING == FX_ROUND_NEAREST
+    if (s == -32 && a == INT32_MIN && (b == 1 || b == -1))
+      return b == 1 ? -1 : 1;
+    return 0;
+#else
+    return a != 0 && ((a < 0) != (b < 0)) ? -1 : 0;
+#endif
+  }
   return fx_narrow(fx_div64(a, (int64_t)b * ((int64_t)1 << (-s))));
 }
 

@@ -394,7 +394,10 @@ AVal Interp::arith(const ir::Expr *e, const AVal &a, const AVal *b) {
 AVal Interp::math(const ir::Expr *e, const AVal &a, const AVal *b) {
   const Interval ra = a.range();
   const double p = price_of(e);
-  const double rt = pricing_ ? pricing_->trig_err_lsb * p : 0;
+  // The runtime's stated error: trig_err_lsb LSBs of the result, and for sin/cos at least
+  // that many LSBs of 2^-30 (their core works at 2^-31, fx_runtime.h).
+  const bool trig = e->op == ir::Op::Sin || e->op == ir::Op::Cos;
+  const double rt = pricing_ ? pricing_->trig_err_lsb * (trig ? std::max(p, std::ldexp(1.0, -30)) : p) : 0;
   auto fresh = [&](const Interval &iv) {
     AVal r = make(iv, a.assumed() || (b && b->assumed()));
     r.why = a.why >= 0 ? a.why : b ? b->why : -1;

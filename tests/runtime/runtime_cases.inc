@@ -142,6 +142,60 @@ TEST(Runtime, SineAndCosineWithinThreeLsb) {
   EXPECT_EQ(fx_cos(0, -29, -30), 1 << 30);
 }
 
+// Every shift amount is defined, far beyond a word (an operand far below its result's LSB
+// rounds away; far above it overflows): the reference is the exact rational rounded, with
+// shifts beyond 120 bits giving what 120 bits give (|v| < 2^63 is below half of 2^64).
+TEST(Runtime, ShiftsOfAnyAmountAreDefined) {
+  auto right = [](__int128 v, int s) { return ref_div(v, (__int128)1 << std::min(s, 120)); };
+  const auto vals = sweep_values();
+  for (int32_t a : vals)
+    for (int s : {-300, -100, -64, -63, -62, -33, -32, 61, 62, 63, 64, 65, 82, 100, 127, 128, 500, 100000}) {
+      fx_overflow_count = 0;
+      const int32_t r = fx_rescale(a, 0, s);
+      if (s > 0) {
+        EXPECT_EQ(r, sat(right(a, s))) << a << " >> " << s;
+        EXPECT_EQ(fx_overflow_count, 0);
+        EXPECT_EQ(fx_mul(a, a, s), sat(right((__int128)a * a, s))) << a << "^2 >> " << s;
+        EXPECT_EQ(fx_floor_shr64(a, s), (int64_t)(a < 0 && s >= 31 ? -1 : a >> std::min(s, 31)));
+      } else {
+        EXPECT_EQ(r, a == 0 ? 0 : a > 0 ? INT32_MAX : INT32_MIN) << a << " << " << -s;
+        EXPECT_EQ(fx_overflow_count > 0, a != 0);
+      }
+      for (int32_t b : {1, -1, 3, -7, INT32_MAX, INT32_MIN}) {
+        // a 2^s / b: for s < -31 the quotient is below 1/2 in magnitude
+        const __int128 n = s >= 0 ? (__int128)a << std::min(s, 64) : a;
+        if (s >= 0 && s > 64)
+          continue; // checked through the overflow count below
+        __int128 d = s >= 0 ? (__int128)b : (__int128)b << std::min(-s, 80);
+        __int128 nn = n;
+        if (d < 0) { nn = -nn; d = -d; }
+        EXPECT_EQ(fx_div(a, b, s), sat(ref_div(nn, d))) << a << " / " << b << " pre-shift " << s;
+      }
+    }
+  fx_overflow_count = 0;
+  EXPECT_EQ(fx_div(5, 3, 1000), INT32_MAX);
+  EXPECT_EQ(fx_div(0, 3, 1000), 0);
+  EXPECT_EQ(fx_overflow_count, 1);
+}
+
+// Angles below 2^-29 rad at prices finer than 2^-60, results at any price: within 3 LSB of
+// the result or 3 * 2^-30, whichever is larger (the core works at 2^-31; what the analysis
+// counts), and no overflow.
+TEST(Runtime, SineAndCosineOfTinyAngles) {
+  fx_overflow_count = 0;
+  for (int32_t x : {0, 1, -1, 1 << 20, -(1 << 20), INT32_MAX, INT32_MIN})
+    for (int ex : {-61, -70, -90})
+      for (int er : {-30, -45, ex + 2}) { // (at ex itself sin may round one LSB past the word)
+        const long double a = std::ldexp(static_cast<long double>(x), ex);
+        const long double tol = 3 * std::ldexp(1.0L, std::max(er, -30));
+        EXPECT_LE(std::fabs(std::ldexp(static_cast<long double>(fx_sin(x, ex, er)), er) - sinl(a)), tol) << x << "@" << ex;
+        if (er >= -30) { // cos = 1 needs a price of 2^-30 or coarser
+          EXPECT_LE(std::fabs(std::ldexp(static_cast<long double>(fx_cos(x, ex, er)), er) - cosl(a)), tol) << x << "@" << ex;
+        }
+      }
+  EXPECT_EQ(fx_overflow_count, 0);
+}
+
 TEST(Runtime, NarrowSaturatesAndCounts) {
   fx_overflow_count = 0;
   EXPECT_EQ(fx_narrow((int64_t)INT32_MAX + 1), INT32_MAX);
