@@ -32,7 +32,7 @@ add_library(fx_report STATIC report/Text.cpp report/Json.cpp)
 target_include_directories(fx_report SYSTEM PUBLIC ${LLVM_INCLUDE_DIRS} ${CLANG_INCLUDE_DIRS})
 target_link_libraries(fx_report PUBLIC fx_scale clang-cpp LLVM)
 
-add_library(fx_pipeline STATIC driver/Pipeline.cpp)
+add_library(fx_pipeline STATIC driver/Pipeline.cpp driver/Output.cpp)
 target_compile_definitions(fx_pipeline PRIVATE
   FX_CLANG_RESOURCE_DIR="${FX_CLANG_RESOURCE_DIR}"
   FX_ANNOTATIONS_DIR="${PROJECT_SOURCE_DIR}/annotations")

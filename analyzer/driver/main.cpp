@@ -18,6 +18,7 @@
 // original on the same quantised inputs (verify/Verify.h); exit 0 clean, 1 a value above its
 // error bound or outside its range, an overflow or a violated assumption (or error-level
 // findings: nothing is emitted then), 2 usage, input or build error.
+#include "driver/Output.h"
 #include "driver/Pipeline.h"
 #include "emit/Emit.h"
 #include "report/Report.h"
@@ -113,66 +114,6 @@ bool read_target(const std::string &name, std::map<std::string, std::string> &kv
     std::string v = line.substr(c + 1);
     v.erase(0, v.find_first_not_of(' '));
     kv[line.substr(0, c)] = v;
-  }
-  return true;
-}
-
-// Write the files into DIR atomically: a fresh sibling directory, then renamed over DIR.
-bool write_dir(const std::string &dir, const std::vector<emit::File> &files) {
-  const std::string tmp = dir + ".tmp." + std::to_string(::getpid());
-  if (std::error_code ec = sys::fs::create_directories(tmp)) {
-    errs() << "fxscale: cannot create '" << tmp << "': " << ec.message() << "\n";
-    return false;
-  }
-  for (const emit::File &f : files) {
-    std::error_code ec;
-    raw_fd_ostream os(tmp + "/" + f.name, ec);
-    if (ec) {
-      errs() << "fxscale: cannot write '" << tmp << "/" << f.name << "': " << ec.message() << "\n";
-      sys::fs::remove_directories(tmp);
-      return false;
-    }
-    os << f.text;
-  }
-  const std::string old = dir + ".old." + std::to_string(::getpid());
-  const bool had = sys::fs::exists(dir);
-  if (had && sys::fs::rename(dir, old)) {
-    errs() << "fxscale: cannot replace '" << dir << "'\n";
-    sys::fs::remove_directories(tmp);
-    return false;
-  }
-  if (std::error_code ec = sys::fs::rename(tmp, dir)) {
-    errs() << "fxscale: cannot write '" << dir << "': " << ec.message() << "\n";
-    if (had)
-      sys::fs::rename(old, dir);
-    return false;
-  }
-  if (had)
-    sys::fs::remove_directories(old);
-  return true;
-}
-
-bool write_atomically(const std::string &path, const std::string &text) {
-  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
-  {
-    std::error_code ec;
-    raw_fd_ostream os(tmp, ec);
-    if (ec) {
-      errs() << "fxscale: cannot write '" << tmp << "': " << ec.message() << "\n";
-      return false;
-    }
-    os << text;
-    os.close();
-    if (os.has_error()) {
-      os.clear_error();
-      sys::fs::remove(tmp);
-      return false;
-    }
-  }
-  if (std::error_code ec = sys::fs::rename(tmp, path)) {
-    errs() << "fxscale: cannot write '" << path << "': " << ec.message() << "\n";
-    sys::fs::remove(tmp);
-    return false;
   }
   return true;
 }
@@ -291,11 +232,14 @@ int main(int argc, const char **argv) {
       const std::string body = Format == "json" ? verify::json(vr) : verify::text(vr);
       if (Out.empty())
         outs() << body;
-      else if (!write_atomically(Out, body))
+      else if (!driver::write_report(Out, body, parsed->getSourcePathList()))
         return 2;
       return vr.clean() ? 0 : 1;
     }
-    if (!write_dir(Out, files))
+    std::vector<driver::OutFile> out;
+    for (const emit::File &f : files)
+      out.push_back({f.name, f.text});
+    if (!driver::write_dir(Out, out))
       return 2;
     outs() << "fxscale: wrote " << files.size() << " files to " << Out << "\n";
     return 0;
@@ -316,12 +260,12 @@ int main(int argc, const char **argv) {
       raw_string_ostream os(s);
       report::text(in, os, false);
       os.flush();
-      if (!write_atomically(Out, s))
+      if (!driver::write_report(Out, s, parsed->getSourcePathList()))
         return 2;
     }
   } else if (Out.empty()) {
     outs() << body;
-  } else if (!write_atomically(Out, body)) {
+  } else if (!driver::write_report(Out, body, parsed->getSourcePathList())) {
     return 2;
   }
   int errors = 0, findings = 0;

@@ -1,0 +1,196 @@
+// Output.cpp: see Output.h.
+#include "driver/Output.h"
+
+#include <llvm/Support/FileSystem.h>
+#include <llvm/Support/MemoryBuffer.h>
+#include <llvm/Support/raw_ostream.h>
+#include <llvm/Support/xxhash.h>
+
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+#include <unistd.h>
+
+namespace fx::driver {
+namespace fs = llvm::sys::fs;
+using llvm::errs;
+
+const char *const kManifestName = ".fxscale-manifest";
+
+namespace {
+
+bool fail(const std::string &msg) {
+  errs() << "fxscale: " << msg << "\n";
+  return false;
+}
+
+std::string hash_of(const std::string &text) {
+  char b[20];
+  std::snprintf(b, sizeof b, "%016llx", static_cast<unsigned long long>(llvm::xxHash64(text)));
+  return b;
+}
+
+// The file's status without following a final symbolic link; false when it does not exist.
+bool lstat(const std::string &path, fs::file_status &st) {
+  return !fs::status(path, st, /*follow=*/false) && st.type() != fs::file_type::file_not_found;
+}
+
+// Write `text` to a fresh temporary file in `dir`, then rename it to `path`.
+bool write_via_temp(const std::string &dir, const std::string &path, const std::string &text) {
+  const std::string tmp = dir + "/.fxscale-tmp." + std::to_string(::getpid());
+  {
+    std::error_code ec;
+    llvm::raw_fd_ostream os(tmp, ec, fs::OF_None);
+    if (ec)
+      return fail("cannot write '" + tmp + "': " + ec.message());
+    os << text;
+    os.close();
+    if (os.has_error()) {
+      os.clear_error();
+      fs::remove(tmp);
+      return fail("cannot write '" + tmp + "'");
+    }
+  }
+  if (std::error_code ec = fs::rename(tmp, path)) {
+    fs::remove(tmp);
+    return fail("cannot write '" + path + "': " + ec.message());
+  }
+  return true;
+}
+
+std::string parent_of(const std::string &path) {
+  const size_t slash = path.rfind('/');
+  if (slash == std::string::npos)
+    return ".";
+  return slash == 0 ? "/" : path.substr(0, slash);
+}
+
+// The manifest: name -> hash. A malformed manifest, or one naming something other than a
+// plain file name, is not fxscale's: nothing is trusted from it.
+bool read_manifest(const std::string &path, std::map<std::string, std::string> &out) {
+  std::ifstream in(path);
+  std::string line;
+  if (!std::getline(in, line) || line != "# fxscale emit manifest: files fxscale wrote here (name hash)")
+    return false;
+  while (std::getline(in, line)) {
+    std::istringstream ls(line);
+    std::string name, hash;
+    if (!(ls >> name >> hash) || name.find('/') != std::string::npos || name == "." || name == ".." ||
+        hash.size() != 16)
+      return false;
+    out[name] = hash;
+  }
+  return true;
+}
+
+} // namespace
+
+bool write_report(const std::string &path, const std::string &text, const std::vector<std::string> &inputs) {
+  fs::file_status st;
+  if (lstat(path, st)) {
+    if (st.type() == fs::file_type::symlink_file)
+      return fail("'" + path + "' is a symbolic link; fxscale does not write through links");
+    if (st.type() == fs::file_type::directory_file)
+      return fail("'" + path + "' is a directory; -o names the report file");
+    for (const std::string &in : inputs) {
+      bool same = false;
+      if (!fs::equivalent(path, in, same) && same)
+        return fail("'" + path + "' is an input file; fxscale does not overwrite its inputs");
+    }
+    if (st.type() != fs::file_type::regular_file) { // a terminal, /dev/null, a pipe: as it is
+      std::error_code ec;
+      llvm::raw_fd_ostream os(path, ec, fs::OF_None);
+      if (ec)
+        return fail("cannot write '" + path + "': " + ec.message());
+      os << text;
+      return true;
+    }
+  }
+  return write_via_temp(parent_of(path), path, text);
+}
+
+bool write_dir(const std::string &dir, const std::vector<OutFile> &files) {
+  fs::file_status st;
+  const bool existed = lstat(dir, st);
+  if (existed) {
+    if (st.type() == fs::file_type::symlink_file)
+      return fail("'" + dir + "' is a symbolic link; fxscale writes only into a real directory (nothing was written)");
+    if (st.type() != fs::file_type::directory_file)
+      return fail("'" + dir + "' exists and is not a directory; emit -o names a directory (nothing was written)");
+  }
+  // What fxscale wrote here before, if anything.
+  std::map<std::string, std::string> before;
+  const std::string manifest = dir + "/" + kManifestName;
+  if (existed && lstat(manifest, st)) {
+    if (st.type() != fs::file_type::regular_file || !read_manifest(manifest, before))
+      return fail("'" + manifest + "' is not a manifest fxscale wrote; nothing was written");
+  }
+  // Every conflict first: nothing is written unless all of it can be.
+  std::set<std::string> writing;
+  std::vector<std::string> conflicts;
+  auto ours = [&](const std::string &name, std::string &why) {
+    const std::string p = dir + "/" + name;
+    fs::file_status fst;
+    if (!lstat(p, fst))
+      return true; // nothing there
+    if (fst.type() == fs::file_type::symlink_file) {
+      why = "a symbolic link";
+      return false;
+    }
+    if (fst.type() != fs::file_type::regular_file) {
+      why = "not a regular file";
+      return false;
+    }
+    auto it = before.find(name);
+    if (it == before.end()) {
+      why = "not written by fxscale";
+      return false;
+    }
+    auto buf = llvm::MemoryBuffer::getFile(p);
+    if (!buf || hash_of((*buf)->getBuffer().str()) != it->second) {
+      why = "changed since fxscale wrote it";
+      return false;
+    }
+    return true;
+  };
+  for (const OutFile &f : files) {
+    writing.insert(f.name);
+    std::string why;
+    if (!ours(f.name, why))
+      conflicts.push_back("'" + dir + "/" + f.name + "' is " + why);
+  }
+  std::vector<std::string> stale;
+  for (auto &[name, hash] : before) {
+    if (writing.count(name))
+      continue;
+    std::string why;
+    fs::file_status fst;
+    if (!lstat(dir + "/" + name, fst))
+      continue; // already gone
+    if (!ours(name, why))
+      conflicts.push_back("'" + dir + "/" + name + "' (an earlier output) is " + why);
+    else
+      stale.push_back(name);
+  }
+  if (!conflicts.empty()) {
+    for (const std::string &c : conflicts)
+      errs() << "fxscale: " << c << "\n";
+    return fail("emit replaces only files it wrote itself: move those away or pick another -o DIR "
+                "(nothing was written)");
+  }
+  if (!existed)
+    if (std::error_code ec = fs::create_directories(dir))
+      return fail("cannot create '" + dir + "': " + ec.message());
+  std::string man = "# fxscale emit manifest: files fxscale wrote here (name hash)\n";
+  for (const OutFile &f : files) {
+    if (!write_via_temp(dir, dir + "/" + f.name, f.text))
+      return false;
+    man += f.name + " " + hash_of(f.text) + "\n";
+  }
+  for (const std::string &name : stale)
+    fs::remove(dir + "/" + name);
+  return write_via_temp(dir, manifest, man);
+}
+
+} // namespace fx::driver
