@@ -16,3 +16,9 @@ config.substitutions.append(("%fxscale", config.fx_fxscale))
 config.substitutions.append(("%exitcode", os.path.join(config.test_source_root, "tools", "exitcode.sh")))
 config.substitutions.append(("%inputs", os.path.join(config.test_source_root, "inputs")))
 config.substitutions.append(("%runtime", os.path.join(config.fx_src_root, "runtime")))
+
+# Temporary files of the tools under test (fxscale verify's build directory) stay inside the
+# build tree.
+_tmp = os.path.join(config.test_exec_root, "tmp")
+os.makedirs(_tmp, exist_ok=True)
+config.environment["TMPDIR"] = _tmp

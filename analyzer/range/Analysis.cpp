@@ -77,7 +77,7 @@ Result analyze(const ir::Module &m, const Options &opt, DiagList &diags) {
   if (opt.refine_state)
     for (auto &[key, hull] : p1.store_hull) {
       const ValueRange &vr = res.values[key];
-      if (vr.annot && vr.annot->has_range && !p1.unproven.count(key) && !vr.global)
+      if (vr.annot && vr.annot->has_range && !p1.unproven.count(key) && !vr.global && !p1.input_keys.count(key))
         p2.entry[key] = hull;
     }
   run_pass(m, opt, scratch, res, &prover, p2, nullptr, ops);

@@ -224,6 +224,8 @@ void Interp::store(int64_t cell, AVal v, const ir::Stmt *at, bool weak) {
   if (weak)
     v = join(mem_[cell], v);
   mem_[cell] = v;
+  if (cell < static_cast<int64_t>(stored_.size()))
+    stored_[cell] = true;
   const Interval r = v.range();
   vr.range = vr.seen ? hull(vr.range, r) : r;
   vr.seen = true;
@@ -522,11 +524,14 @@ void Interp::run_kernel(const ir::Function *k) {
     p.type = g->type;
     resolve(p, f, g->loc);
   }
+  std::vector<std::pair<const ir::Var *, int64_t>> params;
   for (const ir::Var *p : k->params) {
     const int64_t b = alloc(p);
     f.base[p->id] = b;
     init_entry(p, b, !p->is_ref || p->is_const);
+    params.push_back({p, b});
   }
+  stored_.assign(mem_.size(), false);
   std::vector<const ir::Var *> locals;
   ir::collect_locals(k->body, locals);
   for (const ir::Var *v : locals)
@@ -536,6 +541,16 @@ void Interp::run_kernel(const ir::Function *k) {
   stack_.pop_back();
   if (k->ret && f.ret && !abort_)
     returned(k, *f.ret);
+  // Which parameters bring values from outside (PassState::input_keys).
+  for (auto &[p, b] : params) {
+    const int64_t n = p->type->cells();
+    bool written = false;
+    for (int64_t i = 0; i < n && !written; ++i)
+      written = b + i < static_cast<int64_t>(stored_.size()) && stored_[b + i];
+    if (!p->is_ref || p->is_const || !written)
+      for (int64_t i = 0; i < n; ++i)
+        ps_.input_keys.insert(cell_key_[b + i]);
+  }
 }
 
 } // namespace fx::ranges

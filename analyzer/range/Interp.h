@@ -48,6 +48,11 @@ struct PassState {
   std::set<int> unproven;          // keys whose annotation a store could not keep (output)
   std::map<int, std::string> unproven_reason;
   std::map<int, Interval> store_hull; // key -> hull of all stores (for the next pass)
+  // Keys that some kernel receives from outside: cells of a by-value or const reference
+  // parameter, or of a reference parameter the kernel never stores through. Their values
+  // come from the caller, so they are never narrowed to the hull of the stores
+  // (architecture.md: a struct type's field is the hull over every role it plays).
+  std::set<int> input_keys;
   struct Violation {
     ir::SrcLoc loc;
     Interval value;
@@ -119,6 +124,7 @@ private:
   SymGraph syms_;
   std::vector<AVal> mem_;
   std::vector<int> cell_key_;
+  std::vector<bool> stored_; // per cell of the kernel's parameters: stored to in this call
   std::map<std::pair<int, int64_t>, int> key_cache_;
   std::map<int, int64_t> global_base_;
   std::vector<const ir::Function *> stack_;

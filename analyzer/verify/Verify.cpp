@@ -4,6 +4,7 @@
 #include "exec/Exec.h"
 
 #include <llvm/Support/FileSystem.h>
+#include <llvm/Support/Path.h>
 #include <llvm/Support/FormatVariadic.h>
 #include <llvm/Support/JSON.h>
 
@@ -234,9 +235,12 @@ Report run(const driver::Analysis &a, const std::vector<emit::File> &files, cons
   std::string dir = opt.work_dir;
   const bool temp = dir.empty();
   if (temp) {
-    char tmpl[] = "/tmp/fxscale-verify.XXXXXX";
-    if (!::mkdtemp(tmpl)) {
-      rep.error = "cannot create a temporary directory";
+    // in the system's temporary directory ($TMPDIR, else /tmp), a fresh name of its own
+    llvm::SmallString<256> base;
+    llvm::sys::path::system_temp_directory(/*ErasedOnReboot=*/true, base);
+    std::string tmpl = std::string(base.str()) + "/fxscale-verify.XXXXXX";
+    if (!::mkdtemp(tmpl.data())) {
+      rep.error = "cannot create a temporary directory in " + std::string(base.str());
       return rep;
     }
     dir = tmpl;
