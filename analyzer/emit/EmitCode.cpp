@@ -44,16 +44,33 @@ std::string Emitter::lvalue(const ir::Place &p) {
 // multiplication by the constant ratio m 2^-s for a non-power-of-two price.
 std::string Emitter::convert(const std::string &v, double from_price, bool from_pow2, int from_exp, double to_price) {
   int to_exp = 0;
-  std::frexp(to_price, &to_exp);
+  const bool to_pow2 = std::frexp(to_price, &to_exp) == 0.5;
   to_exp -= 1;
-  if (from_pow2)
+  if (from_pow2 && to_pow2)
     return from_exp == to_exp ? v : "fx_rescale(" + v + ", " + std::to_string(from_exp) + ", " + std::to_string(to_exp) + ")";
+  if (from_pow2)
+    from_price = std::ldexp(1.0, from_exp);
   const double ratio = from_price / to_price;
   int e = 0;
   std::frexp(ratio, &e);
   const int s = 30 - e; // m = ratio 2^s in [2^29, 2^30)
   const long long m = std::llround(std::ldexp(ratio, s));
   return "fx_rescale_const(" + v + ", INT32_C(" + std::to_string(m) + "), " + std::to_string(s) + ")";
+}
+
+std::string Emitter::to_key(const std::string &v, int from_exp, int key) {
+  if (pow2_key(key)) {
+    const int ke = exp_of_key(key);
+    return ke == from_exp ? v : "fx_rescale(" + v + ", " + std::to_string(from_exp) + ", " + std::to_string(ke) + ")";
+  }
+  return convert(v, std::ldexp(1.0, from_exp), true, from_exp, plan_.keys[key].price);
+}
+std::string Emitter::from_key(const std::string &v, int key, int to_exp) {
+  if (pow2_key(key)) {
+    const int ke = exp_of_key(key);
+    return ke == to_exp ? v : "fx_rescale(" + v + ", " + std::to_string(ke) + ", " + std::to_string(to_exp) + ")";
+  }
+  return convert(v, plan_.keys[key].price, false, 0, std::ldexp(1.0, to_exp));
 }
 
 // v (the C text of expression `from`) brought to 2^to_exp (a C expression).
@@ -121,7 +138,7 @@ std::string Emitter::expr(const ir::Expr *e) {
     if (!real)
       return lv;
     if (!er.keys.empty() && !pow2_key(er.keys[0]))
-      return lv; // a dictated price: the node has the same price
+      return from_key(lv, er.keys[0], expr_exp(e)); // a dictated price, converted once at the load
     const std::string ke = place_exp(e->place, er.keys);
     return ke == E ? lv : "fx_rescale(" + lv + ", " + ke + ", " + E + ")";
   }
@@ -253,7 +270,7 @@ std::string Emitter::expr(const ir::Expr *e) {
       } else {
         const ir::Expr *a = e->args[ai++];
         if (a->type == ir::Scalar::Real)
-          s += rescale(expr(a), a, std::to_string(exp_of_key(key_of(ir::describe_cell(p, 0).name))));
+          s += to_key(rescale(expr(a), a, std::to_string(expr_exp(a))), expr_exp(a), key_of(ir::describe_cell(p, 0).name));
         else
           s += expr(a);
       }
@@ -261,7 +278,7 @@ std::string Emitter::expr(const ir::Expr *e) {
     s += ")";
     if (!real)
       return s;
-    return "fx_rescale(" + s + ", " + std::to_string(exp_of_key(key_of(e->callee->name + "::return"))) + ", " + E + ")";
+    return from_key(s, key_of(e->callee->name + "::return"), expr_exp(e));
   }
   }
   return "0";
@@ -289,10 +306,7 @@ void Emitter::stmt(const ir::Stmt *s, int depth, std::ostringstream &o) {
       return;
     }
     if (!pow2_key(keys[0])) {
-      o << ind << lc << " " << lv << " = "
-        << convert(rescale(expr(s->value), s->value, std::to_string(expr_exp(s->value))), std::ldexp(1.0, expr_exp(s->value)),
-                   true, expr_exp(s->value), plan_.keys[keys[0]].price)
-        << ";\n";
+      o << ind << lc << " " << lv << " = " << to_key(expr(s->value), expr_exp(s->value), keys[0]) << ";\n";
       return;
     }
     o << ind << lc << " " << lv << " = " << rescale(expr(s->value), s->value, place_exp(s->lhs, keys)) << ";\n";
@@ -310,6 +324,8 @@ void Emitter::stmt(const ir::Stmt *s, int depth, std::ostringstream &o) {
       const std::vector<int> keys = keys_of_stmt(s);
       if (s->var->type->scalar != ir::Scalar::Real)
         o << ind << s->var->name << " = " << expr(s->value) << ";\n";
+      else if (!keys.empty() && !pow2_key(keys[0]))
+        o << ind << s->var->name << " = " << to_key(expr(s->value), expr_exp(s->value), keys[0]) << ";\n";
       else if (!keys.empty())
         o << ind << s->var->name << " = " << rescale(expr(s->value), s->value, place_exp(p, keys)) << ";\n";
     }
@@ -337,8 +353,8 @@ void Emitter::stmt(const ir::Stmt *s, int depth, std::ostringstream &o) {
     if (!s->value) {
       o << ind << lc << " return;\n";
     } else if (s->value->type == ir::Scalar::Real) {
-      o << ind << lc << " return "
-        << rescale(expr(s->value), s->value, std::to_string(exp_of_key(key_of(cur_->name + "::return")))) << ";\n";
+      o << ind << lc << " return " << to_key(expr(s->value), expr_exp(s->value), key_of(cur_->name + "::return"))
+        << ";\n";
     } else {
       o << ind << lc << " return " << expr(s->value) << ";\n";
     }

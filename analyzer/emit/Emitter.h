@@ -32,6 +32,10 @@ public:
   std::string expr(const ir::Expr *e);          // int32_t at the node's price
   std::string rescale(const std::string &v, const ir::Expr *from, const std::string &to_exp);
   std::string convert(const std::string &v, double from_price, bool from_pow2, int from_exp, double to_price);
+  // A value at 2^from_exp brought to a key's price (a power of two or a dictated price), and
+  // a key's raw value brought to 2^to_exp.
+  std::string to_key(const std::string &v, int from_exp, int key);
+  std::string from_key(const std::string &v, int key, int to_exp);
   void stmt(const ir::Stmt *s, int depth, std::ostringstream &o);
   void function(const ir::Function *f, std::ostringstream &c, std::ostringstream &h);
   std::string type_decl(const ir::Type *t, const std::string &name);

@@ -155,9 +155,10 @@ Plan choose(const ir::Module &m, const ranges::Result &r, DiagList &diags, int b
     bool dict = e->op == ir::Op::Load && !er.keys.empty();
     for (int k : er.keys)
       dict = dict && plan.keys[k].dictated && plan.keys[k].price == plan.keys[er.keys[0]].price;
-    if (dict)
-      p = plan.keys[er.keys[0]];
-    else if (e->op == ir::Op::Load && er.keys.size() == 1)
+    // A load takes its cell's price when that is a power of two; a dictated price that is
+    // not is converted once, at the load, to the finest power of two holding the value, so
+    // that every operation works on powers of two (and the conversion is counted once).
+    if ((dict || (e->op == ir::Op::Load && er.keys.size() == 1)) && plan.keys[er.keys[0]].pow2)
       p = plan.keys[er.keys[0]];
     else
       p = pow2_price(held_mag(er.range, er.has_fixed, er.fixed), bits);
