@@ -4,6 +4,8 @@
 #include "frontend/Frontend.h"
 
 #include <clang/Frontend/ASTUnit.h>
+#include <clang/Frontend/TextDiagnosticPrinter.h>
+#include <llvm/Support/Process.h>
 #include <clang/Tooling/ArgumentsAdjusters.h>
 #include <clang/Tooling/CompilationDatabase.h>
 #include <clang/Tooling/Tooling.h>
@@ -13,6 +15,27 @@ namespace fx::driver {
 namespace ct = clang::tooling;
 
 namespace {
+// Clang's diagnostics as Clang prints them, counting the errors: those of the compiler
+// driver too (an unknown -std=...), which do not stop an AST from being built.
+class CountingPrinter : public clang::DiagnosticConsumer {
+public:
+  CountingPrinter() : opts_(new clang::DiagnosticOptions()), printer_(llvm::errs(), opts_.get()) {
+    opts_->ShowColors = llvm::sys::Process::StandardErrHasColors();
+  }
+  void BeginSourceFile(const clang::LangOptions &lo, const clang::Preprocessor *pp) override {
+    printer_.BeginSourceFile(lo, pp);
+  }
+  void EndSourceFile() override { printer_.EndSourceFile(); }
+  void HandleDiagnostic(clang::DiagnosticsEngine::Level level, const clang::Diagnostic &info) override {
+    clang::DiagnosticConsumer::HandleDiagnostic(level, info);
+    printer_.HandleDiagnostic(level, info);
+  }
+
+private:
+  llvm::IntrusiveRefCntPtr<clang::DiagnosticOptions> opts_;
+  clang::TextDiagnosticPrinter printer_;
+};
+
 bool input_error(const DiagList &d) {
   for (const Diag &x : d.items)
     if (x.id == FindingId::Annotation || x.id == FindingId::Unsupported)
@@ -39,8 +62,10 @@ std::unique_ptr<Analysis> analyse(const ct::CompilationDatabase &db, const std::
                                                              ct::ArgumentInsertPosition::BEGIN));
   tool.appendArgumentsAdjuster(ct::getInsertArgumentAdjuster(
       {"-idirafter", FX_ANNOTATIONS_DIR, "-Wno-unknown-warning-option"}, ct::ArgumentInsertPosition::END));
+  CountingPrinter clang_diags;
+  tool.setDiagnosticConsumer(&clang_diags);
   std::vector<std::unique_ptr<clang::ASTUnit>> asts;
-  bool bad = tool.buildASTs(asts) != 0 || asts.size() != files.size();
+  bool bad = tool.buildASTs(asts) != 0 || asts.size() != files.size() || clang_diags.getNumErrors() > 0;
   for (auto &ast : asts)
     bad = bad || ast->getDiagnostics().hasErrorOccurred();
   if (bad) {

@@ -233,7 +233,7 @@ std::vector<File> Emitter::run() {
       todo.insert(todo.end(), s->body.begin(), s->body.end());
       todo.insert(todo.end(), s->other.begin(), s->other.end());
     }
-    if (seen && f->loc.valid())
+    if ((seen || f->is_kernel) && f->loc.valid()) // a kernel always (its body may lower to nothing)
       units[unit_of(m_.files[f->loc.file])].push_back(f.get());
   }
   std::string all_headers;

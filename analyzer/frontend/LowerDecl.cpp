@@ -67,7 +67,7 @@ ir::Annot Lowerer::read_annot(const Decl *d) {
   ir::Annot a;
   for (const AnnotateAttr *at : d->specific_attrs<AnnotateAttr>()) {
     const StringRef name = at->getAnnotation();
-    if (name != "fx.range" && name != "fx.price")
+    if ((name != "fx.range" && name != "fx.price") || at->isInherited())
       continue;
     const ir::SrcLoc l = loc(at->getLocation());
     const size_t want = name == "fx.range" ? 2 : 1;
@@ -94,6 +94,14 @@ ir::Annot Lowerer::read_annot(const Decl *d) {
     }
     if (!ok)
       continue;
+    if ((name == "fx.range" && a.has_range) || (name == "fx.price" && a.has_price)) {
+      Diag &d = diags_.add(FindingId::Annotation, l,
+                           std::string(name == "fx.range" ? "FX_RANGE" : "FX_PRICE") +
+                               " given twice on one declaration: which one holds is ambiguous");
+      d.notes.push_back({name == "fx.range" ? a.range_loc : a.price_loc, "the other one is here"});
+      d.fix = "keep one annotation";
+      continue;
+    }
     if (name == "fx.range") {
       if (v[0] > v[1]) {
         diags_.add(FindingId::Annotation, l,
@@ -156,6 +164,8 @@ const ir::Type *Lowerer::lower_type(QualType t, SourceLocation where) {
     return m_.scalar(ir::Scalar::Bool);
   if (c->isIntegerType() && !c->isEnumeralType())
     return m_.scalar(ir::Scalar::Int);
+  if (c->isSpecificBuiltinType(BuiltinType::LongDouble))
+    unsupported(where, "'long double' (fxscale has no double-word representation yet; use double)");
   if (c->isRealFloatingType())
     return m_.scalar(ir::Scalar::Real);
   if (const auto *at = ctx_.getAsConstantArrayType(c))
@@ -264,7 +274,7 @@ ir::Function *Lowerer::function_for(const FunctionDecl *fd) {
   if (!rt->isVoidType()) {
     if (!rt->isArithmeticType())
       unsupported(fd->getLocation(), "a function returning '" + rt.getAsString() + "'");
-    raw->ret = m_.scalar(scalar_of(rt));
+    raw->ret = lower_type(rt, fd->getLocation());
   }
   for (const FunctionDecl *r : fd->redecls()) {
     ir::Annot a = read_annot(r);
@@ -295,6 +305,19 @@ ir::Function *Lowerer::function_for(const FunctionDecl *fd) {
 }
 
 void Lowerer::lower_body(const FunctionDecl *def, ir::Function *f) {
+  if (f->defined && f->loc.valid()) {
+    // One definition per function: the same one seen again (a header's inline function in
+    // two files) is fine; two different ones (a kernel defined in two files) are ambiguous.
+    const ir::SrcLoc here = loc(def->getLocation());
+    if (here.valid() && (m_.files[here.file] != m_.files[f->loc.file] || here.line != f->loc.line) &&
+        s_.duplicate_reported.insert(f).second) {
+      Diag &d = diags_.add(FindingId::Unsupported, here,
+                           "'" + f->name + "' is defined a second time; the other definition is at " +
+                               m_.loc_str(f->loc) + " (fxscale cannot tell which one the target uses)");
+      d.fix = "analyse one of the two files, or give the functions different names";
+    }
+    return;
+  }
   if (f->defined || lowering_.count(def->getCanonicalDecl()) || s_.broken.count(f) ||
       f->params.size() != def->getNumParams())
     return;

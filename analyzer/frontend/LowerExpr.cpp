@@ -160,6 +160,16 @@ const ir::Expr *Lowerer::call(const CallExpr *ce) {
 
 const ir::Expr *Lowerer::expr(const Expr *e) {
   e = e->IgnoreParens();
+  // Every later stage walks expressions recursively, and the emitted C nests each operation
+  // in a call: an expression nested deeper than this is a statement list's job.
+  struct Depth {
+    int &d;
+    explicit Depth(int &x) : d(++x) {}
+    ~Depth() { --d; }
+  } depth(expr_depth_);
+  if (expr_depth_ > kMaxExprDepth)
+    unsupported(e->getExprLoc(), "an expression nested more than " + std::to_string(kMaxExprDepth) +
+                                     " levels deep (a long sum or product on one line: split it into statements)");
   const ir::SrcLoc l = loc(e->getExprLoc());
   if (e->getType()->isArithmeticType() && !isa<CallExpr>(e))
     if (auto c = eval_const(e)) {

@@ -7,6 +7,7 @@
 // not assign i: it lowers to a For with a constant trip count. while, do, switch, break,
 // continue and goto are fx-unsupported.
 #include "frontend/Lowerer.h"
+#include <algorithm>
 
 namespace fx::frontend {
 using namespace clang;
@@ -113,6 +114,20 @@ void Lowerer::for_stmt(const ForStmt *fs, std::vector<const ir::Stmt *> &out) {
                                  : (from > to ? (from - to - step - 1) / -step : 0);
   if (trips > 1000000)
     bad("trip count exceeds 10^6");
+  {
+    // The counter's values, its last increment included, must fit its type and the emitted
+    // int32_t: `i += C` past INT_MAX is undefined in C++ and would never end in C.
+    const int64_t last = from + trips * step;
+    const unsigned bits = std::min<unsigned>(32, static_cast<unsigned>(ctx_.getTypeSize(vd->getType())));
+    const bool is_signed = vd->getType()->isSignedIntegerType();
+    const int64_t lo = is_signed ? -(int64_t(1) << (bits - 1)) : 0;
+    const int64_t hi = is_signed ? (int64_t(1) << (bits - 1)) - 1 : std::min<int64_t>((int64_t(1) << bits) - 1, INT32_MAX);
+    for (int64_t v : {from, last})
+      if (v < lo || v > hi)
+        unsupported(fs->getForLoc(), "a for loop whose counter leaves its type's range (its last increment makes it " +
+                                         std::to_string(v) + ", beyond [" + std::to_string(lo) + ", " + std::to_string(hi) +
+                                         "])");
+  }
 
   ir::Var *v = m_.new_var();
   v->kind = ir::Var::Local;

@@ -29,6 +29,7 @@ public:
   std::map<std::string, ir::Var *> globals;
   std::vector<std::pair<const ir::Expr *, ir::Function *>> calls; // for finish()
   std::set<const ir::Function *> broken; // lowering stopped at an unsupported construct
+  std::set<const ir::Function *> duplicate_reported; // a second, different definition was reported
 };
 
 // Thrown to abandon the current function after an fx-unsupported finding was recorded.
@@ -76,6 +77,9 @@ public:
   std::map<const clang::VarDecl *, ir::Var *> vars_;    // locals and params of cur_
   std::set<const clang::VarDecl *> loop_vars_;          // induction variables in scope
   std::set<const clang::FunctionDecl *> lowering_;      // in progress (recursion guard)
+  // The deepest expression nesting lowered (operations and conversions; LowerExpr.cpp).
+  static constexpr int kMaxExprDepth = 300;
+  int expr_depth_ = 0;
 };
 
 ir::Scalar scalar_of(clang::QualType t);

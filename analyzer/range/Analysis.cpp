@@ -24,6 +24,8 @@ void run_pass(const ir::Module &m, const Options &opt, DiagList &diags, Result &
     Interp in(m, opt, diags, res, prover, ps, pricing);
     in.run_kernel(k);
     ops += in.ops;
+    if (ps.fatal)
+      return;
   }
 }
 
@@ -69,6 +71,10 @@ Result analyze(const ir::Module &m, const Options &opt, DiagList &diags) {
   PassState p1;
   unsigned long long ops = 0;
   run_pass(m, opt, scratch, res, &prover, p1, nullptr, ops);
+  if (p1.fatal) { // nothing after this is meaningful: the input is outside the subset
+    diags.add(FindingId::Unsupported, p1.fatal_loc, p1.fatal_msg);
+    return res;
+  }
 
   // Pass 2: state from the proven hull of pass 1's stores; entry values of keys pass 1
   // could not prove are assumed.

@@ -336,6 +336,13 @@ void Interp::exec(const ir::Stmt *s, Frame &f) {
       exec(s->body, f);
       if (f.dead || abort_)
         return;
+      if (ops > kMaxOps) {
+        fatal(s->loc, "this loop unrolls beyond " + std::to_string(kMaxOps) +
+                          " operations of analysis (fxscale unrolls every loop; " +
+                          std::to_string((s->to - s->from) / s->step) + " trips here); "
+                          "loops this long are outside the subset fxscale supports");
+        return;
+      }
     }
     return;
   }
@@ -435,6 +442,11 @@ std::optional<AVal> Interp::call(const ir::Expr *e, Frame &f) {
       abort_ = true;
       return std::nullopt;
     }
+  if (stack_.size() >= kMaxCallDepth) {
+    fatal(e->loc, "calls nested deeper than " + std::to_string(kMaxCallDepth) + " levels (here '" + fn->name +
+                      "') are outside the subset fxscale supports");
+    return std::nullopt;
+  }
   Frame callee;
   callee.fn = fn;
   std::vector<AVal> args;
@@ -507,6 +519,15 @@ AVal Interp::returned(const ir::Function *fn, AVal r) {
   mem_.pop_back();
   cell_key_.pop_back();
   return r;
+}
+
+void Interp::fatal(ir::SrcLoc loc, const std::string &msg) {
+  if (!ps_.fatal) {
+    ps_.fatal = true;
+    ps_.fatal_loc = loc;
+    ps_.fatal_msg = msg;
+  }
+  abort_ = true;
 }
 
 void Interp::run_kernel(const ir::Function *k) {

@@ -61,13 +61,25 @@ struct PassState {
   };
   std::map<std::pair<int, int>, Violation> violations; // (node id, key) -> what failed
   bool emit = false;               // report findings in this pass
+  // A kernel the analysis cannot finish (it unrolls beyond kMaxOps operations, or nests
+  // calls deeper than kMaxCallDepth): where and why; the pass stops there.
+  bool fatal = false;
+  ir::SrcLoc fatal_loc;
+  std::string fatal_msg;
 };
+
+// What one pass analyses at most per kernel: abstract operations (every loop is unrolled,
+// every call inlined; about 3 s of analysis) and the depth of nested calls (the reference
+// interpreter's limit too, exec/Exec.cpp).
+constexpr unsigned long long kMaxOps = 3000000;
+constexpr size_t kMaxCallDepth = 64;
 
 class Interp {
 public:
   Interp(const ir::Module &m, const Options &opt, DiagList &diags, Result &res, Prover *prover,
          PassState &ps, const Pricing *pricing);
   void run_kernel(const ir::Function *k);
+  void fatal(ir::SrcLoc loc, const std::string &msg);
   unsigned long long ops = 0;
 
 private:

@@ -43,15 +43,26 @@ Price pow2_price(double mag, int bits) {
     p.price = std::ldexp(1.0, p.exp);
     return p;
   }
-  // Rounding to nearest can add half an LSB: require mag/2^e + 0.5 <= max.
-  int e = static_cast<int>(std::ceil(std::log2(mag / word_max(bits))));
-  while (mag / std::ldexp(1.0, e) + 0.5 > word_max(bits))
+  // Rounding to nearest can add half an LSB: the smallest e with mag 2^-e + 0.5 <= max.
+  // mag = f 2^k with f in [0.5, 1), so e is k - (bits - 1) or one or two above; ldexp(mag,
+  // -e) is exact (no price underflows on the way).
+  int k = 0;
+  std::frexp(mag, &k);
+  int e = k - (bits - 1) - 1;
+  while (std::ldexp(mag, -e) + 0.5 > word_max(bits))
     ++e;
-  while (mag / std::ldexp(1.0, e - 1) + 0.5 <= word_max(bits))
-    --e;
+  if (e > kMaxExp) { // beyond the prices fxscale works with: no safe price
+    p.unbounded = true;
+    p.too_large = true;
+    p.price = 0;
+    return p;
+  }
+  // A value below the finest price fxscale uses is held at that price (it rounds to a few
+  // LSB or to 0; the roundoff pass counts that).
+  e = std::max(e, kMinExp);
   p.exp = e;
   p.price = std::ldexp(1.0, e);
-  p.raw_max = mag / p.price;
+  p.raw_max = std::ldexp(mag, -e);
   p.headroom_bits = headroom(p.raw_max, bits);
   return p;
 }
@@ -118,7 +129,11 @@ Plan choose(const ir::Module &m, const ranges::Result &r, DiagList &diags, int b
       }
     } else {
       p = pow2_price(mag, bits);
-      if (p.unbounded)
+      if (p.too_large)
+        diags.add(FindingId::Overflow, v.decl_loc,
+                  "'" + v.name + "' with range " + v.range.str() + " is beyond the magnitudes fxscale prices (2^" +
+                      std::to_string(kMaxExp + bits - 1) + "): no price is safe");
+      else if (p.unbounded)
         ++unbounded[{v.decl_loc.file, v.decl_loc.line, v.decl_loc.col, v.name.substr(0, v.name.find('['))}];
     }
     plan.keys[k] = p;
@@ -173,7 +188,9 @@ Plan choose(const ir::Module &m, const ranges::Result &r, DiagList &diags, int b
       const bool domain = e->op == ir::Op::Div && r.exprs[e->args[1]->id].range.contains_zero();
       if (root_cause && !domain && e->op != ir::Op::Load && e->op != ir::Op::Call)
         diags.add(FindingId::Overflow, e->loc,
-                  std::string("the result of '") + ir::op_name(e->op) + "' has no finite range: no price is safe");
+                  std::string("the result of '") + ir::op_name(e->op) + "' has " +
+                      (p.too_large ? "a range beyond the magnitudes fxscale prices" : "no finite range") +
+                      ": no price is safe");
     }
   }
   return plan;

@@ -27,6 +27,7 @@ struct Price {
   bool dictated = false;
   bool zero = false;      // the value is identically 0
   bool unbounded = false; // no finite range: no safe price exists
+  bool too_large = false; // (unbounded) a finite range beyond 2^(kMaxExp + bits - 1)
   double raw_max = 0;     // max |raw integer|
   int headroom_bits = 0;  // free high bits of the word at max|range|
   int word_bits = 32;     // 64 for a product/quotient intermediate
@@ -38,6 +39,10 @@ struct Plan {
   std::vector<Price> exprs; // by expr id
 };
 
+// The exponents fxscale's prices keep to: a product of two prices (a 64-bit intermediate)
+// stays a normal double, and every shift between them is one the runtime defines. A value
+// above 2^kMaxExp LSBs has no safe price (fx-overflow); one below 2^kMinExp is held at it.
+constexpr int kMinExp = -500, kMaxExp = 480;
 // The finest power-of-two price for a magnitude in a word of `bits` bits.
 Price pow2_price(double mag, int bits);
 // Check a dictated price against a magnitude.
