@@ -325,6 +325,8 @@ void Lowerer::lower_body(const FunctionDecl *def, ir::Function *f) {
   ir::Function *saved = cur_;
   auto saved_vars = vars_;
   auto saved_loops = loop_vars_;
+  const int saved_depth = expr_depth_; // a callee's expressions nest on their own
+  expr_depth_ = 0;
   cur_ = f;
   f->loc = loc(def->getLocation()); // the definition's file is the function's unit
   vars_.clear();
@@ -351,6 +353,7 @@ void Lowerer::lower_body(const FunctionDecl *def, ir::Function *f) {
   cur_ = saved;
   vars_ = saved_vars;
   loop_vars_ = saved_loops;
+  expr_depth_ = saved_depth;
   lowering_.erase(def->getCanonicalDecl());
 }
 

@@ -22,3 +22,9 @@
 // RUN: %exitcode %fxscale analyze %s --format=xml -- 2>&1 | FileCheck %s --check-prefix=FORMAT
 // FORMAT: unknown --format 'xml'
 // FORMAT: exit: 2
+// A compiler-driver error (an unknown -std) stops the analysis: exit 2, no report written.
+// RUN: %exitcode %fxscale analyze %s --format=json -o %t.std.json -- -std=c++99 2>&1 | FileCheck %s --check-prefix=STD
+// STD: error: invalid value 'c++99' in '-std=c++99'
+// STD: fxscale: the input does not parse; nothing was analysed
+// STD: exit: 2
+// RUN: not test -e %t.std.json
