@@ -157,9 +157,17 @@ static int32_t trig(int32_t x, int ex, int er, int is_cos) {
     th = (int64_t)x * ((int64_t)1 << sh);
   }
   /* |th| < 2^63, so |angle| < 8 rad, and |k| <= 5 keeps k pi/2 inside 64 bits */
-  /* k = round(th / (pi/2)) */
-  const int64_t k = th >= 0 ? (th + half_pi_60 / 2) / half_pi_60 : -((-th + half_pi_60 / 2) / half_pi_60);
-  const int64_t r60 = th - k * half_pi_60;
+  /* k = round(th / (pi/2)): the truncated quotient, then the remainder brought into
+   * [-pi/4, pi/4] (th + pi/4 itself would overflow above 8 - pi/4 rad) */
+  int64_t k = th / half_pi_60;
+  int64_t r60 = th - k * half_pi_60; /* |r60| < pi/2 */
+  if (r60 > half_pi_60 / 2) {
+    r60 -= half_pi_60;
+    k += 1;
+  } else if (r60 < -(half_pi_60 / 2)) {
+    r60 += half_pi_60;
+    k -= 1;
+  }
   const int64_t r = fx_floor_shr64(r60 + ((int64_t)1 << 28), 29); /* to 2^-31 */
   int quadrant = (int)(((k % 4) + 4) % 4);
   if (is_cos)

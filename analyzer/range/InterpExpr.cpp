@@ -407,6 +407,12 @@ AVal Interp::math(const ir::Expr *e, const AVal &a, const AVal *b) {
   switch (e->op) {
   case ir::Op::Sin:
   case ir::Op::Cos: {
+    // The runtime reduces |angle| < 8 rad exactly (fx_runtime.h); beyond, its result is
+    // meaningless (and at coarse prices the angle has no fractional bits left at all).
+    if (!(ra.mag() < 8.0 - 1e-6))
+      domain(e, std::string(e->op == ir::Op::Sin ? "sin" : "cos") + " of an argument range " + ra.str() +
+                    " reaching 8 rad: the runtime's exact range reduction holds below 8 rad; wrap the angle "
+                    "into [-pi, pi] before the call (if (a > M_PI) a -= 2 * M_PI; ...)");
     AVal r = fresh(e->op == ir::Op::Sin ? sin(ra) : cos(ra));
     r.err = a.err + rt;
     if (pricing_) {

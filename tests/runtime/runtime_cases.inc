@@ -136,6 +136,16 @@ TEST(Runtime, SineAndCosineWithinThreeLsb) {
     worst = std::max(worst, static_cast<int>(std::fabs(fx_sin(x, ex, er) - s) + 0.999L));
     worst = std::max(worst, static_cast<int>(std::fabs(fx_cos(x, ex, er) - c) + 0.999L));
   }
+  // Up to the runtime's limit of 8 rad (at 2^-28, the finest price holding 8): the
+  // reduction's rounding used to overflow above 8 - pi/4.
+  for (int i = -200000; i <= 200000; ++i) {
+    const long double a = 7.9999L * i / 200000;
+    const int ex = -28, er = -30;
+    const int32_t x = static_cast<int32_t>(std::llround(std::ldexp(a, -ex)));
+    const long double exact = std::ldexp(static_cast<long double>(x), ex);
+    worst = std::max(worst, static_cast<int>(std::fabs(fx_sin(x, ex, er) - sinl(exact) * (1 << 30)) + 0.999L));
+    worst = std::max(worst, static_cast<int>(std::fabs(fx_cos(x, ex, er) - cosl(exact) * (1 << 30)) + 0.999L));
+  }
   EXPECT_LE(worst, 3);
   std::printf("  worst sin/cos error: %d LSB at 2^-30\n", worst);
   EXPECT_EQ(fx_sin(0, -29, -30), 0);
