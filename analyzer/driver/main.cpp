@@ -162,6 +162,10 @@ int main(int argc, const char **argv) {
       return usage("emit needs -o DIR");
     if (!read_target(Target, target))
       return usage(("no target description '" + Target + "' in " FX_RUNTIME_DIR "/targets").c_str());
+    if (WordBits.getNumOccurrences() > 0 && WordBits != 32)
+      return usage(("--word-bits=" + std::to_string(WordBits) + ": " + cmd +
+                    " writes code for the target's words (32 bits); --word-bits applies to analyze only")
+                       .c_str());
     if (target["word_bits"] != "32" || target["product_bits"] != "64")
       return usage(("target '" + Target + "': fxscale emits for 32-bit words with 64-bit products").c_str());
     rounding = target["rounding"] == "truncate" ? ranges::Rounding::Truncate : ranges::Rounding::Nearest;

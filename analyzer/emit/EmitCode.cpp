@@ -316,6 +316,10 @@ void Emitter::stmt(const ir::Stmt *s, int depth, std::ostringstream &o) {
     o << ind << lc << " " << lvalue(s->lhs) << " = " << lvalue(s->src) << ";\n";
     return;
   case ir::Stmt::Decl: {
+    if (!read_vars_.count(s->var)) { // a constant folded into its uses (b0 of a biquad), or unused
+      o << ind << lc << " /* " << s->var->name << ": folded into its uses */\n";
+      return;
+    }
     o << ind << lc << " " << type_decl(s->var->type, s->var->name) << ";\n";
     if (s->value) {
       ir::Place p;
@@ -369,8 +373,51 @@ void Emitter::stmt(const ir::Stmt *s, int depth, std::ostringstream &o) {
   }
 }
 
+namespace {
+// The variables an expression tree reads (loads, indices, places bound to references).
+void reads_of(const ir::Expr *e, std::set<const ir::Var *> &out);
+void reads_of(const ir::Place &p, std::set<const ir::Var *> &out) {
+  for (const ir::PathStep &st : p.path)
+    if (st.index)
+      reads_of(st.index, out);
+}
+void reads_of(const ir::Expr *e, std::set<const ir::Var *> &out) {
+  if (!e)
+    return;
+  if (e->op == ir::Op::Load) {
+    out.insert(e->place.root);
+    reads_of(e->place, out);
+  }
+  for (const ir::Expr *a : e->args)
+    reads_of(a, out);
+  for (const ir::Place &p : e->ref_args) {
+    out.insert(p.root);
+    reads_of(p, out);
+  }
+}
+void reads_of(const std::vector<const ir::Stmt *> &body, std::set<const ir::Var *> &out) {
+  for (const ir::Stmt *s : body) {
+    reads_of(s->value, out);
+    reads_of(s->cond, out);
+    reads_of(s->lhs, out);
+    if (s->kind == ir::Stmt::Copy) {
+      out.insert(s->src.root);
+      reads_of(s->src, out);
+    }
+    if (s->kind == ir::Stmt::Assign || s->kind == ir::Stmt::Copy)
+      out.insert(s->lhs.root); // a later store keeps the variable
+    if (s->kind == ir::Stmt::For)
+      out.insert(s->var);
+    reads_of(s->body, out);
+    reads_of(s->other, out);
+  }
+}
+} // namespace
+
 void Emitter::function(const ir::Function *f, std::ostringstream &c, std::ostringstream &h) {
   cur_ = f;
+  read_vars_.clear();
+  reads_of(f->body, read_vars_);
   std::string sig = (f->ret ? "int32_t " : "void ") + f->name + "(";
   for (size_t i = 0; i < f->params.size(); ++i) {
     const ir::Var *p = f->params[i];

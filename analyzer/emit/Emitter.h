@@ -47,6 +47,7 @@ public:
   const Options &opt_;
   DiagList &diags_;
   const ir::Function *cur_ = nullptr;
+  std::set<const ir::Var *> read_vars_; // locals of cur_ some expression reads (Decl of others: folded)
   std::map<std::string, std::string> exp_tables_; // table name -> definition
   std::set<std::string> used_tables_;
   std::set<const ir::Var *> used_globals_;
