@@ -22,7 +22,7 @@ target_link_libraries(fx_scale PUBLIC fx_range)
 add_library(fx_check STATIC check/Check.cpp)
 target_link_libraries(fx_check PUBLIC fx_scale)
 
-add_library(fx_exec STATIC exec/Exec.cpp exec/ExecEval.cpp)
+add_library(fx_exec STATIC exec/Exec.cpp exec/ExecEval.cpp exec/Refute.cpp)
 target_link_libraries(fx_exec PUBLIC fx_range)
 
 add_library(fx_emit STATIC emit/Emit.cpp emit/EmitCode.cpp)
@@ -36,7 +36,7 @@ add_library(fx_pipeline STATIC driver/Pipeline.cpp driver/Output.cpp)
 target_compile_definitions(fx_pipeline PRIVATE
   FX_CLANG_RESOURCE_DIR="${FX_CLANG_RESOURCE_DIR}"
   FX_ANNOTATIONS_DIR="${PROJECT_SOURCE_DIR}/annotations")
-target_link_libraries(fx_pipeline PUBLIC fx_frontend fx_check)
+target_link_libraries(fx_pipeline PUBLIC fx_frontend fx_check fx_exec)
 
 add_library(fx_verify STATIC verify/Verify.cpp)
 target_include_directories(fx_verify SYSTEM PUBLIC ${LLVM_INCLUDE_DIRS})

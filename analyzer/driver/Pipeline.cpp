@@ -1,7 +1,11 @@
 // Pipeline.cpp: see Pipeline.h.
 #include "driver/Pipeline.h"
 
+#include "exec/Refute.h"
 #include "frontend/Frontend.h"
+
+#include <cstdio>
+#include <set>
 
 #include <clang/Frontend/ASTUnit.h>
 #include <clang/Frontend/TextDiagnosticPrinter.h>
@@ -52,6 +56,51 @@ void keep_input_errors(DiagList &d) {
   d = std::move(only);
   d.sort();
 }
+std::string num(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.9g", v);
+  return b;
+}
+
+// An FX_RANGE the analysis could not prove is searched for a counterexample (exec/Refute.h);
+// when inputs inside the annotated box break it, the finding is an error naming them, with
+// the CSV line `fxscale verify --inputs` replays. (fx::range statements are assumptions by
+// definition and stay warnings.)
+void refute_unproven(Analysis &a) {
+  for (Diag &d : a.diags.items) {
+    if (d.id != FindingId::UnprovenRange || d.message.rfind("cannot prove", 0) != 0)
+      continue;
+    std::set<int> keys;
+    for (auto &[sk, hull] : a.r.stores) {
+      auto l = a.r.store_locs.find(sk.first);
+      const ranges::ValueRange &v = a.r.values[sk.second];
+      if (l != a.r.store_locs.end() && l->second.file == d.loc.file && l->second.line == d.loc.line &&
+          l->second.col == d.loc.col && v.annot && v.annot->has_range)
+        keys.insert(sk.second);
+    }
+    for (auto &[name, key] : a.r.key_of) // a kernel's result, checked at its return
+      if (name.size() > 8 && name.compare(name.size() - 8, 8, "::return") == 0 && a.r.values[key].decl_loc.line == d.loc.line &&
+          a.r.values[key].decl_loc.file == d.loc.file && a.r.values[key].annot && a.r.values[key].annot->has_range)
+        keys.insert(key);
+    const exec::Witness w = exec::refute(*a.m, a.r, keys);
+    if (!w.found)
+      continue;
+    const ranges::ValueRange &v = a.r.values[w.key];
+    std::string args, header = "kernel", row = w.kernel;
+    for (auto &[name, val] : w.inputs) {
+      args += (args.empty() ? "" : ", ") + name + " = " + num(val);
+      header += "," + name;
+      row += "," + num(val);
+    }
+    d.id = FindingId::RefutedRange;
+    d.severity = Severity::Error;
+    d.message = "'" + v.name + "' leaves its annotation [" + num(v.annot->lo) + ", " + num(v.annot->hi) +
+                "]: it is " + num(w.value) + " when " + w.kernel + " is called with " + (args.empty() ? "no inputs" : args);
+    d.notes.push_back({d.loc, "replay: a CSV for fxscale verify --inputs: '" + header + "' / '" + row + "'"});
+    d.fix = "widen the annotation, narrow the inputs' ranges, or saturate the value where a physical bound holds";
+  }
+}
+
 } // namespace
 
 std::unique_ptr<Analysis> analyse(const ct::CompilationDatabase &db, const std::vector<std::string> &files,
@@ -150,6 +199,7 @@ std::unique_ptr<Analysis> analyse(const ct::CompilationDatabase &db, const std::
   for (Diag &d : found.items)
     a->diags.items.push_back(std::move(d));
   check::run(*a->m, a->r, a->plan, cfg.check, a->diags);
+  refute_unproven(*a);
   a->diags.sort();
   return a;
 }

@@ -204,6 +204,13 @@ int main(int argc, const char **argv) {
     int errors = 0;
     for (const fx::Diag &d : diags.items)
       errors += d.severity == fx::Severity::Error;
+    // verify --inputs replays the inputs that refute an annotation (fx-refuted-range names
+    // them): those errors do not stop a verification that only builds code in a scratch dir.
+    int refuted = 0;
+    for (const fx::Diag &d : diags.items)
+      refuted += d.id == fx::FindingId::RefutedRange;
+    if (verifying && !InputsCsv.empty() && errors == refuted)
+      errors = 0;
     if (errors > 0) {
       report::Input in{*a->m, a->r, a->plan, diags, rounding, parsed->getSourcePathList()};
       report::text(in, errs(), sys::Process::StandardErrHasColors());

@@ -8,16 +8,19 @@
 // RUN: python3 %S/../../tools/emit_goldens.py %fxscale %runtime %t.dir %S/../range/*.cpp %S/../scale/*.cpp %S/../check/*.cpp %S/../report/*.cpp | FileCheck %s
 // CHECK-DAG: affine: emitted, compiles: yes, verify: clean
 // CHECK-DAG: loops: emitted, compiles: yes, verify: clean
-// CHECK-DAG: state: emitted, compiles: yes, verify: clean
+// CHECK-DAG: struct_roles: emitted, compiles: yes, verify: clean
 // CHECK-DAG: z3: emitted, compiles: yes, verify: clean
 // CHECK-DAG: prices: emitted, compiles: yes, verify: clean
 // CHECK-DAG: fixed_values: emitted, compiles: yes, verify: clean
 // CHECK-DAG: additions: emitted, compiles: yes, verify: clean
 // CHECK-DAG: dynamic_range: emitted, compiles: yes, verify: clean
-// CHECK-DAG: formats: emitted, compiles: yes, verify: clean
 // assume.cpp states fx::range(a - b, -0.1, 0.1) for a, b in [-1, 1] on purpose (the
 // unproven-assumption golden): random inputs break it, and verify says so.
 // CHECK-DAG: assume: emitted, compiles: yes, verify: FAILED ({{[0-9]+}} above bound, {{[0-9]+}} outside range, {{[1-9][0-9]*}} overflows, {{[1-9][0-9]*}} fx::range violated)
 // CHECK-DAG: domain: refused (error-level findings)
+// state.cpp's and formats.cpp's unsaturated integrators leave their annotations from states
+// and inputs inside them (fx-refuted-range names which).
+// CHECK-DAG: state: refused (error-level findings)
+// CHECK-DAG: formats: refused (error-level findings)
 // CHECK-DAG: dictated_overflow: refused (error-level findings)
 // CHECK-NOT: compiles: NO

@@ -1,13 +1,13 @@
 // The report formats: JSON with the contract fields, SARIF 2.1.0, the price table, and
 // -o writing a complete file. Both JSON documents must parse.
-// RUN: %fxscale analyze --format=json %s -o %t.json --
+// RUN: %exitcode %fxscale analyze --format=json %s -o %t.json --
 // RUN: python3 -c "import json,sys; json.load(open(sys.argv[1]))" %t.json
-// RUN: %fxscale analyze --format=json %s -o %t.again.json -- && diff %t.json %t.again.json
+// RUN: %exitcode %fxscale analyze --format=json %s -o %t.again.json -- && diff %t.json %t.again.json
 // RUN: FileCheck %s --check-prefix=JSON < %t.json
-// RUN: %fxscale analyze --format=sarif %s -- > %t.sarif
+// RUN: not %fxscale analyze --format=sarif %s -- > %t.sarif
 // RUN: python3 -c "import json,sys; d=json.load(open(sys.argv[1])); assert d['version']=='2.1.0'; r=d['runs'][0]; assert r['tool']['driver']['name']=='fxscale'; assert all(x['ruleId'].startswith('fx-') for x in r['results']); print(len(r['results']), 'results')" %t.sarif | FileCheck %s --check-prefix=SARIFPY
 // RUN: FileCheck %s --check-prefix=SARIF < %t.sarif
-// RUN: %fxscale analyze --format=table %s -- | FileCheck %s --check-prefix=TABLE
+// RUN: %exitcode %fxscale analyze --format=table %s -- | FileCheck %s --check-prefix=TABLE
 // RUN: %exitcode %fxscale analyze --werror %s -- 2>&1 | FileCheck %s --check-prefix=WERROR
 #include "fx/annotate.h"
 
@@ -21,10 +21,10 @@ FX_KERNEL double k(S &s, double x FX_RANGE(-1e-3, 1e-3)) {
 // JSON: "diagnostics": [
 // JSON:   "column": 9,
 // JSON:   "file": "{{.*}}formats.cpp",
-// JSON:   "id": "fx-unproven-range",
+// JSON:   "id": "fx-refuted-range",
 // JSON:   "line": 18,
-// JSON:   "message": "cannot prove 'S::acc' stays inside the annotation [-1, 1]
-// JSON:   "severity": "warning"
+// JSON:   "message": "'S::acc' leaves its annotation [-1, 1]: it is -1.001 when k is called with S::acc = -1, k::x = -0.001",
+// JSON:   "severity": "error"
 // JSON:   "id": "fx-precision-loss",
 // JSON: "operations": [
 // JSON:   "line": 18,

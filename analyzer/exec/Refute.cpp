@@ -1,0 +1,140 @@
+// Refute.cpp: see Refute.h.
+#include "exec/Refute.h"
+
+#include <cmath>
+#include <random>
+
+namespace fx::exec {
+namespace {
+
+struct Input {
+  int obj = -1;       // object handle (reference parameter), or -1 for a scalar parameter
+  size_t scalar = 0;  // index among the scalar arguments
+  std::string path;   // cell path below the object
+  std::string name;   // the value's name, as in the JSON
+  double lo = 0, hi = 0;
+  bool integer = false;
+};
+
+// A value left its annotation beyond what rounding of the long double run explains.
+bool outside(const Observed &o, const ir::Annot &a, double &worst) {
+  if (!o.seen)
+    return false;
+  const double tol = 1e-9 * std::max({std::fabs(a.lo), std::fabs(a.hi), a.hi - a.lo, 1e-300});
+  if (o.lo < a.lo - tol) {
+    worst = o.lo;
+    return true;
+  }
+  if (o.hi > a.hi + tol) {
+    worst = o.hi;
+    return true;
+  }
+  return false;
+}
+
+} // namespace
+
+Witness refute(const ir::Module &m, const ranges::Result &r, const std::set<int> &keys, int max_calls) {
+  Witness w;
+  if (keys.empty())
+    return w;
+  for (const ir::Function *k : m.kernels()) {
+    Machine mc(m, r, Mode::Exact);
+    std::vector<Input> in;
+    std::vector<int> objects;
+    size_t scalars = 0;
+    bool ok = true;
+    for (const ir::Var *p : k->params) {
+      if (p->is_ref) {
+        if (p->type->kind != ir::Type::StructT) {
+          ok = false;
+          break;
+        }
+        const int obj = mc.object(p->type->st->name);
+        objects.push_back(obj);
+        for (int64_t c = 0; c < p->type->cells(); ++c) {
+          const ir::CellInfo ci = ir::describe_cell(p, c);
+          Input x;
+          x.obj = obj;
+          x.path = cell_path(p->type, c);
+          x.name = ci.name;
+          x.integer = ci.scalar != ir::Scalar::Real;
+          if (ci.annot && ci.annot->has_range) {
+            x.lo = ci.annot->lo;
+            x.hi = ci.annot->hi;
+          }
+          in.push_back(x);
+        }
+      } else {
+        Input x;
+        x.scalar = scalars++;
+        x.name = k->name + "::" + p->name;
+        x.integer = p->type->scalar != ir::Scalar::Real;
+        if (p->annot.has_range) {
+          x.lo = p->annot.lo;
+          x.hi = p->annot.hi;
+        }
+        in.push_back(x);
+      }
+    }
+    if (!ok)
+      continue;
+    std::mt19937_64 g(1);
+    const size_t n = in.size();
+    for (int call = 0; call < max_calls; ++call) {
+      // 0: all low, 1: all high, then one input flipped from all-low / all-high, then random
+      // corners, then uniform interior points.
+      std::vector<double> x(n);
+      for (size_t i = 0; i < n; ++i) {
+        const Input &q = in[i];
+        double v;
+        if (call == 0)
+          v = q.lo;
+        else if (call == 1)
+          v = q.hi;
+        else if (call < 2 + 2 * static_cast<int>(n)) {
+          const size_t flip = static_cast<size_t>(call - 2) / 2;
+          const bool low = (call - 2) % 2 == 0;
+          v = (i == flip) == low ? q.hi : q.lo;
+        } else if (call < max_calls / 2) {
+          v = (g() & 1) ? q.hi : q.lo;
+        } else {
+          v = q.lo + (q.hi - q.lo) * std::uniform_real_distribution<double>(0, 1)(g);
+        }
+        if (q.integer)
+          v = std::trunc(v);
+        x[i] = v;
+      }
+      std::vector<double> sv(scalars, 0.0);
+      for (size_t i = 0; i < n; ++i) {
+        if (in[i].obj >= 0)
+          mc.set(in[i].obj, in[i].path, x[i]);
+        else
+          sv[in[i].scalar] = x[i];
+      }
+      mc.reset_observed();
+      try {
+        mc.call(k->name, objects, sv);
+      } catch (const std::exception &) {
+        break; // the kernel cannot be run here (a limit of the interpreter): no witness from it
+      }
+      for (int key : keys) {
+        const ranges::ValueRange &v = r.values[key];
+        double worst = 0;
+        if (key < static_cast<int>(mc.observed().size()) && v.annot && v.annot->has_range &&
+            outside(mc.observed()[key], *v.annot, worst)) {
+          w.found = true;
+          w.kernel = k->name;
+          w.key = key;
+          w.value = worst;
+          for (size_t i = 0; i < n; ++i)
+            w.inputs.push_back({in[i].name, x[i]});
+          return w;
+        }
+      }
+    }
+  }
+  return w;
+}
+
+} // namespace fx::exec

@@ -1,0 +1,35 @@
+// Refute.h: a search for inputs that break an annotation the analysis could not prove.
+//
+// An FX_RANGE on a stored value (a local, a field, a result) is a claim about every input
+// inside the kernels' annotated ranges. When the range stage cannot prove it, this search
+// runs the kernels in long double (exec, Mode::Exact) from points of that input box: the
+// all-low and all-high corners, each single input flipped, then random corners and
+// interior points. A point whose stored value leaves the annotation by more than rounding
+// noise is a witness: the annotation is refuted, not merely unproven.
+#ifndef FX_EXEC_REFUTE_H
+#define FX_EXEC_REFUTE_H
+
+#include "exec/Exec.h"
+
+#include <set>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace fx::exec {
+
+struct Witness {
+  bool found = false;
+  std::string kernel;
+  std::vector<std::pair<std::string, double>> inputs; // value name (as in the JSON) -> value
+  int key = -1;     // the value that left its annotation
+  double value = 0; // what it held
+};
+
+// Searches every kernel for inputs that store into one of `keys` a value outside its
+// FX_RANGE, in at most `max_calls` calls per kernel.
+Witness refute(const ir::Module &m, const ranges::Result &r, const std::set<int> &keys, int max_calls = 600);
+
+} // namespace fx::exec
+
+#endif

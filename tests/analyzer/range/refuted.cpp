@@ -1,0 +1,32 @@
+// An FX_RANGE on a stored value that inputs inside the annotated box break is an error
+// naming those inputs (it used to be fx-unproven-range, "assumed", and the emitted code
+// saturated for valid inputs); verify --inputs replays them. An annotation the analysis
+// cannot prove but no search breaks stays a warning, and so does an fx::range assumption.
+// RUN: %exitcode %fxscale analyze %s -- 2>&1 | FileCheck %s
+// RUN: printf 'kernel,m::a,m::b\nm,-40000,-40000\n' > %t.csv
+// RUN: %exitcode %fxscale verify %s --kernels=m --inputs %t.csv -- 2>/dev/null | FileCheck %s --check-prefix=REPLAY
+#include "fx/annotate.h"
+#include <cmath>
+
+FX_KERNEL double m(double a FX_RANGE(-40000, 40000), double b FX_RANGE(-40000, 40000)) {
+  double p FX_RANGE(-1000, 1000) = a * b;
+  return p;
+}
+// CHECK: refuted.cpp:[[@LINE-3]]:10: error: 'm::p' leaves its annotation [-1000, 1000]: it is 1.6e+09 when m is called with m::a = -40000, m::b = -40000 [fx-refuted-range]
+// CHECK: note: replay: a CSV for fxscale verify --inputs: 'kernel,m::a,m::b' / 'm,-40000,-40000'
+
+// 2 sin x cos x = sin 2x stays in [-1, 1], but intervals see [-1.68, 1.68]: unproven, and no
+// search breaks it
+FX_KERNEL double sc(double x FX_RANGE(-1, 1)) {
+  double s FX_RANGE(-1, 1) = 2 * sin(x) * cos(x);
+  return s;
+}
+// CHECK: refuted.cpp:[[@LINE-3]]:10: warning: cannot prove 'sc::s' stays inside the annotation [-1, 1]
+FX_KERNEL double as(double x FX_RANGE(-1, 1)) { return fx::range(x * 3, -1, 1); }
+// CHECK: refuted.cpp:[[@LINE-1]]:56: warning: fx::range assumption not proven
+// CHECK: exit: 1
+// The replayed call: the emitted code saturates (an overflow), far from the float result.
+// REPLAY: | `m` | 1 | 1 | 1 |
+// REPLAY-SAME: | 1.6e+09 | 0 | 1 | 0 / 0 |
+// REPLAY: verify: FAILED
+// REPLAY: exit: 1
