@@ -101,8 +101,12 @@ FX_KERNEL void block42_estimate_split(const VsState &s, VsSplit &f, VsParams &dx
         f.S[k][i][j] = Sw[i][j];
     dx.alpha[k] = s.sig0[0] * u[0];
     dx.beta[k] = s.sig0[1] * u[1];
-    dx.delta[k] = s.sig0[2] * u[2];
-    dx.eps[k] = s.sig0[3] * u[3];
+    // sig0 has one annotation for its four groups, so inputs inside it (a delta prior sigma
+    // as large as alpha's) can carry delta and eps beyond their physical bounds: fxscale
+    // names such inputs (fx-refuted-range). With the priors block 0.3 sets from VsConfig
+    // they stay inside; stated here as assumptions, checked at run time.
+    dx.delta[k] = fx::range(s.sig0[2] * u[2], -kMaxScale, kMaxScale);
+    dx.eps[k] = fx::range(s.sig0[3] * u[3], -kMaxBias, kMaxBias);
   }
 }
 

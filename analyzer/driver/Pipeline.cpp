@@ -92,11 +92,14 @@ void refute_unproven(Analysis &a) {
       header += "," + name;
       row += "," + num(val);
     }
+    if (w.inputs.size() > 6)
+      args = w.pattern.empty() ? std::to_string(w.inputs.size()) + " inputs (the CSV below lists them)" : w.pattern;
     d.id = FindingId::RefutedRange;
     d.severity = Severity::Error;
     d.message = "'" + v.name + "' leaves its annotation [" + num(v.annot->lo) + ", " + num(v.annot->hi) +
                 "]: it is " + num(w.value) + " when " + w.kernel + " is called with " + (args.empty() ? "no inputs" : args);
-    d.notes.push_back({d.loc, "replay: a CSV for fxscale verify --inputs: '" + header + "' / '" + row + "'"});
+    if (w.inputs.size() <= 24)
+      d.notes.push_back({d.loc, "replay: a CSV for fxscale verify --inputs: '" + header + "' / '" + row + "'"});
     d.fix = "widen the annotation, narrow the inputs' ranges, or saturate the value where a physical bound holds";
   }
 }

@@ -63,6 +63,16 @@ Witness refute(const ir::Module &m, const ranges::Result &r, const std::set<int>
             x.lo = ci.annot->lo;
             x.hi = ci.annot->hi;
           }
+          // State the analysis re-entered from the proven hull of its stores (an inductive
+          // invariant, range/Analysis.h): the claim under test is relative to that box.
+          auto k = r.key_of.find(ci.name);
+          if (k != r.key_of.end()) {
+            auto re = r.refined_entry.find(k->second);
+            if (re != r.refined_entry.end() && re->second.bounded()) {
+              x.lo = re->second.lo;
+              x.hi = re->second.hi;
+            }
+          }
           in.push_back(x);
         }
       } else {
@@ -129,6 +139,16 @@ Witness refute(const ir::Module &m, const ranges::Result &r, const std::set<int>
           w.value = worst;
           for (size_t i = 0; i < n; ++i)
             w.inputs.push_back({in[i].name, x[i]});
+          if (call == 0)
+            w.pattern = "every input at the low end of its range";
+          else if (call == 1)
+            w.pattern = "every input at the high end of its range";
+          else if (call < 2 + 2 * static_cast<int>(n)) {
+            const size_t flip = static_cast<size_t>(call - 2) / 2;
+            const bool low = (call - 2) % 2 == 0;
+            w.pattern = std::string("every input at the ") + (low ? "low" : "high") + " end of its range but " +
+                        in[flip].name + " at its " + (low ? "high" : "low") + " end";
+          }
           return w;
         }
       }

@@ -24,6 +24,7 @@ struct Witness {
   std::vector<std::pair<std::string, double>> inputs; // value name (as in the JSON) -> value
   int key = -1;     // the value that left its annotation
   double value = 0; // what it held
+  std::string pattern; // the inputs in words, when they follow one ("every input at ...")
 };
 
 // Searches every kernel for inputs that store into one of `keys` a value outside its

@@ -45,8 +45,9 @@ ir::SrcLoc Lowerer::loc(SourceLocation l) {
   return out;
 }
 
-void Lowerer::unsupported(SourceLocation l, const std::string &what) {
-  diags_.add(FindingId::Unsupported, loc(l), what + " is outside the subset fxscale supports");
+void Lowerer::unsupported(SourceLocation l, const std::string &what, const std::string &fix) {
+  Diag &d = diags_.add(FindingId::Unsupported, loc(l), what + " is outside the subset fxscale supports");
+  d.fix = fix;
   throw Unsupported{};
 }
 
@@ -136,6 +137,8 @@ ir::StructType *Lowerer::lower_struct(const RecordDecl *rd) {
     unsupported(rd->getLocation(), "an incomplete struct");
   if (def->isUnion())
     unsupported(def->getLocation(), "a union");
+  if (auto *cx = dyn_cast<CXXRecordDecl>(def); cx && cx->isLambda())
+    unsupported(def->getLocation(), "a lambda", "write it as a function");
   if (auto *cx = dyn_cast<CXXRecordDecl>(def))
     if (cx->getNumBases() > 0 || cx->isPolymorphic())
       unsupported(def->getLocation(), "a struct with base classes or virtual functions");
@@ -165,7 +168,7 @@ const ir::Type *Lowerer::lower_type(QualType t, SourceLocation where) {
   if (c->isIntegerType() && !c->isEnumeralType())
     return m_.scalar(ir::Scalar::Int);
   if (c->isSpecificBuiltinType(BuiltinType::LongDouble))
-    unsupported(where, "'long double' (fxscale has no double-word representation yet; use double)");
+    unsupported(where, "'long double' (fxscale has no double-word representation yet)", "use double");
   if (c->isRealFloatingType())
     return m_.scalar(ir::Scalar::Real);
   if (const auto *at = ctx_.getAsConstantArrayType(c))
@@ -374,6 +377,13 @@ int Lowerer::lower_kernels() {
       continue;
     ++kernels;
     try {
+      // Kernels are plain functions: name what a kernel is instead (these reach the lowering
+      // as pointers and dependent types, whose messages would be in the compiler's words).
+      if (const auto *md = dyn_cast<CXXMethodDecl>(fd); md && !md->isStatic())
+        unsupported(fd->getLocation(), "a member function as a kernel (its object is an implicit pointer)",
+                    "write it as a free function taking the struct by reference");
+      if (fd->getTemplatedKind() != FunctionDecl::TK_NonTemplate || fd->isDependentContext())
+        unsupported(fd->getLocation(), "a function template as a kernel", "write the kernel as a plain function on double");
       ir::Function *f = function_for(fd);
       lower_body(fd, f);
     } catch (Unsupported &) {

@@ -6,6 +6,8 @@
 // name a function with a body in the analysed files.
 #include "frontend/Lowerer.h"
 
+#include <clang/Lex/Lexer.h>
+
 #include <clang/AST/ExprCXX.h>
 
 #include <cmath>
@@ -69,7 +71,8 @@ ir::Place Lowerer::place(const Expr *e) {
   }
   if (const auto *me = dyn_cast<MemberExpr>(e)) {
     if (me->isArrow())
-      unsupported(me->getOperatorLoc(), "'->' (a pointer)");
+      unsupported(me->getOperatorLoc().isValid() ? me->getOperatorLoc() : me->getMemberLoc(),
+                  me->isImplicitAccess() ? "a member read through the implicit 'this' pointer" : "'->' (a pointer)");
     ir::Place p = place(me->getBase());
     const auto *fd = dyn_cast<FieldDecl>(me->getMemberDecl());
     if (!fd || p.type->kind != ir::Type::StructT)
@@ -92,7 +95,7 @@ ir::Place Lowerer::place(const Expr *e) {
     p.type = p.type->elem;
     return p;
   }
-  unsupported(e->getExprLoc(), std::string("an lvalue of kind '") + e->getStmtClassName() + "'");
+  unsupported(e->getExprLoc(), "the place " + source_text(e) + " (" + e->getStmtClassName() + ")");
 }
 
 const ir::Expr *Lowerer::call(const CallExpr *ce) {
@@ -158,6 +161,17 @@ const ir::Expr *Lowerer::call(const CallExpr *ce) {
   return x;
 }
 
+std::string Lowerer::source_text(const Stmt *e) const {
+  const CharSourceRange r = CharSourceRange::getTokenRange(e->getSourceRange());
+  std::string t = Lexer::getSourceText(r, sm_, ctx_.getLangOpts()).str();
+  for (char &c : t)
+    if (c == '\n' || c == '\t')
+      c = ' ';
+  if (t.size() > 60)
+    t = t.substr(0, 57) + "...";
+  return t.empty() ? std::string("here") : "`" + t + "`";
+}
+
 const ir::Expr *Lowerer::expr(const Expr *e) {
   e = e->IgnoreParens();
   // Every later stage walks expressions recursively, and the emitted C nests each operation
@@ -168,8 +182,8 @@ const ir::Expr *Lowerer::expr(const Expr *e) {
     ~Depth() { --d; }
   } depth(expr_depth_);
   if (expr_depth_ > kMaxExprDepth)
-    unsupported(e->getExprLoc(), "an expression nested more than " + std::to_string(kMaxExprDepth) +
-                                     " levels deep (a long sum or product on one line: split it into statements)");
+    unsupported(e->getExprLoc(), "an expression nested more than " + std::to_string(kMaxExprDepth) + " levels deep",
+                "split the long sum or product into statements");
   const ir::SrcLoc l = loc(e->getExprLoc());
   if (e->getType()->isArithmeticType() && !isa<CallExpr>(e))
     if (auto c = eval_const(e)) {
@@ -272,7 +286,7 @@ const ir::Expr *Lowerer::expr(const Expr *e) {
     }
     return x;
   }
-  unsupported(e->getExprLoc(), std::string("an expression of kind '") + e->getStmtClassName() + "'");
+  unsupported(e->getExprLoc(), "the expression " + source_text(e) + " (" + e->getStmtClassName() + ")");
 }
 
 } // namespace fx::frontend

@@ -272,8 +272,7 @@ void Lowerer::stmt(const Stmt *st, std::vector<const ir::Stmt *> &out) {
     if (const auto *cast = dyn_cast<CStyleCastExpr>(x))
       if (cast->getType()->isVoidType())
         return; // (void)x: nothing to run
-    unsupported(x->getExprLoc(), std::string("an expression statement of kind '") +
-                                     x->getStmtClassName() + "'");
+    unsupported(x->getExprLoc(), "the statement " + source_text(x) + " (" + x->getStmtClassName() + ")");
   }
   unsupported(st->getBeginLoc(), std::string("the statement '") + st->getStmtClassName() + "'");
 }

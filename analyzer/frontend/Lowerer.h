@@ -54,10 +54,12 @@ public:
   ir::Function *function_for(const clang::FunctionDecl *fd);
   void lower_body(const clang::FunctionDecl *fd, ir::Function *f);
   ir::Var *global_for(const clang::VarDecl *vd, clang::SourceLocation use);
-  [[noreturn]] void unsupported(clang::SourceLocation l, const std::string &what);
+  [[noreturn]] void unsupported(clang::SourceLocation l, const std::string &what, const std::string &fix = "");
 
   // ---- LowerExpr.cpp ----
   const ir::Expr *expr(const clang::Expr *e);
+  // `text` of the source an expression spans, quoted and shortened for a message.
+  std::string source_text(const clang::Stmt *e) const;
   const ir::Expr *as_real(const ir::Expr *e);
   ir::Place place(const clang::Expr *e);
   const ir::Expr *call(const clang::CallExpr *ce);

@@ -27,6 +27,21 @@ double held_mag(const ranges::Interval &range, bool has_fixed, const ranges::Int
     mag = std::max(mag, fixed.mag());
   return mag;
 }
+// The price of a value that holds `range` exactly and `held` in fixed point: the finest
+// that holds `held`, but never finer than the exact range's own price. (A value that is
+// exactly 0 has a fixed-point error of a few LSB of its own price; letting those LSB choose
+// a finer price would shrink it in every round of the roundoff fixpoint without end.)
+Price held_price(const ranges::Interval &range, double held, int bits) {
+  Price p = pow2_price(held, bits);
+  const Price exact = pow2_price(range.mag(), bits);
+  if (!p.unbounded && !exact.unbounded && exact.exp > p.exp) {
+    p.exp = exact.exp;
+    p.price = exact.price;
+    p.raw_max = std::ldexp(held, -p.exp);
+    p.headroom_bits = headroom(p.raw_max, bits);
+  }
+  return p;
+}
 } // namespace
 
 Price pow2_price(double mag, int bits) {
@@ -128,7 +143,7 @@ Plan choose(const ir::Module &m, const ranges::Result &r, DiagList &diags, int b
         d.fix = "a coarser dictated price, or a narrower range";
       }
     } else {
-      p = pow2_price(mag, bits);
+      p = held_price(v.range, mag, bits);
       if (p.too_large)
         diags.add(FindingId::Overflow, v.decl_loc,
                   "'" + v.name + "' with range " + v.range.str() + " is beyond the magnitudes fxscale prices (2^" +
@@ -176,7 +191,7 @@ Plan choose(const ir::Module &m, const ranges::Result &r, DiagList &diags, int b
     if ((dict || (e->op == ir::Op::Load && er.keys.size() == 1)) && plan.keys[er.keys[0]].pow2)
       p = plan.keys[er.keys[0]];
     else
-      p = pow2_price(held_mag(er.range, er.has_fixed, er.fixed), bits);
+      p = held_price(er.range, held_mag(er.range, er.has_fixed, er.fixed), bits);
     if (e->op == ir::Op::Mul || e->op == ir::Op::Div)
       p.word_bits = 2 * bits; // formed in the wide intermediate, then rounded to `price`
     plan.exprs[i] = p;

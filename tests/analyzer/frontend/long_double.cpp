@@ -4,5 +4,5 @@
 #include "fx/annotate.h"
 
 FX_KERNEL long double q(long double x FX_RANGE(-1, 1)) { return x * 0.5L; }
-// CHECK: long_double.cpp:[[@LINE-1]]:23: error: 'long double' (fxscale has no double-word representation yet; use double) is outside the subset fxscale supports [fx-unsupported]
+// CHECK: long_double.cpp:[[@LINE-1]]:23: error: 'long double' (fxscale has no double-word representation yet) is outside the subset fxscale supports [fx-unsupported]
 // CHECK: exit: 2

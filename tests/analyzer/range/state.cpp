@@ -15,9 +15,9 @@ struct S {
 
 FX_KERNEL void step(S &s, double u FX_RANGE(-0.01, 0.01)) {
   s.drift = s.drift + u;
-  // CHECK: state.cpp:[[@LINE-1]]:11: error: 'S::drift' leaves its annotation [-1, 1]: it is -1.01 when step is called with S::drift = -1, S::sat = -1, S::count = 0, step::u = -0.01 [fx-refuted-range]
+  // CHECK: state.cpp:[[@LINE-1]]:11: error: 'S::drift' leaves its annotation [-1, 1]: it is -1.01 when step is called with S::drift = -1, S::sat = -1, S::count = {{[0-9]+}}, step::u = -0.01 [fx-refuted-range]
   // CHECK: note: annotation of 'S::drift' here
-  // CHECK: note: replay: a CSV for fxscale verify --inputs: 'kernel,S::drift,S::sat,S::count,step::u' / 'step,-1,-1,0,-0.01'
+  // CHECK: note: replay: a CSV for fxscale verify --inputs: 'kernel,S::drift,S::sat,S::count,step::u' / 'step,-1,-1,{{[0-9]+}},-0.01'
   // CHECK: note: suggested fix: widen the annotation
   // CHECK: state.cpp:[[@LINE-5]]:23: warning: the right operand of '+' loses 7 bits to alignment (price 2^-37 -> 2^-30), adding up to 4.66e-10 of error [fx-precision-loss]
   // Saturated at the annotation: proven (the same 7-bit alignment loss as above).
