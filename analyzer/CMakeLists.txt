@@ -44,4 +44,5 @@ target_link_libraries(fx_verify PUBLIC fx_pipeline fx_exec fx_emit LLVM ${CMAKE_
 
 add_executable(fxscale driver/main.cpp)
 target_link_libraries(fxscale PRIVATE fx_pipeline fx_report fx_emit fx_verify)
-target_compile_definitions(fxscale PRIVATE FX_RUNTIME_DIR="${PROJECT_SOURCE_DIR}/runtime")
+target_compile_definitions(fxscale PRIVATE FX_RUNTIME_DIR="${PROJECT_SOURCE_DIR}/runtime"
+  FX_ANNOTATIONS_DIR="${PROJECT_SOURCE_DIR}/annotations")

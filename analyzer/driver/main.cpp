@@ -88,6 +88,9 @@ static cl::opt<std::string> InputsCsv("inputs", cl::desc("verify: given inputs, 
                                       cl::value_desc("file"), cl::cat(Cat));
 static cl::opt<std::string> CC("cc", cl::desc("verify: C compiler for the emitted code (default cc)"),
                                cl::init("cc"), cl::cat(Cat));
+static cl::opt<std::string> CXX("cxx", cl::desc("verify: C++ compiler for the float original (default c++)"),
+                                cl::init("c++"), cl::cat(Cat));
+static cl::opt<bool> NoUbsan("no-ubsan", cl::desc("verify: do not replay the calls in a UBSan build"), cl::cat(Cat));
 static cl::opt<unsigned> WordBits("word-bits", cl::desc("target word size (default 32)"), cl::init(32),
                                   cl::cat(Cat));
 
@@ -116,6 +119,35 @@ bool read_target(const std::string &name, std::map<std::string, std::string> &kv
     kv[line.substr(0, c)] = v;
   }
   return true;
+}
+
+// The flags of a source's compile command that the float original needs: includes,
+// macros, the language standard (the rest, -c, -o and the like, belong to its own build).
+std::vector<std::string> reference_flags(const ct::CompilationDatabase &db, const std::string &file) {
+  std::vector<std::string> out;
+  for (const ct::CompileCommand &cc : db.getCompileCommands(file)) {
+    const std::vector<std::string> &a = cc.CommandLine;
+    for (size_t i = 1; i < a.size(); ++i) {
+      const std::string &x = a[i];
+      const bool takes_next = x == "-I" || x == "-D" || x == "-U" || x == "-isystem" || x == "-include" ||
+                              x == "-idirafter" || x == "-iquote";
+      if (takes_next && i + 1 < a.size()) {
+        std::string v = a[i + 1];
+        if ((x == "-I" || x == "-isystem" || x == "-idirafter" || x == "-iquote") && !v.empty() && v[0] != '/')
+          v = cc.Directory + "/" + v;
+        out.push_back(x);
+        out.push_back(v);
+        ++i;
+      } else if (x.rfind("-I", 0) == 0 && x.size() > 2) {
+        const std::string v = x.substr(2);
+        out.push_back(v[0] == '/' ? x : "-I" + cc.Directory + "/" + v);
+      } else if (x.rfind("-D", 0) == 0 || x.rfind("-U", 0) == 0 || x.rfind("-std=", 0) == 0) {
+        out.push_back(x);
+      }
+    }
+    break;
+  }
+  return out;
 }
 
 } // namespace
@@ -235,6 +267,12 @@ int main(int argc, const char **argv) {
       vo.cc = CC;
       vo.inputs_csv = InputsCsv;
       vo.runtime_dir = FX_RUNTIME_DIR;
+      vo.cxx = CXX;
+      vo.ubsan = !NoUbsan;
+      vo.annotations_dir = FX_ANNOTATIONS_DIR;
+      vo.sources = parsed->getSourcePathList();
+      for (const std::string &f : vo.sources)
+        vo.source_flags.push_back(reference_flags(parsed->getCompilations(), f));
       const verify::Report vr = verify::run(*a, files, vo);
       if (!vr.ok) {
         errs() << verify::text(vr);

@@ -267,6 +267,7 @@ ir::Function *Lowerer::function_for(const FunctionDecl *fd) {
     return it->second;
   auto f = std::make_unique<ir::Function>();
   f->name = fd->getName().str();
+  f->qual_name = fd->getQualifiedNameAsString();
   f->is_kernel = has_kernel_attr(fd);
   f->loc = loc(fd->getLocation());
   ir::Function *raw = f.get();

@@ -128,6 +128,7 @@ struct Stmt {
 
 struct Function {
   std::string name; // unqualified
+  std::string qual_name; // as C++ names it from the global namespace ("nav::step")
   std::vector<const Var *> params;
   const Type *ret = nullptr; // null for void
   Annot ret_annot;

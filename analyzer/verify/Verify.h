@@ -47,6 +47,13 @@ struct Options {
   std::string runtime_dir;  // runtime/ (fx_runtime.h, fx_runtime.c)
   std::string work_dir;     // where the emitted code is built (a fresh temporary if empty)
   std::string inputs_csv;   // given inputs, one call per line (see read_inputs in Verify.cpp)
+  // The float original compiled from the user's sources (empty: fxscale's interpreter of the
+  // IR stands in, as in the benchmarks that build the VS code themselves).
+  std::vector<std::string> sources;
+  std::vector<std::vector<std::string>> source_flags; // per source: -I, -D, -std ... as analysed
+  std::string cxx = "c++";
+  std::string annotations_dir;
+  bool ubsan = true; // replay every call in a UBSan build (trap on the first undefined behaviour)
 };
 
 struct KernelReport {
@@ -63,7 +70,14 @@ struct KernelReport {
   long outside_range = 0;    // float or fixed values outside their static range (proven cells)
   long overflows = 0;        // counted by the checked build
   long assume_fixed = 0;     // fx::range violations, fixed code
-  long long assume_float = 0; // fx::range violations, float original
+  long long assume_float = 0; // fx::range violations, exact reference
+  long assume_trials = 0;    // trials whose inputs break an fx::range (not compared)
+  long lowering_mismatch = 0; // the compiled original differs from fxscale's IR in double
+  double worst_lowering = 0;
+  std::string worst_lowering_cell;
+  std::string reference;     // "compiled" (the user's C++, a real compiler) or "interpreter"
+  bool ub = false;           // the UBSan build trapped
+  std::string ub_note;
 };
 
 struct Report {

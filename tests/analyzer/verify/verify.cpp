@@ -1,5 +1,7 @@
-// fxscale verify: the emitted code, built in checked mode, against the float original on the
-// same quantised inputs. A kernel named `step` (as glibc's legacy step()) is still the
+// fxscale verify: the emitted code, built in checked mode (and replayed in a UBSan build),
+// against the float original compiled from this file by a real compiler and the exact (long
+// double) reference, on real inputs drawn inside the annotations (quantised for the fixed
+// code by the target's rounding). A kernel named `step` (as glibc's legacy step()) is still the
 // emitted one. The second kernel's fx::range is false for most inputs: verify reports the
 // violations (in the fixed code and in the float original) and exits 1.
 // RUN: %exitcode %fxscale verify %s --kernels=step --trials=500 -- | FileCheck %s --check-prefix=CLEAN
@@ -43,8 +45,10 @@ FX_KERNEL double wrong(double a FX_RANGE(-1.0, 1.0), double b FX_RANGE(-1.0, 1.0
 // JSON: "overflows": 0,
 // JSON: exit: 0
 // BROKEN: | `step` | 500 | 1500 | 0 |
-// BROKEN: | `wrong` | 500 | 500 |
-// BROKEN-SAME: | {{[1-9][0-9]*}} / {{[1-9][0-9]*}} |
+// Trials whose inputs break the fx::range are counted apart (not compared): the emitted
+// code is compared on the others, against the compiled float original and the exact IR.
+// BROKEN: | `wrong` | 500 | {{[1-9][0-9]*}} | 0 |
+// BROKEN-SAME: | {{[1-9][0-9]*}} / {{[1-9][0-9]*}} | {{[1-9][0-9]*}} | same | clean |
 // BROKEN: verify: FAILED
 // BROKEN: exit: 1
 // USAGE: --trials must be at least 1
