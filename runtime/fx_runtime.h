@@ -250,6 +250,23 @@ static inline int32_t fx_assume(int32_t a, int32_t lo, int32_t hi) {
   return (int32_t)fx_assume64(a, lo, hi); /* in [INT32_MIN, INT32_MAX]: a, lo and hi are */
 }
 
+/* The sign of a 2^ea - b 2^eb (-1, 0, 1), exactly, for any two exponents: the coarser
+ * operand is scaled up in 64 bits while that fits (a shift up to 32 bits), and beyond that
+ * its magnitude alone decides (|a| 2^33 exceeds any int32_t). */
+static inline int fx_cmp_at(int32_t a, int ea, int32_t b, int eb) {
+  if (ea < eb)
+    return -fx_cmp_at(b, eb, a, ea);
+  if (ea - eb > 32) {
+    if (a != 0)
+      return a > 0 ? 1 : -1;
+    return (b < 0) - (b > 0);
+  }
+  {
+    const int64_t A = (int64_t)a * ((int64_t)1 << (ea - eb)); /* |A| <= 2^63, INT64_MIN at worst */
+    return (A > b) - (A < b);
+  }
+}
+
 /* min and max of a at 2^ea and b at 2^eb, compared exactly (in 64 bits, at the finer
  * price), the winner brought to the result's price 2^e (which holds it: it is in the
  * result's range; the loser need not fit there). */
@@ -258,6 +275,9 @@ static inline int32_t fx_min_at(int32_t a, int ea, int32_t b, int eb, int e) {
    * a 2^k <= b  <=>  a <= floor(b / 2^k) */
   if (ea > eb) {
     if ((int64_t)a <= fx_floor_shr64(b, ea - eb))
+      return fx_rescale(a, ea, e);
+  } else if (eb - ea > 31) { /* b 2^(eb - ea) may not fit 64 bits */
+    if (fx_cmp_at(a, ea, b, eb) <= 0)
       return fx_rescale(a, ea, e);
   } else if ((int64_t)a <= fx_scale64(b, ea - eb)) {
     return fx_rescale(a, ea, e);
@@ -268,6 +288,9 @@ static inline int32_t fx_max_at(int32_t a, int ea, int32_t b, int eb, int e) {
   /* a 2^k >= b  <=>  a >= ceil(b / 2^k) = -floor(-b / 2^k) */
   if (ea > eb) {
     if ((int64_t)a >= -fx_floor_shr64(-(int64_t)b, ea - eb))
+      return fx_rescale(a, ea, e);
+  } else if (eb - ea > 31) { /* b 2^(eb - ea) may not fit 64 bits */
+    if (fx_cmp_at(a, ea, b, eb) >= 0)
       return fx_rescale(a, ea, e);
   } else if ((int64_t)a >= fx_scale64(b, ea - eb)) {
     return fx_rescale(a, ea, e);

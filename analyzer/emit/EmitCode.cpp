@@ -214,6 +214,8 @@ std::string Emitter::expr(const ir::Expr *e) {
       return "(" + expr(a) + op + expr(b) + ")";
     int ea = 0, eb = 0;
     const std::string x = pow2_operand(a, ea), y = pow2_operand(b, eb);
+    if (std::abs(ea - eb) > 31) // the coarser one scaled to the finer price may not fit 64 bits
+      return "(fx_cmp_at(" + x + ", " + std::to_string(ea) + ", " + y + ", " + std::to_string(eb) + ")" + op + "0)";
     const int em = std::min(ea, eb); // compare exactly, both at the finer price
     return "(fx_scale64(" + x + ", " + std::to_string(em - ea) + ")" + op + "fx_scale64(" + y + ", " +
            std::to_string(em - eb) + "))";

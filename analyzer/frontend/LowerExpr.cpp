@@ -172,6 +172,21 @@ std::string Lowerer::source_text(const Stmt *e) const {
   return t.empty() ? std::string("here") : "`" + t + "`";
 }
 
+// An lvalue operand of an lvalue conditional, read as a value of scalar type `t`.
+const ir::Expr *Lowerer::rvalue_of(const Expr *e, ir::Scalar t) {
+  e = e->IgnoreParens();
+  if (const auto *co = dyn_cast<ConditionalOperator>(e)) {
+    ir::Expr *x = m_.new_expr(ir::Op::Select, t, loc(co->getQuestionLoc()));
+    x->args = {expr(co->getCond()), rvalue_of(co->getTrueExpr(), t), rvalue_of(co->getFalseExpr(), t)};
+    return x;
+  }
+  ir::Expr *x = m_.new_expr(ir::Op::Load, t, loc(e->getExprLoc()));
+  x->place = place(e);
+  if (x->place.type->kind != ir::Type::ScalarT)
+    unsupported(e->getExprLoc(), "copying a whole array or struct");
+  return x;
+}
+
 const ir::Expr *Lowerer::expr(const Expr *e) {
   e = e->IgnoreParens();
   // Every later stage walks expressions recursively, and the emitted C nests each operation
@@ -195,6 +210,12 @@ const ir::Expr *Lowerer::expr(const Expr *e) {
     const Expr *sub = cast->getSubExpr();
     switch (cast->getCastKind()) {
     case CK_LValueToRValue: {
+      // c ? a : b of two lvalues (an lvalue in C++) read as a value: the choice of two loads
+      if (const auto *co = dyn_cast<ConditionalOperator>(sub->IgnoreParens())) {
+        ir::Expr *x = m_.new_expr(ir::Op::Select, scalar_of(e->getType()), loc(co->getQuestionLoc()));
+        x->args = {expr(co->getCond()), rvalue_of(co->getTrueExpr(), scalar_of(e->getType())), rvalue_of(co->getFalseExpr(), scalar_of(e->getType()))};
+        return x;
+      }
       ir::Expr *x = m_.new_expr(ir::Op::Load, scalar_of(e->getType()), l);
       x->place = place(sub);
       if (x->place.type->kind != ir::Type::ScalarT)

@@ -61,6 +61,7 @@ public:
   // `text` of the source an expression spans, quoted and shortened for a message.
   std::string source_text(const clang::Stmt *e) const;
   const ir::Expr *as_real(const ir::Expr *e);
+  const ir::Expr *rvalue_of(const clang::Expr *e, ir::Scalar t);
   ir::Place place(const clang::Expr *e);
   const ir::Expr *call(const clang::CallExpr *ce);
 

@@ -365,7 +365,43 @@ void Interp::exec(const ir::Stmt *s, Frame &f) {
 }
 
 void Interp::exec_if(const ir::Stmt *s, Frame &f) {
-  const Interval c = eval(s->cond, f).range();
+  const AVal cv = eval(s->cond, f);
+  const Interval c = cv.range();
+  if (pricing_ && cv.flip) {
+    // The fixed-point code may take the other arm (roundoff pass): both arms from the same
+    // state, unrefined, and every cell they leave different carries the jump between them.
+    std::vector<AVal> before = mem_;
+    exec(s->body, f);
+    const bool dead_then = f.dead;
+    std::vector<AVal> after_then = std::move(mem_);
+    mem_ = std::move(before);
+    f.dead = false;
+    exec(s->other, f);
+    const bool dead_else = f.dead;
+    if (dead_then || dead_else) {
+      // a return in a flipping branch: whether the fixed code returns here at all may
+      // differ, so nothing bounds its result's error (reported as an infinite bound)
+      if (f.ret)
+        f.ret->err = INFINITY;
+      if (dead_then && dead_else) {
+        f.dead = true;
+        return;
+      }
+      if (dead_else)
+        mem_ = std::move(after_then);
+      f.dead = false;
+      return;
+    }
+    std::vector<double> spread(mem_.size(), 0.0);
+    for (size_t i = 0; i < mem_.size() && i < after_then.size(); ++i)
+      if (mem_[i].vid != after_then[i].vid && mem_[i].init && after_then[i].init)
+        spread[i] = flip_spread(mem_[i], after_then[i]);
+    join_into(mem_, after_then);
+    for (size_t i = 0; i < mem_.size(); ++i)
+      if (spread[i] > mem_[i].err)
+        mem_[i].err = spread[i];
+    return;
+  }
   if (c.lo > 0 || c.hi < 0)
     return exec(s->body, f);
   if (c.lo == 0 && c.hi == 0)
@@ -482,6 +518,10 @@ std::optional<AVal> Interp::call(const ir::Expr *e, Frame &f) {
   stack_.push_back(fn);
   exec(fn->body, callee);
   stack_.pop_back();
+  if (fn->ret && !callee.dead && !abort_) {
+    fatal(fn->loc, "'" + fn->name + "' can reach the end of its body without returning a value (undefined in C++)");
+    return std::nullopt;
+  }
   if (callee.exit_mem) {
     if (!callee.dead)
       join_into(*callee.exit_mem, mem_);
@@ -560,6 +600,8 @@ void Interp::run_kernel(const ir::Function *k) {
   stack_.push_back(k);
   exec(k->body, f);
   stack_.pop_back();
+  if (k->ret && !f.dead && !abort_)
+    fatal(k->loc, "'" + k->name + "' can reach the end of its body without returning a value (undefined in C++)");
   if (k->ret && f.ret && !abort_)
     returned(k, *f.ret);
   // Which parameters bring values from outside (PassState::input_keys).

@@ -38,6 +38,9 @@ struct AVal {
   Interval fx;
   bool has_fx = false;
   double price = 0;
+  // Roundoff pass, a condition: the fixed-point code may decide it otherwise than exact
+  // arithmetic (its operands' errors reach across the comparison's boundary).
+  bool flip = false;
   Interval range() const { return has_af && af.bounded() ? meet(iv, af.range()) : iv; }
 };
 
@@ -119,6 +122,8 @@ private:
   double requant(double from, double to) const;
   // Roundoff pass, fixed-point values (InterpExpr.cpp).
   Interval fixed_of(const AVal &a) const;                       // fx, or range ± err
+  // |one arm's fixed value − the other's exact value| at most: the error when a branch flips.
+  double flip_spread(const AVal &a, const AVal &b) const;
   Interval convert(const Interval &x, double from, double to) const; // requantised to `to`
   void settle(AVal &r, const Interval &computed) const;         // fx = computed ∩ (range ± err)
   void to_price(AVal &v, double p) const;                       // held at price p from now on

@@ -64,6 +64,11 @@ Interval on_grid(const Interval &x, double p) {
 
 Interval Interp::fixed_of(const AVal &a) const { return a.has_fx ? a.fx : widen(a.range(), a.err); }
 
+double Interp::flip_spread(const AVal &a, const AVal &b) const {
+  const Interval h = hull(hull(fixed_of(a), fixed_of(b)), hull(a.range(), b.range()));
+  return h.bounded() ? up(h.hi - h.lo) : INFINITY;
+}
+
 void Interp::note_fixed(Interval &hull_of, bool &has, const AVal &v) const {
   const Interval fx = fixed_of(v);
   hull_of = has ? hull(hull_of, fx) : fx;
@@ -207,7 +212,29 @@ AVal Interp::eval_op(const ir::Expr *e, Frame &f) {
   case ir::Op::Ge:
   case ir::Op::Eq:
   case ir::Op::Ne: {
-    const Interval a = eval(e->args[0], f).range(), b = eval(e->args[1], f).range();
+    const AVal av = eval(e->args[0], f), bv = eval(e->args[1], f);
+    const Interval a = av.range(), b = bv.range();
+    // A branch flip: the fixed operands' errors reach across the boundary somewhere.
+    bool flip = false;
+    if (pricing_ && e->args[0]->type == ir::Scalar::Real && (av.err > 0 || bv.err > 0)) {
+      Interval d = a - b;
+      if (av.has_af && bv.has_af && av.af.bounded() && bv.af.bounded())
+        d = meet(d, (av.af - bv.af).range());
+      const double tol = up(av.err + bv.err);
+      flip = !(d.lo > tol || d.hi < -tol);
+    }
+    AVal r = [&] {
+      switch (e->op) {
+      case ir::Op::Lt: return boolean(a.lo < b.hi, a.hi >= b.lo);
+      case ir::Op::Le: return boolean(a.lo <= b.hi, a.hi > b.lo);
+      case ir::Op::Gt: return boolean(a.hi > b.lo, a.lo <= b.hi);
+      case ir::Op::Ge: return boolean(a.hi >= b.lo, a.lo < b.hi);
+      case ir::Op::Eq: return boolean(a.lo <= b.hi && b.lo <= a.hi, !(a.lo == a.hi && b.lo == b.hi && a.lo == b.lo));
+      default: return boolean(!(a.lo == a.hi && b.lo == b.hi && a.lo == b.lo), a.lo <= b.hi && b.lo <= a.hi);
+      }
+    }();
+    r.flip = flip;
+    return r;
     switch (e->op) {
     case ir::Op::Lt: return boolean(a.lo < b.hi, a.hi >= b.lo);
     case ir::Op::Le: return boolean(a.lo <= b.hi, a.hi > b.lo);
@@ -219,14 +246,19 @@ AVal Interp::eval_op(const ir::Expr *e, Frame &f) {
   }
   case ir::Op::And:
   case ir::Op::Or: {
-    const Interval a = eval(e->args[0], f).range(), b = eval(e->args[1], f).range();
-    if (e->op == ir::Op::And)
-      return boolean(a.hi > 0 && b.hi > 0, a.lo == 0 || b.lo == 0);
-    return boolean(a.hi > 0 || b.hi > 0, a.lo == 0 && b.lo == 0);
+    const AVal av = eval(e->args[0], f), bv = eval(e->args[1], f);
+    const Interval a = av.range(), b = bv.range();
+    AVal r = e->op == ir::Op::And ? boolean(a.hi > 0 && b.hi > 0, a.lo == 0 || b.lo == 0)
+                                  : boolean(a.hi > 0 || b.hi > 0, a.lo == 0 && b.lo == 0);
+    r.flip = av.flip || bv.flip;
+    return r;
   }
   case ir::Op::Not: {
-    const Interval a = eval(e->args[0], f).range();
-    return boolean(a.lo == 0, a.hi > 0);
+    const AVal av = eval(e->args[0], f);
+    const Interval a = av.range();
+    AVal r = boolean(a.lo == 0, a.hi > 0);
+    r.flip = av.flip;
+    return r;
   }
   case ir::Op::ToReal: {
     AVal a = eval(e->args[0], f);
@@ -258,7 +290,17 @@ AVal Interp::eval_op(const ir::Expr *e, Frame &f) {
     return r;
   }
   case ir::Op::Select: {
-    const Interval c = eval(e->args[0], f).range();
+    const AVal cv = eval(e->args[0], f);
+    const Interval c = cv.range();
+    if (pricing_ && cv.flip && e->type == ir::Scalar::Real) {
+      // the fixed code may take the other arm: both arms, and the error covers the jump
+      AVal a = eval(e->args[1], f), b = eval(e->args[2], f);
+      to_price(a, price_of(e));
+      to_price(b, price_of(e));
+      AVal r = join(a, b);
+      r.err = std::max(r.err, flip_spread(a, b));
+      return r;
+    }
     if (c.lo > 0)
       return eval(e->args[1], f);
     if (c.hi <= 0 && c.lo >= 0)

@@ -206,6 +206,26 @@ TEST(Runtime, SineAndCosineOfTinyAngles) {
   EXPECT_EQ(fx_overflow_count, 0);
 }
 
+// Comparisons, min and max of values at prices far apart (a 2^-56 sine against a 2^-21 sum:
+// scaling the coarser to the finer price overflowed 64 bits and the comparison was wrong).
+TEST(Runtime, CompareMinMaxAtAnyTwoPrices) {
+  const auto vals = sweep_values();
+  for (size_t i = 0; i < vals.size(); i += 5)
+    for (size_t j = 0; j < vals.size(); j += 7)
+      for (int ea : {-70, -56, -31, -21, 0, 10})
+        for (int eb : {-60, -35, -24, -1, 5}) {
+          const int32_t a = vals[i], b = vals[j];
+          const long double x = std::ldexp(static_cast<long double>(a), ea), y = std::ldexp(static_cast<long double>(b), eb);
+          EXPECT_EQ(fx_cmp_at(a, ea, b, eb), (x > y) - (x < y)) << a << "@" << ea << " vs " << b << "@" << eb;
+          fx_overflow_count = 0;
+          const int e = std::max(ea, eb); // a price holding both
+          const long double lo = std::min(x, y), hi = std::max(x, y);
+          EXPECT_EQ(fx_min_at(a, ea, b, eb, e), x <= y ? fx_rescale(a, ea, e) : fx_rescale(b, eb, e)) << lo;
+          EXPECT_EQ(fx_max_at(a, ea, b, eb, e), x >= y ? fx_rescale(a, ea, e) : fx_rescale(b, eb, e)) << hi;
+          EXPECT_EQ(fx_overflow_count, 0) << a << "@" << ea << " vs " << b << "@" << eb;
+        }
+}
+
 TEST(Runtime, NarrowSaturatesAndCounts) {
   fx_overflow_count = 0;
   EXPECT_EQ(fx_narrow((int64_t)INT32_MAX + 1), INT32_MAX);

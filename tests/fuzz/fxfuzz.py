@@ -1,0 +1,283 @@
+#!/usr/bin/env python3
+"""fxfuzz.py: random-program differential testing of fxscale, the way Csmith and YARPGen test
+compilers.
+
+Each program is a random kernel in fxscale's subset: scalar inputs and struct inputs whose
+ranges span many magnitudes, dictated prices (powers of two and not), one struct type used
+both as an input and as state, arrays walked by constant-trip loops, branches, a helper
+call, sqrt/sin/cos/fabs/fmin/fmax, divisions by values kept away from zero, constants from
+1e-8 to 1e6, and state saturated to its annotation. Every program goes through
+`fxscale verify` (analysis, emission, the checked build, the UBSan build, the float original
+compiled by a real compiler, the exact reference), from inputs drawn inside the
+annotations. The outcome of a program is one of:
+
+  clean      verified: every value within its error bound and range, no overflow, no UB,
+             the compiled original equal to fxscale's reading of it
+  refused    the analysis has error-level findings (a price cannot hold a value, ...): no
+             code is written, which is the tool saying so, not wrong code
+  rejected   exit 2 with a diagnostic (outside the subset): a generator/tool limit
+  WRONG      verify found wrong code (a bug)
+  CRASH      a signal, an uncaught exception, or exit 2 without a diagnostic (a bug)
+  HANG       no answer within the time limit (a bug)
+
+Usage: fxfuzz.py FXSCALE --count N [--seed S] [--jobs J] [--work DIR] [--trials T]
+                 [--keep DIR] [--report FILE]
+Exit status 1 when any program is WRONG, CRASH or HANG.
+"""
+import argparse
+import json
+import os
+import random
+import subprocess
+import sys
+import time
+from concurrent.futures import ThreadPoolExecutor
+
+
+def mag(rng):
+    return 10.0 ** rng.uniform(-4, 4)
+
+
+def fmt(x):
+    return repr(float(x))
+
+
+class Gen:
+    def __init__(self, seed):
+        self.r = random.Random(seed)
+        self.lines = []
+        self.n = 0
+
+    def rng_range(self):
+        m = mag(self.r)
+        if self.r.random() < 0.3:
+            return (0.0, m)
+        if self.r.random() < 0.2:
+            return (m * 0.1, m)
+        return (-m, m)
+
+    def const(self):
+        r = self.r.random()
+        if r < 0.15:
+            return fmt(self.r.choice([0.5, 2.0, 0.25, 1.0, 3.0, 0.1]))
+        sign = -1 if self.r.random() < 0.3 else 1
+        return fmt(sign * 10.0 ** self.r.uniform(-8, 6))
+
+    def price(self):
+        r = self.r.random()
+        if r < 0.5:
+            return None
+        if r < 0.75:
+            return fmt(2.0 ** self.r.randint(-20, 2))
+        return self.r.choice(["0.001", "0.0005", "3.0", "0.01", "1.0 / 1024", "2.5e-7"])
+
+    def expr(self, vars_, depth):
+        r = self.r
+        if depth <= 0 or r.random() < 0.25:
+            if r.random() < 0.7 and vars_:
+                return r.choice(vars_)
+            return self.const()
+        k = r.random()
+        a = self.expr(vars_, depth - 1)
+        if k < 0.22:
+            return f"({a} + {self.expr(vars_, depth - 1)})"
+        if k < 0.36:
+            return f"({a} - {self.expr(vars_, depth - 1)})"
+        if k < 0.56:
+            return f"({a} * {self.expr(vars_, depth - 1)})"
+        if k < 0.63:
+            c = fmt(10.0 ** r.uniform(-2, 2))
+            return f"({a} / (fabs({self.expr(vars_, depth - 1)}) + {c}))"
+        if k < 0.68:
+            return f"sqrt(fabs({a}))"
+        if k < 0.74:
+            fn = r.choice(["sin", "cos"])
+            return f"{fn}(fmin(fmax({a}, -3.0), 3.0))"
+        if k < 0.80:
+            return f"fabs({a})"
+        if k < 0.88:
+            fn = r.choice(["fmin", "fmax"])
+            return f"{fn}({a}, {self.expr(vars_, depth - 1)})"
+        if k < 0.93:
+            return f"(-({a}))"
+        return f"({self.cond(vars_)} ? {a} : {self.expr(vars_, depth - 1)})"
+
+    def cond(self, vars_):
+        op = self.r.choice(["<", "<=", ">", ">="])
+        return f"{self.expr(vars_, 1)} {op} {self.expr(vars_, 1)}"
+
+    def annot(self, lo_hi, price=None):
+        s = f" FX_RANGE({fmt(lo_hi[0])}, {fmt(lo_hi[1])})"
+        if price:
+            s += f" FX_PRICE({price})"
+        return s
+
+    def program(self):
+        r = self.r
+        out = ['#include "fx/annotate.h"', "#include <cmath>", ""]
+        alen = r.randint(2, 4)
+        fields = []
+        for i in range(r.randint(1, 3)):
+            lo, hi = self.rng_range()
+            fields.append((f"f{i}", (lo, hi), self.price()))
+        arr_range = self.rng_range()
+        out.append("struct Vec {")
+        for name, rg, pr in fields:
+            out.append(f"  double {name}{self.annot(rg, pr)};")
+        out.append(f"  double v[{alen}]{self.annot(arr_range)};")
+        out.append("};")
+        state_range = self.rng_range()
+        out.append(f"struct State {{\n  double s{self.annot(state_range)};\n  double hist[{alen}]{self.annot(state_range)};\n}};")
+        # a helper
+        hr = self.rng_range()
+        out.append(f"double helper(double a{self.annot(hr)}, double b) {{ return {self.expr(['a', 'b'], 2)}; }}")
+        params = []
+        scalars = []
+        for i in range(r.randint(1, 3)):
+            lo, hi = self.rng_range()
+            params.append(f"double x{i}{self.annot((lo, hi), self.price())}")
+            scalars.append(f"x{i}")
+        two_roles = r.random() < 0.5
+        sig = ", ".join(["const Vec &in"] + (["Vec &out"] if two_roles else []) + ["State &st"] + params)
+        out.append(f"FX_KERNEL double k({sig}) {{")
+        vars_ = scalars + [f"in.{n}" for n, _, _ in fields] + ["st.s"]
+        body = []
+        for t in range(r.randint(1, 4)):
+            e = self.expr(vars_, r.randint(1, 3))
+            body.append(f"  double t{t} = {e};")
+            vars_.append(f"t{t}")
+        if r.random() < 0.7:
+            e = self.expr(vars_ + ["in.v[i]", "st.hist[i]"], 2)
+            body.append(f"  double acc = 0.0;")
+            body.append(f"  for (int i = 0; i < {alen}; ++i) {{")
+            body.append(f"    acc = acc + {self.expr(vars_ + ['in.v[i]'], 2)};")
+            lo, hi = state_range
+            body.append(f"    st.hist[i] = fmin(fmax({e}, {fmt(lo)}), {fmt(hi)});")
+            body.append("  }")
+            vars_.append("acc")
+        if r.random() < 0.5:
+            body.append(f"  double b = 0.0;")
+            body.append(f"  if ({self.cond(vars_)}) {{")
+            body.append(f"    b = {self.expr(vars_, 2)};")
+            body.append("  } else {")
+            body.append(f"    b = {self.expr(vars_, 2)};")
+            body.append("  }")
+            vars_.append("b")
+        if r.random() < 0.6:
+            lo, hi = hr
+            body.append(f"  double h = helper(fmin(fmax({self.expr(vars_, 1)}, {fmt(lo)}), {fmt(hi)}), {self.expr(vars_, 1)});")
+            vars_.append("h")
+        lo, hi = state_range
+        body.append(f"  st.s = fmin(fmax({self.expr(vars_, 2)}, {fmt(lo)}), {fmt(hi)});")
+        if two_roles:
+            for n, rg, _ in fields:
+                body.append(f"  out.{n} = fmin(fmax({self.expr(vars_, 2)}, {fmt(rg[0])}), {fmt(rg[1])});")
+            body.append(f"  for (int j = 0; j < {alen}; ++j)")
+            body.append(f"    out.v[j] = fmin(fmax(in.v[j] * {self.const()}, {fmt(arr_range[0])}), {fmt(arr_range[1])});")
+        body.append(f"  return {self.expr(vars_, 2)};")
+        out += body
+        out.append("}")
+        return "\n".join(out) + "\n"
+
+
+def run_one(args, i):
+    seed = args.seed * 1000003 + i
+    src = Gen(seed).program()
+    path = os.path.join(args.work, f"p{i}.cpp")
+    with open(path, "w") as f:
+        f.write(src)
+    cmd = [args.fxscale, "verify", path, "--trials", str(args.trials), "--format=json", "--", "-std=c++17"]
+    t0 = time.time()
+    try:
+        p = subprocess.run(cmd, capture_output=True, text=True, timeout=args.timeout)
+    except subprocess.TimeoutExpired:
+        return i, seed, "HANG", f"no answer in {args.timeout} s", time.time() - t0, path
+    dt = time.time() - t0
+    if p.returncode < 0 or p.returncode > 2 or "terminate called" in p.stderr:
+        return i, seed, "CRASH", f"exit {p.returncode}: {p.stderr.strip()[-300:]}", dt, path
+    if p.returncode == 2:
+        if "[fx-" in p.stderr or "fxscale:" in p.stderr:
+            first = next((l for l in p.stderr.splitlines() if "error" in l), p.stderr.strip()[:200])
+            if "does not build" in p.stderr or "reference interpreter" in p.stderr:
+                return i, seed, "CRASH", first[:300], dt, path
+            return i, seed, "rejected", first[:200], dt, path
+        return i, seed, "CRASH", f"exit 2 without a diagnostic: {p.stderr.strip()[-300:]}", dt, path
+    if not p.stdout.strip():
+        return i, seed, "refused", (p.stderr.strip().splitlines() or ["?"])[-1][:200], dt, path
+    try:
+        rep = json.loads(p.stdout)
+    except json.JSONDecodeError:
+        return i, seed, "CRASH", "unreadable verify report", dt, path
+    if rep.get("clean"):
+        return i, seed, "clean", "", dt, path
+    bad = []
+    for k in rep["kernels"]:
+        if "skipped" in k:
+            continue
+        for f in ("above_bound", "outside_static_range", "overflows", "assumptions_violated_fixed",
+                  "original_vs_ir_mismatches"):
+            if k.get(f):
+                bad.append(f"{f}={k[f]}")
+        if k.get("ubsan_trapped"):
+            bad.append("ubsan")
+    return i, seed, "WRONG", ", ".join(bad), dt, path
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("fxscale")
+    ap.add_argument("--count", type=int, default=200)
+    ap.add_argument("--seed", type=int, default=1)
+    ap.add_argument("--jobs", type=int, default=2)
+    ap.add_argument("--trials", type=int, default=100)
+    ap.add_argument("--timeout", type=int, default=120)
+    ap.add_argument("--work", required=True)
+    ap.add_argument("--keep", help="copy failing programs here")
+    ap.add_argument("--report", help="write a Markdown summary here")
+    args = ap.parse_args()
+    os.makedirs(args.work, exist_ok=True)
+    t0 = time.time()
+    with ThreadPoolExecutor(max_workers=args.jobs) as pool:
+        results = list(pool.map(lambda i: run_one(args, i), range(args.count)))
+    wall = time.time() - t0
+    counts = {}
+    for r in results:
+        counts[r[2]] = counts.get(r[2], 0) + 1
+    bugs = [r for r in results if r[2] in ("WRONG", "CRASH", "HANG")]
+    summary = ", ".join(f"{k} {counts[k]}" for k in sorted(counts))
+    print(f"fxfuzz: {args.count} programs (seed {args.seed}): {summary}; {wall:.0f} s")
+    for r in bugs:
+        print(f"  {r[2]} p{r[0]} (seed {r[1]}): {r[3]}")
+        if args.keep:
+            os.makedirs(args.keep, exist_ok=True)
+            with open(r[5]) as f, open(os.path.join(args.keep, f"fuzz_{r[1]}.cpp"), "w") as g:
+                g.write(f.read())
+    if args.report:
+        reasons = {}
+        for r in results:
+            if r[2] in ("refused", "rejected"):
+                key = r[3].split(": ", 1)[-1][:90]
+                reasons[(r[2], key)] = reasons.get((r[2], key), 0) + 1
+        with open(args.report, "w") as f:
+            f.write("# Random-program differential testing\n\n"
+                    "Generated by `tests/fuzz/fxfuzz.py` (see its header); do not edit. Each program is a "
+                    "random kernel in fxscale's subset, run through `fxscale verify` (analysis, emission, "
+                    "checked and UBSan builds, the float original compiled by a real compiler, the exact "
+                    "reference) from inputs drawn inside the annotations.\n\n")
+            f.write(f"Programs: {args.count} (seed {args.seed}, {args.trials} calls each); wall time {wall:.0f} s "
+                    f"on {args.jobs} jobs.\n\n| outcome | programs |\n|---|---|\n")
+            for k in sorted(counts):
+                f.write(f"| {k} | {counts[k]} |\n")
+            f.write("\nBugs (WRONG, CRASH, HANG): " + (str(len(bugs)) if bugs else "none") + "\n\n")
+            for r in bugs:
+                f.write(f"- {r[2]} seed {r[1]}: {r[3]}\n")
+            if reasons:
+                f.write("\nMost frequent reasons for refusals and rejections (the tool saying so):\n\n"
+                        "| outcome | reason | programs |\n|---|---|---|\n")
+                for (o, why), c in sorted(reasons.items(), key=lambda x: -x[1])[:15]:
+                    f.write(f"| {o} | {why.replace('|', '/')} | {c} |\n")
+    sys.exit(1 if bugs else 0)
+
+
+if __name__ == "__main__":
+    main()
