@@ -54,3 +54,11 @@ endforeach()
 # The emitted fixed-point VS code under UBSan over every case: no undefined behaviour, no
 # overflow, no violated fx::range.
 add_test(NAME vs_emitted_ubsan COMMAND $<TARGET_FILE:vs-ubsan>)
+
+# Random-program differential testing (tests/fuzz/fxfuzz.py): a seeded run of 200 programs
+# through fxscale verify; any wrong code, crash or hang fails. The long run is the main job's
+# (reports/fuzz.md).
+add_test(NAME fuzz_seeded
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fxfuzz.py $<TARGET_FILE:fxscale>
+                 --count 200 --seed 1 --jobs 2 --work ${CMAKE_CURRENT_BINARY_DIR}/fuzz_seeded)
+set_tests_properties(fuzz_seeded PROPERTIES ENVIRONMENT "TMPDIR=${CMAKE_CURRENT_BINARY_DIR}" TIMEOUT 1800)

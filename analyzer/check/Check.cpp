@@ -197,11 +197,34 @@ void stores(const ir::Module &m, const ranges::Result &r, const scale::Plan &pla
 
 } // namespace
 
+namespace {
+// A divisor whose exact range excludes zero but whose fixed-point value can be zero (its
+// price is too coarse for its smallest magnitudes): the emitted division may divide by 0.
+void fixed_divisors(const ir::Module &m, const ranges::Result &r, const scale::Plan &plan, DiagList &diags) {
+  for (int i = 0; i < m.expr_count(); ++i) {
+    const ir::Expr *e = m.expr(i);
+    if (e->op != ir::Op::Div || e->type != ir::Scalar::Real || !r.exprs[i].seen)
+      continue;
+    const ir::Expr *d = e->args[1];
+    const ranges::ExprRange &dr = r.exprs[d->id];
+    if (dr.range.contains_zero() || !dr.has_fixed || !dr.fixed.contains_zero())
+      continue;
+    Diag &g = diags.add(FindingId::Domain, d->loc,
+                        "the divisor's range " + dr.range.str() + " excludes zero, but at its price " +
+                            scale::price_str(plan.exprs[d->id]) + " its fixed-point value can be zero " +
+                            dr.fixed.str());
+    g.fix = "keep the divisor's range narrow enough for a price finer than its smallest magnitude (or "
+            "divide by a saturated value)";
+  }
+}
+} // namespace
+
 void run(const ir::Module &m, const ranges::Result &r, const scale::Plan &plan, const Options &opt,
          DiagList &diags) {
   additions(m, r, plan, opt, diags);
   stores(m, r, plan, opt, diags);
   dynamic_range(m, r, plan, opt, diags);
+  fixed_divisors(m, r, plan, diags);
 }
 
 } // namespace fx::check

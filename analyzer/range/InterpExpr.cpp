@@ -501,8 +501,13 @@ AVal Interp::math(const ir::Expr *e, const AVal &a, const AVal *b) {
   default: { // Min, Max
     const Interval rb = b->range();
     const bool mn = e->op == ir::Op::Min;
-    if (ra.hi <= rb.lo) return mn ? a : *b;
-    if (rb.hi <= ra.lo) return mn ? *b : a;
+    // Decided when the exact operands and (roundoff pass) their fixed values are ordered
+    // the same way; else the fixed code may pick the other one (within max(ea, eb): min and
+    // max are 1-Lipschitz), which the general case below bounds.
+    const bool fixed_ab = !pricing_ || fixed_of(a).hi <= fixed_of(*b).lo;
+    const bool fixed_ba = !pricing_ || fixed_of(*b).hi <= fixed_of(a).lo;
+    if (ra.hi <= rb.lo && fixed_ab) return mn ? a : *b;
+    if (rb.hi <= ra.lo && fixed_ba) return mn ? *b : a;
     AVal r = fresh(mn ? min(ra, rb) : max(ra, rb));
     // The range rests on an assumption only if the operand supplying a bound does:
     // min's upper bound comes from the smaller hi, its lower from the smaller lo.
@@ -510,7 +515,8 @@ AVal Interp::math(const ir::Expr *e, const AVal &a, const AVal *b) {
     const AVal &hi_src = (mn ? ra.hi <= rb.hi : ra.hi >= rb.hi) ? a : *b;
     r.assumed_lo = lo_src.assumed_lo;
     r.assumed_hi = hi_src.assumed_hi;
-    r.err = std::max(a.err, b->err);
+    // the winner is brought from its own price to the result's (fx_min_at): one rounding
+    r.err = std::max(up(a.err + requant(a.price, p)), up(b->err + requant(b->price, p)));
     if (pricing_) { // each operand at the result's price, then the smaller (larger)
       const Interval ca = convert(fixed_of(a), a.price, p), cb = convert(fixed_of(*b), b->price, p);
       r.price = p;
