@@ -62,3 +62,10 @@ add_test(NAME fuzz_seeded
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fxfuzz.py $<TARGET_FILE:fxscale>
                  --count 200 --seed 1 --jobs 2 --work ${CMAKE_CURRENT_BINARY_DIR}/fuzz_seeded)
 set_tests_properties(fuzz_seeded PROPERTIES ENVIRONMENT "TMPDIR=${CMAKE_CURRENT_BINARY_DIR}" TIMEOUT 1800)
+
+# The outside corpus (tests/corpus/): every kernel analysed, emitted, compiled warning-free
+# by gcc and clang, linked with the runtime and verified under both targets.
+add_test(NAME corpus
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/corpus.py $<TARGET_FILE:fxscale>
+                 ${PROJECT_SOURCE_DIR}/runtime ${CMAKE_CURRENT_BINARY_DIR}/corpus --trials 200)
+set_tests_properties(corpus PROPERTIES ENVIRONMENT "TMPDIR=${CMAKE_CURRENT_BINARY_DIR}" TIMEOUT 1800)

@@ -220,6 +220,9 @@ void flatten(const APValue &v, const ir::Type *t, std::vector<double> &out) {
 }
 } // namespace
 
+void flatten_value(const APValue &v, const ir::Type *t, std::vector<double> &out) { flatten(v, t, out); }
+
+
 ir::Var *Lowerer::global_for(const VarDecl *vd, SourceLocation use) {
   const std::string key = vd->getQualifiedNameAsString();
   ir::Var *g = nullptr;

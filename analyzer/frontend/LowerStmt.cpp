@@ -172,6 +172,25 @@ void Lowerer::stmt(const Stmt *st, std::vector<const ir::Stmt *> &out) {
       v->loc = loc(vd->getLocation());
       if (vd->getType()->isReferenceType())
         unsupported(vd->getLocation(), "a local reference");
+      if (v->type->kind == ir::Type::ArrayT && v->is_const && vd->getInit()) {
+        // `const double h[5] = {...}` (FIR taps): a constant table, as a global one is
+        if (const APValue *cv = vd->evaluateValue()) {
+          std::vector<double> cells;
+          flatten_value(*cv, v->type, cells);
+          bool ok = static_cast<int64_t>(cells.size()) == v->type->cells();
+          for (double c : cells)
+            ok = ok && std::isfinite(c);
+          if (ok) {
+            v->kind = ir::Var::Global;
+            v->owner = nullptr;
+            v->name = cur_->name + "_" + vd->getName().str();
+            v->init = cells;
+            m_.globals.push_back(v);
+            vars_[vd] = v;
+            continue;
+          }
+        }
+      }
       ir::Stmt *s = m_.new_stmt(ir::Stmt::Decl, loc(vd->getLocation()));
       s->var = v;
       const Expr *init = vd->getInit();

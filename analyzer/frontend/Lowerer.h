@@ -35,6 +35,9 @@ public:
 // Thrown to abandon the current function after an fx-unsupported finding was recorded.
 struct Unsupported {};
 
+// The cells of a constant's evaluated value, in the IR's cell order (LowerDecl.cpp).
+void flatten_value(const clang::APValue &v, const ir::Type *t, std::vector<double> &out);
+
 class Lowerer {
 public:
   Lowerer(clang::ASTContext &ctx, ir::Module &m, DiagList &diags, Session &s)

@@ -82,8 +82,10 @@ bool Report::clean() const {
   if (!ok)
     return false;
   for (const KernelReport &k : kernels)
-    if (k.above_bound || k.outside_range || k.overflows || k.assume_fixed || k.assume_float || k.lowering_mismatch ||
-        k.ub)
+    // Trials whose inputs break an fx::range are rejected (the assumption rules them out); a
+    // kernel all of whose trials were rejected was not tested at all.
+    if (k.above_bound || k.outside_range || k.overflows || k.assume_fixed || k.lowering_mismatch || k.ub ||
+        (k.trials > 0 && k.assume_trials == k.trials))
       return false;
   return true;
 }
@@ -663,7 +665,9 @@ Report run(const driver::Analysis &a, const std::vector<emit::File> &files, cons
       for (auto &r : refv)
         rrefs.push_back(r.data());
       const long long assumed_before = ex.assumption_violations();
+      const long overflow_before = *overflow_count, assume_fixed_before = *assume_count;
       const int64_t ret_raw = entry(refs.data(), vals.data());
+      const long trial_overflows = *overflow_count - overflow_before, trial_assume = *assume_count - assume_fixed_before;
       double fret = 0, eret = 0, cret = 0;
       try {
         fret = fl.call(fn->name, fobj, fscal);
@@ -676,9 +680,12 @@ Report run(const driver::Analysis &a, const std::vector<emit::File> &files, cons
       ++kr.trials;
       if (ex.assumption_violations() > assumed_before) {
         // outside what the kernel's fx::range statements assume: not a test of the emitted code
+        // (its overflows there are what the assumption rules out)
         ++kr.assume_trials;
         continue;
       }
+      kr.overflows += trial_overflows;
+      kr.assume_fixed += trial_assume;
       if (ret_key >= 0) {
         const bool real = fn->ret->scalar == ir::Scalar::Real;
         const double price = real && a.plan.keys[ret_key].price > 0 ? a.plan.keys[ret_key].price : 1.0;
@@ -697,8 +704,8 @@ Report run(const driver::Analysis &a, const std::vector<emit::File> &files, cons
         ++ri;
       }
     }
-    kr.overflows = *overflow_count - before_overflow;
-    kr.assume_fixed = *assume_count - before_assume;
+    (void)before_overflow;
+    (void)before_assume;
     kr.assume_float = ex.assumption_violations();
     if (opt.ubsan)
       kr.ub = replay_ubsan(ubsan_so, fn->name, replay, kr.ub_note);
@@ -716,7 +723,7 @@ std::string text(const Report &r) {
   }
   o << "| kernel | trials | values compared | above bound | largest diff / bound | largest diff (LSB) | "
        "largest fixed − float | outside static range | overflows | fx::range violated (fixed / float) | "
-       "trials outside fx::range | original vs IR | UBSan |\n"
+       "trials rejected (inputs break an fx::range) | original vs IR | UBSan |\n"
        "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   char buf[64];
   auto g = [&](double v) {
@@ -738,7 +745,12 @@ std::string text(const Report &r) {
                                     : std::string("not compiled"))
       << " | " << (k.ub ? k.ub_note : std::string("clean")) << " |\n";
   }
-  o << (r.clean() ? "verify: clean\n" : "verify: FAILED\n");
+  long rejected = 0;
+  for (const KernelReport &k : r.kernels)
+    rejected += k.assume_trials;
+  o << (r.clean() ? "verify: clean" : "verify: FAILED")
+    << (rejected ? " (" + std::to_string(rejected) + " trials rejected: their inputs break an fx::range)" : std::string())
+    << "\n";
   return o.str();
 }
 

@@ -1,15 +1,25 @@
 // Verify.h: `fxscale verify`: the emitted fixed-point code against its float original.
 //
-// The emitted C (what `fxscale emit` writes, compiled by the system C compiler in the
-// runtime's checked mode, loaded with dlopen) and the float original (fxscale's interpreter
-// of the same IR in double, which is the compiled float source operation for operation, and
-// in long double, the reference the static error bounds are stated against) run side by
-// side on the same inputs: each kernel, per trial, from inputs and state drawn inside their
-// ranges (the first two trials at the ranges' ends), or given in a CSV file (one call per
-// line), and quantised to their prices, so all three see the same numbers. Per kernel it reports every output and state cell against its
-// static error bound (largest difference in LSBs and in units, and as a fraction of the
-// bound), the fixed-vs-float difference, fixed and float values outside their static
-// ranges, overflows counted by the checked build, and fx::range assumptions violated.
+// Independent of the analysis it checks (architecture.md, stage 9). Per kernel and trial:
+//   inputs   real values drawn inside the annotations (the contract; the first two trials at
+//            the ranges' ends), off the price grid; state inside the invariant the analysis
+//            proved for it (the hull of the kernels' stores), else its annotation; or given
+//            in a CSV file (one call per line). The fixed code gets them quantised by the
+//            target's rounding, as a converter would.
+//   runs     the emitted C built in the runtime's checked mode (dlopen); the float original
+//            compiled from the user's own sources by a real C++ compiler (-ffp-contract=off);
+//            fxscale's interpreter of the IR in double (compared with the compiled original:
+//            a lowering bug shows as a difference) and in long double (the exact reference
+//            the error bounds are stated against); afterwards every call again in a UBSan
+//            build of the emitted code (trapping, in a child process).
+//   checks   every result and state cell: |fixed − exact| against its static error bound,
+//            the exact and float values inside their static ranges, the fixed value inside
+//            its fixed-point range, overflows counted by the checked build, fx::range checks
+//            failing in the fixed code, the compiled original against the IR, UBSan traps.
+// A trial whose inputs break an fx::range (in the exact reference) is rejected: the
+// assumption rules it out; such trials are counted apart, and a kernel whose trials were all
+// rejected is a failure (it was not tested). What verify does not prove: it samples; the
+// error bounds and ranges are proven by the analysis, verify only fails to refute them.
 #ifndef FX_VERIFY_VERIFY_H
 #define FX_VERIFY_VERIFY_H
 

@@ -2,8 +2,8 @@
 // against the float original compiled from this file by a real compiler and the exact (long
 // double) reference, on real inputs drawn inside the annotations (quantised for the fixed
 // code by the target's rounding). A kernel named `step` (as glibc's legacy step()) is still the
-// emitted one. The second kernel's fx::range is false for most inputs: verify reports the
-// violations (in the fixed code and in the float original) and exits 1.
+// emitted one. The second kernel's fx::range is false for most inputs: verify rejects those
+// trials and says how many.
 // RUN: %exitcode %fxscale verify %s --kernels=step --trials=500 -- | FileCheck %s --check-prefix=CLEAN
 // RUN: %exitcode %fxscale verify %s --kernels=step --trials=50 --format=json -- | FileCheck %s --check-prefix=JSON
 // RUN: %exitcode %fxscale verify %s --trials=500 -- | FileCheck %s --check-prefix=BROKEN
@@ -45,12 +45,13 @@ FX_KERNEL double wrong(double a FX_RANGE(-1.0, 1.0), double b FX_RANGE(-1.0, 1.0
 // JSON: "overflows": 0,
 // JSON: exit: 0
 // BROKEN: | `step` | 500 | 1500 | 0 |
-// Trials whose inputs break the fx::range are counted apart (not compared): the emitted
-// code is compared on the others, against the compiled float original and the exact IR.
+// Trials whose inputs break the fx::range are rejected (counted apart, not compared): the
+// emitted code is compared on the others, against the compiled float original and the exact
+// IR, and is clean there.
 // BROKEN: | `wrong` | 500 | {{[1-9][0-9]*}} | 0 |
-// BROKEN-SAME: | {{[1-9][0-9]*}} / {{[1-9][0-9]*}} | {{[1-9][0-9]*}} | same | clean |
-// BROKEN: verify: FAILED
-// BROKEN: exit: 1
+// BROKEN-SAME: | 0 | 0 | 0 / {{[1-9][0-9]*}} | {{[1-9][0-9]*}} | same | clean |
+// BROKEN: verify: clean ({{[1-9][0-9]*}} trials rejected: their inputs break an fx::range)
+// BROKEN: exit: 0
 // USAGE: --trials must be at least 1
 // USAGE: exit: 2
 // GIVEN: | `step` | 2 | 6 | 0 |
