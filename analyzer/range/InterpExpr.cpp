@@ -235,14 +235,6 @@ AVal Interp::eval_op(const ir::Expr *e, Frame &f) {
     }();
     r.flip = flip;
     return r;
-    switch (e->op) {
-    case ir::Op::Lt: return boolean(a.lo < b.hi, a.hi >= b.lo);
-    case ir::Op::Le: return boolean(a.lo <= b.hi, a.hi > b.lo);
-    case ir::Op::Gt: return boolean(a.hi > b.lo, a.lo <= b.hi);
-    case ir::Op::Ge: return boolean(a.hi >= b.lo, a.lo < b.hi);
-    case ir::Op::Eq: return boolean(a.lo <= b.hi && b.lo <= a.hi, !(a.lo == a.hi && b.lo == b.hi && a.lo == b.lo));
-    default: return boolean(!(a.lo == a.hi && b.lo == b.hi && a.lo == b.lo), a.lo <= b.hi && b.lo <= a.hi);
-    }
   }
   case ir::Op::And:
   case ir::Op::Or: {
