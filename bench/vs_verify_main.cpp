@@ -281,11 +281,14 @@ int main(int argc, char **argv) {
        << " times from inputs and state drawn anywhere inside their ranges (the flight above only "
           "visits physically consistent ones), against the float original on the same quantised values:\n\n"
        << fx::verify::text(vr)
-       << "\nKernels that rest on no fx::range are clean from every such start. Block 4.1 assumes that a "
-          "gimbal angle moves at most kMaxT0GimbalStep between two GSP samples, and block 4.2 that the "
-          "Potter gains stay below 1/2 and 1 (true when S S^T <= I, which a random S in [-1, 1] is not): "
-          "random starts break these assumptions, and then the fixed code overflows (and in block 4.1 "
-          "values leave their error bounds), as it should be reported. No flight run above violates them.\n\n";
+       << "\nTrials whose inputs break one of a kernel's fx::range statements are rejected and counted "
+          "(the column of rejected trials), and the emitted code is checked on the rest: block 4.1 assumes "
+          "that a gimbal angle moves at most kMaxT0GimbalStep between two GSP samples, and block 4.2 that "
+          "the Potter gains stay below 1/2 and 1 (true when S S^T <= I, which a random S in [-1, 1] is "
+          "not), so most random starts of those blocks are rejected; no flight run above breaks them. "
+          "Here the float reference is fxscale's interpreter of the IR (this program builds the VS code "
+          "itself); `fxscale verify` on the command line also compiles the float original from the "
+          "sources and compares the two.\n\n";
   }
 
   // ---- 3. machine cost ----
