@@ -279,7 +279,9 @@ int main(int argc, char **argv) {
           "`fxscale verify` (the same emitted code, built in checked mode) runs every kernel "
        << vo.trials
        << " times from inputs and state drawn anywhere inside their ranges (the flight above only "
-          "visits physically consistent ones), against the float original on the same quantised values:\n\n"
+          "visits physically consistent ones), real values off the price grid, quantised for the fixed code "
+          "by the target's rounding, against the exact reference on the real values, with every call replayed "
+          "in a UBSan build:\n\n"
        << fx::verify::text(vr)
        << "\nTrials whose inputs break one of a kernel's fx::range statements are rejected and counted "
           "(the column of rejected trials), and the emitted code is checked on the rest: block 4.1 assumes "
