@@ -67,6 +67,9 @@ std::string num(double v) {
 // the CSV line `fxscale verify --inputs` replays. (fx::range statements are assumptions by
 // definition and stay warnings.)
 void refute_unproven(Analysis &a) {
+  // the keys each unproven store annotation covers, then one search for all of them
+  std::vector<std::pair<Diag *, std::set<int>>> sites;
+  std::set<int> all;
   for (Diag &d : a.diags.items) {
     if (d.id != FindingId::UnprovenRange || d.message.rfind("cannot prove", 0) != 0)
       continue;
@@ -82,9 +85,21 @@ void refute_unproven(Analysis &a) {
       if (name.size() > 8 && name.compare(name.size() - 8, 8, "::return") == 0 && a.r.values[key].decl_loc.line == d.loc.line &&
           a.r.values[key].decl_loc.file == d.loc.file && a.r.values[key].annot && a.r.values[key].annot->has_range)
         keys.insert(key);
-    const exec::Witness w = exec::refute(*a.m, a.r, keys);
-    if (!w.found)
+    all.insert(keys.begin(), keys.end());
+    sites.push_back({&d, keys});
+  }
+  const std::map<int, exec::Witness> found = exec::refute(*a.m, a.r, all);
+  for (auto &[dp, keys] : sites) {
+    Diag &d = *dp;
+    const exec::Witness *wp = nullptr;
+    for (int k : keys)
+      if (found.count(k)) {
+        wp = &found.at(k);
+        break;
+      }
+    if (!wp)
       continue;
+    const exec::Witness &w = *wp;
     const ranges::ValueRange &v = a.r.values[w.key];
     std::string args, header = "kernel", row = w.kernel;
     for (auto &[name, val] : w.inputs) {

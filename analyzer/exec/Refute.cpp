@@ -1,6 +1,7 @@
 // Refute.cpp: see Refute.h.
 #include "exec/Refute.h"
 
+#include <chrono>
 #include <cmath>
 #include <random>
 
@@ -34,10 +35,15 @@ bool outside(const Observed &o, const ir::Annot &a, double &worst) {
 
 } // namespace
 
-Witness refute(const ir::Module &m, const ranges::Result &r, const std::set<int> &keys, int max_calls) {
-  Witness w;
+std::map<int, Witness> refute(const ir::Module &m, const ranges::Result &r, const std::set<int> &keys, int max_calls,
+                              double max_seconds) {
+  std::map<int, Witness> found;
   if (keys.empty())
-    return w;
+    return found;
+  const auto start = std::chrono::steady_clock::now();
+  auto out_of_time = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() > max_seconds;
+  };
   for (const ir::Function *k : m.kernels()) {
     Machine mc(m, r, Mode::Exact);
     std::vector<Input> in;
@@ -129,10 +135,13 @@ Witness refute(const ir::Module &m, const ranges::Result &r, const std::set<int>
         break; // the kernel cannot be run here (a limit of the interpreter): no witness from it
       }
       for (int key : keys) {
+        if (found.count(key))
+          continue;
         const ranges::ValueRange &v = r.values[key];
         double worst = 0;
         if (key < static_cast<int>(mc.observed().size()) && v.annot && v.annot->has_range &&
             outside(mc.observed()[key], *v.annot, worst)) {
+          Witness w;
           w.found = true;
           w.kernel = k->name;
           w.key = key;
@@ -149,12 +158,14 @@ Witness refute(const ir::Module &m, const ranges::Result &r, const std::set<int>
             w.pattern = std::string("every input at the ") + (low ? "low" : "high") + " end of its range but " +
                         in[flip].name + " at its " + (low ? "high" : "low") + " end";
           }
-          return w;
+          found[key] = std::move(w);
         }
       }
+      if (found.size() == keys.size() || out_of_time())
+        return found;
     }
   }
-  return w;
+  return found;
 }
 
 } // namespace fx::exec

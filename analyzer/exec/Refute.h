@@ -11,6 +11,7 @@
 
 #include "exec/Exec.h"
 
+#include <map>
 #include <set>
 #include <string>
 #include <utility>
@@ -28,8 +29,10 @@ struct Witness {
 };
 
 // Searches every kernel for inputs that store into one of `keys` a value outside its
-// FX_RANGE, in at most `max_calls` calls per kernel.
-Witness refute(const ir::Module &m, const ranges::Result &r, const std::set<int> &keys, int max_calls = 600);
+// FX_RANGE, in at most `max_calls` calls per kernel and `max_seconds` in all; the first
+// witness found for each key.
+std::map<int, Witness> refute(const ir::Module &m, const ranges::Result &r, const std::set<int> &keys,
+                              int max_calls = 600, double max_seconds = 0.25);
 
 } // namespace fx::exec
 
