@@ -2,7 +2,7 @@
 """mutate.py SRC BUILD [--report FILE] [--only N,...]: mutation testing of fxscale.
 
 Plants one bug at a time in the sources (SRC: a checkout; BUILD: its Ninja build directory),
-rebuilds, runs the kill suite, and restores the file, whatever happens (the original bytes
+rebuilds fxscale and the unit tests, runs the kill suite, and restores the file, whatever happens (the original bytes
 are written back and checked; never by hand). The kill suite is the fast part of the test
 suite: the lit goldens (analysis, emission, verify on every golden, the fuzz reproducers),
 the analyzer's and the runtime's GoogleTests, and a seeded random-program run of 40
@@ -135,7 +135,8 @@ def main():
             continue
         try:
             open(path, "w").write(text.replace(old, new))
-            if run(["ninja", "-C", args.build], args.src, 900) != 0:
+            if run(["ninja", "-C", args.build, "fxscale", "analyzer_tests", "runtime_nearest_tests",
+                    "runtime_truncate_tests"], args.src, 900) != 0:
                 verdict, by = "killed", "the build (a test program does not compile)"
             else:
                 by = None
@@ -149,7 +150,8 @@ def main():
             assert open(path, "rb").read() == original
         rows.append((n, stage, what, verdict + (f" by {by}" if by else "")))
         print(f"{n:2} {stage:9} {what}: {verdict}{' by ' + by if by else ''}", flush=True)
-    run(["ninja", "-C", args.build], args.src, 900)  # the restored tree
+    run(["ninja", "-C", args.build, "fxscale", "analyzer_tests", "runtime_nearest_tests", "runtime_truncate_tests"],
+        args.src, 900)  # the restored tree
     planted = [r for r in rows if not r[3].startswith("NOT")]
     killed = [r for r in planted if r[3].startswith("killed")]
     rate = 100.0 * len(killed) / len(planted) if planted else 0
