@@ -604,15 +604,28 @@ void Interp::run_kernel(const ir::Function *k) {
     fatal(k->loc, "'" + k->name + "' can reach the end of its body without returning a value (undefined in C++)");
   if (k->ret && f.ret && !abort_)
     returned(k, *f.ret);
-  // Which parameters bring values from outside (PassState::input_keys).
-  for (auto &[p, b] : params) {
-    const int64_t n = p->type->cells();
-    bool written = false;
-    for (int64_t i = 0; i < n && !written; ++i)
-      written = b + i < static_cast<int64_t>(stored_.size()) && stored_[b + i];
-    if (!p->is_ref || p->is_const || !written)
-      for (int64_t i = 0; i < n; ++i)
-        ps_.input_keys.insert(cell_key_[b + i]);
+  // Which parameters bring values from outside (PassState::input_keys): a struct read but
+  // not written by a kernel that writes another object of the same type (f(const Vec3 &in,
+  // Vec3 &out): the two are different objects, and `in` comes from the caller). A struct a
+  // kernel only reads, where no other parameter of its type is written, is the state the
+  // kernels share (the analysis' stated assumption: state changes only through them).
+  std::vector<bool> written(params.size(), false);
+  for (size_t j = 0; j < params.size(); ++j) {
+    const int64_t n = params[j].first->type->cells(), b = params[j].second;
+    for (int64_t i = 0; i < n && !written[j]; ++i)
+      written[j] = b + i < static_cast<int64_t>(stored_.size()) && stored_[b + i];
+  }
+  for (size_t j = 0; j < params.size(); ++j) {
+    const ir::Var *p = params[j].first;
+    if (written[j] || p->type->kind != ir::Type::StructT)
+      continue;
+    bool sibling_written = false;
+    for (size_t q = 0; q < params.size(); ++q)
+      sibling_written = sibling_written || (q != j && written[q] && params[q].first->type->kind == ir::Type::StructT &&
+                                            params[q].first->type->st == p->type->st);
+    if (sibling_written)
+      for (int64_t i = 0; i < p->type->cells(); ++i)
+        ps_.input_keys.insert(cell_key_[params[j].second + i]);
   }
 }
 

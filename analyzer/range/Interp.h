@@ -51,10 +51,11 @@ struct PassState {
   std::set<int> unproven;          // keys whose annotation a store could not keep (output)
   std::map<int, std::string> unproven_reason;
   std::map<int, Interval> store_hull; // key -> hull of all stores (for the next pass)
-  // Keys that some kernel receives from outside: cells of a by-value or const reference
-  // parameter, or of a reference parameter the kernel never stores through. Their values
-  // come from the caller, so they are never narrowed to the hull of the stores
-  // (architecture.md: a struct type's field is the hull over every role it plays).
+  // Keys that some kernel receives from outside: cells of a struct parameter the kernel
+  // reads but does not write while it writes another object of the same type (Interp.cpp,
+  // run_kernel). Their values come from the caller, so they are never narrowed to the hull
+  // of the stores (architecture.md: a struct type's field is the hull over every role it
+  // plays).
   std::set<int> input_keys;
   struct Violation {
     ir::SrcLoc loc;

@@ -1,8 +1,9 @@
 // A struct type has one price per field wherever it is used: a field's range is the hull
-// over every role the type plays. `rate` is read from outside (const, and in `g` a
-// non-const reference the kernel never stores through), so Vec3::v keeps its annotated
-// range although the only stores are 1000 times smaller; `s` is state, refined from its
-// stores. (Before the fix Vec3::v was narrowed to [-0.01, 0.01] and rate = 5 gave 1.5e-5.)
+// over every role the type plays. In `f`, `rate` is read while another Vec3 is written: the
+// two are different objects and `rate` comes from the caller, so Vec3::v keeps its annotated
+// range although the only stores are 1000 times smaller. (A struct a kernel only reads, with
+// no other object of its type written, is the kernels' shared state, as `g` reads it; `s` is
+// state, refined from its stores.) (Before the fix Vec3::v was narrowed to [-0.01, 0.01] and rate = 5 gave 1.5e-5.)
 // RUN: %fxscale analyze %s --format=table -- | FileCheck %s
 // RUN: %exitcode %fxscale verify %s --trials=200 -- | FileCheck %s --check-prefix=VERIFY
 #include "fx/annotate.h"
