@@ -22,7 +22,8 @@ annotations. The outcome of a program is one of:
 
 Usage: fxfuzz.py FXSCALE --count N [--seed S] [--jobs J] [--work DIR] [--trials T]
                  [--keep DIR] [--report FILE]
-Exit status 1 when any program is WRONG, CRASH or HANG.
+Exit status 1 when any program is WRONG, CRASH or HANG (0 with --no-fail: the main job's
+long run reports them instead of stopping).
 """
 import argparse
 import json
@@ -234,6 +235,7 @@ def main():
     ap.add_argument("--work", required=True)
     ap.add_argument("--keep", help="copy failing programs here")
     ap.add_argument("--report", help="write a Markdown summary here")
+    ap.add_argument("--no-fail", action="store_true", help="exit 0 even when bugs were found (the report lists them)")
     args = ap.parse_args()
     os.makedirs(args.work, exist_ok=True)
     t0 = time.time()
@@ -276,7 +278,7 @@ def main():
                         "| outcome | reason | programs |\n|---|---|---|\n")
                 for (o, why), c in sorted(reasons.items(), key=lambda x: -x[1])[:15]:
                     f.write(f"| {o} | {why.replace('|', '/')} | {c} |\n")
-    sys.exit(1 if bugs else 0)
+    sys.exit(1 if bugs and not args.no_fail else 0)
 
 
 if __name__ == "__main__":
