@@ -72,10 +72,10 @@ for src in sorted(glob.glob(os.path.join(args.corpus, "*.cpp"))):
                 print(r.stderr, file=sys.stderr)
     row["gcc"] = "clean" if ok["gcc"] else "FAILED"
     row["clang"] = "clean" if ok["clang"] else "FAILED"
-    main_c = os.path.join(d, "main_link.c")
+    main_c = d + ".main.c"  # beside the emitted folder: not one of the emitted units on a rerun
     with open(main_c, "w") as f:
         f.write("int main(void) { return 0; }\n")
-    l = subprocess.run(["gcc", "-std=c99", "-I" + args.runtime, "-I" + d, "-o", os.path.join(d, "linked")] + units +
+    l = subprocess.run(["gcc", "-std=c99", "-I" + args.runtime, "-I" + d, "-o", d + ".linked"] + units +
                        [main_c, os.path.join(args.runtime, "fx_runtime.c"), "-lm"], capture_output=True, text=True)
     row["link"] = "yes" if l.returncode == 0 else "FAILED"
     verdicts = []
