@@ -556,7 +556,6 @@ Report run(const driver::Analysis &a, const std::vector<emit::File> &files, cons
       return k == a.r.key_of.end() ? -1 : k->second;
     }() : -1;
     std::mt19937_64 g(opt.seed);
-    const long before_overflow = *overflow_count, before_assume = *assume_count;
     // One compared value: fixed (emitted code, quantised inputs), exact (long double, the
     // real inputs), flt (the compiled original, or fxscale's interpreter in double without
     // a compiled reference), interp (fxscale's interpreter in double).
@@ -704,8 +703,6 @@ Report run(const driver::Analysis &a, const std::vector<emit::File> &files, cons
         ++ri;
       }
     }
-    (void)before_overflow;
-    (void)before_assume;
     kr.assume_float = ex.assumption_violations();
     if (opt.ubsan)
       kr.ub = replay_ubsan(ubsan_so, fn->name, replay, kr.ub_note);

@@ -92,9 +92,8 @@ for src in sorted(glob.glob(os.path.join(args.corpus, "*.cpp"))):
         trials = sum(k["trials"] for k in ks)
         verdicts.append(("clean" if vr["clean"] else "FAILED") + f" (error/bound {worst:.3g}" +
                         (f", {rejected}/{trials} trials rejected by fx::range" if rejected else "") + ")")
-    row["verify"] = verdicts[0] + ("" if verdicts[0].split(" ")[0] == verdicts[1].split(" ")[0] else "; truncating: " + verdicts[1])
-    if verdicts[1].split(" ")[0] != "clean":
-        row["verify"] = verdicts[0] + "; truncating: " + verdicts[1]
+    both_clean = all(v.startswith("clean") for v in verdicts)
+    row["verify"] = verdicts[0] + ("" if both_clean else "; truncating: " + verdicts[1])
     good = ok["gcc"] and ok["clang"] and row["link"] == "yes" and all(x.startswith("clean") for x in verdicts)
     failed += not good
     rows.append(row)
