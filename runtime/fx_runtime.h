@@ -213,11 +213,32 @@ static inline int32_t fx_sub(int32_t a, int32_t b) { return fx_narrow((int64_t)a
  * operand larger than the result's word can hold (a cancelling difference), whose left
  * shift to the result's price would not fit 32 bits. Each operand is rounded once, as by
  * fx_rescale; the sum is narrowed once. */
+/* Where 2^e is at least as fine as both operands and more than 31 bits finer than the
+ * coarser one (x - x priced for its exact range [0, 0]), the operands are added exactly at
+ * the finer operand's price and the sum is brought to 2^e: shifting the operands themselves
+ * 2^e would leave 64 bits although the sum fits. Both forms are exact there. */
+static inline int fx_align_at(int ea, int eb, int e) {
+  const int lo = ea < eb ? ea : eb, hi = ea < eb ? eb : ea;
+  return (e <= lo && hi - e > 31) ? lo : e;
+}
+/* x + y for wide values, saturated (and counted) where it would leave 64 bits. */
+static inline int64_t fx_add64(int64_t x, int64_t y) {
+  if ((y > 0 && x > INT64_MAX - y) || (y < 0 && x < INT64_MIN - y)) {
+#ifdef FX_CHECKED
+    ++fx_overflow_count;
+#endif
+    return y > 0 ? INT64_MAX / 2 : -(INT64_MAX / 2);
+  }
+  return x + y;
+}
 static inline int32_t fx_add_at(int32_t a, int ea, int32_t b, int eb, int e) {
-  return fx_narrow(fx_scale64(a, e - ea) + fx_scale64(b, e - eb));
+  const int w = fx_align_at(ea, eb, e);
+  return fx_narrow(fx_scale64(fx_add64(fx_scale64(a, w - ea), fx_scale64(b, w - eb)), e - w));
 }
 static inline int32_t fx_sub_at(int32_t a, int ea, int32_t b, int eb, int e) {
-  return fx_narrow(fx_scale64(a, e - ea) - fx_scale64(b, e - eb));
+  const int w = fx_align_at(ea, eb, e);
+  /* -b: fx_scale64 keeps |v| <= INT64_MAX, so its negation is defined */
+  return fx_narrow(fx_scale64(fx_add64(fx_scale64(a, w - ea), -fx_scale64(b, w - eb)), e - w));
 }
 static inline int32_t fx_neg(int32_t a) { return fx_narrow(-(int64_t)a); }
 /* The integer part (toward zero, as C's conversion) of a * 2^e. */

@@ -7,7 +7,7 @@ config.test_format = lit.formats.ShTest(execute_external=False)
 config.suffixes = [".cpp", ".c"]
 config.test_source_root = os.path.dirname(__file__)
 config.test_exec_root = os.path.join(config.fx_obj_root, "tests", "lit")
-config.excludes = ["algorithm", "unit", "tools", "inputs", "runtime", "corpus", "fuzz", "emit_main.c", "CMakeLists.txt"]
+config.excludes = ["algorithm", "unit", "tools", "inputs", "runtime", "corpus", "emit_main.c", "CMakeLists.txt"]
 
 config.substitutions.append(("%clangxx", config.fx_clangxx))
 config.substitutions.append(("%fx_include", os.path.join(config.fx_src_root, "annotations")))

@@ -122,12 +122,40 @@ void roundoff(const ir::Module &m, const Options &opt, const Pricing &p, Result 
   for (auto &[name, key] : r.key_of) {
     auto it = res.key_of.find(name);
     if (it != res.key_of.end()) {
+      const ValueRange &fv = res.values[it->second];
+      if (!r.values[key].seen && fv.seen) { // read or written only where a branch flips
+        r.values[key].seen = true;
+        r.values[key].range = fv.range;
+        r.values[key].written = r.values[key].written || fv.written;
+      }
       r.values[key].err = res.values[it->second].err;
       r.values[key].fixed = res.values[it->second].fixed;
       r.values[key].has_fixed = res.values[it->second].has_fixed;
     }
   }
+  // Stores only the fixed-point code may execute (a branch flip), so that they are emitted.
+  for (const auto &[at, hull_] : res.stores) {
+    auto it = r.key_of.find(res.values[at.second].name);
+    if (it == r.key_of.end() || r.stores.count({at.first, it->second}))
+      continue;
+    r.stores[{at.first, it->second}] = hull_;
+    if (res.store_locs.count(at.first))
+      r.store_locs[at.first] = res.store_locs.at(at.first);
+  }
   for (size_t i = 0; i < r.exprs.size() && i < res.exprs.size(); ++i) {
+    // An arm the exact values never take but the fixed-point code may (a branch flip):
+    // its values as the roundoff pass saw them, so that it gets a price and is emitted.
+    if (!r.exprs[i].seen && res.exprs[i].seen) {
+      r.exprs[i].seen = true;
+      r.exprs[i].range = res.exprs[i].range;
+      r.exprs[i].assumed = res.exprs[i].assumed;
+      r.exprs[i].keys.clear();
+      for (int k : res.exprs[i].keys) {
+        auto it = r.key_of.find(res.values[k].name);
+        if (it != r.key_of.end())
+          r.exprs[i].keys.push_back(it->second);
+      }
+    }
     r.exprs[i].err = res.exprs[i].err;
     r.exprs[i].fixed = res.exprs[i].fixed;
     r.exprs[i].has_fixed = res.exprs[i].has_fixed;
