@@ -180,7 +180,12 @@ std::vector<File> Emitter::run() {
         for (const ir::Type *x = f.type; x->kind == ir::Type::ArrayT; x = x->elem)
           first += "[0]";
         const int k = key_of(first);
-        if (k >= 0 && t->scalar == ir::Scalar::Real)
+        if (k >= 0 && t->scalar == ir::Scalar::Real && !r_.values[k].seen && r_.values[k].annot &&
+            r_.values[k].annot->has_range)
+          th << " /* not used by these kernels; annotated "
+             << ranges::Interval(r_.values[k].annot->lo, r_.values[k].annot->hi).str() << ", price "
+             << scale::price_str(plan_.keys[k]) << (plan_.keys[k].dictated ? " (dictated)" : "") << " */";
+        else if (k >= 0 && t->scalar == ir::Scalar::Real)
           th << " /* " << r_.values[k].range.str() << ", price " << scale::price_str(plan_.keys[k])
              << (plan_.keys[k].dictated ? " (dictated)" : "") << " */";
       }

@@ -120,8 +120,16 @@ Plan choose(const ir::Module &m, const ranges::Result &r, DiagList &diags, int b
   std::map<std::tuple<int, unsigned, unsigned, std::string>, int> unbounded; // per declaration
   for (size_t k = 0; k < r.values.size(); ++k) {
     const ranges::ValueRange &v = r.values[k];
-    if (!v.seen)
+    if (!v.seen) {
+      // A field no kernel touches keeps its annotation's price (the caller still converts
+      // it through the header); it is no source of findings.
+      if (v.scalar == ir::Scalar::Real && v.annot && v.annot->has_range) {
+        const ranges::Interval ann(v.annot->lo, v.annot->hi);
+        plan.keys[k] = v.annot->has_price ? dictated_price(v.annot->price, ann.mag(), bits)
+                                          : held_price(ann, ann.mag(), bits);
+      }
       continue;
+    }
     const double mag = held_mag(v.range, v.has_fixed, v.fixed);
     Price p;
     if (v.scalar != ir::Scalar::Real) {
