@@ -389,6 +389,46 @@ bool replay_ubsan(const std::string &so, const std::string &kernel,
   return false;
 }
 
+void judge(KernelReport &kr, const ranges::ValueRange &v, double price, const Sample &s) {
+  if (!v.seen)
+    return; // a cell no analysed kernel touches: nothing to compare
+  const double diff = std::fabs(s.fixed - s.exact);
+  ++kr.compared;
+  if (diff > v.err)
+    ++kr.above_bound;
+  const double ratio = v.err > 0 ? diff / v.err : (diff > 0 ? INFINITY : 0);
+  if (kr.worst_ratio_cell.empty() || ratio > kr.worst_ratio) {
+    kr.worst_ratio = ratio;
+    kr.worst_ratio_cell = v.name;
+  }
+  if (kr.worst_lsb_cell.empty() || diff / price > kr.worst_lsb) {
+    kr.worst_lsb = diff / price;
+    kr.worst_lsb_cell = v.name;
+  }
+  const double fd = std::fabs(s.fixed - s.flt);
+  if (kr.worst_float_cell.empty() || fd > kr.worst_float_diff) {
+    kr.worst_float_diff = fd;
+    kr.worst_float_cell = v.name;
+  }
+  // The compiled original against fxscale's reading of it (the IR in double): the same
+  // operations in the same order, so any difference beyond libm's last bits is a lowering
+  // bug (a loop one trip short, a dropped term).
+  const double ld = std::fabs(s.flt - s.interp), scale = std::max({std::fabs(s.flt), v.range.mag(), 1e-300});
+  if (ld > 1e-12 * scale) {
+    ++kr.lowering_mismatch;
+    if (ld > kr.worst_lowering) {
+      kr.worst_lowering = ld;
+      kr.worst_lowering_cell = v.name;
+    }
+  }
+  if (!v.assumed) { // proven ranges hold the real values; the fixed one stays in fixed_range
+    const ranges::Interval fr = v.has_fixed ? hull(v.range, v.fixed) : v.range;
+    const double slack = 1e-12 * std::max(v.range.mag(), 1e-300); // the float original's rounding
+    kr.outside_range += s.exact < v.range.lo || s.exact > v.range.hi || s.flt < v.range.lo - slack ||
+                        s.flt > v.range.hi + slack || s.fixed < fr.lo || s.fixed > fr.hi;
+  }
+}
+
 Report run(const driver::Analysis &a, const std::vector<emit::File> &files, const Options &opt) {
   Report rep;
   std::string dir = opt.work_dir;
@@ -562,45 +602,8 @@ Report run(const driver::Analysis &a, const std::vector<emit::File> &files, cons
     auto compare = [&](int key, double fixed, double exact, double flt, double interp) {
       if (key < 0)
         return;
-      const ranges::ValueRange &v = a.r.values[key];
-      if (!v.seen)
-        return; // a cell no analysed kernel touches: nothing to compare
       const double price = a.plan.keys[key].price > 0 ? a.plan.keys[key].price : 1.0;
-      const double diff = std::fabs(fixed - exact);
-      ++kr.compared;
-      if (diff > v.err)
-        ++kr.above_bound;
-      const double ratio = v.err > 0 ? diff / v.err : (diff > 0 ? INFINITY : 0);
-      if (kr.worst_ratio_cell.empty() || ratio > kr.worst_ratio) {
-        kr.worst_ratio = ratio;
-        kr.worst_ratio_cell = v.name;
-      }
-      if (kr.worst_lsb_cell.empty() || diff / price > kr.worst_lsb) {
-        kr.worst_lsb = diff / price;
-        kr.worst_lsb_cell = v.name;
-      }
-      const double fd = std::fabs(fixed - flt);
-      if (kr.worst_float_cell.empty() || fd > kr.worst_float_diff) {
-        kr.worst_float_diff = fd;
-        kr.worst_float_cell = v.name;
-      }
-      // The compiled original against fxscale's reading of it (the IR in double): the same
-      // operations in the same order, so any difference beyond libm's last bits is a lowering
-      // bug (a loop one trip short, a dropped term).
-      const double ld = std::fabs(flt - interp), scale = std::max({std::fabs(flt), v.range.mag(), 1e-300});
-      if (ld > 1e-12 * scale) {
-        ++kr.lowering_mismatch;
-        if (ld > kr.worst_lowering) {
-          kr.worst_lowering = ld;
-          kr.worst_lowering_cell = v.name;
-        }
-      }
-      if (!v.assumed) { // proven ranges hold the real values; the fixed one stays in fixed_range
-        const ranges::Interval fr = v.has_fixed ? hull(v.range, v.fixed) : v.range;
-        const double slack = 1e-12 * std::max(v.range.mag(), 1e-300); // the float original's rounding
-        kr.outside_range += exact < v.range.lo || exact > v.range.hi || flt < v.range.lo - slack ||
-                            flt > v.range.hi + slack || fixed < fr.lo || fixed > fr.hi;
-      }
+      judge(kr, a.r.values[key], price, Sample{fixed, exact, flt, interp});
     };
     const std::vector<std::map<int, double>> *rows = nullptr;
     if (!given.empty()) {

@@ -97,6 +97,16 @@ struct Report {
   bool clean() const;  // ran, and nothing above its bound, outside its range, overflowed or violated
 };
 
+// One compared value of one call: fixed (the emitted code from the quantised inputs),
+// exact (long double from the real inputs), flt (the compiled original, or fxscale's
+// interpreter in double without one), interp (fxscale's interpreter in double).
+struct Sample {
+  double fixed = 0, exact = 0, flt = 0, interp = 0;
+};
+// Counts one sample of value `v` (at `price`) into `kr`: above its error bound, outside its
+// static range, the original against the IR, and the worst cases.
+void judge(KernelReport &kr, const ranges::ValueRange &v, double price, const Sample &s);
+
 // Emit, build and run. `files` is what emit::emit returned for `a`.
 Report run(const driver::Analysis &a, const std::vector<emit::File> &files, const Options &opt);
 std::string text(const Report &r);

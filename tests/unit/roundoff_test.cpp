@@ -118,4 +118,28 @@ TEST(Exec, ObservedValuesStayInsideProvenRanges) {
   }
 }
 
+TEST(Exec, CallsNestedBeyondTheLimitAreRefusedNotZero) {
+  // Chains of n nested calls around the limit: the analysis refuses the deeper ones
+  // (fx-unsupported), and the reference interpreter, which verify and the refuter run, must
+  // refuse exactly those too (not return a value), and compute the others.
+  int accepted = 0;
+  for (int n = 60; n <= 68; ++n) {
+    std::string code;
+    for (int i = n; i >= 1; --i)
+      code += "double f" + std::to_string(i) + "(double x) { return " +
+              (i == n ? std::string("x + 1.0") : "f" + std::to_string(i + 1) + "(x) + 1.0") + "; }\n";
+    code += "FX_KERNEL double k(double x FX_RANGE(-1.0, 1.0)) { return f1(x); }";
+    auto a = fxtest::analyse(code);
+    fx::exec::Machine fl(*a->m, a->r, fx::exec::Mode::Float);
+    if (a->diags.has_errors()) {
+      EXPECT_THROW(fl.call("k", {}, {0.5}), std::runtime_error) << n << " levels";
+    } else {
+      ++accepted;
+      EXPECT_DOUBLE_EQ(fl.call("k", {}, {0.5}), n + 0.5) << n << " levels";
+    }
+  }
+  EXPECT_GT(accepted, 0);
+  EXPECT_LT(accepted, 9);
+}
+
 } // namespace
