@@ -364,6 +364,74 @@ void Lowerer::lower_body(const FunctionDecl *def, ir::Function *f) {
   lowering_.erase(def->getCanonicalDecl());
 }
 
+void Lowerer::lower_draws(const std::vector<const FunctionDecl *> &kernels) {
+  class Finder : public RecursiveASTVisitor<Finder> {
+  public:
+    std::vector<std::pair<const FunctionDecl *, const AnnotateAttr *>> found;
+    bool VisitFunctionDecl(FunctionDecl *fd) {
+      if (fd->doesThisDeclarationHaveABody())
+        for (const AnnotateAttr *at : fd->specific_attrs<AnnotateAttr>())
+          if (at->getAnnotation() == "fx.draw")
+            found.push_back({fd, at});
+      return true;
+    }
+  } finder;
+  finder.TraverseDecl(ctx_.getTranslationUnitDecl());
+  for (auto [fd, at] : finder.found) {
+    if (sm_.isInSystemHeader(fd->getLocation()))
+      continue;
+    const ir::SrcLoc l = loc(fd->getLocation());
+    const StringLiteral *lit =
+        at->args_size() == 1 ? dyn_cast<StringLiteral>((*at->args_begin())->IgnoreParenImpCasts()) : nullptr;
+    if (!lit) {
+      diags_.add(FindingId::Annotation, l, "FX_DRAW takes one argument, the name of the kernel it draws inputs for");
+      continue;
+    }
+    const std::string name = lit->getString().str();
+    const FunctionDecl *k = nullptr;
+    for (const FunctionDecl *c : kernels)
+      if (c->getNameAsString() == name)
+        k = c;
+    if (!k) {
+      diags_.add(FindingId::Annotation, l,
+                 "FX_DRAW(" + name + ") on '" + fd->getNameAsString() + "': no FX_KERNEL named '" + name +
+                     "' is defined in this file");
+      continue;
+    }
+    // The kernel's parameters, each by non-const reference.
+    std::string want;
+    bool ok = fd->getReturnType()->isVoidType() && fd->getNumParams() == k->getNumParams();
+    for (unsigned i = 0; i < k->getNumParams(); ++i) {
+      const QualType kt = k->getParamDecl(i)->getType().getNonReferenceType().getUnqualifiedType();
+      want += (i ? ", " : "") + kt.getAsString(ctx_.getPrintingPolicy()) + " &" + k->getParamDecl(i)->getNameAsString();
+      if (!ok)
+        continue;
+      const QualType dt = fd->getParamDecl(i)->getType();
+      ok = dt->isLValueReferenceType() && !dt.getNonReferenceType().isConstQualified() &&
+           ctx_.hasSameUnqualifiedType(dt.getNonReferenceType(), kt);
+    }
+    if (!ok) {
+      Diag &d = diags_.add(FindingId::Annotation, l,
+                           "FX_DRAW(" + name + ") on '" + fd->getNameAsString() +
+                               "': a draw function takes the kernel's parameters, each by non-const reference, "
+                               "and returns void");
+      d.fix = "declare it as void " + fd->getNameAsString() + "(" + want + ")";
+      d.notes.push_back({loc(k->getLocation()), "the kernel is declared here"});
+      continue;
+    }
+    const ir::DrawHook *first = nullptr;
+    for (const ir::DrawHook &h : m_.draws)
+      if (h.kernel == name)
+        first = &h;
+    if (first) {
+      Diag &d = diags_.add(FindingId::Annotation, l, "a second FX_DRAW for kernel '" + name + "'");
+      d.notes.push_back({first->loc, "the first one is here"});
+      continue;
+    }
+    m_.draws.push_back({name, fd->getQualifiedNameAsString(), l});
+  }
+}
+
 int Lowerer::lower_kernels() {
   int kernels = 0;
   class Finder : public RecursiveASTVisitor<Finder> {
@@ -376,6 +444,7 @@ int Lowerer::lower_kernels() {
     }
   } finder;
   finder.TraverseDecl(ctx_.getTranslationUnitDecl());
+  lower_draws(finder.found);
   for (const FunctionDecl *fd : finder.found) {
     if (sm_.isInSystemHeader(fd->getLocation()))
       continue;

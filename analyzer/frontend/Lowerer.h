@@ -44,6 +44,8 @@ public:
       : ctx_(ctx), sm_(ctx.getSourceManager()), m_(m), diags_(diags), s_(s) {}
 
   int lower_kernels();
+  // The FX_DRAW functions of this translation unit (checked against `kernels`), into m_.draws.
+  void lower_draws(const std::vector<const clang::FunctionDecl *> &kernels);
   // Lower the bodies of functions the session knows but has no definition for; returns
   // how many were found in this translation unit.
   int lower_missing();

@@ -138,9 +138,18 @@ struct Function {
   bool defined = false;
 };
 
+// A function FX_DRAW(kernel) names: verify passes every drawn set of the kernel's inputs
+// through it (in the compiled original) before quantising. Not lowered.
+struct DrawHook {
+  std::string kernel;    // the kernel's unqualified name
+  std::string qual_name; // the draw function, as C++ names it from the global namespace
+  SrcLoc loc;
+};
+
 class Module {
 public:
   std::vector<std::string> files;
+  std::vector<DrawHook> draws;
   std::vector<std::unique_ptr<StructType>> structs;
   std::vector<std::unique_ptr<Function>> functions;
   std::vector<const Var *> globals;

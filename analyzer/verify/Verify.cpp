@@ -85,7 +85,7 @@ bool Report::clean() const {
     // Trials whose inputs break an fx::range are rejected (the assumption rules them out); a
     // kernel all of whose trials were rejected was not tested at all.
     if (k.above_bound || k.outside_range || k.overflows || k.assume_fixed || k.lowering_mismatch || k.ub ||
-        (k.trials > 0 && k.assume_trials == k.trials))
+        (k.trials > 0 && k.assume_trials + k.draw_rejected == k.trials))
       return false;
   return true;
 }
@@ -291,6 +291,42 @@ bool build_reference(const driver::Analysis &a, const Options &opt, const std::s
         ++ri;
       }
       u << "  return " << (fn->ret ? "r" : "0") << ";\n}\n";
+      // Its FX_DRAW function, if any: the drawn arguments through it, all written back.
+      for (const ir::DrawHook &h : a.m->draws) {
+        if (h.kernel != fn->name)
+          continue;
+        u << "extern \"C\" void fxd_" << fn->name << "(double *const *refs, double *vals);\n"
+          << "extern \"C\" void fxd_" << fn->name << "(double *const *refs, double *vals) {\n"
+          << "  using T = fxr_detail::args<decltype(&" << q << ")>::type;\n  (void)refs;\n  (void)vals;\n";
+        int dri = 0, dvi = 0;
+        for (size_t i = 0; i < fn->params.size(); ++i) {
+          const ir::Var *p = fn->params[i];
+          const std::string v = "p" + std::to_string(i);
+          u << "  std::tuple_element_t<" << i << ", T> " << v << "{};\n";
+          if (p->is_ref) {
+            for (int64_t c = 0; c < p->type->cells(); ++c)
+              u << "  fxr_detail::set(" << v << "." << exec::cell_path(p->type, c) << ", refs[" << dri << "][" << c
+                << "]);\n";
+            ++dri;
+          } else {
+            u << "  fxr_detail::set(" << v << ", vals[" << dvi++ << "]);\n";
+          }
+        }
+        u << "  ::" << h.qual_name << "(" << call << ");\n";
+        dri = dvi = 0;
+        for (size_t i = 0; i < fn->params.size(); ++i) {
+          const ir::Var *p = fn->params[i];
+          if (p->is_ref) {
+            for (int64_t c = 0; c < p->type->cells(); ++c)
+              u << "  refs[" << dri << "][" << c << "] = static_cast<double>(p" << i << "."
+                << exec::cell_path(p->type, c) << ");\n";
+            ++dri;
+          } else {
+            u << "  vals[" << dvi++ << "] = static_cast<double>(p" << i << ");\n";
+          }
+        }
+        u << "}\n";
+      }
     }
     if (!any)
       continue;
@@ -561,6 +597,20 @@ Report run(const driver::Analysis &a, const std::vector<emit::File> &files, cons
     using RefEntry = double (*)(double *const *, const double *);
     Entry entry = reinterpret_cast<Entry>(::dlsym(so, ("fxv_" + fn->name).c_str()));
     RefEntry ref = close_ref.h ? reinterpret_cast<RefEntry>(::dlsym(close_ref.h, ("fxr_" + fn->name).c_str())) : nullptr;
+    using DrawEntry = void (*)(double *const *, double *);
+    const ir::DrawHook *hook = nullptr;
+    for (const ir::DrawHook &h : a.m->draws)
+      if (h.kernel == fn->name)
+        hook = &h;
+    DrawEntry draw_fn =
+        hook && close_ref.h ? reinterpret_cast<DrawEntry>(::dlsym(close_ref.h, ("fxd_" + fn->name).c_str())) : nullptr;
+    if (hook && !draw_fn) {
+      rep.error = "the FX_DRAW function of '" + fn->name + "' (" + a.m->loc_str(hook->loc) +
+                  ") is not in the compiled original that verify builds";
+      return rep;
+    }
+    if (hook)
+      kr.draw = hook->qual_name;
     if (!entry) {
       kr.skipped = "no entry in the built code";
       rep.kernels.push_back(kr);
@@ -646,8 +696,6 @@ Report run(const driver::Analysis &a, const std::vector<emit::File> &files, cons
               d = pick(c.key[i], lo, hi, c.price[i], c.real[i]);
             raw[ri][i] = d.raw;
             refv[ri][i] = d.value;
-            fl.set(fobj[ri], c.path[i], d.value);
-            ex.set(eobj[ri], c.path[i], d.value);
           }
           ++ri;
         } else {
@@ -658,6 +706,50 @@ Report run(const driver::Analysis &a, const std::vector<emit::File> &files, cons
           fscal.push_back(d.value);
         }
       }
+      if (draw_fn && !row) {
+        // The user's FX_DRAW function makes the draw physical; then quantised as any input,
+        // and a trial it moved outside an annotation is rejected.
+        std::vector<double *> drefs;
+        for (auto &r : refv)
+          drefs.push_back(r.data());
+        draw_fn(drefs.data(), fscal.data());
+        bool inside = true;
+        auto requantise = [&](int key, double &v, bool real, double price) {
+          double lo, hi;
+          if (entry_range(a, key, lo, hi) && !(v >= lo && v <= hi))
+            inside = false;
+          if (!real)
+            v = std::round(v);
+          return real ? quantise(v, price, truncate) : static_cast<int32_t>(std::min(std::max(v, -2147483648.0), 2147483647.0));
+        };
+        ri = 0;
+        size_t vi = 0;
+        for (const Param &p : params) {
+          if (p.var->is_ref) {
+            const CellMap &c = p.cells;
+            for (size_t i = 0; i < c.path.size(); ++i)
+              raw[ri][i] = requantise(c.key[i], refv[ri][i], c.real[i], c.price[i]);
+            ++ri;
+          } else {
+            vals[vi] = requantise(p.key, fscal[vi], p.var->type->scalar == ir::Scalar::Real, p.price);
+            ++vi;
+          }
+        }
+        if (!inside) {
+          ++kr.trials;
+          ++kr.draw_rejected;
+          continue;
+        }
+      }
+      ri = 0;
+      for (const Param &p : params)
+        if (p.var->is_ref) {
+          for (size_t i = 0; i < p.cells.path.size(); ++i) {
+            fl.set(fobj[ri], p.cells.path[i], refv[ri][i]);
+            ex.set(eobj[ri], p.cells.path[i], refv[ri][i]);
+          }
+          ++ri;
+        }
       if (opt.ubsan)
         replay.push_back({raw, vals});
       std::vector<void *> refs;
@@ -745,6 +837,10 @@ std::string text(const Report &r) {
                                     : std::string("not compiled"))
       << " | " << (k.ub ? k.ub_note : std::string("clean")) << " |\n";
   }
+  for (const KernelReport &k : r.kernels)
+    if (!k.draw.empty())
+      o << "`" << k.name << "`: inputs drawn through `" << k.draw << "` (FX_DRAW); " << k.draw_rejected
+        << " trials rejected (the draw function left an annotation)\n";
   long rejected = 0;
   for (const KernelReport &k : r.kernels)
     rejected += k.assume_trials;
@@ -765,6 +861,10 @@ std::string json(const Report &r) {
       o["trials"] = static_cast<int64_t>(k.trials);
       o["compared"] = static_cast<int64_t>(k.compared);
       o["above_bound"] = static_cast<int64_t>(k.above_bound);
+      if (!k.draw.empty()) {
+        o["draw"] = k.draw;
+        o["draw_rejected"] = static_cast<int64_t>(k.draw_rejected);
+      }
       o["worst_diff_over_bound"] = std::isfinite(k.worst_ratio) ? js::Value(k.worst_ratio) : js::Value("inf");
       o["worst_diff_over_bound_value"] = k.worst_ratio_cell;
       o["worst_diff_lsb"] = k.worst_lsb;

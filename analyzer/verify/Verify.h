@@ -82,6 +82,8 @@ struct KernelReport {
   long assume_fixed = 0;     // fx::range violations, fixed code
   long long assume_float = 0; // fx::range violations, exact reference
   long assume_trials = 0;    // trials whose inputs break an fx::range (not compared)
+  std::string draw;          // the kernel's FX_DRAW function ("" when none)
+  long draw_rejected = 0;    // trials the draw function moved outside an annotation (not compared)
   long lowering_mismatch = 0; // the compiled original differs from fxscale's IR in double
   double worst_lowering = 0;
   std::string worst_lowering_cell;

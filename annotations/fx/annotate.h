@@ -12,9 +12,15 @@
  *   FX_KERNEL          on a function: an entry point to analyse and emit.
  *   fx::range(e,lo,hi) returns e; the tool assumes [lo, hi] for it (reported as an assumption
  *                      and checked at run time by the verification build).
+ *   FX_DRAW(kernel)    on a function `void d(P1 &, P2 &, ...)` whose parameters are the
+ *                      kernel's, each by non-const reference: `fxscale verify` calls it on
+ *                      every set of inputs it draws from the annotations, before quantising,
+ *                      to make them satisfy what ranges cannot state (a unit quaternion, a
+ *                      valid covariance factor). Not analysed or emitted. A draw it moves
+ *                      outside an annotation is a rejected trial.
  *
  * Contract: ../../shared/design/architecture.md, "Annotations". The attribute names
- * ("fx.range", "fx.price", "fx.kernel", "fx.assume") are part of that contract.
+ * ("fx.range", "fx.price", "fx.kernel", "fx.assume"; "fx.draw" added) are part of that contract.
  */
 #ifndef FX_ANNOTATE_H
 #define FX_ANNOTATE_H
@@ -23,10 +29,12 @@
 #define FX_RANGE(lo, hi) __attribute__((annotate("fx.range", (lo), (hi))))
 #define FX_PRICE(p) __attribute__((annotate("fx.price", (p))))
 #define FX_KERNEL __attribute__((annotate("fx.kernel")))
+#define FX_DRAW(kernel) __attribute__((annotate("fx.draw", #kernel)))
 #else
 #define FX_RANGE(lo, hi)
 #define FX_PRICE(p)
 #define FX_KERNEL
+#define FX_DRAW(kernel)
 #endif
 
 #ifdef __cplusplus
