@@ -120,7 +120,9 @@ def main():
     ap.add_argument("--report")
     ap.add_argument("--only", help="comma-separated mutant numbers (1-based)")
     args = ap.parse_args()
-    lit = ["python3", "/usr/lib/llvm-14/build/utils/lit/lit.py", "-q", os.path.join(args.build, "tests")]
+    # the first failing golden kills a mutant: no need to run the rest
+    lit = ["python3", "/usr/lib/llvm-14/build/utils/lit/lit.py", "-q", "--max-failures=1",
+           os.path.join(args.build, "tests")]
     units = [os.path.join(args.build, "tests", t) for t in
              ("analyzer_tests", "runtime_nearest_tests", "runtime_truncate_tests")]
     fuzz = ["python3", os.path.join(args.src, "tests/fuzz/fxfuzz.py"), os.path.join(args.build, "analyzer/fxscale"),
