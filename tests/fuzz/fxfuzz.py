@@ -21,7 +21,10 @@ annotations. The outcome of a program is one of:
   HANG       no answer within the time limit (a bug)
 
 Usage: fxfuzz.py FXSCALE --count N [--seed S] [--jobs J] [--work DIR] [--trials T]
-                 [--keep DIR] [--report FILE]
+                 [--batch B] [--keep DIR] [--report FILE]
+Programs are verified B at a time (one file, each program with its own names, so the
+compilers run once per batch); a program that is not clean in its batch is rerun alone, so
+every outcome and every kept reproducer is that of the single program.
 Exit status 1 when any program is WRONG, CRASH or HANG (0 with --no-fail: the main job's
 long run reports them instead of stopping).
 """
@@ -29,6 +32,7 @@ import argparse
 import json
 import os
 import random
+import re
 import subprocess
 import sys
 import time
@@ -181,8 +185,12 @@ class Gen:
         return "\n".join(out) + "\n"
 
 
+def seed_of(args, i):
+    return args.seed * 1000003 + i
+
+
 def run_one(args, i):
-    seed = args.seed * 1000003 + i
+    seed = seed_of(args, i)
     src = Gen(seed).program()
     path = os.path.join(args.work, f"p{i}.cpp")
     with open(path, "w") as f:
@@ -224,6 +232,48 @@ def run_one(args, i):
     return i, seed, "WRONG", ", ".join(bad), dt, path
 
 
+BATCH_NAMES = re.compile(r"\b(Vec|State|helper|k)\b")
+
+
+def run_batch(args, first):
+    """Programs first .. first+batch-1 in one file (each its own names, so nothing is shared)
+    and one verify: the compilers run once for all. Any program the batch cannot classify by
+    itself (the file refused or rejected, a crash, a hang, a wrong kernel) is rerun alone, so
+    every outcome, and every kept reproducer, is that of the single program."""
+    ids = [i for i in range(first, min(first + args.batch, args.count))]
+    if len(ids) == 1:
+        return [run_one(args, ids[0])]
+    parts = ['#include "fx/annotate.h"', "#include <cmath>", ""]
+    for i in ids:
+        body = Gen(seed_of(args, i)).program().split("\n", 3)[3]
+        parts.append(BATCH_NAMES.sub(lambda m: f"{m.group(1)}_{i}", body))
+    path = os.path.join(args.work, f"batch{first}.cpp")
+    with open(path, "w") as f:
+        f.write("\n".join(parts))
+    cmd = [args.fxscale, "verify", path, "--trials", str(args.trials), "--format=json",
+           f"--z3-budget={3000 * len(ids)}", "--", "-std=c++17"]
+    t0 = time.time()
+    try:
+        p = subprocess.run(cmd, capture_output=True, text=True, timeout=args.timeout * len(ids))
+        rep = json.loads(p.stdout) if p.returncode in (0, 1) and p.stdout.strip() else None
+    except (subprocess.TimeoutExpired, json.JSONDecodeError):
+        rep = None
+    dt = (time.time() - t0) / len(ids)
+    by_name = {k["name"]: k for k in rep["kernels"]} if rep else {}
+    out = []
+    for i in ids:
+        k = by_name.get(f"k_{i}")
+        clean = k is not None and "skipped" not in k and not any(
+            k.get(f) for f in ("above_bound", "outside_static_range", "overflows", "assumptions_violated_fixed",
+                               "original_vs_ir_mismatches", "ubsan_trapped")) and \
+            not (k.get("trials", 0) > 0 and k.get("trials_outside_assumptions", 0) == k.get("trials"))
+        if clean:
+            out.append((i, seed_of(args, i), "clean", "", dt, path))
+        else:
+            out.append(run_one(args, i))
+    return out
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("fxscale")
@@ -236,11 +286,13 @@ def main():
     ap.add_argument("--keep", help="copy failing programs here")
     ap.add_argument("--report", help="write a Markdown summary here")
     ap.add_argument("--no-fail", action="store_true", help="exit 0 even when bugs were found (the report lists them)")
+    ap.add_argument("--batch", type=int, default=8, help="programs per verify run (default 8; 1: each alone)")
     args = ap.parse_args()
     os.makedirs(args.work, exist_ok=True)
     t0 = time.time()
     with ThreadPoolExecutor(max_workers=args.jobs) as pool:
-        results = list(pool.map(lambda i: run_one(args, i), range(args.count)))
+        batches = pool.map(lambda first: run_batch(args, first), range(0, args.count, max(1, args.batch)))
+        results = [r for b in batches for r in b]
     wall = time.time() - t0
     counts = {}
     for r in results:
@@ -267,7 +319,8 @@ def main():
                     "checked and UBSan builds, the float original compiled by a real compiler, the exact "
                     "reference) from inputs drawn inside the annotations.\n\n")
             f.write(f"Programs: {args.count} (seed {args.seed}, {args.trials} calls each); wall time {wall:.0f} s "
-                    f"on {args.jobs} jobs.\n\n| outcome | programs |\n|---|---|\n")
+                    f"on {args.jobs} jobs, {args.batch} programs per verify run (any program not clean "
+                    f"there is rerun alone).\n\n| outcome | programs |\n|---|---|\n")
             for k in sorted(counts):
                 f.write(f"| {k} | {counts[k]} |\n")
             f.write("\nBugs (WRONG, CRASH, HANG): " + (str(len(bugs)) if bugs else "none") + "\n\n")

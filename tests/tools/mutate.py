@@ -119,6 +119,8 @@ def main():
     ap.add_argument("build")
     ap.add_argument("--report")
     ap.add_argument("--only", help="comma-separated mutant numbers (1-based)")
+    ap.add_argument("--previous", help="an earlier --report of this script: its rows for the mutants not run "
+                    "now are kept (marked as from that run), so a run split in parts gives one table")
     args = ap.parse_args()
     # the first failing golden kills a mutant: no need to run the rest
     lit = ["python3", "/usr/lib/llvm-14/build/utils/lit/lit.py", "-q", "--max-failures=1",
@@ -162,6 +164,14 @@ def main():
         print(f"{n:2} {stage:9} {what}: {verdict}{' by ' + by if by else ''}", flush=True)
     run(["ninja", "-C", args.build, "fxscale", "analyzer_tests", "runtime_nearest_tests", "runtime_truncate_tests"],
         args.src, 900)  # the restored tree
+    if args.previous:
+        done = {r[0] for r in rows}
+        for line in open(args.previous):
+            cells = [c.strip() for c in line.strip().strip("|").split("|")]
+            if len(cells) == 4 and cells[0].isdigit() and int(cells[0]) not in done:
+                res = cells[3] if cells[3].endswith("(earlier run)") else cells[3] + " (earlier run)"
+                rows.append((int(cells[0]), cells[1], cells[2], res))
+        rows.sort(key=lambda r: r[0])
     planted = [r for r in rows if not r[3].startswith("NOT")]
     killed = [r for r in planted if r[3].startswith("killed")]
     rate = 100.0 * len(killed) / len(planted) if planted else 0
