@@ -73,8 +73,9 @@ MUTANTS = [
      "a product's rescale off by one bit"),
     ("emit", "analyzer/emit/EmitCode.cpp", "std::to_string(ea - eb - expr_exp(e)) + \")\";",
      "std::to_string(expr_exp(e) - ea + eb) + \")\";", "a quotient's pre-shift reversed"),
-    ("emit", "analyzer/emit/EmitCode.cpp", "  const int s = 30 - e; // m = ratio 2^s in [2^29, 2^30)",
-     "  const int s = 31 - e; // m = ratio 2^s in [2^29, 2^30)", "a dictated price's constant ratio off by a bit"),
+    # (an earlier mutant here, s = 31 - e, was equivalent: m in [2^30, 2^31) is as correct)
+    ("emit", "analyzer/emit/EmitCode.cpp", "  const double ratio = from_price / to_price;",
+     "  const double ratio = to_price / from_price;", "a dictated price's conversion ratio inverted"),
     ("emit", "analyzer/emit/EmitCode.cpp", "    const int em = std::min(ea, eb); // compare exactly",
      "    const int em = std::max(ea, eb); // compare exactly", "comparisons at the coarser price"),
     ("emit", "analyzer/emit/EmitCode.cpp", "<< (s->step > 0 ? \" < \" : \" > \") << s->to",
