@@ -57,3 +57,23 @@ FX_KERNEL void dcm_update(Dcm& dcm, const GyroSample& g)
         }
     }
 }
+
+// Added by the fxscale team after the corpus was written: verify draws each entry in
+// [-1, 1], which is almost never a rotation (most trials broke the fx::range above and
+// were rejected); this turns every draw into one by Gram-Schmidt (FX_DRAW, fx/annotate.h).
+FX_DRAW(dcm_update) void rotation_matrix(Dcm& dcm, GyroSample&)
+{
+    double (&R)[3][3] = dcm.R;
+    double n0 = std::sqrt(R[0][0] * R[0][0] + R[0][1] * R[0][1] + R[0][2] * R[0][2]);
+    for (int j = 0; j < 3; ++j)
+        R[0][j] /= n0;
+    const double d = R[1][0] * R[0][0] + R[1][1] * R[0][1] + R[1][2] * R[0][2];
+    for (int j = 0; j < 3; ++j)
+        R[1][j] -= d * R[0][j];
+    double n1 = std::sqrt(R[1][0] * R[1][0] + R[1][1] * R[1][1] + R[1][2] * R[1][2]);
+    for (int j = 0; j < 3; ++j)
+        R[1][j] /= n1;
+    R[2][0] = R[0][1] * R[1][2] - R[0][2] * R[1][1];
+    R[2][1] = R[0][2] * R[1][0] - R[0][0] * R[1][2];
+    R[2][2] = R[0][0] * R[1][1] - R[0][1] * R[1][0];
+}

@@ -43,3 +43,14 @@ FX_KERNEL void quat_update(Quat& att, const BodyRates& gyro)
         att.q[i] = n[i] * inv;
     }
 }
+
+// Added by the fxscale team after the corpus was written: verify draws each component in
+// [-1, 1], which is almost never a unit quaternion (most trials broke the fx::range above
+// and were rejected); this makes every draw one (FX_DRAW, fx/annotate.h).
+FX_DRAW(quat_update) void unit_attitude(Quat& att, BodyRates&)
+{
+    const double n = std::sqrt(att.q[0] * att.q[0] + att.q[1] * att.q[1] + att.q[2] * att.q[2] +
+                               att.q[3] * att.q[3]);
+    for (int i = 0; i < 4; ++i)
+        att.q[i] /= n;
+}
