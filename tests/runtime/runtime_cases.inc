@@ -226,6 +226,40 @@ TEST(Runtime, CompareMinMaxAtAnyTwoPrices) {
         }
 }
 
+TEST(Runtime, CompareAtEveryPriceDistanceAndEdgeValue) {
+  // the exact comparison's fast path (one operand decides by its sign) must start exactly
+  // where it is exact: at 31 bits apart INT32_MIN at the finer price equals -1 at the coarser
+  const int32_t edge[] = {INT32_MIN, INT32_MIN + 1, -2, -1, 0, 1, 2, INT32_MAX - 1, INT32_MAX};
+  for (int d = 0; d <= 40; ++d)
+    for (int32_t a : edge)
+      for (int32_t b : edge) {
+        const int eb = -40, ea = eb + d;
+        const long double x = std::ldexp(static_cast<long double>(a), ea), y = std::ldexp(static_cast<long double>(b), eb);
+        EXPECT_EQ(fx_cmp_at(a, ea, b, eb), (x > y) - (x < y)) << a << "@" << ea << " vs " << b << "@" << eb;
+        EXPECT_EQ(fx_cmp_at(b, eb, a, ea), (y > x) - (y < x)) << b << "@" << eb << " vs " << a << "@" << ea;
+      }
+}
+
+TEST(Runtime, WideSumAtAFarFinerResultPrice) {
+  // x - x priced for its exact range [0, 0] far below x's price: the operands are not
+  // shifted out of 64 bits (an overflow although the difference fits), the sum is exact
+  for (int d : {0, 10, 30, 31, 32, 40, 52, 62, 63, 80}) {
+    fx_overflow_count = 0;
+    for (int32_t a : {INT32_MIN + 1, -7, 1, 123456789, INT32_MAX}) {
+      EXPECT_EQ(fx_sub_at(a, -31, a, -31, -31 - d), 0) << a << " " << d;
+      EXPECT_EQ(fx_add_at(a, -31, -a, -31, -31 - d), 0) << a << " " << d;
+    }
+    EXPECT_EQ(fx_overflow_count, 0) << d;
+    // a small true difference of operands at two prices, brought to the far finer price
+    fx_overflow_count = 0;
+    EXPECT_EQ(fx_sub_at(1 << 20, -20, (1 << 20) - 1, -20, -20 - d), d <= 30 ? (int32_t)1 << d : INT32_MAX);
+    if (d <= 30)
+      EXPECT_EQ(fx_overflow_count, 0) << d;
+    else
+      EXPECT_GE(fx_overflow_count, 1) << d; // 2^d does not fit: saturated and counted
+  }
+}
+
 TEST(Runtime, NarrowSaturatesAndCounts) {
   fx_overflow_count = 0;
   EXPECT_EQ(fx_narrow((int64_t)INT32_MAX + 1), INT32_MAX);
