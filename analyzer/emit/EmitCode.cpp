@@ -5,7 +5,7 @@
 //   const          INT32_C(round(c / 2^e))
 //   load           fx_rescale(cell, e_cell, e)    (e_cell a constant or an exponent table)
 //   a ± b          fx_add(fx_rescale(a, ea, e), fx_rescale(b, eb, e)), or, when an operand
-//                  does not fit the result's word, fx_add_at(a, ea, b, eb, e) (64-bit alignment)
+//                  does not fit the result's word (the plan: scale::Price::wide), fx_add_at(...)
 //   a · b          fx_mul(a, b, e - ea - eb)      (64-bit product, rounding shift)
 //   a / b          fx_div(a, b, ea - eb - e)      (pre-shifted dividend)
 //   sqrt, sin, cos fx_sqrt(a, ea, e), ...
@@ -149,17 +149,8 @@ std::string Emitter::expr(const ir::Expr *e) {
     if (!real)
       return "(" + expr(e->args[0]) + (e->op == ir::Op::Add ? " + " : " - ") + expr(e->args[1]) + ")";
   {
-    // An operand whose values do not fit the result's word (x - x, a cancelling difference)
-    // is brought to the result's price in 64 bits instead.
-    const double word = std::ldexp(1.0, 31) - 1.0;
-    auto fits = [&](const ir::Expr *a) {
-      const ranges::ExprRange &ar = r_.exprs[a->id];
-      double mag = ar.range.mag();
-      if (ar.has_fixed && ar.fixed.bounded())
-        mag = std::max(mag, ar.fixed.mag());
-      return mag / std::ldexp(1.0, expr_exp(e)) + 0.5 <= word;
-    };
-    if (fits(e->args[0]) && fits(e->args[1]))
+    // The plan says where an operand cannot be held at the result's price (scale::Price::wide).
+    if (!plan_.exprs[e->id].wide)
       return std::string(e->op == ir::Op::Add ? "fx_add(" : "fx_sub(") + at_e(e->args[0]) + ", " + at_e(e->args[1]) + ")";
     int ea = 0, eb = 0;
     const std::string a = pow2_operand(e->args[0], ea), b = pow2_operand(e->args[1], eb);

@@ -216,6 +216,20 @@ Plan choose(const ir::Module &m, const ranges::Result &r, DiagList &diags, int b
                       ": no price is safe");
     }
   }
+  // Alignment of sums: each operand is brought to the result's price in the result's word,
+  // unless one of them cannot be held there; then the sum is formed in 64 bits.
+  for (int i = 0; i < m.expr_count(); ++i) {
+    const ir::Expr *e = m.expr(i);
+    if ((e->op != ir::Op::Add && e->op != ir::Op::Sub) || e->type != ir::Scalar::Real || !r.exprs[i].seen ||
+        !plan.exprs[i].pow2 || plan.exprs[i].price <= 0)
+      continue;
+    for (const ir::Expr *a : e->args) {
+      const ranges::ExprRange &ar = r.exprs[a->id];
+      const double mag = held_mag(ar.range, ar.has_fixed, ar.fixed);
+      if (!(mag / std::ldexp(1.0, plan.exprs[i].exp) + 0.5 <= word_max(bits)))
+        plan.exprs[i].wide = true;
+    }
+  }
   return plan;
 }
 

@@ -31,6 +31,9 @@ struct Price {
   double raw_max = 0;     // max |raw integer|
   int headroom_bits = 0;  // free high bits of the word at max|range|
   int word_bits = 32;     // 64 for a product/quotient intermediate
+  // a + b, a - b: an operand does not fit the result's word at the result's price (x - x,
+  // a cancelling difference), so both are aligned in 64 bits (fx_add_at / fx_sub_at)
+  bool wide = false;
 };
 
 struct Plan {
