@@ -16,6 +16,9 @@ endforeach()
 # vs-sim: bad input prints what it accepts and exits 2.
 add_test(NAME vs_sim_bad_input
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/algorithm/bad_input.sh $<TARGET_FILE:vs-sim>)
+# vs-sim --impl fixed: outside the fixed-point envelope it refuses (exit 2), inside it runs clean.
+add_test(NAME vs_sim_fixed_envelope
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/algorithm/fixed_envelope.sh $<TARGET_FILE:vs-sim>)
 
 # lit suites (tests/*/ with .cpp, .c goldens).
 set(FX_FXSCALE $<TARGET_FILE:fxscale>)

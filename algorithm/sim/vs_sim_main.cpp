@@ -126,8 +126,20 @@ int main(int argc, char **argv) {
                          "of it has error-level findings (reports/analysis.md); use --estimator split\n");
     return 2;
   }
-  if (fixed)
+  if (fixed) {
+    // The fixed-point code holds the configurations inside VsConfig's ranges only; the
+    // noise-free run's conditioning sigma (1e-9) is outside on purpose (vs.h).
+    const double ms = opt.meas_sigma > 0 ? opt.meas_sigma : config_for(opt.error_case, opt.noise).meas_sigma;
+    if (!(ms >= vs::kMinMeasSigma && ms <= vs::kMaxMeasSigma)) {
+      std::fprintf(stderr,
+                   "vs-sim: --impl fixed: the measurement sigma %g is outside the fixed-point envelope "
+                   "[%g, %g] (VsConfig::meas_sigma in algorithm/vs/vs.h)%s\n",
+                   ms, vs::kMinMeasSigma, vs::kMaxMeasSigma,
+                   opt.noise ? "" : "; the noise-free run's 1e-9 is for the float filter: add --meas-sigma 2.5e-6");
+      return 2;
+    }
     opt.threads = 1; // the checked build's counters are global
+  }
   vsfixed::reset_counters();
   const MonteCarloResult r = fixed ? monte_carlo(truth, opt, [](const SimOptions &) { return vsfixed::make_fixed(); })
                                    : monte_carlo(truth, opt);
@@ -153,6 +165,11 @@ int main(int argc, char **argv) {
     for (int k = 0; k < vs::kGyros; ++k)
       std::printf(" %10.3g", r.sigma_ratio_mean[g * vs::kGyros + k]);
     std::printf("\n");
+  }
+  if (fixed && (vsfixed::overflows() > 0 || vsfixed::assumption_violations() > 0)) {
+    std::fprintf(stderr, "vs-sim: the fixed-point run is not valid: %ld overflows, %ld fx::range violations\n",
+                 vsfixed::overflows(), vsfixed::assumption_violations());
+    return 1;
   }
   if (!json.empty()) {
     std::ofstream f(json);

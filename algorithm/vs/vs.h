@@ -39,6 +39,8 @@ constexpr double kMaxVar = kMaxSigMisalign * kMaxSigMisalign * kMargin;
 // room either way. The noise-free simulation's meas_sigma (1e-9, conditioning only) is
 // outside it on purpose: a 32-bit target runs the filter with its real noise model
 // (algorithm/README.md, "Fixed point").
+// The measurement sigma the fixed-point build supports (VsConfig::meas_sigma's range).
+constexpr double kMinMeasSigma = 1e-6, kMaxMeasSigma = 1e-4;
 struct VsConfig {
   // Prior sigma of alpha_k, beta_k: 20'/3 or 60'/3 (the two paper cases).
   double sig_misalign FX_RANGE(1.0 * kArcmin, kMaxSigMisalign);
@@ -49,7 +51,7 @@ struct VsConfig {
   double sig_bias FX_RANGE(1e-9, 0.01 * kArcsec / 3.0);
   // Sigma of one cycle's residual z_k (rad): ARW and quantisation (2.5e-6 with the
   // default sensors; algorithm/README.md).
-  double meas_sigma FX_RANGE(1e-6, 1e-4);
+  double meas_sigma FX_RANGE(kMinMeasSigma, kMaxMeasSigma);
 };
 
 // What arrives every T0 = 0.06 s: 15 gyro increments per gyro, then the GSP angles
