@@ -121,6 +121,7 @@ private:
   AVal math(const ir::Expr *e, const AVal &a, const AVal *b);  // sin cos sqrt fabs min max
   double price_of(const ir::Expr *e) const;
   double requant(double from, double to) const;
+  double const_err(double from, double to, double mag) const;
   // Roundoff pass, fixed-point values (InterpExpr.cpp).
   Interval fixed_of(const AVal &a) const;                       // fx, or range ± err
   // |one arm's fixed value − the other's exact value| at most: the error when a branch flips.

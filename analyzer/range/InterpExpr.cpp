@@ -34,10 +34,10 @@ double Interp::requant(double from, double to) const {
   const bool pow2_ratio = from > 0 && std::frexp(from / to, &ex) == 0.5;
   if (pow2_ratio && from >= to)
     return 0; // exact: from = to * 2^k, a left shift
-  if (from > 0 && !pow2_ratio) // times a 32-bit constant (m 2^-s): its error adds up to half an LSB
-    return pricing_->rounding == Rounding::Nearest ? to : 1.5 * to;
+  // (a ratio that is not a power of two also goes through a constant: const_err below)
   return pricing_->rounding == Rounding::Nearest ? 0.5 * to : to;
 }
+
 
 namespace {
 bool pow2(double x) {
@@ -75,15 +75,24 @@ void Interp::note_fixed(Interval &hull_of, bool &has, const AVal &v) const {
   has = true;
 }
 
+// A conversion by a ratio that is not a power of two multiplies by a 32-bit constant
+// m 2^-s with m in [2^29, 2^30] rounded to an integer: its relative error is at most
+// 0.5 / 2^29 = 2^-30, so a value of magnitude `mag` moves by up to mag 2^-30 (up to two LSB
+// of the target price near the top of its word, not half an LSB).
+double Interp::const_err(double from, double to, double mag) const {
+  if (!pricing_ || to <= 0 || from <= 0 || pow2(from / to))
+    return 0;
+  return std::isfinite(mag) ? up(mag * std::ldexp(1.0, -30) * (1 + 1e-9)) : INFINITY;
+}
+
 Interval Interp::convert(const Interval &x, double from, double to) const {
   if (!pricing_ || to <= 0)
     return x;
   if (from > 0 && pow2(from / to) && from >= to)
     return x; // an exact left shift
   // Through a 32-bit constant multiplier when the ratio is not a power of two: the
-  // constant's own error adds up to half an LSB (see requant).
-  const double extra = from > 0 && !pow2(from / to) ? 0.5 * to : 0.0;
-  return rounded(widen(x, extra), to);
+  // constant's own error (const_err).
+  return rounded(widen(x, const_err(from, to, x.mag())), to);
 }
 
 void Interp::settle(AVal &r, const Interval &computed) const {
@@ -108,7 +117,7 @@ void Interp::to_price(AVal &v, double p) const {
   if (v.price == p)
     return;
   const Interval F = convert(fixed_of(v), v.price, p);
-  v.err += requant(v.price, p);
+  v.err += requant(v.price, p) + const_err(v.price, p, fixed_of(v).mag());
   v.price = p;
   settle(v, F);
 }
