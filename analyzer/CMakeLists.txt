@@ -38,7 +38,7 @@ target_compile_definitions(fx_pipeline PRIVATE
   FX_ANNOTATIONS_DIR="${PROJECT_SOURCE_DIR}/annotations")
 target_link_libraries(fx_pipeline PUBLIC fx_frontend fx_check fx_exec)
 
-add_library(fx_verify STATIC verify/Verify.cpp)
+add_library(fx_verify STATIC verify/Verify.cpp verify/Build.cpp)
 target_include_directories(fx_verify SYSTEM PUBLIC ${LLVM_INCLUDE_DIRS})
 target_link_libraries(fx_verify PUBLIC fx_pipeline fx_exec fx_emit LLVM ${CMAKE_DL_LIBS})
 

@@ -11,7 +11,8 @@
 //   sqrt a  min(√ea, ea/(√min a + √min ã)) + runtime error
 //   sin, cos  ea + runtime error                            (Lipschitz 1)
 // requant(q → p) is 0 when p divides q by a power of two (an exact left shift), else one
-// rounding at p. The runtime error of sqrt/sin/cos is Pricing::trig_err_lsb LSBs of p.
+// rounding at p; a ratio q/p that is not a power of two also goes through a 32-bit
+// constant, whose error const_err adds (|x| 2^-30). The runtime error of sqrt/sin/cos is Pricing::trig_err_lsb LSBs of p.
 // The same pass bounds the fixed-point values ã themselves (AVal::fx): the operation on the
 // operands' fixed values, rounded to the grid of p (any monotone rounding stays between the
 // grid points around the exact result), met with range ± err and snapped to the grid. That
