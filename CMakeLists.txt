@@ -1,7 +1,8 @@
 # fxscale: automatic fixed-point scaling (price selection) for annotated float C++.
 cmake_minimum_required(VERSION 3.20)
 # C is enabled because ClangConfig.cmake needs it.
-project(fxscale C CXX)
+project(fxscale VERSION 0.16.0 LANGUAGES C CXX)
+# The tool's version (fxscale --version; carried in JSON and SARIF; a baseline records it).
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)

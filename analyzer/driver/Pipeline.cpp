@@ -188,12 +188,13 @@ std::unique_ptr<Analysis> analyse(const ct::CompilationDatabase &db, const std::
   // the pass rerun (prices only get coarser, so this settles; rarely more than once). The
   // findings are those of the plan the last pass confirmed.
   DiagList scratch, found;
-  a->plan = scale::choose(*a->m, a->r, scratch, cfg.word_bits);
+  const scale::Locks *locks = cfg.locks.empty() ? nullptr : &cfg.locks;
+  a->plan = scale::choose(*a->m, a->r, scratch, cfg.word_bits, locks);
   for (int round = 1;; ++round) {
     a->pricing = scale::to_pricing(a->plan, cfg.rounding);
     ranges::roundoff(*a->m, cfg.range, a->pricing, a->r);
     found = DiagList();
-    scale::Plan next = scale::choose(*a->m, a->r, found, cfg.word_bits);
+    scale::Plan next = scale::choose(*a->m, a->r, found, cfg.word_bits, locks);
     if (scale::same_prices(next, a->plan))
       break;
     if (round == kMaxPriceRounds) {

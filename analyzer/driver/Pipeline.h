@@ -30,6 +30,7 @@ struct Config {
   ranges::Rounding rounding = ranges::Rounding::Nearest;
   int word_bits = 32;
   std::string kernels; // regex of entry points ("" = all)
+  scale::Locks locks;  // analyze --lock: accepted prices kept where they still fit
 };
 
 enum class Status { Ok, ParseError, InputError, NoKernel };

@@ -21,6 +21,7 @@
 #include "driver/Output.h"
 #include "driver/Pipeline.h"
 #include "emit/Emit.h"
+#include "report/Diff.h"
 #include "report/Report.h"
 #include "verify/Verify.h"
 
@@ -28,6 +29,7 @@
 #include <clang/Tooling/ArgumentsAdjusters.h>
 #include <clang/Tooling/CommonOptionsParser.h>
 #include <clang/Tooling/Tooling.h>
+#include <llvm/ADT/StringExtras.h>
 #include <llvm/Support/CommandLine.h>
 #include <llvm/Support/FileSystem.h>
 #include <llvm/Support/Process.h>
@@ -91,6 +93,16 @@ static cl::opt<std::string> CC("cc", cl::desc("verify: C compiler for the emitte
 static cl::opt<std::string> CXX("cxx", cl::desc("verify: C++ compiler for the float original (default c++)"),
                                 cl::init("c++"), cl::cat(Cat));
 static cl::opt<bool> NoUbsan("no-ubsan", cl::desc("verify: do not replay the calls in a UBSan build"), cl::cat(Cat));
+static cl::opt<std::string> Baseline("baseline",
+                                     cl::desc("analyze: compare with an accepted run (an analyze JSON report) and "
+                                              "list what moved; exit 1 when anything did"),
+                                     cl::value_desc("file"), cl::cat(Cat));
+static cl::opt<bool> Accept("accept", cl::desc("analyze --baseline: write this run as the new baseline"),
+                            cl::cat(Cat));
+static cl::opt<std::string> Lock("lock",
+                                 cl::desc("keep the prices of an accepted run (an analyze JSON report) where they "
+                                          "still fit; a price that must move is an fx-lock-moved error"),
+                                 cl::value_desc("file"), cl::cat(Cat));
 static cl::opt<unsigned> WordBits("word-bits", cl::desc("target word size (default 32)"), cl::init(32),
                                   cl::cat(Cat));
 
@@ -150,6 +162,126 @@ std::vector<std::string> reference_flags(const ct::CompilationDatabase &db, cons
   return out;
 }
 
+const char *const kDiffUsage = "usage: fxscale diff OLD.json NEW.json [--format text|json] [-o OUT]\n";
+
+// fxscale diff OLD.json NEW.json: what moved between two analyze reports. Exit 0 when
+// nothing did, 1 when something did (as diff(1)), 2 on bad input.
+int run_diff(int argc, const char **argv) {
+  std::vector<std::string> files;
+  std::string format = "text", out;
+  for (int i = 2; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--help" || a == "-h") {
+      outs() << "fxscale diff: what moved between two `fxscale analyze --format json` reports: prices, ranges\n"
+                "grown or shrunk, error bounds worse, findings new and gone, each with its value's name and\n"
+                "source line. Exit 0: no change; 1: changes; 2: bad input.\n"
+             << kDiffUsage;
+      return 0;
+    }
+    if ((a == "--format" || a == "-o") && i + 1 < argc)
+      (a == "-o" ? out : format) = argv[++i];
+    else if (a.rfind("--format=", 0) == 0)
+      format = a.substr(9);
+    else if (!a.empty() && a[0] == '-')
+      return errs() << "fxscale diff: unknown option '" << a << "'\n" << kDiffUsage, 2;
+    else
+      files.push_back(a);
+  }
+  if (files.size() != 2)
+    return errs() << "fxscale diff: needs two reports, OLD and NEW\n" << kDiffUsage, 2;
+  if (format != "text" && format != "json")
+    return errs() << "fxscale diff: unknown --format '" << format << "' (text, json)\n", 2;
+  report::Run old, now;
+  std::string err;
+  if (!report::read_run(files[0], old, err) || !report::read_run(files[1], now, err))
+    return errs() << "fxscale diff: error: " << err << "\n", 2;
+  const report::DiffResult d = report::diff(old, now);
+  const std::string body = format == "json" ? report::diff_json(d, old, now) : report::diff_text(d, old, now);
+  if (out.empty())
+    outs() << body;
+  else if (!driver::write_report(out, body, files))
+    return 2;
+  return d.empty() ? 0 : 1;
+}
+
+// analyze --lock FILE: the accepted prices of a run of the same sources.
+bool read_lock(const std::string &path, const std::vector<std::string> &sources, scale::Locks &locks) {
+  report::Run run;
+  std::string err;
+  if (!report::read_run(path, run, err)) {
+    errs() << "fxscale: error: --lock: " << err << "\n";
+    return false;
+  }
+  if (run.inputs != sources) {
+    errs() << "fxscale: error: --lock " << path << " is a run of other sources (" << llvm::join(run.inputs, ", ")
+           << "); this run analyses " << llvm::join(sources, ", ") << "\n";
+    return false;
+  }
+  for (const report::Run::Value &v : run.values)
+    if (v.type == "real" && v.has_exp && v.price > 0)
+      locks[v.name] = v.price;
+  return true;
+}
+
+// analyze --baseline FILE [--accept]: compare this run (its JSON report) with the accepted
+// one, print what moved, and write the new baseline on --accept. Returns the exit status
+// the comparison asks for: 2 bad baseline, 1 something moved (not accepted), else -1.
+int compare_baseline(const std::string &now_json, const std::vector<std::string> &sources, bool report_on_stdout) {
+  report::Run now, base;
+  std::string err;
+  if (!report::parse_run(now_json, "this run", now, err)) {
+    errs() << "fxscale: internal error: this run's report does not read back: " << err << "\n";
+    return 2;
+  }
+  const bool exists = sys::fs::exists(Baseline);
+  bool have_base = exists && report::read_run(Baseline, base, err);
+  if (exists && !have_base) {
+    // --accept replaces only a report fxscale wrote (of any version), never another file.
+    if (!Accept || !report::written_by_fxscale(Baseline)) {
+      errs() << "fxscale: error: --baseline: " << err << "\n"
+             << (Accept ? "fxscale: " + Baseline + " is not an fxscale report: not overwritten\n" : "");
+      return 2;
+    }
+  }
+  if (!exists && !Accept) {
+    errs() << "fxscale: error: --baseline " << Baseline
+           << ": no such file (write the first one with --baseline " << Baseline << " --accept)\n";
+    return 2;
+  }
+  if (have_base && !Accept) {
+    std::string why;
+    if (base.version != FX_VERSION)
+      why = "it was written by fxscale " + base.version + ", this is " FX_VERSION
+            ": the analysis can differ for reasons other than the sources";
+    else if (base.inputs != now.inputs)
+      why = "it is a run of other sources (" + llvm::join(base.inputs, ", ") + "); this run analyses " +
+            llvm::join(now.inputs, ", ");
+    else if (base.word_bits != now.word_bits || base.rounding != now.rounding)
+      why = "it was analysed for " + std::to_string(base.word_bits) + "-bit words rounding " + base.rounding +
+            ", this run for " + std::to_string(now.word_bits) + "-bit words rounding " + now.rounding;
+    if (!why.empty()) {
+      errs() << "fxscale: error: --baseline " << Baseline << ": " << why
+             << " (review with fxscale diff, then accept this run with --accept)\n";
+      return 2;
+    }
+  }
+  raw_ostream &os = report_on_stdout ? errs() : outs();
+  report::DiffResult d;
+  if (have_base) {
+    now.path = "this run";
+    d = report::diff(base, now);
+    os << report::diff_text(d, base, now);
+  }
+  if (Accept) {
+    if (!driver::write_report(Baseline, now_json, sources))
+      return 2;
+    os << "fxscale: accepted this run as the baseline " << Baseline
+       << (have_base ? " (" + std::to_string(d.changes.size()) + " changes)" : std::string(" (new)")) << "\n";
+    return -1;
+  }
+  return d.empty() ? -1 : 1;
+}
+
 } // namespace
 
 int main(int argc, const char **argv) {
@@ -157,12 +289,20 @@ int main(int argc, const char **argv) {
     return usage("no command");
   const std::string cmd = argv[1];
   if (cmd == "--help" || cmd == "-h") {
-    outs() << "fxscale: automatic fixed-point scaling of annotated float C++\n"
+    outs() << "fxscale " FX_VERSION ": automatic fixed-point scaling of annotated float C++\n"
               "commands:\n  analyze   ranges, prices, findings (fxscale analyze --help)\n"
               "  emit      scaled C99 and its price sheet: fxscale emit FILE... -o DIR [--target NAME] -- FLAGS\n"
-              "  verify    the emitted code against the float original: fxscale verify FILE... [--trials N] -- FLAGS\n";
+              "  verify    the emitted code against the float original: fxscale verify FILE... [--trials N] -- FLAGS\n"
+              "  diff      what moved between two analyze JSON reports: fxscale diff OLD.json NEW.json\n"
+              "options:\n  --version print the version\n";
     return 0;
   }
+  if (cmd == "--version" || cmd == "version") {
+    outs() << "fxscale " FX_VERSION "\n";
+    return 0;
+  }
+  if (cmd == "diff")
+    return run_diff(argc, argv);
   if (cmd != "analyze" && cmd != "emit" && cmd != "verify")
     return usage(("unknown command '" + cmd + "'").c_str());
   const bool verifying = cmd == "verify";
@@ -203,7 +343,13 @@ int main(int argc, const char **argv) {
     rounding = target["rounding"] == "truncate" ? ranges::Rounding::Truncate : ranges::Rounding::Nearest;
   }
 
+  if ((!Baseline.empty() || Accept) && cmd != "analyze")
+    return usage("--baseline and --accept apply to analyze");
+  if (Accept && Baseline.empty())
+    return usage("--accept needs --baseline FILE");
   driver::Config cfg;
+  if (!Lock.empty() && !read_lock(Lock, parsed->getSourcePathList(), cfg.locks))
+    return 2;
   cfg.rounding = rounding;
   cfg.word_bits = static_cast<int>(WordBits);
   cfg.kernels = Kernels;
@@ -301,6 +447,14 @@ int main(int argc, const char **argv) {
     body = report::sarif(in);
   else if (Format == "table")
     body = report::table(in);
+  // The baseline first: a bad one is exit 2 before any output file is written.
+  int baseline_status = -1;
+  if (!Baseline.empty()) {
+    baseline_status = compare_baseline(Format == "json" ? body : report::json(in), parsed->getSourcePathList(),
+                                       Out.empty() && Format != "text");
+    if (baseline_status == 2)
+      return 2;
+  }
   if (Format == "text") {
     if (Out.empty()) {
       report::text(in, errs(), sys::Process::StandardErrHasColors());
@@ -322,5 +476,5 @@ int main(int argc, const char **argv) {
     errors += d.severity == fx::Severity::Error;
     findings += d.severity != fx::Severity::Note;
   }
-  return errors > 0 || (Werror && findings > 0) ? 1 : 0;
+  return errors > 0 || (Werror && findings > 0) || baseline_status == 1 ? 1 : 0;
 }

@@ -8,12 +8,17 @@
 // locations and related locations for the notes.
 #include "report/Report.h"
 
+#include <llvm/ADT/SmallString.h>
+#include <llvm/Support/FileSystem.h>
 #include <llvm/Support/JSON.h>
+#include <llvm/Support/Path.h>
 #include <llvm/Support/raw_ostream.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
+#include <map>
 
 namespace fx::report {
 namespace js = llvm::json;
@@ -58,6 +63,48 @@ std::vector<int> sorted_keys(const ranges::Result &r) {
 js::Object loc_obj(const ir::Module &m, ir::SrcLoc l) {
   return js::Object{{"file", l.valid() ? m.files[l.file] : ""}, {"line", l.line}, {"column", l.col}};
 }
+
+// The text of source lines, read once per file: a finding carries its line's text so that
+// `fxscale diff` can follow it when lines above it are added or removed.
+class Lines {
+public:
+  explicit Lines(const ir::Module &m) : m_(m) {}
+  std::string at(ir::SrcLoc l) {
+    if (!l.valid() || l.line == 0)
+      return "";
+    auto it = files_.find(l.file);
+    if (it == files_.end()) {
+      std::vector<std::string> lines;
+      std::ifstream in(m_.files[l.file]);
+      for (std::string s; std::getline(in, s);)
+        lines.push_back(s);
+      it = files_.emplace(l.file, std::move(lines)).first;
+    }
+    if (l.line > it->second.size())
+      return "";
+    std::string s = it->second[l.line - 1];
+    const size_t a = s.find_first_not_of(" \t"), b = s.find_last_not_of(" \t\r");
+    return a == std::string::npos ? "" : s.substr(a, b - a + 1);
+  }
+
+private:
+  const ir::Module &m_;
+  std::map<int, std::vector<std::string>> files_;
+};
+// Percent-encode what a URI path may not hold as it is (RFC 3986: unreserved and '/').
+std::string uri_escape(const std::string &s) {
+  std::string out;
+  for (unsigned char c : s) {
+    if (std::isalnum(c) || c == '/' || c == '-' || c == '.' || c == '_' || c == '~') {
+      out += static_cast<char>(c);
+    } else {
+      char buf[4];
+      std::snprintf(buf, sizeof buf, "%%%02X", c);
+      out += buf;
+    }
+  }
+  return out;
+}
 } // namespace
 
 std::string json(const Input &in) {
@@ -74,6 +121,10 @@ std::string json(const Input &in) {
                    {"word_bits", p.word_bits},
                    {"headroom_bits", p.headroom_bits},
                    {"error", number(v.err)}};
+    if (v.decl_loc.valid()) {
+      o["file"] = in.m.files[v.decl_loc.file];
+      o["line"] = v.decl_loc.line;
+    }
     if (v.assumed)
       o["origin_reason"] = v.origin_reason;
     if (p.pow2 && !p.zero && !p.unbounded && v.scalar == ir::Scalar::Real) {
@@ -124,8 +175,10 @@ std::string json(const Input &in) {
   }
   js::Array diags;
   int errors = 0, warnings = 0;
+  Lines lines(in.m);
   for (const Diag &d : in.diags.items) {
     js::Object o = loc_obj(in.m, d.loc);
+    o["source"] = lines.at(d.loc);
     o["id"] = finding_name(d.id);
     o["severity"] = severity(d.severity);
     o["message"] = d.message;
@@ -150,6 +203,7 @@ std::string json(const Input &in) {
     assumed += v.seen && v.assumed;
   js::Object root{
       {"tool", "fxscale"},
+      {"version", FX_VERSION},
       {"word_bits", in.plan.word_bits},
       {"rounding", in.rounding == ranges::Rounding::Nearest ? "nearest" : "truncate"},
       {"inputs", std::move(inputs)},
@@ -178,12 +232,41 @@ std::string sarif(const Input &in) {
                                {"defaultConfiguration",                                        \
                                 js::Object{{"level", severity(Severity::SEV)}}}});
 #include "ir/Findings.def"
+  // Locations relative to one base directory (SRCROOT), as SARIF viewers resolve them: the
+  // directory fxscale ran in when every analysed file lies under it, else the analysed
+  // files' common directory. A file outside the base keeps its absolute file: URI.
+  llvm::SmallString<256> cwd;
+  llvm::sys::fs::current_path(cwd);
+  std::string base = std::string(cwd.str()) + "/";
+  auto absolute = [&](const std::string &f) {
+    llvm::SmallString<256> p(!f.empty() && f[0] == '/' ? f : base + f);
+    llvm::sys::path::remove_dots(p, /*remove_dot_dot=*/true);
+    return std::string(p.str());
+  };
+  auto under = [](const std::string &f, const std::string &dir) { return f.compare(0, dir.size(), dir) == 0; };
+  bool all_under = true;
+  for (const std::string &f : in.inputs)
+    all_under = all_under && under(absolute(f), base);
+  if (!all_under && !in.inputs.empty()) {
+    std::string common = absolute(in.inputs[0]);
+    common = common.substr(0, common.rfind('/') + 1);
+    for (const std::string &f : in.inputs)
+      while (!under(absolute(f), common) && common.size() > 1)
+        common = common.substr(0, common.rfind('/', common.size() - 2) + 1);
+    base = common;
+  }
+  auto artifact = [&](ir::SrcLoc l) {
+    const std::string f = l.valid() ? in.m.files[l.file] : "";
+    const std::string abs = absolute(f);
+    if (f.empty() || !under(abs, base))
+      return js::Object{{"uri", "file://" + uri_escape(abs)}};
+    const std::string rel = abs.substr(base.size());
+    return js::Object{{"uri", uri_escape(rel)}, {"uriBaseId", "SRCROOT"}};
+  };
   auto phys = [&](ir::SrcLoc l) {
     js::Object region{{"startLine", std::max(1u, l.line)}, {"startColumn", std::max(1u, l.col)}};
     return js::Object{
-        {"physicalLocation",
-         js::Object{{"artifactLocation", js::Object{{"uri", l.valid() ? in.m.files[l.file] : ""}}},
-                      {"region", std::move(region)}}}};
+        {"physicalLocation", js::Object{{"artifactLocation", artifact(l)}, {"region", std::move(region)}}}};
   };
   js::Array results;
   for (const Diag &d : in.diags.items) {
@@ -208,8 +291,10 @@ std::string sarif(const Input &in) {
       {"version", "2.1.0"},
       {"runs", js::Array{js::Object{
                    {"tool", js::Object{{"driver", js::Object{{"name", "fxscale"},
-                                                                 {"informationUri", "https://example.invalid/fxscale"},
+                                                                 {"version", FX_VERSION},
                                                                  {"rules", std::move(rules)}}}}},
+                   {"originalUriBaseIds",
+                    js::Object{{"SRCROOT", js::Object{{"uri", "file://" + uri_escape(base)}}}}},
                    {"results", std::move(results)}}}}};
   std::string out;
   llvm::raw_string_ostream os(out);

@@ -113,7 +113,7 @@ std::string q_format(const Price &p, int bits) {
   return buf;
 }
 
-Plan choose(const ir::Module &m, const ranges::Result &r, DiagList &diags, int bits) {
+Plan choose(const ir::Module &m, const ranges::Result &r, DiagList &diags, int bits, const Locks *locks) {
   Plan plan;
   plan.word_bits = bits;
   plan.keys.resize(r.values.size());
@@ -152,6 +152,24 @@ Plan choose(const ir::Module &m, const ranges::Result &r, DiagList &diags, int b
       }
     } else {
       p = held_price(v.range, mag, bits);
+      auto lock = locks ? locks->find(v.name) : Locks::const_iterator();
+      if (locks && lock != locks->end() && !p.unbounded && lock->second != p.price) {
+        Price l = dictated_price(lock->second, mag, bits);
+        l.dictated = false;
+        l.locked = true;
+        if (l.pow2 && l.exp >= kMinExp && l.exp <= kMaxExp && l.raw_max + 0.5 <= word_max(bits)) {
+          p = l;
+        } else {
+          Diag &d = diags.add(FindingId::LockMoved, v.decl_loc,
+                              "the price of '" + v.name + "' must move from its locked " + price_str(l) + " to " +
+                                  price_str(p) + ": its range " + v.range.str() + " does not fit a " +
+                                  std::to_string(bits) + "-bit word at the locked price");
+          d.fix = "accept the new price (analyze --baseline FILE --accept, and lock that), or narrow the "
+                  "range back";
+        }
+      } else if (locks && lock != locks->end()) {
+        p.locked = true;
+      }
       if (p.too_large)
         diags.add(FindingId::Overflow, v.decl_loc,
                   "'" + v.name + "' with range " + v.range.str() + " is beyond the magnitudes fxscale prices (2^" +

@@ -15,6 +15,7 @@
 #include "ir/Diag.h"
 #include "range/Analysis.h"
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -34,7 +35,13 @@ struct Price {
   // a + b, a - b: an operand does not fit the result's word at the result's price (x - x,
   // a cancelling difference), so both are aligned in 64 bits (fx_add_at / fx_sub_at)
   bool wide = false;
+  bool locked = false; // kept at the price of a lock file (analyze --lock)
 };
+
+// analyze --lock: accepted prices by value name (powers of two). A value keeps its locked
+// price where its word still holds it there; one that cannot is priced afresh and named by
+// an fx-lock-moved finding.
+using Locks = std::map<std::string, double>;
 
 struct Plan {
   int word_bits = 32;
@@ -55,7 +62,8 @@ std::string price_str(const Price &p);
 // Qm.n notation of a power-of-two price in a word (m integer bits, n fractional).
 std::string q_format(const Price &p, int bits);
 
-Plan choose(const ir::Module &m, const ranges::Result &r, DiagList &diags, int word_bits = 32);
+Plan choose(const ir::Module &m, const ranges::Result &r, DiagList &diags, int word_bits = 32,
+            const Locks *locks = nullptr);
 ranges::Pricing to_pricing(const Plan &plan, ranges::Rounding rounding);
 // The same price for every value and expression.
 bool same_prices(const Plan &a, const Plan &b);

@@ -5,10 +5,13 @@
 // RUN: %exitcode %fxscale analyze --format=json %s -o %t.again.json -- && diff %t.json %t.again.json
 // RUN: FileCheck %s --check-prefix=JSON < %t.json
 // RUN: not %fxscale analyze --format=sarif %s -- > %t.sarif
-// RUN: python3 -c "import json,sys; d=json.load(open(sys.argv[1])); assert d['version']=='2.1.0'; r=d['runs'][0]; assert r['tool']['driver']['name']=='fxscale'; assert all(x['ruleId'].startswith('fx-') for x in r['results']); print(len(r['results']), 'results')" %t.sarif | FileCheck %s --check-prefix=SARIFPY
+// RUN: python3 -c "import json,sys; d=json.load(open(sys.argv[1])); assert d['version']=='2.1.0'; r=d['runs'][0]; assert r['tool']['driver']['name']=='fxscale'; assert all(x['ruleId'].startswith('fx-') for x in r['results']); dr=r['tool']['driver']; assert dr['version'] and 'informationUri' not in dr; loc=r['results'][0]['locations'][0]['physicalLocation']['artifactLocation']; assert r['originalUriBaseIds'][loc['uriBaseId']]['uri'].startswith('file:///'), loc; print(len(r['results']), 'results', dr['version'])" %t.sarif | FileCheck %s --check-prefix=SARIFPY
 // RUN: FileCheck %s --check-prefix=SARIF < %t.sarif
 // RUN: %exitcode %fxscale analyze --format=table %s -- | FileCheck %s --check-prefix=TABLE
 // RUN: %exitcode %fxscale analyze --werror %s -- 2>&1 | FileCheck %s --check-prefix=WERROR
+// RUN: %fxscale --version | FileCheck %s --check-prefix=VERSION
+// RUN: python3 -c "import json,sys; print('json version', json.load(open(sys.argv[1]))['version'])" %t.json | FileCheck %s --check-prefix=VERSION
+// VERSION: {{^(fxscale|json version) [0-9]+\.[0-9]+\.[0-9]+$}}
 #include "fx/annotate.h"
 
 struct S {
@@ -22,12 +25,12 @@ FX_KERNEL double k(S &s, double x FX_RANGE(-1e-3, 1e-3)) {
 // JSON:   "column": 9,
 // JSON:   "file": "{{.*}}formats.cpp",
 // JSON:   "id": "fx-refuted-range",
-// JSON:   "line": 18,
+// JSON:   "line": 21,
 // JSON:   "message": "'S::acc' leaves its annotation [-1, 1]: it is -1.001 when k is called with S::acc = -1, k::x = -0.001",
 // JSON:   "severity": "error"
 // JSON:   "id": "fx-precision-loss",
 // JSON: "operations": [
-// JSON:   "line": 18,
+// JSON:   "line": 21,
 // JSON:   "op": "add",
 // JSON:   "operands": [
 // JSON:       "price": 9.3132257461547852e-10,
@@ -48,11 +51,11 @@ FX_KERNEL double k(S &s, double x FX_RANGE(-1e-3, 1e-3)) {
 // JSON:      "name": "k::return",
 // JSON:      "name": "k::x",
 // JSON:      "origin": "proven",
-// SARIFPY: 2 results
+// SARIFPY: 2 results {{[0-9]+\.[0-9]+\.[0-9]+$}}
 // SARIF: "$schema": "https://json.schemastore.org/sarif-2.1.0.json",
 // SARIF: "level": "warning",
 // SARIF: "physicalLocation": {
-// SARIF: "startLine": 18
+// SARIF: "startLine": 21
 // SARIF: "ruleId": "fx-precision-loss"
 // SARIF: "id": "fx-unsupported",
 // SARIF: "version": "2.1.0"

@@ -26,14 +26,17 @@ FX_KERNEL double kept_away(const Io &io) {
 // CHECK: | `near_zero::g` | [0.5, 0.99999{{[0-9]*}}] | proven | 2^-30 | Q1.30 |
 // The fixed-point values of g reach 1 exactly; those of h stay below 1 (JSON fixed_range).
 // JSON: "exp": -31,
+// JSON-NEXT: "file": "{{.*}}fixed_values.cpp",
 // JSON-NEXT: "fixed_range": [
 // JSON-NEXT: 0.49999
 // JSON-NEXT: 0.90909
 // JSON: "name": "kept_away::h",
 // JSON: "exp": -30,
+// JSON-NEXT: "file": "{{.*}}fixed_values.cpp",
 // JSON-NEXT: "fixed_range": [
 // JSON-NEXT: 0.49999
 // JSON-NEXT: 1
 // JSON-NEXT: ],
 // JSON-NEXT: "headroom_bits": 0,
+// JSON-NEXT: "line": 17,
 // JSON-NEXT: "name": "near_zero::g",
