@@ -25,6 +25,10 @@ set(FX_FXSCALE $<TARGET_FILE:fxscale>)
 configure_file(lit.site.cfg.py.in ${CMAKE_CURRENT_BINARY_DIR}/lit.site.cfg.py.configured @ONLY)
 file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/lit.site.cfg.py
      INPUT ${CMAKE_CURRENT_BINARY_DIR}/lit.site.cfg.py.configured)
+# The VS algorithm against its accepted analysis: fails (and prints what moved) when a change
+# of the algorithm or of fxscale moves a price, a range, an error bound or a finding;
+# `scripts/fx baseline` accepts the new run after review.
+add_test(NAME vs_baseline COMMAND ${PROJECT_SOURCE_DIR}/scripts/vs-baseline $<TARGET_FILE:fxscale>)
 add_test(NAME lit COMMAND ${Python3_EXECUTABLE} ${FX_LIT} -sv ${CMAKE_CURRENT_BINARY_DIR})
 
 # The analyzer's units: domains, prices, error bounds against the reference interpreter.

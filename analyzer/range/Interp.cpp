@@ -1,6 +1,8 @@
 // Interp.cpp: memory, statements and calls of the abstract interpreter (see Interp.h).
 #include "range/Interp.h"
 
+#include <set>
+
 #include <cmath>
 
 namespace fx::ranges {
@@ -605,27 +607,34 @@ void Interp::run_kernel(const ir::Function *k) {
   if (k->ret && f.ret && !abort_)
     returned(k, *f.ret);
   // Which parameters bring values from outside (PassState::input_keys): a struct read but
-  // not written by a kernel that writes another object of the same type (f(const Vec3 &in,
-  // Vec3 &out): the two are different objects, and `in` comes from the caller). A struct a
-  // kernel only reads, where no other parameter of its type is written, is the state the
-  // kernels share (the analysis' stated assumption: state changes only through them).
+  // not written by a kernel that writes another object of the same type, as another
+  // parameter, a field of one, or a local (f(const Vec3 &in, Vec3 &out), or
+  // g(State &s, const Params &dx) writing s.params): the two are different objects, and `in`
+  // comes from the caller. A struct a kernel only reads, where no other object of its type
+  // is written, is the state the kernels share (the analysis' stated assumption: state
+  // changes only through them).
   std::vector<bool> written(params.size(), false);
   for (size_t j = 0; j < params.size(); ++j) {
     const int64_t n = params[j].first->type->cells(), b = params[j].second;
     for (int64_t i = 0; i < n && !written[j]; ++i)
       written[j] = b + i < static_cast<int64_t>(stored_.size()) && stored_[b + i];
   }
+  std::set<int> written_keys; // the (type, field) keys of every cell this call stored
+  for (size_t c = 0; c < stored_.size() && c < cell_key_.size(); ++c)
+    if (stored_[c])
+      written_keys.insert(cell_key_[c]);
   for (size_t j = 0; j < params.size(); ++j) {
     const ir::Var *p = params[j].first;
     if (written[j] || p->type->kind != ir::Type::StructT)
       continue;
-    bool sibling_written = false;
-    for (size_t q = 0; q < params.size(); ++q)
-      sibling_written = sibling_written || (q != j && written[q] && params[q].first->type->kind == ir::Type::StructT &&
-                                            params[q].first->type->st == p->type->st);
-    if (sibling_written)
-      for (int64_t i = 0; i < p->type->cells(); ++i)
-        ps_.input_keys.insert(cell_key_[params[j].second + i]);
+    // Only the cells whose (type, field) this call also wrote elsewhere: a nested struct of
+    // that type (block 4.3's state holds the estimates it adds dx to) is such an input; the
+    // parameter's other fields stay the shared state.
+    for (int64_t i = 0; i < p->type->cells(); ++i) {
+      const int key = cell_key_[params[j].second + i];
+      if (written_keys.count(key))
+        ps_.input_keys.insert(key);
+    }
   }
 }
 
