@@ -75,7 +75,8 @@ bool build_reference(const driver::Analysis &a, const Options &opt, const std::s
          "template <class R, class... A> struct args<R (*)(A...)> {\n  using type = "
          "std::tuple<std::remove_cv_t<std::remove_reference_t<A>>...>;\n};\n"
          "template <class T> void set(T &d, double v) { d = static_cast<T>(v); }\n}\n";
-    bool any = false;
+    // Every source is built, also one without a kernel to verify: the kernels' callees may
+    // live there (--kernels selecting block 4.3 alone still calls helpers of other files).
     for (auto &fp : a.m->functions) {
       const ir::Function *fn = fp.get();
       if (!fn->is_kernel || !fn->defined || !fn->loc.valid() || !unsupported_params(*fn).empty())
@@ -83,7 +84,6 @@ bool build_reference(const driver::Analysis &a, const Options &opt, const std::s
       bool same = false;
       if (llvm::sys::fs::equivalent(a.m->files[fn->loc.file], opt.sources[fi], same) || !same)
         continue;
-      any = true;
       const std::string q = "::" + fn->qual_name;
       u << "extern \"C\" double fxr_" << fn->name << "(double *const *refs, const double *vals);\n"
         << "extern \"C\" double fxr_" << fn->name << "(double *const *refs, const double *vals) {\n"
@@ -105,8 +105,6 @@ bool build_reference(const driver::Analysis &a, const Options &opt, const std::s
         u << "}\n";
       }
     }
-    if (!any)
-      continue;
     const std::string src = dir + "/fxr_" + std::to_string(fi) + ".cpp", obj = src + ".o";
     std::ofstream(src) << u.str();
     std::string cmd = quote(opt.cxx) + " -O1 -ffp-contract=off -fno-fast-math -fPIC -w";
