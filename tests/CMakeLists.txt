@@ -29,6 +29,11 @@ file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/lit.site.cfg.py
 # of the algorithm or of fxscale moves a price, a range, an error bound or a finding;
 # `scripts/fx baseline` accepts the new run after review.
 add_test(NAME vs_baseline COMMAND ${PROJECT_SOURCE_DIR}/scripts/vs-baseline $<TARGET_FILE:fxscale>)
+# The re-scaling loop on copies of the VS algorithm: fxscale diff names exactly the values
+# whose price moved (checked against the two JSON reports by the script itself).
+add_test(NAME rescale_loop COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/bench/rescale.py $<TARGET_FILE:fxscale>
+         --src ${PROJECT_SOURCE_DIR} --work ${CMAKE_CURRENT_BINARY_DIR}/rescale-loop
+         --report ${CMAKE_CURRENT_BINARY_DIR}/rescale-loop.md)
 add_test(NAME lit COMMAND ${Python3_EXECUTABLE} ${FX_LIT} -sv ${CMAKE_CURRENT_BINARY_DIR})
 
 # The analyzer's units: domains, prices, error bounds against the reference interpreter.

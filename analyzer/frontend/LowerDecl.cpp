@@ -6,6 +6,9 @@
 // positive is an fx-annotation finding and the annotation is dropped.
 #include "frontend/Lowerer.h"
 
+#include <llvm/ADT/SmallString.h>
+#include <llvm/Support/FileSystem.h>
+
 #include <clang/AST/Attr.h>
 #include <clang/AST/DeclCXX.h>
 #include <clang/AST/Mangle.h>
@@ -32,7 +35,17 @@ ir::SrcLoc Lowerer::loc(SourceLocation l) {
   PresumedLoc p = sm_.getPresumedLoc(sm_.getExpansionLoc(l));
   if (p.isInvalid())
     return out;
+  // Files under the directory fxscale runs in are named relative to it, as the user named
+  // them (ClangTool makes the main files absolute): reports and baselines then read the
+  // same in every checkout of a project.
+  static const std::string cwd = [] {
+    llvm::SmallString<256> d;
+    llvm::sys::fs::current_path(d);
+    return std::string(d.str()) + "/";
+  }();
   std::string file = p.getFilename();
+  if (file.size() > cwd.size() && file.compare(0, cwd.size(), cwd) == 0)
+    file = file.substr(cwd.size());
   for (size_t i = 0; i < m_.files.size(); ++i)
     if (m_.files[i] == file)
       out.file = static_cast<int>(i);
