@@ -60,10 +60,17 @@ static cl::opt<bool> Werror("werror", cl::desc("exit 1 on any finding (default: 
 static cl::opt<bool> DumpIR("dump-ir", cl::desc("print the IR and stop"), cl::cat(Cat));
 static cl::opt<bool> NoZ3("no-z3", cl::desc("do not ask Z3 (intervals and affine forms only)"),
                           cl::cat(Cat));
-static cl::opt<unsigned> Z3Timeout("z3-timeout", cl::desc("Z3 time limit per query, ms (default 300)"),
-                                   cl::init(300), cl::cat(Cat));
-static cl::opt<unsigned> Z3Budget("z3-budget", cl::desc("Z3 time limit for all queries, ms (default 3000)"),
-                                  cl::init(3000), cl::cat(Cat));
+static cl::opt<unsigned long long> Z3Rlimit("z3-rlimit",
+                                            cl::desc("Z3 resource limit per query (its rlimit count: the same "
+                                                     "on every machine; default 400000)"),
+                                            cl::init(400000), cl::cat(Cat));
+static cl::opt<unsigned long long> Z3Budget("z3-budget",
+                                            cl::desc("Z3 resource limit of all queries together (default 4000000)"),
+                                            cl::init(4000000), cl::cat(Cat));
+static cl::opt<unsigned> Z3Timeout("z3-timeout",
+                                   cl::desc("Z3 wall-clock backstop per query, ms (default 5000; a query it "
+                                            "ends is counted in the JSON summary as z3_wall_timeouts)"),
+                                   cl::init(5000), cl::cat(Cat));
 static cl::opt<bool> NoRefine("no-refine-state",
                               cl::desc("analyse state from its annotations only (default: from the "
                                        "proven hull of its stores)"),
@@ -354,8 +361,9 @@ int main(int argc, const char **argv) {
   cfg.word_bits = static_cast<int>(WordBits);
   cfg.kernels = Kernels;
   cfg.range.use_z3 = !NoZ3;
-  cfg.range.z3_timeout_ms = Z3Timeout;
-  cfg.range.z3_budget_ms = Z3Budget;
+  cfg.range.z3.rlimit = Z3Rlimit;
+  cfg.range.z3.budget_rlimit = Z3Budget;
+  cfg.range.z3.timeout_ms = Z3Timeout;
   cfg.range.refine_state = !NoRefine;
   cfg.check.min_lost_bits = MinLostBits;
   cfg.check.min_significant_bits = MinSigBits;

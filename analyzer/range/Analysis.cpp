@@ -66,7 +66,7 @@ void report_violations(const PassState &ps, const Result &res, DiagList &diags) 
 
 Result analyze(const ir::Module &m, const Options &opt, DiagList &diags) {
   Result res;
-  Prover prover(opt.z3_timeout_ms, opt.z3_max_nodes, opt.z3_budget_ms);
+  Prover prover(opt.z3);
   DiagList scratch;
   PassState p1;
   unsigned long long ops = 0;
@@ -102,6 +102,8 @@ Result analyze(const ir::Module &m, const Options &opt, DiagList &diags) {
   res.stats.z3_cached = prover.cached;
   res.stats.z3_skipped = prover.skipped;
   res.stats.z3_ms = prover.spent_ms;
+  res.stats.z3_wall_timeouts = prover.wall_timeouts;
+  res.stats.z3_rlimit = prover.rlimit_spent;
   // Keep the pass-2 entry configuration for the roundoff pass.
   res.refined_entry = p2ref.entry;
   res.unproven_entry = p2ref.entry_assumed;
@@ -117,7 +119,7 @@ void roundoff(const ir::Module &m, const Options &opt, const Pricing &p, Result 
   Options o = opt;
   o.use_z3 = false; // ranges are the same as pass 2; clamps reproduce them
   unsigned long long ops = 0;
-  Prover prover(opt.z3_timeout_ms, opt.z3_max_nodes, opt.z3_budget_ms);
+  Prover prover(opt.z3);
   run_pass(m, o, scratch, res, &prover, ps, &p, ops);
   for (auto &[name, key] : r.key_of) {
     auto it = res.key_of.find(name);

@@ -24,6 +24,7 @@
 #include "ir/Diag.h"
 #include "ir/IR.h"
 #include "range/Interval.h"
+#include "range/Sym.h"
 
 #include <map>
 #include <set>
@@ -68,15 +69,14 @@ struct Pricing {
 };
 
 struct Options {
-  unsigned z3_timeout_ms = 300;   // per query
-  unsigned z3_budget_ms = 3000;   // all queries of one run together
-  unsigned z3_max_nodes = 400;
+  ProverLimits z3; // per query and per run; resource counts, so results do not depend on time
   bool use_z3 = true;
   bool refine_state = true;
 };
 
 struct Stats {
-  unsigned z3_queries = 0, z3_proved = 0, z3_cached = 0, z3_skipped = 0;
+  unsigned z3_queries = 0, z3_proved = 0, z3_cached = 0, z3_skipped = 0, z3_wall_timeouts = 0;
+  unsigned long long z3_rlimit = 0;
   double z3_ms = 0;
   unsigned long long ops = 0; // abstract operations evaluated (last pass)
 };

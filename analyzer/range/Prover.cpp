@@ -10,6 +10,7 @@
 
 #include <z3++.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <set>
@@ -20,13 +21,12 @@
 namespace fx::ranges {
 
 struct Prover::Impl {
-  unsigned timeout_ms, max_nodes, budget_ms;
+  ProverLimits lim;
   std::unordered_map<std::string, bool> cache;
   std::set<int> failed_sites;
 };
 
-Prover::Prover(unsigned timeout_ms, unsigned max_nodes, unsigned budget_ms)
-    : impl_(new Impl{timeout_ms, max_nodes, budget_ms, {}, {}}) {}
+Prover::Prover(const ProverLimits &limits) : impl_(new Impl{limits, {}, {}}) {}
 Prover::~Prover() { delete impl_; }
 
 namespace {
@@ -76,12 +76,13 @@ z3::expr real_of(z3::context &c, double v) {
 bool Prover::proves_within(const SymGraph &g, int root, double lo, double hi, int site) {
   if (root < 0 || !std::isfinite(lo) || !std::isfinite(hi))
     return false;
-  if (impl_->failed_sites.count(site) || spent_ms >= impl_->budget_ms) {
+  if (impl_->failed_sites.count(site) || rlimit_spent >= impl_->lim.budget_rlimit ||
+      spent_ms >= impl_->lim.budget_ms) {
     ++skipped;
     return false;
   }
   std::vector<int> order;
-  if (!collect(g, root, impl_->max_nodes, order))
+  if (!collect(g, root, impl_->lim.max_nodes, order))
     return false;
   // Cache key: the DAG relative to its nodes (ids renumbered), the leaves' boxes, [lo, hi].
   std::ostringstream key;
@@ -107,7 +108,9 @@ bool Prover::proves_within(const SymGraph &g, int root, double lo, double hi, in
     z3::context c;
     z3::solver s(c, "QF_NRA");
     z3::params p(c);
-    p.set("timeout", impl_->timeout_ms);
+    p.set("timeout", impl_->lim.timeout_ms);
+    p.set("rlimit", static_cast<unsigned>(std::min<unsigned long long>(
+                        impl_->lim.rlimit, impl_->lim.budget_rlimit - rlimit_spent)));
     s.set(p);
     std::map<int, z3::expr> ex;
     for (int n : order) {
@@ -140,6 +143,14 @@ bool Prover::proves_within(const SymGraph &g, int root, double lo, double hi, in
     const z3::expr r = ex.at(root);
     s.add(r < real_of(c, lo) || r > real_of(c, hi));
     ok = s.check() == z3::unsat;
+    const z3::stats st = s.statistics();
+    unsigned long long used = 0;
+    for (unsigned i = 0; i < st.size(); ++i)
+      if (st.key(i) == "rlimit count")
+        used = st.uint_value(i);
+    rlimit_spent += used;
+    if (!ok && used < impl_->lim.rlimit && s.reason_unknown() == "timeout")
+      ++wall_timeouts;
   } catch (const z3::exception &) {
     ok = false;
   }

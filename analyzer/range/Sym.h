@@ -44,13 +44,25 @@ private:
 //
 // Cost control: a site (the IR node asking) whose query failed is not asked again (its other
 // unrolled instances would fail the same way), and all queries together stop after
-// budget_ms. Both only make the analysis report more assumptions, never fewer.
+// budget_rlimit. Both only make the analysis report more assumptions, never fewer.
+// Determinism (same input, same output on any machine at any load): the limits are Z3's
+// resource counts (rlimit), not time; the wall-clock limits are a backstop only, and each
+// time one ends a query it is counted (wall_timeouts), since that answer can differ on a
+// faster or less loaded machine.
+struct ProverLimits {
+  unsigned long long rlimit = 400000;         // per query
+  unsigned long long budget_rlimit = 4000000; // all queries of one run together
+  unsigned timeout_ms = 5000;                 // per query, backstop
+  unsigned budget_ms = 60000;                 // all queries, backstop
+  unsigned max_nodes = 400;
+};
 class Prover {
 public:
-  Prover(unsigned timeout_ms, unsigned max_nodes, unsigned budget_ms);
+  explicit Prover(const ProverLimits &limits);
   ~Prover();
   bool proves_within(const SymGraph &g, int root, double lo, double hi, int site);
-  unsigned queries = 0, proved = 0, cached = 0, skipped = 0;
+  unsigned queries = 0, proved = 0, cached = 0, skipped = 0, wall_timeouts = 0;
+  unsigned long long rlimit_spent = 0;
   double spent_ms = 0;
 
 private:
