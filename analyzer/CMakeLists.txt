@@ -33,7 +33,7 @@ target_compile_definitions(fx_report PUBLIC FX_VERSION="${PROJECT_VERSION}")
 target_include_directories(fx_report SYSTEM PUBLIC ${LLVM_INCLUDE_DIRS} ${CLANG_INCLUDE_DIRS})
 target_link_libraries(fx_report PUBLIC fx_scale clang-cpp LLVM)
 
-add_library(fx_pipeline STATIC driver/Pipeline.cpp driver/Output.cpp)
+add_library(fx_pipeline STATIC driver/Pipeline.cpp driver/Output.cpp driver/Target.cpp)
 target_compile_definitions(fx_pipeline PRIVATE
   FX_CLANG_RESOURCE_DIR="${FX_CLANG_RESOURCE_DIR}"
   FX_ANNOTATIONS_DIR="${PROJECT_SOURCE_DIR}/annotations")

@@ -20,6 +20,7 @@
 // findings: nothing is emitted then), 2 usage, input or build error.
 #include "driver/Output.h"
 #include "driver/Pipeline.h"
+#include "driver/Target.h"
 #include "emit/Emit.h"
 #include "report/Diff.h"
 #include "report/Report.h"
@@ -86,8 +87,9 @@ static cl::opt<std::string> Kernels("kernels",
                                              "this regular expression (default: all)"),
                                     cl::value_desc("regex"), cl::cat(Cat));
 static cl::opt<std::string> Target("target",
-                                   cl::desc("emit: the target description runtime/targets/NAME.target "
-                                            "(default malachite3); its rounding overrides --rounding"),
+                                   cl::desc("emit, verify: the target, a name (runtime/targets/NAME.target, "
+                                            "default malachite3) or a path to a .target file of your own "
+                                            "(format: runtime/README.md); its rounding overrides --rounding"),
                                    cl::init("malachite3"), cl::cat(Cat));
 static cl::opt<int> Trials("trials", cl::desc("verify: calls per kernel (default 1000)"), cl::init(1000),
                            cl::cat(Cat));
@@ -120,24 +122,6 @@ int usage(const char *msg) {
          << "usage: fxscale analyze FILE... [-p BUILD] [--format text|json|sarif|table] [-o OUT] "
             "[-- FLAGS]\n       fxscale analyze --help\n";
   return 2;
-}
-
-// Read runtime/targets/NAME.target (key: value lines).
-bool read_target(const std::string &name, std::map<std::string, std::string> &kv) {
-  std::ifstream in(std::string(FX_RUNTIME_DIR) + "/targets/" + name + ".target");
-  if (!in)
-    return false;
-  for (std::string line; std::getline(in, line);) {
-    if (line.empty() || line[0] == '#')
-      continue;
-    const size_t c = line.find(':');
-    if (c == std::string::npos)
-      continue;
-    std::string v = line.substr(c + 1);
-    v.erase(0, v.find_first_not_of(' '));
-    kv[line.substr(0, c)] = v;
-  }
-  return true;
 }
 
 // The flags of a source's compile command that the float original needs: includes,
@@ -331,7 +315,7 @@ int main(int argc, const char **argv) {
   if (WordBits < 8 || WordBits > 32)
     return usage("--word-bits must be in 8..32");
   ranges::Rounding rounding = RoundingOpt == "nearest" ? ranges::Rounding::Nearest : ranges::Rounding::Truncate;
-  std::map<std::string, std::string> target;
+  driver::Target target;
   if (verifying && Format != "text" && Format != "json")
     return usage("verify reports as text or json");
   if (verifying && Trials < 1)
@@ -339,15 +323,20 @@ int main(int argc, const char **argv) {
   if (emitting) {
     if (Out.empty() && !verifying)
       return usage("emit needs -o DIR");
-    if (!read_target(Target, target))
-      return usage(("no target description '" + Target + "' in " FX_RUNTIME_DIR "/targets").c_str());
+    std::string terr;
+    if (!driver::read_target(Target, FX_RUNTIME_DIR, target, terr)) {
+      errs() << "fxscale: error: --target: " << terr << "\n";
+      return 2;
+    }
     if (WordBits.getNumOccurrences() > 0 && WordBits != 32)
       return usage(("--word-bits=" + std::to_string(WordBits) + ": " + cmd +
                     " writes code for the target's words (32 bits); --word-bits applies to analyze only")
                        .c_str());
-    if (target["word_bits"] != "32" || target["product_bits"] != "64")
-      return usage(("target '" + Target + "': fxscale emits for 32-bit words with 64-bit products").c_str());
-    rounding = target["rounding"] == "truncate" ? ranges::Rounding::Truncate : ranges::Rounding::Nearest;
+    if (target.word_bits != 32 || target.product_bits != 64)
+      return usage(("target '" + target.name + "' (" + target.path + "): " + std::to_string(target.word_bits) + "-bit words, " +
+                    std::to_string(target.product_bits) + "-bit products; fxscale emits for 32-bit words with 64-bit products")
+                       .c_str());
+    rounding = target.truncate ? ranges::Rounding::Truncate : ranges::Rounding::Nearest;
   }
 
   if ((!Baseline.empty() || Accept) && cmd != "analyze")
@@ -405,7 +394,7 @@ int main(int argc, const char **argv) {
       return 1;
     }
     emit::Options eo;
-    eo.target = Target;
+    eo.target = target.name;
     eo.rounding = rounding;
     fx::DiagList ed;
     std::vector<emit::File> files = emit::emit(*a->m, a->r, a->plan, eo, ed);
