@@ -6,6 +6,15 @@
 #include <math.h>
 #include <stdint.h>
 
+/* A physical value to its raw word at `price`, rounded as the target rounds (truncate: floor;
+ * else to nearest with ties away from zero), saturated to the word; and back. The emitted
+ * headers' NAME_to_raw / NAME_from_raw call these with their target's rounding. */
+static inline int32_t fx_to_raw(double v, double price, int truncate) {
+  const double r = truncate ? floor(v / price) : round(v / price);
+  return r >= 2147483647.0 ? INT32_MAX : r <= -2147483648.0 ? INT32_MIN : (int32_t)r;
+}
+static inline double fx_from_raw(int32_t raw, double price) { return raw * price; }
+
 static inline int32_t fx_from_double(double v, double price) {
   const double r = nearbyint(v / price);
   return r >= 2147483647.0 ? INT32_MAX : r <= -2147483648.0 ? INT32_MIN : (int32_t)r;

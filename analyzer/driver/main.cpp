@@ -63,15 +63,11 @@ static cl::opt<bool> NoZ3("no-z3", cl::desc("do not ask Z3 (intervals and affine
                           cl::cat(Cat));
 static cl::opt<unsigned long long> Z3Rlimit("z3-rlimit",
                                             cl::desc("Z3 resource limit per query (its rlimit count: the same "
-                                                     "on every machine; default 400000)"),
-                                            cl::init(400000), cl::cat(Cat));
+                                                     "on every machine; default 200000)"),
+                                            cl::init(200000), cl::cat(Cat));
 static cl::opt<unsigned long long> Z3Budget("z3-budget",
-                                            cl::desc("Z3 resource limit of all queries together (default 4000000)"),
-                                            cl::init(4000000), cl::cat(Cat));
-static cl::opt<unsigned> Z3Timeout("z3-timeout",
-                                   cl::desc("Z3 wall-clock backstop per query, ms (default 5000; a query it "
-                                            "ends is counted in the JSON summary as z3_wall_timeouts)"),
-                                   cl::init(5000), cl::cat(Cat));
+                                            cl::desc("Z3 resource limit of all queries together (default 2000000)"),
+                                            cl::init(2000000), cl::cat(Cat));
 static cl::opt<bool> NoRefine("no-refine-state",
                               cl::desc("analyse state from its annotations only (default: from the "
                                        "proven hull of its stores)"),
@@ -352,7 +348,6 @@ int main(int argc, const char **argv) {
   cfg.range.use_z3 = !NoZ3;
   cfg.range.z3.rlimit = Z3Rlimit;
   cfg.range.z3.budget_rlimit = Z3Budget;
-  cfg.range.z3.timeout_ms = Z3Timeout;
   cfg.range.refine_state = !NoRefine;
   cfg.check.min_lost_bits = MinLostBits;
   cfg.check.min_significant_bits = MinSigBits;

@@ -132,7 +132,8 @@ std::string Emitter::expr(const ir::Expr *e) {
   case ir::Op::Const:
     if (!real)
       return std::to_string(static_cast<long long>(e->value));
-    return "INT32_C(" + std::to_string(std::llround(e->value / plan_.exprs[e->id].price)) + ")";
+    return "INT32_C(" + std::to_string(std::llround(e->value / plan_.exprs[e->id].price)) + ") /* " + short_num(e->value) +
+           " */";
   case ir::Op::Load: {
     const std::string lv = lvalue(e->place);
     if (!real)
@@ -165,13 +166,35 @@ std::string Emitter::expr(const ir::Expr *e) {
       const std::string a = pow2_operand(e->args[0], ea);
       return "fx_sqr(" + a + ", " + std::to_string(expr_exp(e) - 2 * ea) + ")";
     }
+    // By a positive power of two 2^k: a shift, or a free change of price. fx_mul(a, 2^j, s)
+    // rounds a 2^j / 2^s, which is fx_rescale(a, ea + k, E) exactly (same real value, same
+    // rounding, same saturation), without the 64-bit product.
+    for (int side = 0; side < 2; ++side) {
+      int k = 0;
+      if (!pow2_const(e->args[side], k))
+        continue;
+      const ir::Expr *other = e->args[1 - side];
+      int eo = 0;
+      const std::string a = pow2_operand(other, eo);
+      const std::string note = " /* x " + short_num(e->args[side]->value) + " */";
+      return eo + k == expr_exp(e) ? "(" + a + note + ")"
+                                   : "fx_rescale(" + a + ", " + std::to_string(eo + k) + ", " +
+                                         std::to_string(expr_exp(e)) + ")" + note;
+    }
     const std::string a = pow2_operand(e->args[0], ea), b = pow2_operand(e->args[1], eb);
     return "fx_mul(" + a + ", " + b + ", " + std::to_string(expr_exp(e) - ea - eb) + ")";
   }
   case ir::Op::Div: {
     if (!real)
       return "(" + expr(e->args[0]) + " / " + expr(e->args[1]) + ")";
-    int ea = 0, eb = 0;
+    int ea = 0, eb = 0, k = 0;
+    if (pow2_const(e->args[1], k)) { // by a positive power of two: a shift (as for a product)
+      const std::string a = pow2_operand(e->args[0], ea);
+      const std::string note = " /* / " + short_num(e->args[1]->value) + " */";
+      return ea - k == expr_exp(e) ? "(" + a + note + ")"
+                                   : "fx_rescale(" + a + ", " + std::to_string(ea - k) + ", " +
+                                         std::to_string(expr_exp(e)) + ")" + note;
+    }
     const std::string a = pow2_operand(e->args[0], ea), b = pow2_operand(e->args[1], eb);
     return "fx_div(" + a + ", " + b + ", " + std::to_string(ea - eb - expr_exp(e)) + ")";
   }
@@ -407,6 +430,21 @@ void reads_of(const std::vector<const ir::Stmt *> &body, std::set<const ir::Var 
 }
 } // namespace
 
+// A real constant that is a positive power of two 2^k, held at a power-of-two price with a
+// raw word that is itself a power of two (so multiplying by it only moves bits).
+bool Emitter::pow2_const(const ir::Expr *e, int &k) const {
+  if (e->op != ir::Op::Const || e->type != ir::Scalar::Real || !(e->value > 0) || !plan_.exprs[e->id].pow2 ||
+      plan_.exprs[e->id].price <= 0)
+    return false;
+  int x = 0;
+  if (std::frexp(e->value, &x) != 0.5)
+    return false;
+  k = x - 1;
+  const double raw = e->value / plan_.exprs[e->id].price;
+  int rx = 0;
+  return raw >= 1 && std::frexp(raw, &rx) == 0.5 && std::fabs(k) < 400;
+}
+
 void Emitter::function(const ir::Function *f, std::ostringstream &c, std::ostringstream &h) {
   cur_ = f;
   read_vars_.clear();
@@ -415,8 +453,9 @@ void Emitter::function(const ir::Function *f, std::ostringstream &c, std::ostrin
   for (size_t i = 0; i < f->params.size(); ++i) {
     const ir::Var *p = f->params[i];
     sig += i ? ", " : "";
-    if (p->is_ref)
-      sig += std::string(p->is_const ? "const " : "") + type_decl(p->type, "(*" + p->name + ")");
+    if (p->is_ref) // (*name)[3] for an array; *name for a scalar (parentheses there are noise)
+      sig += std::string(p->is_const ? "const " : "") +
+             type_decl(p->type, p->type->kind == ir::Type::ArrayT ? "(*" + p->name + ")" : "*" + p->name);
     else
       sig += "int32_t " + p->name;
   }
@@ -438,6 +477,19 @@ void Emitter::function(const ir::Function *f, std::ostringstream &c, std::ostrin
       ret_price = " /* returns at price " + scale::price_str(plan_.keys[k]) + " */";
   }
   h << loc_comment(f->loc) << (f->is_kernel ? " /* kernel */" : "") << ret_price << "\n" << sig << ";\n";
+  if (f->is_kernel) {
+    std::string iface;
+    for (const ir::Var *p : f->params)
+      if (p->type->kind != ir::Type::StructT)
+        iface += interface(c_name(f->name + "_" + p->name), f->name + "::" + p->name,
+                           cells_of(f->name + "::" + p->name, p->type));
+    if (f->ret && f->ret->scalar == ir::Scalar::Real)
+      iface += interface(c_name(f->name + "_return"), f->name + "'s result", {key_of(f->name + "::return")});
+    if (!iface.empty())
+      h << "/* the interface of " << f->name << ": prices (the value of one LSB; raw = value / price, rounded as the "
+        << "target rounds) */\n" << iface;
+    h << "\n";
+  }
   c << loc_comment(f->loc) << "\n" << sig << " {\n";
   for (const ir::Var *p : f->params)
     c << "  (void)" << p->name << ";\n";

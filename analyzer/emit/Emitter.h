@@ -19,6 +19,11 @@ public:
 
   // ---- prices (Emit.cpp) ----
   int key_of(const std::string &name) const;
+  // The header's interface constants of a value (FX_PRICE_id, FX_EXP_id, id_to_raw,
+  // id_from_raw) from its cells' keys; cells_of lists the keys of `base` of type t.
+  std::string interface(const std::string &id, const std::string &what, const std::vector<int> &keys) const;
+  std::vector<int> cells_of(const std::string &base, const ir::Type *t) const;
+  bool pow2_const(const ir::Expr *e, int &k) const; // a positive constant 2^k, raw a power of two
   int exp_of_key(int key) const;               // the key's price as 2^exp (pow2 keys)
   bool pow2_key(int key) const;
   int expr_exp(const ir::Expr *e) const;       // the node's price as 2^exp
@@ -59,6 +64,7 @@ public:
 };
 
 std::string c_name(const std::string &s); // "VsState::W" -> "VsState_W"
+std::string short_num(double v);          // shortest decimal that reads back as v
 
 } // namespace fx::emit
 

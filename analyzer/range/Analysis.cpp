@@ -102,7 +102,6 @@ Result analyze(const ir::Module &m, const Options &opt, DiagList &diags) {
   res.stats.z3_cached = prover.cached;
   res.stats.z3_skipped = prover.skipped;
   res.stats.z3_ms = prover.spent_ms;
-  res.stats.z3_wall_timeouts = prover.wall_timeouts;
   res.stats.z3_rlimit = prover.rlimit_spent;
   // Keep the pass-2 entry configuration for the roundoff pass.
   res.refined_entry = p2ref.entry;

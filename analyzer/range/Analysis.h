@@ -75,7 +75,7 @@ struct Options {
 };
 
 struct Stats {
-  unsigned z3_queries = 0, z3_proved = 0, z3_cached = 0, z3_skipped = 0, z3_wall_timeouts = 0;
+  unsigned z3_queries = 0, z3_proved = 0, z3_cached = 0, z3_skipped = 0;
   unsigned long long z3_rlimit = 0;
   double z3_ms = 0;
   unsigned long long ops = 0; // abstract operations evaluated (last pass)

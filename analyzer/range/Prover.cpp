@@ -76,8 +76,7 @@ z3::expr real_of(z3::context &c, double v) {
 bool Prover::proves_within(const SymGraph &g, int root, double lo, double hi, int site) {
   if (root < 0 || !std::isfinite(lo) || !std::isfinite(hi))
     return false;
-  if (impl_->failed_sites.count(site) || rlimit_spent >= impl_->lim.budget_rlimit ||
-      spent_ms >= impl_->lim.budget_ms) {
+  if (impl_->failed_sites.count(site) || rlimit_spent >= impl_->lim.budget_rlimit) {
     ++skipped;
     return false;
   }
@@ -108,7 +107,6 @@ bool Prover::proves_within(const SymGraph &g, int root, double lo, double hi, in
     z3::context c;
     z3::solver s(c, "QF_NRA");
     z3::params p(c);
-    p.set("timeout", impl_->lim.timeout_ms);
     p.set("rlimit", static_cast<unsigned>(std::min<unsigned long long>(
                         impl_->lim.rlimit, impl_->lim.budget_rlimit - rlimit_spent)));
     s.set(p);
@@ -149,8 +147,6 @@ bool Prover::proves_within(const SymGraph &g, int root, double lo, double hi, in
       if (st.key(i) == "rlimit count")
         used = st.uint_value(i);
     rlimit_spent += used;
-    if (!ok && used < impl_->lim.rlimit && s.reason_unknown() == "timeout")
-      ++wall_timeouts;
   } catch (const z3::exception &) {
     ok = false;
   }

@@ -46,14 +46,12 @@ private:
 // unrolled instances would fail the same way), and all queries together stop after
 // budget_rlimit. Both only make the analysis report more assumptions, never fewer.
 // Determinism (same input, same output on any machine at any load): the limits are Z3's
-// resource counts (rlimit), not time; the wall-clock limits are a backstop only, and each
-// time one ends a query it is counted (wall_timeouts), since that answer can differ on a
-// faster or less loaded machine.
+// resource counts (rlimit), not time. No wall-clock timeout is set: Z3 4.8.12's timer
+// (scoped_timer's thread pool) can deadlock (Z3Prover/z3#5371, #5990; seen here in a verify
+// run), and a timed answer would differ between machines.
 struct ProverLimits {
-  unsigned long long rlimit = 400000;         // per query
-  unsigned long long budget_rlimit = 4000000; // all queries of one run together
-  unsigned timeout_ms = 5000;                 // per query, backstop
-  unsigned budget_ms = 60000;                 // all queries, backstop
+  unsigned long long rlimit = 200000;         // per query
+  unsigned long long budget_rlimit = 2000000; // all queries of one run together
   unsigned max_nodes = 400;
 };
 class Prover {
@@ -61,7 +59,7 @@ public:
   explicit Prover(const ProverLimits &limits);
   ~Prover();
   bool proves_within(const SymGraph &g, int root, double lo, double hi, int site);
-  unsigned queries = 0, proved = 0, cached = 0, skipped = 0, wall_timeouts = 0;
+  unsigned queries = 0, proved = 0, cached = 0, skipped = 0;
   unsigned long long rlimit_spent = 0;
   double spent_ms = 0;
 

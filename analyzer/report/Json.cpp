@@ -217,7 +217,6 @@ std::string json(const Input &in) {
                                {"z3_proved", static_cast<int64_t>(in.r.stats.z3_proved)},
                                {"z3_skipped", static_cast<int64_t>(in.r.stats.z3_skipped)},
                                {"z3_rlimit", static_cast<int64_t>(in.r.stats.z3_rlimit)},
-                               {"z3_wall_timeouts", static_cast<int64_t>(in.r.stats.z3_wall_timeouts)},
                                {"abstract_ops", static_cast<int64_t>(in.r.stats.ops)}}}};
   std::string out;
   llvm::raw_string_ostream os(out);

@@ -251,7 +251,7 @@ def run_batch(args, first):
     with open(path, "w") as f:
         f.write("\n".join(parts))
     cmd = [args.fxscale, "verify", path, "--trials", str(args.trials), "--format=json",
-           f"--z3-budget={4000000 * len(ids)}", "--", "-std=c++17"]
+           f"--z3-budget={2000000 * len(ids)}", "--", "-std=c++17"]
     t0 = time.time()
     try:
         p = subprocess.run(cmd, capture_output=True, text=True, timeout=args.timeout * len(ids))

@@ -26,7 +26,6 @@ TEST(Prover, ProvesWhatIntervalsCannot) {
   EXPECT_FALSE(p.proves_within(g, r, 0.01, 1.01, 2)); // x = 0 gives 0: not provable
   EXPECT_EQ(p.queries, 2u);
   EXPECT_GT(p.rlimit_spent, 0u);
-  EXPECT_EQ(p.wall_timeouts, 0u);
 }
 
 TEST(Prover, TheResourceLimitDecidesNotTheClock) {
@@ -37,7 +36,6 @@ TEST(Prover, TheResourceLimitDecidesNotTheClock) {
   Prover p(tiny);
   EXPECT_FALSE(p.proves_within(g, r, -0.01, 1.01, 1));
   EXPECT_EQ(p.proved, 0u);
-  EXPECT_EQ(p.wall_timeouts, 0u); // stopped by the count, not by time
   // The same query again with the same limits: the same answer (and the failed site is not
   // asked again).
   EXPECT_FALSE(p.proves_within(g, r, -0.01, 1.01, 1));
