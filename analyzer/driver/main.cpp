@@ -361,6 +361,15 @@ int main(int argc, const char **argv) {
   case driver::Status::InputError: {
     report::Input in{*a->m, a->r, a->plan, a->diags, rounding, parsed->getSourcePathList()};
     report::text(in, errs(), sys::Process::StandardErrHasColors());
+    // SARIF consumers (code scanning) get the errors as results, also on exit 2; the other
+    // formats describe an analysis, and there was none.
+    if (Format == "sarif" && !emitting) {
+      const std::string body = report::sarif(in);
+      if (Out.empty())
+        outs() << body;
+      else
+        driver::write_report(Out, body, parsed->getSourcePathList());
+    }
     return 2;
   }
   case driver::Status::Ok: break;
