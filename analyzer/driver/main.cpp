@@ -294,12 +294,20 @@ int main(int argc, const char **argv) {
     return usage(("unknown command '" + cmd + "'").c_str());
   const bool verifying = cmd == "verify";
   const bool emitting = cmd == "emit" || verifying;
-  std::vector<const char *> args{argv[0]};
+  const std::string prog = "fxscale " + cmd; // so --help says "USAGE: fxscale emit [options] ..."
+  std::vector<const char *> args{prog.c_str()};
   for (int i = 2; i < argc; ++i)
     args.push_back(argv[i]);
   int n = static_cast<int>(args.size());
   auto parsed = ct::CommonOptionsParser::create(n, args.data(), Cat, cl::OneOrMore,
-                                                "fxscale analyze: ranges, prices and findings\n");
+                                                cmd == "emit"
+                                                    ? "fxscale emit: scaled C99, its headers (the target interface) and the "
+                                                      "price sheet, written into -o DIR\n"
+                                                    : cmd == "verify"
+                                                          ? "fxscale verify: the emitted code against the float original "
+                                                            "on inputs drawn inside the annotations\n"
+                                                          : "fxscale analyze: ranges, prices and findings; --baseline, "
+                                                            "--accept, --lock for re-scaling\n");
   if (!parsed) {
     errs() << toString(parsed.takeError()) << "\n";
     return 2;
