@@ -307,16 +307,37 @@ std::string sarif(const Input &in) {
 std::string table(const Input &in) {
   std::string out = "| value | range | origin | price | Q format | headroom (bits) | error bound |\n"
                     "|---|---|---|---|---|---|---|\n";
+  // The cells of one array that share range, origin, price and bound are one row.
+  std::string base, rest, first, last;
+  int cells = 0;
+  auto flush = [&] {
+    if (cells == 0)
+      return;
+    out += "| `" + first + (cells > 1 ? "` ... `" + last + "` (" + std::to_string(cells) + " cells)" : "`") + rest;
+    cells = 0;
+  };
   for (int k : sorted_keys(in.r)) {
     const ranges::ValueRange &v = in.r.values[k];
     if (v.scalar != ir::Scalar::Real || v.global)
       continue;
     const scale::Price &p = in.plan.keys[k];
-    out += "| `" + v.name + "` | [" + num(v.range.lo) + ", " + num(v.range.hi) + "] | " +
-           (v.assumed ? "assumed" : "proven") + " | " + scale::price_str(p) + (p.dictated ? " (dictated)" : "") +
-           " | " + scale::q_format(p, p.word_bits) + " | " + std::to_string(p.headroom_bits) + " | " +
-           num(v.err) + " |\n";
+    const std::string row = " | [" + num(v.range.lo) + ", " + num(v.range.hi) + "] | " +
+                            (v.assumed ? "assumed" : "proven") + " | " + scale::price_str(p) +
+                            (p.dictated ? " (dictated)" : "") + " | " + scale::q_format(p, p.word_bits) + " | " +
+                            std::to_string(p.headroom_bits) + " | " + num(v.err) + " |\n";
+    const std::string b = v.name.substr(0, v.name.find('['));
+    if (cells > 0 && b == base && b != v.name && row == rest) {
+      ++cells;
+      last = v.name;
+      continue;
+    }
+    flush();
+    base = b;
+    rest = row;
+    first = v.name;
+    cells = 1;
   }
+  flush();
   return out;
 }
 

@@ -21,8 +21,6 @@ FX_KERNEL void f(const Vec3 &rate, Vec3 &out) {
 }
 FX_KERNEL void g(Vec3 &rate, Acc &a) { a.s = 0.5 * rate.v[0]; }
 // CHECK: | `Acc::s` | [-5, 5] | proven |
-// CHECK: | `Vec3::v[0]` | [-10, 10] | proven | 2^-27 |
-// CHECK: | `Vec3::v[1]` | [-10, 10] | proven | 2^-27 |
-// CHECK: | `Vec3::v[2]` | [-10, 10] | proven | 2^-27 |
+// CHECK: | `Vec3::v[0]` ... `Vec3::v[2]` (3 cells) | [-10, 10] | proven | 2^-27 |
 // VERIFY: verify: clean
 // VERIFY: exit: 0
