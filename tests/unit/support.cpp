@@ -1,34 +1,39 @@
-// support.cpp: see support.h.
+// support.cpp: see support.h. The snippet goes through the same pipeline as fxscale
+// analyze (driver::analyse: frontend, range, the scale and roundoff fixpoint, check), from a
+// file written under the test's working directory (inside the build tree).
 #include "support.h"
 
-#include <clang/Frontend/ASTUnit.h>
-#include <clang/Tooling/Tooling.h>
+#include "driver/Pipeline.h"
+
+#include <atomic>
+#include <fstream>
+#include <string>
+#include <sys/stat.h>
+#include <unistd.h>
 
 namespace fxtest {
 
 std::unique_ptr<Analysed> analyse(const std::string &code, fx::ranges::Rounding rounding, bool use_z3) {
+  static std::atomic<int> counter{0};
   auto a = std::make_unique<Analysed>();
-  const std::string src = "#include \"fx/annotate.h\"\n#include <cmath>\n" + code;
-  std::unique_ptr<clang::ASTUnit> ast = clang::tooling::buildASTFromCodeWithArgs(
-      src, {"-std=c++17", "-resource-dir", FX_CLANG_RESOURCE_DIR, "-I", FX_ANNOTATIONS_DIR},
-      "unit.cpp");
-  if (!ast || ast->getDiagnostics().hasErrorOccurred())
-    return a;
-  fx::frontend::Frontend fe(*a->m, a->diags);
-  fe.lower(ast->getASTContext());
-  fe.finish();
-  if (a->diags.has_errors())
-    return a;
-  fx::ranges::Options opt;
-  opt.use_z3 = use_z3;
-  a->r = fx::ranges::analyze(*a->m, opt, a->diags);
-  a->plan = fx::scale::choose(*a->m, a->r, a->diags);
-  fx::check::Options copt;
-  copt.rounding = rounding;
-  fx::check::run(*a->m, a->r, a->plan, copt, a->diags);
-  a->pricing = fx::scale::to_pricing(a->plan, rounding);
-  fx::ranges::roundoff(*a->m, opt, a->pricing, a->r);
-  a->ok = true;
+  ::mkdir("unit-src", 0755);
+  const std::string path =
+      "unit-src/snippet" + std::to_string(::getpid()) + "_" + std::to_string(counter++) + ".cpp";
+  std::ofstream(path) << "#include \"fx/annotate.h\"\n#include <cmath>\n" << code;
+  fx::driver::Config cfg;
+  cfg.rounding = rounding;
+  cfg.check.rounding = rounding;
+  cfg.range.use_z3 = use_z3;
+  auto r = fx::driver::analyse({path}, {"-std=c++17"}, cfg);
+  ::unlink(path.c_str());
+  a->m = std::move(r->m);
+  a->diags = std::move(r->diags);
+  a->r = std::move(r->r);
+  a->plan = std::move(r->plan);
+  a->pricing = std::move(r->pricing);
+  // ok: the whole pipeline ran and found nothing at error level (a test that wants the
+  // findings of a failing analysis reads diags).
+  a->ok = r->status == fx::driver::Status::Ok && !a->diags.has_errors();
   return a;
 }
 

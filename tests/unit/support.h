@@ -1,5 +1,5 @@
-// support.h: helpers for the analyzer's unit tests: lower a C++ snippet through the real
-// frontend (Clang parses it in memory), then analyse and price it.
+// support.h: helpers for the analyzer's unit tests: a C++ snippet through the pipeline
+// fxscale analyze runs (driver::analyse), the same stages in the same order.
 #ifndef FX_TESTS_UNIT_SUPPORT_H
 #define FX_TESTS_UNIT_SUPPORT_H
 
@@ -28,7 +28,8 @@ struct Analysed {
   }
 };
 
-// Parse `code` (annotate.h is included first), lower, analyse, price, check, roundoff.
+// Parse `code` (annotate.h and <cmath> are included first) and analyse it as fxscale analyze
+// does; ok when the pipeline ran and found nothing at error level.
 std::unique_ptr<Analysed> analyse(const std::string &code,
                                   fx::ranges::Rounding rounding = fx::ranges::Rounding::Nearest,
                                   bool use_z3 = true);
