@@ -36,16 +36,26 @@ bool outside(const Observed &o, const ir::Annot &a, double &worst) {
 } // namespace
 
 std::map<int, Witness> refute(const ir::Module &m, const ranges::Result &r, const std::set<int> &keys, int max_calls,
-                              double max_seconds) {
+                              unsigned long long max_ops) {
   std::map<int, Witness> found;
   if (keys.empty())
     return found;
-  const auto start = std::chrono::steady_clock::now();
-  auto out_of_time = [&] {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() > max_seconds;
-  };
+  // The budget is counted in operations the interpreter evaluates, not in time, so that
+  // the same input finds the same witnesses on any machine at any load.
+  unsigned long long spent = 0;
+  const Machine *current = nullptr;
+  auto out_of_time = [&] { return spent + (current ? current->ops() : 0) > max_ops; };
   for (const ir::Function *k : m.kernels()) {
     Machine mc(m, r, Mode::Exact);
+    current = &mc;
+    struct Account { // this kernel's operations into the total, whichever way the body ends
+      unsigned long long &spent;
+      const Machine *&current;
+      ~Account() {
+        spent += current->ops();
+        current = nullptr;
+      }
+    } account{spent, current};
     std::vector<Input> in;
     std::vector<int> objects;
     size_t scalars = 0;

@@ -29,10 +29,11 @@ struct Witness {
 };
 
 // Searches every kernel for inputs that store into one of `keys` a value outside its
-// FX_RANGE, in at most `max_calls` calls per kernel and `max_seconds` in all; the first
-// witness found for each key.
+// FX_RANGE, in at most `max_calls` calls per kernel and `max_ops` interpreted operations in
+// all (a count, not a time: the same input gives the same findings on any machine); the
+// first witness found for each key.
 std::map<int, Witness> refute(const ir::Module &m, const ranges::Result &r, const std::set<int> &keys,
-                              int max_calls = 600, double max_seconds = 0.25);
+                              int max_calls = 600, unsigned long long max_ops = 20000000);
 
 } // namespace fx::exec
 
