@@ -263,7 +263,10 @@ int compare_baseline(const std::string &now_json, const std::vector<std::string>
     if (!driver::write_report(Baseline, now_json, sources))
       return 2;
     os << "fxscale: accepted this run as the baseline " << Baseline
-       << (have_base ? " (" + std::to_string(d.changes.size()) + " changes)" : std::string(" (new)")) << "\n";
+       << (have_base ? " (" + std::to_string(d.changes.size()) + " changes)"
+                     : exists ? std::string(" (replacing an fxscale report that did not read back)")
+                              : std::string(" (new)"))
+       << "\n";
     return -1;
   }
   return d.empty() ? -1 : 1;

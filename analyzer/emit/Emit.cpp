@@ -337,7 +337,8 @@ std::vector<File> Emitter::run() {
   for (size_t k = 0; k < r_.values.size(); ++k)
     if (r_.values[k].seen && r_.values[k].scalar == ir::Scalar::Real && !r_.values[k].global)
       keys.push_back(static_cast<int>(k));
-  std::sort(keys.begin(), keys.end(), [&](int a, int b) { return r_.values[a].name < r_.values[b].name; });
+  std::sort(keys.begin(), keys.end(),
+            [&](int a, int b) { return ir::natural_less(r_.values[a].name, r_.values[b].name); });
   for (int k : keys) {
     const auto &v = r_.values[k];
     const auto &p = plan_.keys[k];

@@ -171,4 +171,39 @@ void collect_locals(const std::vector<const Stmt *> &body, std::vector<const Var
   }
 }
 
+bool natural_less(const std::string &a, const std::string &b) {
+  size_t i = 0, j = 0;
+  auto digit = [](char c) { return c >= '0' && c <= '9'; };
+  while (i < a.size() && j < b.size()) {
+    if (digit(a[i]) && digit(b[j])) {
+      size_t ie = i, je = j;
+      while (ie < a.size() && digit(a[ie]))
+        ++ie;
+      while (je < b.size() && digit(b[je]))
+        ++je;
+      // compare by value: strip leading zeros, then the longer run is larger
+      size_t is = i, js = j;
+      while (is + 1 < ie && a[is] == '0')
+        ++is;
+      while (js + 1 < je && b[js] == '0')
+        ++js;
+      if (ie - is != je - js)
+        return ie - is < je - js;
+      const int c = a.compare(is, ie - is, b, js, je - js);
+      if (c != 0)
+        return c < 0;
+      if (ie - i != je - j) // equal values: fewer leading zeros first
+        return ie - i < je - j;
+      i = ie;
+      j = je;
+      continue;
+    }
+    if (a[i] != b[j])
+      return static_cast<unsigned char>(a[i]) < static_cast<unsigned char>(b[j]);
+    ++i;
+    ++j;
+  }
+  return a.size() - i < b.size() - j;
+}
+
 } // namespace fx::ir

@@ -98,6 +98,9 @@ enum class Op {
   Select, // args[0] ? args[1] : args[2]
 };
 const char *op_name(Op op);
+// Natural order of value names, as people read them: runs of digits compare by value
+// ("S::v[2]" before "S::v[10]"), the rest character by character. Reports list values in it.
+bool natural_less(const std::string &a, const std::string &b);
 
 struct Expr {
   int id = 0;

@@ -1,6 +1,7 @@
 // Diff.cpp: reading analyze reports back and comparing two of them (Diff.h).
 #include "report/Diff.h"
 #include "report/Report.h"
+#include "ir/IR.h"
 
 #include <llvm/Support/Error.h>
 #include <llvm/Support/JSON.h>
@@ -168,7 +169,7 @@ bool parse_run(const std::string &text, const std::string &path, Run &out, std::
       v.file = f->str();
     if (auto l = o->getInteger("line"))
       v.line = static_cast<int>(*l);
-    if (!out.values.empty() && !(out.values.back().name < v.name))
+    if (!out.values.empty() && !ir::natural_less(out.values.back().name, v.name))
       return rd.fail("value '" + v.name + "' is out of order or listed twice (an edited report?)", "\"name\"",
                      here);
     out.values.push_back(std::move(v));

@@ -56,7 +56,7 @@ std::vector<int> sorted_keys(const ranges::Result &r) {
     if (r.values[k].seen)
       keys.push_back(static_cast<int>(k));
   std::sort(keys.begin(), keys.end(),
-            [&](int a, int b) { return r.values[a].name < r.values[b].name; });
+            [&](int a, int b) { return ir::natural_less(r.values[a].name, r.values[b].name); });
   return keys;
 }
 
