@@ -128,6 +128,12 @@ std::string Emitter::expr(const ir::Expr *e) {
     ex = expr_exp(e);
     return rescale(expr(a), a, E);
   };
+  // A product or quotient by a power of two: the operand's raw word read at price 2^from,
+  // brought to the result's price (nothing to do when the two are equal).
+  auto by_pow2 = [&](const std::string &a, int from, const std::string &note) {
+    const std::string moved = convert(a, 0, true, from, std::ldexp(1.0, expr_exp(e)));
+    return moved == a ? "(" + a + note + ")" : moved + note;
+  };
   switch (e->op) {
   case ir::Op::Const:
     if (!real)
@@ -176,10 +182,7 @@ std::string Emitter::expr(const ir::Expr *e) {
       const ir::Expr *other = e->args[1 - side];
       int eo = 0;
       const std::string a = pow2_operand(other, eo);
-      const std::string note = " /* x " + short_num(e->args[side]->value) + " */";
-      return eo + k == expr_exp(e) ? "(" + a + note + ")"
-                                   : "fx_rescale(" + a + ", " + std::to_string(eo + k) + ", " +
-                                         std::to_string(expr_exp(e)) + ")" + note;
+      return by_pow2(a, eo + k, " /* x " + short_num(e->args[side]->value) + " */");
     }
     const std::string a = pow2_operand(e->args[0], ea), b = pow2_operand(e->args[1], eb);
     return "fx_mul(" + a + ", " + b + ", " + std::to_string(expr_exp(e) - ea - eb) + ")";
@@ -190,10 +193,7 @@ std::string Emitter::expr(const ir::Expr *e) {
     int ea = 0, eb = 0, k = 0;
     if (pow2_const(e->args[1], k)) { // by a positive power of two: a shift (as for a product)
       const std::string a = pow2_operand(e->args[0], ea);
-      const std::string note = " /* / " + short_num(e->args[1]->value) + " */";
-      return ea - k == expr_exp(e) ? "(" + a + note + ")"
-                                   : "fx_rescale(" + a + ", " + std::to_string(ea - k) + ", " +
-                                         std::to_string(expr_exp(e)) + ")" + note;
+      return by_pow2(a, ea - k, " /* / " + short_num(e->args[1]->value) + " */");
     }
     const std::string a = pow2_operand(e->args[0], ea), b = pow2_operand(e->args[1], eb);
     return "fx_div(" + a + ", " + b + ", " + std::to_string(ea - eb - expr_exp(e)) + ")";

@@ -152,11 +152,10 @@ Plan choose(const ir::Module &m, const ranges::Result &r, DiagList &diags, int b
       }
     } else {
       p = held_price(v.range, mag, bits);
-      auto lock = locks ? locks->find(v.name) : Locks::const_iterator();
+      const auto lock = locks ? locks->find(v.name) : Locks::const_iterator();
       if (locks && lock != locks->end() && !p.unbounded && lock->second != p.price) {
         Price l = dictated_price(lock->second, mag, bits);
         l.dictated = false;
-        l.locked = true;
         if (l.pow2 && l.exp >= kMinExp && l.exp <= kMaxExp && l.raw_max + 0.5 <= word_max(bits)) {
           p = l;
         } else {
@@ -167,8 +166,6 @@ Plan choose(const ir::Module &m, const ranges::Result &r, DiagList &diags, int b
           d.fix = "accept the new price (analyze --baseline FILE --accept, and lock that), or narrow the "
                   "range back";
         }
-      } else if (locks && lock != locks->end()) {
-        p.locked = true;
       }
       if (p.too_large)
         diags.add(FindingId::Overflow, v.decl_loc,

@@ -35,7 +35,6 @@ struct Price {
   // a + b, a - b: an operand does not fit the result's word at the result's price (x - x,
   // a cancelling difference), so both are aligned in 64 bits (fx_add_at / fx_sub_at)
   bool wide = false;
-  bool locked = false; // kept at the price of a lock file (analyze --lock)
 };
 
 // analyze --lock: accepted prices by value name (powers of two). A value keeps its locked
