@@ -1,6 +1,7 @@
 # analyzer: the fxscale tool, one static library per pipeline stage and the driver.
 # Link graph: ir <- frontend (Clang); ir <- range (Z3) <- scale <- check; report (Clang's
-# diagnostics rendering, llvm::json) <- driver; verify (exec, emit, dlopen) <- driver. Only frontend, report and driver include
+# diagnostics rendering, llvm::json) <- driver; verify (exec, emit, dlopen) <- driver; cost
+# (Clang: it parses the emitted C) <- driver. Only frontend, report, cost and driver include
 # Clang or LLVM headers. The shared clang-cpp and LLVM libraries are linked, not the
 # static component libraries, to keep the build lean.
 
@@ -33,6 +34,13 @@ target_compile_definitions(fx_report PUBLIC FX_VERSION="${PROJECT_VERSION}")
 target_include_directories(fx_report SYSTEM PUBLIC ${LLVM_INCLUDE_DIRS} ${CLANG_INCLUDE_DIRS})
 target_link_libraries(fx_report PUBLIC fx_scale clang-cpp LLVM)
 
+add_library(fx_cost STATIC cost/Cost.cpp)
+target_include_directories(fx_cost PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(fx_cost SYSTEM PUBLIC ${LLVM_INCLUDE_DIRS} ${CLANG_INCLUDE_DIRS})
+target_compile_definitions(fx_cost PUBLIC ${LLVM_DEFINITIONS_LIST}
+  PRIVATE FX_CLANG_RESOURCE_DIR="${FX_CLANG_RESOURCE_DIR}")
+target_link_libraries(fx_cost PUBLIC clang-cpp LLVM)
+
 add_library(fx_pipeline STATIC driver/Pipeline.cpp driver/Output.cpp driver/Target.cpp)
 target_compile_definitions(fx_pipeline PRIVATE
   FX_CLANG_RESOURCE_DIR="${FX_CLANG_RESOURCE_DIR}"
@@ -41,9 +49,9 @@ target_link_libraries(fx_pipeline PUBLIC fx_frontend fx_check fx_exec)
 
 add_library(fx_verify STATIC verify/Verify.cpp verify/Build.cpp)
 target_include_directories(fx_verify SYSTEM PUBLIC ${LLVM_INCLUDE_DIRS})
-target_link_libraries(fx_verify PUBLIC fx_pipeline fx_exec fx_emit LLVM ${CMAKE_DL_LIBS})
+target_link_libraries(fx_verify PUBLIC fx_pipeline fx_exec fx_emit fx_cost LLVM ${CMAKE_DL_LIBS})
 
 add_executable(fxscale driver/main.cpp)
-target_link_libraries(fxscale PRIVATE fx_pipeline fx_report fx_emit fx_verify)
+target_link_libraries(fxscale PRIVATE fx_pipeline fx_report fx_emit fx_verify fx_cost)
 target_compile_definitions(fxscale PRIVATE FX_RUNTIME_DIR="${PROJECT_SOURCE_DIR}/runtime"
   FX_ANNOTATIONS_DIR="${PROJECT_SOURCE_DIR}/annotations")

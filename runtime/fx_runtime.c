@@ -1,8 +1,15 @@
 /* fx_runtime.c: the out-of-line parts of the fixed-point runtime (see fx_runtime.h). */
+/* the runtime itself is never instrumented (FX_COUNT_OPS counts the emitted code's calls) */
+#undef FX_COUNT_OPS
 #include "fx_runtime.h"
 
 long fx_overflow_count = 0;
 long fx_assume_count = 0;
+unsigned long long fx_op_calls[FX_OPC_N];
+const int fx_op_calls_n = FX_OPC_N;
+#define FX_OPC_NAME(f) #f,
+const char *const fx_op_names[FX_OPC_N] = {FX_RUNTIME_FUNCTIONS(FX_OPC_NAME)};
+#undef FX_OPC_NAME
 
 static void overflow(void) {
 #ifdef FX_CHECKED

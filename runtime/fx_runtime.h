@@ -343,6 +343,57 @@ int32_t fx_sqrt(int32_t x, int ex, int er);
 int32_t fx_sin(int32_t x, int ex, int er);
 int32_t fx_cos(int32_t x, int ex, int er);
 
+/* Operation counts of an instrumented run. Emitted code compiled with FX_COUNT_OPS
+ * defined (fx_runtime.c itself is compiled without it) counts every call it makes of a
+ * runtime function in fx_op_calls[FX_OPC_<name>], by function: the measured counterpart of
+ * the counts `fxscale cost` derives from the same code without running it. Calls inside
+ * the runtime are not counted (the macros below are defined after the functions). */
+#define FX_RUNTIME_FUNCTIONS(X)                                                                   \
+  X(fx_narrow) X(fx_scale64) X(fx_floor_shr64) X(fx_rescale) X(fx_rescale_const) X(fx_mul)         \
+  X(fx_div64) X(fx_div_long) X(fx_div) X(fx_abs) X(fx_min) X(fx_max) X(fx_add) X(fx_sub)           \
+  X(fx_align_at) X(fx_add64) X(fx_add_at) X(fx_sub_at) X(fx_neg) X(fx_trunc_int) X(fx_assume64)   \
+  X(fx_assume) X(fx_cmp_at) X(fx_min_at) X(fx_max_at) X(fx_sqr) X(fx_div_wide) X(fx_mul_wide)      \
+  X(fx_sqrt) X(fx_sin) X(fx_cos)
+#define FX_OPC_ENUM(f) FX_OPC_##f,
+enum { FX_RUNTIME_FUNCTIONS(FX_OPC_ENUM) FX_OPC_N };
+#undef FX_OPC_ENUM
+extern unsigned long long fx_op_calls[FX_OPC_N];
+extern const int fx_op_calls_n; /* FX_OPC_N, for a program that loads the code */
+extern const char *const fx_op_names[FX_OPC_N];
+#if defined(FX_COUNT_OPS)
+#define fx_narrow(...) (++fx_op_calls[FX_OPC_fx_narrow], fx_narrow(__VA_ARGS__))
+#define fx_scale64(...) (++fx_op_calls[FX_OPC_fx_scale64], fx_scale64(__VA_ARGS__))
+#define fx_floor_shr64(...) (++fx_op_calls[FX_OPC_fx_floor_shr64], fx_floor_shr64(__VA_ARGS__))
+#define fx_rescale(...) (++fx_op_calls[FX_OPC_fx_rescale], fx_rescale(__VA_ARGS__))
+#define fx_rescale_const(...) (++fx_op_calls[FX_OPC_fx_rescale_const], fx_rescale_const(__VA_ARGS__))
+#define fx_mul(...) (++fx_op_calls[FX_OPC_fx_mul], fx_mul(__VA_ARGS__))
+#define fx_div64(...) (++fx_op_calls[FX_OPC_fx_div64], fx_div64(__VA_ARGS__))
+#define fx_div_long(...) (++fx_op_calls[FX_OPC_fx_div_long], fx_div_long(__VA_ARGS__))
+#define fx_div(...) (++fx_op_calls[FX_OPC_fx_div], fx_div(__VA_ARGS__))
+#define fx_abs(...) (++fx_op_calls[FX_OPC_fx_abs], fx_abs(__VA_ARGS__))
+#define fx_min(...) (++fx_op_calls[FX_OPC_fx_min], fx_min(__VA_ARGS__))
+#define fx_max(...) (++fx_op_calls[FX_OPC_fx_max], fx_max(__VA_ARGS__))
+#define fx_add(...) (++fx_op_calls[FX_OPC_fx_add], fx_add(__VA_ARGS__))
+#define fx_sub(...) (++fx_op_calls[FX_OPC_fx_sub], fx_sub(__VA_ARGS__))
+#define fx_align_at(...) (++fx_op_calls[FX_OPC_fx_align_at], fx_align_at(__VA_ARGS__))
+#define fx_add64(...) (++fx_op_calls[FX_OPC_fx_add64], fx_add64(__VA_ARGS__))
+#define fx_add_at(...) (++fx_op_calls[FX_OPC_fx_add_at], fx_add_at(__VA_ARGS__))
+#define fx_sub_at(...) (++fx_op_calls[FX_OPC_fx_sub_at], fx_sub_at(__VA_ARGS__))
+#define fx_neg(...) (++fx_op_calls[FX_OPC_fx_neg], fx_neg(__VA_ARGS__))
+#define fx_trunc_int(...) (++fx_op_calls[FX_OPC_fx_trunc_int], fx_trunc_int(__VA_ARGS__))
+#define fx_assume64(...) (++fx_op_calls[FX_OPC_fx_assume64], fx_assume64(__VA_ARGS__))
+#define fx_assume(...) (++fx_op_calls[FX_OPC_fx_assume], fx_assume(__VA_ARGS__))
+#define fx_cmp_at(...) (++fx_op_calls[FX_OPC_fx_cmp_at], fx_cmp_at(__VA_ARGS__))
+#define fx_min_at(...) (++fx_op_calls[FX_OPC_fx_min_at], fx_min_at(__VA_ARGS__))
+#define fx_max_at(...) (++fx_op_calls[FX_OPC_fx_max_at], fx_max_at(__VA_ARGS__))
+#define fx_sqr(...) (++fx_op_calls[FX_OPC_fx_sqr], fx_sqr(__VA_ARGS__))
+#define fx_div_wide(...) (++fx_op_calls[FX_OPC_fx_div_wide], fx_div_wide(__VA_ARGS__))
+#define fx_mul_wide(...) (++fx_op_calls[FX_OPC_fx_mul_wide], fx_mul_wide(__VA_ARGS__))
+#define fx_sqrt(...) (++fx_op_calls[FX_OPC_fx_sqrt], fx_sqrt(__VA_ARGS__))
+#define fx_sin(...) (++fx_op_calls[FX_OPC_fx_sin], fx_sin(__VA_ARGS__))
+#define fx_cos(...) (++fx_op_calls[FX_OPC_fx_cos], fx_cos(__VA_ARGS__))
+#endif
+
 #ifdef __cplusplus
 }
 #endif

@@ -21,6 +21,8 @@
 #include "driver/Output.h"
 #include "driver/Pipeline.h"
 #include "driver/Target.h"
+#include "cost/Cost.h"
+#include <llvm/Support/Path.h>
 #include "emit/Emit.h"
 #include "report/Diff.h"
 #include "report/Report.h"
@@ -191,6 +193,64 @@ int run_diff(int argc, const char **argv) {
   return d.empty() ? 0 : 1;
 }
 
+const char *const kCostUsage =
+    "usage: fxscale cost FILE.c... [--target NAME|FILE] [--format text|json] [-o OUT] [-I DIR]...\n";
+
+// fxscale cost FILE.c...: machine time per call of each function of emitted C, under the
+// target's cycle table (cost/Cost.h). Exit 0, or 2 on bad input.
+int run_cost(int argc, const char **argv) {
+  std::vector<std::string> files, includes = {FX_RUNTIME_DIR};
+  std::string format = "text", out, target_name = "malachite3";
+  for (int i = 2; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--help" || a == "-h") {
+      outs() << "fxscale cost: machine time of code fxscale emit wrote: per function, the operations one call\n"
+                "performs (runtime calls and the C operators, loops multiplied out, callees included) and its\n"
+                "cycles under the target's cycle table (the most expensive path where a branch decides).\n"
+                "The headers next to each file and the runtime's are found without -I.\n"
+             << kCostUsage;
+      return 0;
+    }
+    if (a == "-I" && i + 1 < argc)
+      includes.push_back(argv[++i]);
+    else if ((a == "--format" || a == "-o" || a == "--target") && i + 1 < argc)
+      (a == "-o" ? out : a == "--format" ? format : target_name) = argv[++i];
+    else if (a.rfind("--format=", 0) == 0)
+      format = a.substr(9);
+    else if (a.rfind("--target=", 0) == 0)
+      target_name = a.substr(9);
+    else if (a.rfind("-I", 0) == 0 && a.size() > 2)
+      includes.push_back(a.substr(2));
+    else if (!a.empty() && a[0] == '-')
+      return errs() << "fxscale cost: unknown option '" << a << "'\n" << kCostUsage, 2;
+    else
+      files.push_back(a);
+  }
+  if (files.empty())
+    return errs() << "fxscale cost: no input files (the .c files fxscale emit wrote)\n" << kCostUsage, 2;
+  if (format != "text" && format != "json")
+    return errs() << "fxscale cost: unknown --format '" << format << "' (text, json)\n", 2;
+  for (const std::string &f : files) {
+    if (!sys::fs::is_regular_file(f))
+      return errs() << "fxscale cost: error: " << f << ": no such file\n", 2;
+    includes.push_back(std::string(sys::path::parent_path(f).empty() ? "." : sys::path::parent_path(f)));
+  }
+  driver::Target target;
+  std::string terr;
+  if (!driver::read_target(target_name, FX_RUNTIME_DIR, target, terr))
+    return errs() << "fxscale cost: error: --target: " << terr << "\n", 2;
+  llvm::Expected<cost::Result> r = cost::analyse(files, includes, target.cycles);
+  if (!r)
+    return errs() << "fxscale cost: error: " << llvm::toString(r.takeError()) << "\n", 2;
+  const std::string body = format == "json" ? cost::json(*r, target.cycles, target.clock_hz, target.name)
+                                            : cost::text(*r, target.cycles, target.clock_hz, target.name);
+  if (out.empty())
+    outs() << body;
+  else if (!driver::write_report(out, body, files))
+    return 2;
+  return 0;
+}
+
 // analyze --lock FILE: the accepted prices of a run of the same sources.
 bool read_lock(const std::string &path, const std::vector<std::string> &sources, scale::Locks &locks) {
   report::Run run;
@@ -284,6 +344,7 @@ int main(int argc, const char **argv) {
               "  emit      scaled C99 and its price sheet: fxscale emit FILE... -o DIR [--target NAME] -- FLAGS\n"
               "  verify    the emitted code against the float original: fxscale verify FILE... [--trials N] -- FLAGS\n"
               "  diff      what moved between two analyze JSON reports: fxscale diff OLD.json NEW.json\n"
+              "  cost      machine time of emitted code under a target: fxscale cost FILE.c... [--target NAME]\n"
               "options:\n  --version print the version\n";
     return 0;
   }
@@ -293,6 +354,8 @@ int main(int argc, const char **argv) {
   }
   if (cmd == "diff")
     return run_diff(argc, argv);
+  if (cmd == "cost")
+    return run_cost(argc, argv);
   if (cmd != "analyze" && cmd != "emit" && cmd != "verify")
     return usage(("unknown command '" + cmd + "'").c_str());
   const bool verifying = cmd == "verify";

@@ -138,7 +138,7 @@ bool build_emitted(const Options &opt, const std::string &dir, const std::vector
   std::string cmd = quote(opt.cc) + " -std=c99 -O1 -fPIC -shared -DFX_ROUNDING=" +
                     (truncate ? "FX_ROUND_TRUNCATE" : "FX_ROUND_NEAREST") +
                     (ubsan ? " -fsanitize=undefined -fsanitize-undefined-trap-on-error -fno-sanitize-recover=all"
-                           : " -DFX_CHECKED=1") +
+                           : " -DFX_CHECKED=1 -DFX_COUNT_OPS=1") +
                     " -I" + quote(opt.runtime_dir) + " -I" + quote(dir);
   for (const std::string &s : sources)
     cmd += " " + quote(s);

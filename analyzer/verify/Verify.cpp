@@ -1,6 +1,7 @@
 // Verify.cpp: see Verify.h.
 #include "verify/Verify.h"
 
+#include "cost/Cost.h"
 #include "exec/Exec.h"
 #include "verify/Build.h"
 
@@ -86,6 +87,7 @@ bool Report::clean() const {
     // Trials whose inputs break an fx::range are rejected (the assumption rules them out); a
     // kernel all of whose trials were rejected was not tested at all.
     if (k.above_bound || k.outside_range || k.overflows || k.assume_fixed || k.lowering_mismatch || k.ub ||
+        k.ops_outside ||
         (k.trials > 0 && k.assume_trials + k.draw_rejected == k.trials))
       return false;
   return true;
@@ -423,10 +425,25 @@ Report run(const driver::Analysis &a, const std::vector<emit::File> &files, cons
   }
   long *overflow_count = static_cast<long *>(::dlsym(so, "fx_overflow_count"));
   long *assume_count = static_cast<long *>(::dlsym(so, "fx_assume_count"));
-  if (!overflow_count || !assume_count) {
+  auto *op_calls = static_cast<unsigned long long *>(::dlsym(so, "fx_op_calls"));
+  auto *op_names = static_cast<const char *const *>(::dlsym(so, "fx_op_names"));
+  const auto *op_calls_n = static_cast<const int *>(::dlsym(so, "fx_op_calls_n"));
+  if (!overflow_count || !assume_count || !op_calls || !op_names || !op_calls_n) {
     rep.error = "the runtime's checked-mode counters are missing from the build";
     return rep;
   }
+  // What each call must do by the emitted code's text (fxscale cost), to hold the
+  // instrumented build's counts against.
+  std::vector<std::string> emitted_c;
+  for (const std::string &s : sources)
+    if (s != dir + "/fxv_wrap.c" && s != opt.runtime_dir + "/fx_runtime.c")
+      emitted_c.push_back(s);
+  llvm::Expected<cost::Result> costs = cost::analyse(emitted_c, {opt.runtime_dir, dir}, {});
+  if (!costs) {
+    rep.error = "fxscale cost cannot read the emitted code: " + llvm::toString(costs.takeError());
+    return rep;
+  }
+  const int n_ops = *op_calls_n;
 
   std::map<std::string, std::vector<std::map<int, double>>> given; // kernel -> rows (key -> value)
   if (!opt.inputs_csv.empty() && !read_inputs(a, kernels, opt.inputs_csv, given, rep.error))
@@ -606,7 +623,30 @@ Report run(const driver::Analysis &a, const std::vector<emit::File> &files, cons
         rrefs.push_back(r.data());
       const long long assumed_before = ex.assumption_violations();
       const long overflow_before = *overflow_count, assume_fixed_before = *assume_count;
+      std::fill(op_calls, op_calls + n_ops, 0ULL);
       const int64_t ret_raw = entry(refs.data(), vals.data());
+      if (const cost::FunctionCost *fc = costs->find(fn->name)) {
+        kr.ops_exact = fc->exact;
+        ++kr.ops_checked;
+        bool outside = false;
+        for (int i = 0; i < n_ops; ++i) {
+          auto get = [&](const cost::Counts &c) {
+            auto it = c.find(op_names[i]);
+            return it == c.end() ? 0.0 : it->second;
+          };
+          const double n = static_cast<double>(op_calls[i]), lo = get(fc->calls_lo), hi = get(fc->calls_hi);
+          if (n < lo || n > hi) {
+            if (kr.ops_note.empty())
+              kr.ops_note = std::string(op_names[i]) + " called " + std::to_string(op_calls[i]) +
+                            " times, fxscale cost says " +
+                            (lo == hi ? std::to_string(static_cast<long long>(lo))
+                                      : std::to_string(static_cast<long long>(lo)) + " to " +
+                                            std::to_string(static_cast<long long>(hi)));
+            outside = true;
+          }
+        }
+        kr.ops_outside += outside;
+      }
       const long trial_overflows = *overflow_count - overflow_before, trial_assume = *assume_count - assume_fixed_before;
       double fret = 0, eret = 0, cret = 0;
       try {
@@ -687,6 +727,20 @@ std::string text(const Report &r) {
     if (!k.draw.empty())
       o << "`" << k.name << "`: inputs drawn through `" << k.draw << "` (FX_DRAW); " << k.draw_rejected
         << " trials rejected (the draw function left an annotation)\n";
+  long checked = 0, exact = 0;
+  for (const KernelReport &k : r.kernels) {
+    checked += k.ops_checked;
+    exact += k.ops_exact ? k.ops_checked : 0;
+    if (k.ops_outside)
+      o << "`" << k.name << "`: operation counts of " << k.ops_outside << " of " << k.ops_checked
+        << " calls outside what fxscale cost derives from the emitted code (first: " << k.ops_note << ")\n";
+  }
+  if (checked)
+    o << "operation counts: the runtime calls of " << checked << " calls (instrumented build) against fxscale cost: "
+      << (std::all_of(r.kernels.begin(), r.kernels.end(), [](const KernelReport &k) { return k.ops_outside == 0; })
+              ? std::string("all within its bounds")
+              : std::string("OUTSIDE for some"))
+      << " (" << exact << " of them of branch-free kernels, checked for equality)\n";
   long rejected = 0;
   for (const KernelReport &k : r.kernels)
     rejected += k.assume_trials;
@@ -723,6 +777,10 @@ std::string json(const Report &r) {
       o["reference"] = k.reference;
       o["original_vs_ir_mismatches"] = static_cast<int64_t>(k.lowering_mismatch);
       o["ubsan_trapped"] = k.ub;
+      o["op_counts_checked"] = static_cast<int64_t>(k.ops_checked);
+      o["op_counts_outside_cost"] = static_cast<int64_t>(k.ops_outside);
+      if (!k.ops_note.empty())
+        o["op_counts_note"] = k.ops_note;
     }
     ks.push_back(std::move(o));
   }

@@ -90,6 +90,11 @@ struct KernelReport {
   std::string reference;     // "compiled" (the user's C++, a real compiler) or "interpreter"
   bool ub = false;           // the UBSan build trapped
   std::string ub_note;
+  // Runtime calls of each call, counted by the instrumented build (FX_COUNT_OPS), against
+  // the bounds `fxscale cost` derives from the emitted code without running it.
+  long ops_checked = 0, ops_outside = 0;
+  bool ops_exact = false;    // the kernel has one path: counts must match exactly
+  std::string ops_note;      // the first count outside its bounds
 };
 
 struct Report {
