@@ -28,7 +28,7 @@ add_custom_command(
           --kernels=split|block0|block4[13] --target=malachite3 -o ${VS_EMIT_DIR}
           -- -std=c++17 -I${VS_SRC} -I${PROJECT_SOURCE_DIR}/annotations
   DEPENDS fxscale ${VS_SRC}/vs_blocks.cpp ${VS_SRC}/vs_dense.cpp ${VS_SRC}/vs_split.cpp
-          ${VS_SRC}/vs.h ${VS_SRC}/vs_config.h
+          ${VS_SRC}/vs.h ${VS_SRC}/vs_config.h ${PROJECT_SOURCE_DIR}/runtime/targets/malachite3.target
   COMMENT "fxscale emit: the VS algorithm in fixed point"
   VERBATIM)
 add_library(vs_emitted STATIC ${VS_EMITTED})
@@ -56,3 +56,15 @@ target_link_libraries(vs-ubsan PRIVATE vs_sim vs_emitted_ubsan)
 target_include_directories(vs-ubsan PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(vs-ubsan PRIVATE -fsanitize=undefined -fno-sanitize-recover=all)
 target_link_options(vs-ubsan PRIVATE -fsanitize=undefined)
+
+# The same emitted code counting its runtime calls (FX_COUNT_OPS), and the machine-time
+# report in the form of the paper's Table 3 with the calibration of the cycle table.
+add_library(vs_emitted_count STATIC ${VS_EMITTED})
+target_include_directories(vs_emitted_count PUBLIC ${VS_EMIT_DIR})
+target_compile_definitions(vs_emitted_count PRIVATE FX_COUNT_OPS=1)
+target_compile_options(vs_emitted_count PRIVATE -std=c99 -Wall -Wextra -Werror -pedantic)
+target_link_libraries(vs_emitted_count PUBLIC fx_runtime_nearest)
+add_executable(vs-table3 vs_table3_main.cpp vs_fixed.cpp)
+target_link_libraries(vs-table3 PRIVATE vs_fx vs_emitted_count fx_cost)
+target_compile_definitions(vs-table3 PRIVATE FX_VS_EMIT_DIR="${VS_EMIT_DIR}"
+  FX_RUNTIME_DIR="${PROJECT_SOURCE_DIR}/runtime")

@@ -13,7 +13,7 @@ namespace {
 
 class Fixed : public vssim::Impl {
 public:
-  Fixed() {
+  explicit Fixed(BlockHook around = {}) : around_(std::move(around)) {
     std::memset(&s_, 0, sizeof s_);
     std::memset(&f_, 0, sizeof f_);
     std::memset(&in_, 0, sizeof in_);
@@ -24,7 +24,13 @@ public:
     cfg_.sig_scale = fx_from_double(c.sig_scale, fxp_VsConfig_sig_scale);
     cfg_.sig_bias = fx_from_double(c.sig_bias, fxp_VsConfig_sig_bias);
     cfg_.meas_sigma = fx_from_double(c.meas_sigma, fxp_VsConfig_meas_sigma);
-    vs_start_split(&s_, &f_, &cfg_);
+    if (!around_) {
+      vs_start_split(&s_, &f_, &cfg_);
+      return;
+    }
+    block("0.1", [&] { block01_orientation(&s_); });
+    block("0.3", [&] { block03_initial(&s_, &cfg_); });
+    block("4.0", [&] { block40_prior_split(&f_); });
   }
   void step(const vs::VsInput &in) override {
     for (int t = 0; t < vs::kTicksPerT0; ++t)
@@ -33,7 +39,18 @@ public:
     in_.psi = fx_from_double(in.psi, fxp_VsInput_psi);
     in_.theta = fx_from_double(in.theta, fxp_VsInput_theta);
     in_.gamma = fx_from_double(in.gamma, fxp_VsInput_gamma);
-    (void)vs_step_split(&s_, &f_, &in_);
+    if (!around_) {
+      (void)vs_step_split(&s_, &f_, &in_);
+      return;
+    }
+    // vs_step_split, block by block (algorithm/vs/vs_blocks.cpp)
+    block("4.1", [&] { block41_influence(&s_, &in_); });
+    if (s_.n_intervals < vs::kT0PerCycle)
+      return;
+    struct VsParams dx;
+    std::memset(&dx, 0, sizeof dx);
+    block("4.2", [&] { block42_estimate_split(&s_, &f_, &dx); });
+    block("4.3", [&] { block43_correct(&s_, &dx); });
   }
   vs::VsParams estimate() const override {
     vs::VsParams p;
@@ -57,6 +74,12 @@ public:
   int cycles() const override { return s_.n_cycles; }
 
 private:
+  template <class F> void block(const char *name, F &&run) {
+    around_(name, false);
+    run();
+    around_(name, true);
+  }
+  BlockHook around_;
   struct VsState s_;
   struct VsSplit f_;
   struct VsInput in_;
@@ -66,6 +89,7 @@ private:
 } // namespace
 
 std::unique_ptr<vssim::Impl> make_fixed() { return std::make_unique<Fixed>(); }
+std::unique_ptr<vssim::Impl> make_fixed_by_block(BlockHook around) { return std::make_unique<Fixed>(std::move(around)); }
 long overflows() { return fx_overflow_count; }
 long assumption_violations() { return fx_assume_count; }
 void reset_counters() {

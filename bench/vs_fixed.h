@@ -7,11 +7,17 @@
 
 #include "sim.h"
 
+#include <functional>
 #include <memory>
 
 namespace vsfixed {
 
 std::unique_ptr<vssim::Impl> make_fixed();
+// The same, stepping block by block (4.1, then 4.2 and 4.3 when a cycle is complete, as
+// vs_step_split does) and calling `around(block, false)` before and `around(block, true)`
+// after each block's emitted function: a measurement hook (bench/vs_table3_main.cpp).
+using BlockHook = std::function<void(const char *block, bool after)>;
+std::unique_ptr<vssim::Impl> make_fixed_by_block(BlockHook around);
 // Counters of the checked build (fx_runtime.h): overflows and fx::range violations since
 // the last reset. The emitted code is not thread-safe through these counters: fixed runs
 // use one thread.

@@ -5,12 +5,17 @@
 
 namespace vsfx {
 
-std::unique_ptr<fx::driver::Analysis> analyse_vs(vssim::Estimator e) {
+std::unique_ptr<fx::driver::Analysis> analyse_vs(vssim::Estimator e, const std::vector<std::string> &extra_flags) {
   const std::string src = FX_SOURCE_DIR "/algorithm/vs/";
   fx::driver::Config cfg;
   cfg.kernels = e == vssim::Estimator::Split ? "split|block0|block4[13]" : "dense|block0|block4[13]";
   return fx::driver::analyse({src + "vs_blocks.cpp", src + "vs_dense.cpp", src + "vs_split.cpp"},
-                             {"-std=c++17", "-I" + src}, cfg);
+                             [&] {
+                               std::vector<std::string> f = {"-std=c++17", "-I" + src};
+                               f.insert(f.end(), extra_flags.begin(), extra_flags.end());
+                               return f;
+                             }(),
+                             cfg);
 }
 
 void Observations::merge(const fx::exec::Machine &m) {

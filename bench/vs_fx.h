@@ -16,7 +16,7 @@ namespace vsfx {
 
 // Analyse the VS sources for one estimator ("split" or "dense": the kernels of the other
 // estimator are left out so that its values do not widen the shared helpers' ranges).
-std::unique_ptr<fx::driver::Analysis> analyse_vs(vssim::Estimator e);
+std::unique_ptr<fx::driver::Analysis> analyse_vs(vssim::Estimator e, const std::vector<std::string> &extra_flags = {});
 
 // Observations merged over the runs of a Monte Carlo.
 struct Observations {

@@ -28,6 +28,9 @@ file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/lit.site.cfg.py
 # The VS algorithm against its accepted analysis: fails (and prints what moved) when a change
 # of the algorithm or of fxscale moves a price, a range, an error bound or a finding;
 # `scripts/fx baseline` accepts the new run after review.
+# The shipped targets' cycle tables are what the calibration against the paper's Table 3
+# writes (scripts/fx calibrate regenerates them).
+add_test(NAME vs_calibration COMMAND $<TARGET_FILE:vs-table3> --check-targets ${PROJECT_SOURCE_DIR}/runtime/targets)
 add_test(NAME vs_baseline COMMAND ${PROJECT_SOURCE_DIR}/scripts/vs-baseline $<TARGET_FILE:fxscale>)
 # The re-scaling loop on copies of the VS algorithm: fxscale diff names exactly the values
 # whose price moved (checked against the two JSON reports by the script itself).

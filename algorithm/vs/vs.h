@@ -28,7 +28,13 @@
 
 namespace vs {
 
-constexpr int kIterations = 3; // measurement re-linearisations per cycle (block 4.2)
+// Measurement re-linearisations per cycle (block 4.2). The paper updates once per cycle (an
+// ordinary EKF step, VS_ITERATIONS=1): bench/vs_table3 counts that form for the machine-time
+// calibration against the paper's Table 3.
+#ifndef VS_ITERATIONS
+#define VS_ITERATIONS 3
+#endif
+constexpr int kIterations = VS_ITERATIONS;
 
 // Largest prior standard deviation of each group (the 60' case), for the range of P.
 constexpr double kMaxSigMisalign = 60.0 * kArcmin / 3.0;

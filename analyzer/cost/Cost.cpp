@@ -189,21 +189,65 @@ private:
     return expr(e);
   }
 
-  // Statements.
-  Acc stmts(const Stmt *s) {
-    Acc a;
-    for (const Stmt *c : s->children())
-      if (c)
-        add(a, stmt(c));
-    return a;
+  // Statements. A statement's paths either fall through (cont) or have returned (ret);
+  // what follows a statement runs on its falling-through paths only.
+  struct Flow {
+    Acc cont, ret;
+    bool has_cont = true, has_ret = false;
+  };
+  static Flow plain(Acc a) {
+    Flow f;
+    f.cont = std::move(a);
+    return f;
   }
-  Acc stmt(const Stmt *s) {
+  static Flow seq(const Flow &x, const Flow &y) {
+    if (!x.has_cont)
+      return x;
+    Flow r;
+    r.has_cont = y.has_cont;
+    if (y.has_cont) {
+      r.cont = x.cont;
+      add(r.cont, y.cont);
+    }
+    Acc yret = x.cont;
+    add(yret, y.ret);
+    r.has_ret = x.has_ret || y.has_ret;
+    r.ret = x.has_ret && y.has_ret ? either(x.ret, yret) : x.has_ret ? x.ret : yret;
+    return r;
+  }
+  static Flow branch(const Acc &pre, const Flow &t, const Flow &e) {
+    Flow r;
+    r.has_cont = t.has_cont || e.has_cont;
+    r.has_ret = t.has_ret || e.has_ret;
+    Acc c = t.has_cont && e.has_cont ? either(t.cont, e.cont) : t.has_cont ? t.cont : e.cont;
+    Acc x = t.has_ret && e.has_ret ? either(t.ret, e.ret) : t.has_ret ? t.ret : e.ret;
+    if (t.has_cont != e.has_cont || t.has_ret != e.has_ret) // one side's paths end elsewhere
+      c.branched = x.branched = true;
+    r.cont = pre;
+    add(r.cont, c);
+    r.ret = pre;
+    add(r.ret, x);
+    return r;
+  }
+  // The cost of a whole body: all its paths, returned or not.
+  static Acc total(const Flow &f) {
+    if (f.has_cont && f.has_ret)
+      return either(f.cont, f.ret);
+    return f.has_ret ? f.ret : f.cont;
+  }
+  Acc stmt(const Stmt *s) { return total(flow(s)); }
+  Flow flow(const Stmt *s) {
     if (failed_ || !s)
       return {};
     if (const auto *e = dyn_cast<Expr>(s))
-      return expr(e);
-    if (isa<CompoundStmt>(s))
-      return stmts(s);
+      return plain(expr(e));
+    if (isa<CompoundStmt>(s)) {
+      Flow f;
+      for (const Stmt *c : s->children())
+        if (c)
+          f = seq(f, flow(c));
+      return f;
+    }
     if (isa<NullStmt>(s))
       return {};
     if (const auto *d = dyn_cast<DeclStmt>(s)) {
@@ -214,20 +258,25 @@ private:
           if (v->getType()->isRecordType() || v->getType()->isArrayType())
             add(a, op("store", words(v->getType())));
         }
-      return a;
+      return plain(a);
     }
-    if (const auto *r = dyn_cast<ReturnStmt>(s))
-      return r->getRetValue() ? expr(r->getRetValue()) : Acc{};
+    if (const auto *r = dyn_cast<ReturnStmt>(s)) {
+      Flow f;
+      f.has_cont = false;
+      f.has_ret = true;
+      f.ret = r->getRetValue() ? expr(r->getRetValue()) : Acc{};
+      return f;
+    }
     if (const auto *i = dyn_cast<IfStmt>(s)) {
       Acc a = expr(i->getCond());
       add(a, op("branch"));
-      add(a, either(stmt(i->getThen()), i->getElse() ? stmt(i->getElse()) : Acc{}));
-      return a;
+      return branch(a, flow(i->getThen()), i->getElse() ? flow(i->getElse()) : Flow{});
     }
     if (const auto *f = dyn_cast<ForStmt>(s))
-      return loop(f);
-    return error(s->getBeginLoc(), std::string("a ") + s->getStmtClassName() +
-                                       " (emitted code has none; its cost is not modelled)");
+      return plain(loop(f));
+    error(s->getBeginLoc(), std::string("a ") + s->getStmtClassName() +
+                                " (emitted code has none; its cost is not modelled)");
+    return {};
   }
 
   // A loop with constant bounds: for (int32_t i = A; i < B; i += S), or with >, S < 0.
@@ -262,7 +311,10 @@ private:
     if (!ok)
       return error(f->getBeginLoc(), "a loop whose trip count is not a constant (emitted loops are "
                                      "`for (int32_t i = A; i < B; i += S)`)");
-    Acc per = stmt(f->getBody());
+    const Flow body = flow(f->getBody());
+    if (body.has_ret)
+      return error(f->getBeginLoc(), "a return inside a loop (the trip count is then not constant; not costed)");
+    Acc per = body.cont;
     add(per, op("add"));     // the increment
     add(per, op("compare")); // the test
     add(per, op("branch"));

@@ -70,7 +70,17 @@ public:
   unsigned long long ops() const { return ops_; }
   // Operations evaluated, by kind (ir::Op as index): machine-cost counts.
   const std::vector<unsigned long long> &op_counts() const { return op_counts_; }
-  void reset_op_counts() { std::fill(op_counts_.begin(), op_counts_.end(), 0); }
+  // Accesses and control flow of the same runs: loads and stores of memory (array elements,
+  // struct fields, reference parameters, globals; a struct copy counts each cell), loop
+  // iterations, and if statements decided.
+  struct FlowCounts {
+    unsigned long long loads = 0, stores = 0, iterations = 0, branches = 0;
+  };
+  const FlowCounts &flow_counts() const { return flow_; }
+  void reset_op_counts() {
+    std::fill(op_counts_.begin(), op_counts_.end(), 0);
+    flow_ = FlowCounts{};
+  }
 
 private:
   struct V { // a value: double (float mode) or raw integer at its node's price (fixed mode)
@@ -141,6 +151,7 @@ private:
   std::map<int, long long> assume_by_expr_;
   unsigned long long ops_ = 0;
   std::vector<unsigned long long> op_counts_ = std::vector<unsigned long long>(32, 0);
+  FlowCounts flow_;
   int depth_ = 0;
   double last_ret_price_ = 1.0; // price of the last returned value (fixed mode)
 };

@@ -19,17 +19,27 @@ void Machine::exec(const std::vector<const ir::Stmt *> &body, Frame &f) {
       return;
 }
 
+namespace {
+// A place in memory rather than a local scalar (a register on the target).
+bool in_memory(const ir::Place &p) {
+  return !p.path.empty() || p.root->kind == ir::Var::Global || p.root->is_ref;
+}
+} // namespace
+
 bool Machine::exec(const ir::Stmt *s, Frame &f) {
   if (f.returned)
     return false;
   switch (s->kind) {
   case ir::Stmt::Assign: {
+    flow_.stores += in_memory(s->lhs);
     const V v = eval(s->value, f);
     store(cell_of(s->lhs, f), v, mode_ == Mode::Fixed ? eprice(s->value) : 1.0);
     return true;
   }
   case ir::Stmt::Copy: {
     const int64_t d = cell_of(s->lhs, f), src = cell_of(s->src, f);
+    flow_.loads += s->lhs.type->cells();
+    flow_.stores += s->lhs.type->cells();
     for (int64_t i = 0; i < s->lhs.type->cells(); ++i)
       store(d + i, mem_[src + i], cell_price_[src + i]);
     return true;
@@ -44,6 +54,7 @@ bool Machine::exec(const ir::Stmt *s, Frame &f) {
     for (int64_t i = s->from; s->step > 0 ? i < s->to : i > s->to; i += s->step) {
       mem_[c].f = static_cast<double>(i);
       mem_[c].raw = i;
+      ++flow_.iterations;
       exec(s->body, f);
       if (f.returned)
         return false;
@@ -52,6 +63,7 @@ bool Machine::exec(const ir::Stmt *s, Frame &f) {
   }
   case ir::Stmt::If: {
     const V c = eval(s->cond, f);
+    ++flow_.branches;
     const bool t = mode_ != Mode::Fixed ? c.f != 0 : c.raw != 0;
     exec(t ? s->body : s->other, f);
     return !f.returned;
@@ -74,6 +86,8 @@ bool Machine::exec(const ir::Stmt *s, Frame &f) {
 Machine::V Machine::eval(const ir::Expr *e, Frame &f) {
   ++ops_;
   ++op_counts_[static_cast<size_t>(e->op)];
+  if (e->op == ir::Op::Load && in_memory(e->place))
+    ++flow_.loads;
   V r = eval_op(e, f);
   if (mode_ == Mode::Float)
     r.f = static_cast<double>(r.f); // each operation rounded to double, as compiled code

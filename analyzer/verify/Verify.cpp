@@ -438,11 +438,13 @@ Report run(const driver::Analysis &a, const std::vector<emit::File> &files, cons
   for (const std::string &s : sources)
     if (s != dir + "/fxv_wrap.c" && s != opt.runtime_dir + "/fx_runtime.c")
       emitted_c.push_back(s);
-  llvm::Expected<cost::Result> costs = cost::analyse(emitted_c, {opt.runtime_dir, dir}, {});
-  if (!costs) {
-    rep.error = "fxscale cost cannot read the emitted code: " + llvm::toString(costs.takeError());
-    return rep;
-  }
+  // Emitted code that cost does not model (a return inside a loop) is run all the same, its
+  // counts unchecked and said so.
+  cost::Result costs;
+  if (llvm::Expected<cost::Result> c = cost::analyse(emitted_c, {opt.runtime_dir, dir}, {}))
+    costs = std::move(*c);
+  else
+    rep.ops_unchecked = llvm::toString(c.takeError());
   const int n_ops = *op_calls_n;
 
   std::map<std::string, std::vector<std::map<int, double>>> given; // kernel -> rows (key -> value)
@@ -625,7 +627,7 @@ Report run(const driver::Analysis &a, const std::vector<emit::File> &files, cons
       const long overflow_before = *overflow_count, assume_fixed_before = *assume_count;
       std::fill(op_calls, op_calls + n_ops, 0ULL);
       const int64_t ret_raw = entry(refs.data(), vals.data());
-      if (const cost::FunctionCost *fc = costs->find(fn->name)) {
+      if (const cost::FunctionCost *fc = costs.find(fn->name)) {
         kr.ops_exact = fc->exact;
         ++kr.ops_checked;
         bool outside = false;
@@ -735,6 +737,8 @@ std::string text(const Report &r) {
       o << "`" << k.name << "`: operation counts of " << k.ops_outside << " of " << k.ops_checked
         << " calls outside what fxscale cost derives from the emitted code (first: " << k.ops_note << ")\n";
   }
+  if (!r.ops_unchecked.empty())
+    o << "operation counts: not checked (" << r.ops_unchecked << ")\n";
   if (checked)
     o << "operation counts: the runtime calls of " << checked << " calls (instrumented build) against fxscale cost: "
       << (std::all_of(r.kernels.begin(), r.kernels.end(), [](const KernelReport &k) { return k.ops_outside == 0; })
@@ -785,6 +789,8 @@ std::string json(const Report &r) {
     ks.push_back(std::move(o));
   }
   js::Object top{{"tool", "fxscale verify"}, {"ok", r.ok}, {"clean", r.clean()}, {"kernels", std::move(ks)}};
+  if (!r.ops_unchecked.empty())
+    top["op_counts_unchecked"] = r.ops_unchecked;
   if (!r.ok)
     top["error"] = r.error;
   std::string s;

@@ -100,6 +100,7 @@ struct KernelReport {
 struct Report {
   bool ok = false;     // built and ran
   std::string error;   // why not
+  std::string ops_unchecked; // why the operation counts were not checked (fxscale cost's error)
   std::vector<KernelReport> kernels;
   bool clean() const;  // ran, and nothing above its bound, outside its range, overflowed or violated
 };

@@ -21,6 +21,15 @@ int32_t k(const int32_t *x, int32_t y) {
   return s;
 }
 
+/* an early return: what follows runs on the other path only */
+int32_t early(int32_t y);
+int32_t early(int32_t y) {
+  if (y < 0) {
+    return 0;
+  }
+  return fx_mul(y, y, 2);
+}
+
 #ifdef COST_MAIN
 #include <stdio.h>
 int main(void) {

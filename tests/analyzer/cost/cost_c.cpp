@@ -9,6 +9,8 @@
 // CHECK: machine time per call under target round-figures
 // CHECK: helper | 10 | = | 10.000 |
 // CHECK: k | 48 | 35 | 48.000 |
+// early: the test and branch (2), then either a return (best: 2) or fx_mul (worst: 12).
+// CHECK: early | 12 | 2 | 12.000 |
 // RUN: %fxscale cost %inputs/cost_unit.c --target %inputs/cost_target.target --format json -o %t/c.json
 // RUN: FileCheck %s --check-prefix=JSON < %t/c.json
 // JSON:      "name": "helper"

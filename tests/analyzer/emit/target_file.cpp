@@ -10,7 +10,7 @@
 // RUN: not test -e %t/gen2
 // TYPO: fxscale: error: --target: {{.*}}typo.target:[[#]]:1: unknown key 'cost_mult' (known: clock_hz, cost_add,
 // TYPO: exit: 2
-// RUN: sed -e 's/^cost_div: 8/cost_div: eight/' %t/my.target > %t/value.target
+// RUN: sed -e 's/^cost_div: .*/cost_div: eight/' %t/my.target > %t/value.target
 // RUN: %exitcode %fxscale verify %s --target %t/value.target -- 2>&1 | FileCheck %s --check-prefix=VALUE
 // VALUE: value.target:[[#]]:11: 'cost_div' must be a number of cycles >= 0, not 'eight'
 // VALUE: exit: 2
