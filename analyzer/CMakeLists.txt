@@ -41,10 +41,11 @@ target_compile_definitions(fx_cost PUBLIC ${LLVM_DEFINITIONS_LIST}
   PRIVATE FX_CLANG_RESOURCE_DIR="${FX_CLANG_RESOURCE_DIR}")
 target_link_libraries(fx_cost PUBLIC clang-cpp LLVM)
 
-add_library(fx_pipeline STATIC driver/Pipeline.cpp driver/Output.cpp driver/Target.cpp)
+add_library(fx_pipeline STATIC driver/Pipeline.cpp driver/Output.cpp driver/Target.cpp driver/Paths.cpp)
 target_compile_definitions(fx_pipeline PRIVATE
   FX_CLANG_RESOURCE_DIR="${FX_CLANG_RESOURCE_DIR}"
-  FX_ANNOTATIONS_DIR="${PROJECT_SOURCE_DIR}/annotations")
+  FX_ANNOTATIONS_DIR="${PROJECT_SOURCE_DIR}/annotations"
+  FX_RUNTIME_DIR="${PROJECT_SOURCE_DIR}/runtime")
 target_link_libraries(fx_pipeline PUBLIC fx_frontend fx_check fx_exec)
 
 add_library(fx_verify STATIC verify/Verify.cpp verify/Build.cpp)
@@ -53,5 +54,5 @@ target_link_libraries(fx_verify PUBLIC fx_pipeline fx_exec fx_emit fx_cost LLVM 
 
 add_executable(fxscale driver/main.cpp)
 target_link_libraries(fxscale PRIVATE fx_pipeline fx_report fx_emit fx_verify fx_cost)
-target_compile_definitions(fxscale PRIVATE FX_RUNTIME_DIR="${PROJECT_SOURCE_DIR}/runtime"
-  FX_ANNOTATIONS_DIR="${PROJECT_SOURCE_DIR}/annotations")
+# An installed fxscale finds its runtime and annotations beside it (driver/Paths.h).
+set_target_properties(fxscale PROPERTIES INSTALL_RPATH_USE_LINK_PATH TRUE)

@@ -18,23 +18,22 @@ target_compile_definitions(fx-bench PRIVATE FXSCALE_BIN="$<TARGET_FILE:fxscale>"
 add_dependencies(fx-bench fxscale)
 
 # The VS algorithm's fixed-point code, emitted by fxscale at build time (split estimator,
-# target malachite3), compiled in checked mode, and wrapped as a simulation implementation.
+# target malachite3, the accepted prices of algorithm/vs/baseline-split.json kept), compiled
+# in checked mode: through fxscale_add_kernels, the function find_package(fxscale) gives.
 set(VS_SRC ${PROJECT_SOURCE_DIR}/algorithm/vs)
 set(VS_EMIT_DIR ${CMAKE_CURRENT_BINARY_DIR}/vs_emitted)
-set(VS_EMITTED ${VS_EMIT_DIR}/fx_types.c ${VS_EMIT_DIR}/vs_blocks_fx.c ${VS_EMIT_DIR}/vs_split_fx.c)
-add_custom_command(
-  OUTPUT ${VS_EMITTED}
-  COMMAND fxscale emit ${VS_SRC}/vs_blocks.cpp ${VS_SRC}/vs_dense.cpp ${VS_SRC}/vs_split.cpp
-          --kernels=split|block0|block4[13] --target=malachite3 -o ${VS_EMIT_DIR}
-          -- -std=c++17 -I${VS_SRC} -I${PROJECT_SOURCE_DIR}/annotations
-  DEPENDS fxscale ${VS_SRC}/vs_blocks.cpp ${VS_SRC}/vs_dense.cpp ${VS_SRC}/vs_split.cpp
-          ${VS_SRC}/vs.h ${VS_SRC}/vs_config.h ${PROJECT_SOURCE_DIR}/runtime/targets/malachite3.target
-  COMMENT "fxscale emit: the VS algorithm in fixed point"
-  VERBATIM)
-add_library(vs_emitted STATIC ${VS_EMITTED})
-target_include_directories(vs_emitted PUBLIC ${VS_EMIT_DIR})
-target_compile_options(vs_emitted PRIVATE -std=c99 -Wall -Wextra -Werror -pedantic)
-target_link_libraries(vs_emitted PUBLIC fx_runtime_nearest)
+fxscale_add_kernels(vs_emitted
+  SOURCES algorithm/vs/vs_blocks.cpp algorithm/vs/vs_dense.cpp algorithm/vs/vs_split.cpp
+  KERNELS "split|block0|block4[13]"
+  TARGET_DESC malachite3
+  BASELINE algorithm/vs/baseline-split.json
+  BASE_DIR ${PROJECT_SOURCE_DIR}
+  OUT ${VS_EMIT_DIR}
+  FLAGS -std=c++17 -Ialgorithm/vs
+  DEPENDS ${VS_SRC}/vs.h ${VS_SRC}/vs_config.h
+  CHECKED)
+target_compile_options(vs_emitted PRIVATE -Wall -Wextra -Werror -pedantic)
+set(VS_EMITTED ${vs_emitted_FX_C_SOURCES})
 
 add_library(vs_fixed STATIC vs_fixed.cpp)
 target_link_libraries(vs_fixed PUBLIC vs_sim vs_emitted)

@@ -31,6 +31,9 @@ file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/lit.site.cfg.py
 # The shipped targets' cycle tables are what the calibration against the paper's Table 3
 # writes (scripts/fx calibrate regenerates them).
 add_test(NAME vs_calibration COMMAND $<TARGET_FILE:vs-table3> --check-targets ${PROJECT_SOURCE_DIR}/runtime/targets)
+# The installable package and an example project built against it (examples/lowpass).
+add_test(NAME example_package COMMAND ${PROJECT_SOURCE_DIR}/tests/tools/example_package.sh
+         ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/example-package)
 add_test(NAME vs_baseline COMMAND ${PROJECT_SOURCE_DIR}/scripts/vs-baseline $<TARGET_FILE:fxscale>)
 # The re-scaling loop on copies of the VS algorithm: fxscale diff names exactly the values
 # whose price moved (checked against the two JSON reports by the script itself).

@@ -1,5 +1,6 @@
 // Pipeline.cpp: see Pipeline.h.
 #include "driver/Pipeline.h"
+#include "driver/Paths.h"
 
 #include "exec/Refute.h"
 #include "frontend/Frontend.h"
@@ -128,7 +129,7 @@ std::unique_ptr<Analysis> analyse(const ct::CompilationDatabase &db, const std::
   tool.appendArgumentsAdjuster(ct::getInsertArgumentAdjuster({"-resource-dir", FX_CLANG_RESOURCE_DIR},
                                                              ct::ArgumentInsertPosition::BEGIN));
   tool.appendArgumentsAdjuster(ct::getInsertArgumentAdjuster(
-      {"-idirafter", FX_ANNOTATIONS_DIR, "-Wno-unknown-warning-option"}, ct::ArgumentInsertPosition::END));
+      {"-idirafter", annotations_dir(), "-Wno-unknown-warning-option"}, ct::ArgumentInsertPosition::END));
   CountingPrinter clang_diags;
   tool.setDiagnosticConsumer(&clang_diags);
   std::vector<std::unique_ptr<clang::ASTUnit>> asts;

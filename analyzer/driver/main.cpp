@@ -20,6 +20,7 @@
 // findings: nothing is emitted then), 2 usage, input or build error.
 #include "driver/Output.h"
 #include "driver/Pipeline.h"
+#include "driver/Paths.h"
 #include "driver/Target.h"
 #include "cost/Cost.h"
 #include <llvm/Support/Path.h>
@@ -199,7 +200,7 @@ const char *const kCostUsage =
 // fxscale cost FILE.c...: machine time per call of each function of emitted C, under the
 // target's cycle table (cost/Cost.h). Exit 0, or 2 on bad input.
 int run_cost(int argc, const char **argv) {
-  std::vector<std::string> files, includes = {FX_RUNTIME_DIR};
+  std::vector<std::string> files, includes = {driver::runtime_dir()};
   std::string format = "text", out, target_name = "malachite3";
   for (int i = 2; i < argc; ++i) {
     const std::string a = argv[i];
@@ -237,7 +238,7 @@ int run_cost(int argc, const char **argv) {
   }
   driver::Target target;
   std::string terr;
-  if (!driver::read_target(target_name, FX_RUNTIME_DIR, target, terr))
+  if (!driver::read_target(target_name, driver::runtime_dir(), target, terr))
     return errs() << "fxscale cost: error: --target: " << terr << "\n", 2;
   llvm::Expected<cost::Result> r = cost::analyse(files, includes, target.cycles);
   if (!r)
@@ -394,7 +395,7 @@ int main(int argc, const char **argv) {
     if (Out.empty() && !verifying)
       return usage("emit needs -o DIR");
     std::string terr;
-    if (!driver::read_target(Target, FX_RUNTIME_DIR, target, terr)) {
+    if (!driver::read_target(Target, driver::runtime_dir(), target, terr)) {
       errs() << "fxscale: error: --target: " << terr << "\n";
       return 2;
     }
@@ -474,6 +475,7 @@ int main(int argc, const char **argv) {
     emit::Options eo;
     eo.target = target.name;
     eo.rounding = rounding;
+    eo.sources = parsed->getSourcePathList();
     fx::DiagList ed;
     std::vector<emit::File> files = emit::emit(*a->m, a->r, a->plan, eo, ed);
     if (files.empty()) {
@@ -487,10 +489,10 @@ int main(int argc, const char **argv) {
       vo.seed = Seed;
       vo.cc = CC;
       vo.inputs_csv = InputsCsv;
-      vo.runtime_dir = FX_RUNTIME_DIR;
+      vo.runtime_dir = driver::runtime_dir();
       vo.cxx = CXX;
       vo.ubsan = !NoUbsan;
-      vo.annotations_dir = FX_ANNOTATIONS_DIR;
+      vo.annotations_dir = driver::annotations_dir();
       vo.sources = parsed->getSourcePathList();
       for (const std::string &f : vo.sources)
         vo.source_flags.push_back(reference_flags(parsed->getCompilations(), f));

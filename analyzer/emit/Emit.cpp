@@ -281,6 +281,8 @@ std::vector<File> Emitter::run() {
 
   // Functions by translation unit (the file that defines them), in module order.
   std::map<std::string, std::vector<const ir::Function *>> units;
+  for (const std::string &src : opt_.sources)
+    units[unit_of(src)];
   for (auto &f : m_.functions) {
     if (!f->defined)
       continue;
@@ -318,6 +320,9 @@ std::vector<File> Emitter::run() {
     for (const std::string &t : used_tables_)
       c << exp_tables_[t];
     c << "\n" << body.str();
+    if (fns.empty()) // ISO C forbids an empty translation unit
+      c << "/* no function of " << u << " is emitted: none is a selected kernel or reached from one */\n"
+        << "typedef int fx_" << u << "_has_no_functions;\n";
     out.push_back({u + "_fx.h", h.str()});
     out.push_back({u + "_fx.c", c.str()});
     std::vector<const ir::Function *> kernels;

@@ -31,6 +31,9 @@ struct File {
 struct Options {
   std::string target = "malachite3";
   ranges::Rounding rounding = ranges::Rounding::Nearest;
+  // The input sources: each gets its unit (<stem>_fx.c, <stem>_fx.h) even when none of its
+  // functions is emitted, so that a build system knows the outputs from the inputs alone.
+  std::vector<std::string> sources;
 };
 
 // Returns the files; an emission problem (a construct the emitter cannot express) is a

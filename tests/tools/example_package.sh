@@ -1,0 +1,49 @@
+#!/usr/bin/env bash
+# example_package.sh BUILD WORK: the installable package as a user meets it. Installs this
+# build into WORK/prefix, configures and builds a copy of examples/lowpass against it
+# (find_package(fxscale), fxscale_add_kernels), runs it, and checks the build loop: nothing to
+# do when nothing changed; a change of the float source re-emits and rebuilds; a change that
+# moves an accepted price fails the build naming the value. Touches nothing outside WORK.
+set -euo pipefail
+build=$1
+work=$2
+src_root=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
+case "$work" in
+  "$build"/*) ;;
+  *) echo "example_package.sh: WORK must be inside the build directory" >&2; exit 2 ;;
+esac
+rm -rf "$work"
+mkdir -p "$work"
+cmake --install "$build" --prefix "$work/prefix" >"$work/install.log"
+test -x "$work/prefix/bin/fxscale"
+test -f "$work/prefix/lib/cmake/fxscale/fxscaleConfig.cmake"
+"$work/prefix/bin/fxscale" --version
+
+cp -r "$src_root/examples/lowpass" "$work/src"
+cmake -S "$work/src" -B "$work/ex" -G Ninja -DCMAKE_PREFIX_PATH="$work/prefix" >"$work/configure.log"
+cmake --build "$work/ex" >"$work/build1.log"
+grep -q "fxscale emit: lowpass_fx" "$work/build1.log"
+# the installed tool found its own runtime and annotations, not this source tree's
+grep -q "$work/prefix/share/fxscale/runtime" "$work/ex/build.ninja"
+"$work/ex/lowpass"
+
+# nothing changed: nothing to do
+cmake --build "$work/ex" >"$work/build2.log"
+grep -q "no work to do" "$work/build2.log"
+
+# the algorithm changed: re-emitted, rebuilt, still matches its float original
+sed -i 's/constexpr double kAlpha = 0.125;/constexpr double kAlpha = 0.25;/' "$work/src/lowpass.cpp"
+cmake --build "$work/ex" >"$work/build3.log"
+grep -q "fxscale emit: lowpass_fx" "$work/build3.log"
+grep -q "0.75" "$work/ex/lowpass_fx/lowpass_fx.c"
+"$work/ex/lowpass"
+
+# a range changed so that an accepted price must move: the build stops and names the value
+sed -i 's/double u FX_RANGE(-10.0, 10.0)/double u FX_RANGE(-100.0, 100.0)/' "$work/src/lowpass.cpp"
+if cmake --build "$work/ex" >"$work/build4.log" 2>&1; then
+  echo "example_package.sh: a price that must move did not stop the build" >&2
+  exit 1
+fi
+grep -q "fx-lock-moved" "$work/build4.log"
+grep -q "lowpass_step::u" "$work/build4.log"
+echo "example_package: installed, built, re-emitted on change, stopped at a moved price"
