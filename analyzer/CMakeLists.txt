@@ -29,7 +29,7 @@ target_link_libraries(fx_exec PUBLIC fx_range)
 add_library(fx_emit STATIC emit/Emit.cpp emit/EmitCode.cpp)
 target_link_libraries(fx_emit PUBLIC fx_scale)
 
-add_library(fx_report STATIC report/Text.cpp report/Json.cpp report/Diff.cpp)
+add_library(fx_report STATIC report/Text.cpp report/Json.cpp report/Diff.cpp report/Html.cpp)
 target_compile_definitions(fx_report PUBLIC FX_VERSION="${PROJECT_VERSION}")
 target_include_directories(fx_report SYSTEM PUBLIC ${LLVM_INCLUDE_DIRS} ${CLANG_INCLUDE_DIRS})
 target_link_libraries(fx_report PUBLIC fx_scale clang-cpp LLVM)

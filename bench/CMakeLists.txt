@@ -67,3 +67,8 @@ add_executable(vs-table3 vs_table3_main.cpp vs_fixed.cpp)
 target_link_libraries(vs-table3 PRIVATE vs_fx vs_emitted_count fx_cost)
 target_compile_definitions(vs-table3 PRIVATE FX_VS_EMIT_DIR="${VS_EMIT_DIR}"
   FX_RUNTIME_DIR="${PROJECT_SOURCE_DIR}/runtime")
+
+# The measured inputs of the VS algorithm's HTML report (observed ranges, fixed against float
+# over a flight); `fxscale report` writes reports/vs-report.html from them (scripts/fx main).
+add_executable(vs-report-data vs_report_main.cpp)
+target_link_libraries(vs-report-data PRIVATE vs_fx vs_fixed)

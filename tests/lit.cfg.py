@@ -16,6 +16,7 @@ config.substitutions.append(("%fxscale", config.fx_fxscale))
 config.substitutions.append(("%exitcode", os.path.join(config.test_source_root, "tools", "exitcode.sh")))
 config.substitutions.append(("%inputs", os.path.join(config.test_source_root, "inputs")))
 config.substitutions.append(("%runtime", os.path.join(config.fx_src_root, "runtime")))
+config.substitutions.append(("%render_dom", os.path.join(config.test_source_root, "tools", "render_dom.sh")))
 
 # Temporary files of the tools under test (fxscale verify's build directory) stay inside the
 # build tree.

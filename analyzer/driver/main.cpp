@@ -23,6 +23,7 @@
 #include "driver/Paths.h"
 #include "driver/Target.h"
 #include "cost/Cost.h"
+#include "report/Html.h"
 #include <llvm/Support/Path.h>
 #include "emit/Emit.h"
 #include "report/Diff.h"
@@ -252,6 +253,73 @@ int run_cost(int argc, const char **argv) {
   return 0;
 }
 
+const char *const kReportUsage =
+    "usage: fxscale report ANALYSIS.json [--baseline OLD.json] [--observed OBS.csv] [--cost COST.json "
+    "--frame FUNCTION=SECONDS...] [--series SERIES.csv] [--title TEXT] [--series-title TEXT] [-o OUT.html]\n";
+
+// fxscale report: one self-contained HTML file from an analysis and what other runs measured
+// (report/Html.h). Exit 0, or 2 on bad input (nothing written).
+int run_report(int argc, const char **argv) {
+  std::string run_path, baseline, observed, cost, series, out;
+  std::map<std::string, double> frames;
+  report::HtmlInput in;
+  for (int i = 2; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--help" || a == "-h") {
+      outs() << "fxscale report: one self-contained HTML file (no script, no network) to look at: per value its\n"
+                "static range, observed range and price as bars on a log scale, the findings with their source\n"
+                "lines, the diff against a baseline, machine time against frame budgets, and curves of a series.\n"
+             << kReportUsage;
+      return 0;
+    }
+    const bool takes = a == "--baseline" || a == "--observed" || a == "--cost" || a == "--series" || a == "--frame" ||
+                       a == "--title" || a == "--series-title" || a == "-o";
+    if (takes && i + 1 >= argc)
+      return errs() << "fxscale report: " << a << " needs a value\n" << kReportUsage, 2;
+    if (!takes && !a.empty() && a[0] == '-')
+      return errs() << "fxscale report: unknown option '" << a << "'\n" << kReportUsage, 2;
+    if (!takes) {
+      if (!run_path.empty())
+        return errs() << "fxscale report: one analysis report, not '" << run_path << "' and '" << a << "'\n", 2;
+      run_path = a;
+      continue;
+    }
+    const std::string v = argv[++i];
+    if (a == "--frame") {
+      const size_t eq = v.find('=');
+      char *end = nullptr;
+      const double sec = eq == std::string::npos ? 0 : std::strtod(v.c_str() + eq + 1, &end);
+      if (eq == std::string::npos || eq == 0 || !end || *end || !(sec > 0))
+        return errs() << "fxscale report: --frame '" << v << "': expected FUNCTION=SECONDS with SECONDS > 0\n", 2;
+      frames[v.substr(0, eq)] = sec;
+    } else {
+      (a == "--baseline" ? baseline : a == "--observed" ? observed : a == "--cost" ? cost : a == "--series" ? series
+       : a == "--title" ? in.title : a == "--series-title" ? in.series_title : out) = v;
+    }
+  }
+  if (run_path.empty())
+    return errs() << "fxscale report: no analysis report (fxscale analyze --format json -o FILE)\n" << kReportUsage, 2;
+  if (!frames.empty() && cost.empty())
+    return errs() << "fxscale report: --frame needs --cost (fxscale cost --format json)\n", 2;
+  std::string err;
+  if (!report::read_run(run_path, in.run, err) ||
+      (!baseline.empty() && !(in.have_baseline = report::read_run(baseline, in.baseline, err))) ||
+      (!observed.empty() && !report::read_observed_csv(observed, in, err)) ||
+      (!series.empty() && !report::read_series_csv(series, in, err)) ||
+      (!cost.empty() && !report::read_cost_json(cost, frames, in, err)))
+    return errs() << "fxscale report: error: " << err << "\n", 2;
+  const std::string body = report::html(in);
+  std::vector<std::string> inputs = {run_path};
+  for (const std::string *p : {&baseline, &observed, &cost, &series})
+    if (!p->empty())
+      inputs.push_back(*p);
+  if (out.empty())
+    outs() << body;
+  else if (!driver::write_report(out, body, inputs))
+    return 2;
+  return 0;
+}
+
 // analyze --lock FILE: the accepted prices of a run of the same sources.
 bool read_lock(const std::string &path, const std::vector<std::string> &sources, scale::Locks &locks) {
   report::Run run;
@@ -346,6 +414,7 @@ int main(int argc, const char **argv) {
               "  verify    the emitted code against the float original: fxscale verify FILE... [--trials N] -- FLAGS\n"
               "  diff      what moved between two analyze JSON reports: fxscale diff OLD.json NEW.json\n"
               "  cost      machine time of emitted code under a target: fxscale cost FILE.c... [--target NAME]\n"
+              "  report    one self-contained HTML file from an analysis: fxscale report ANALYSIS.json -o OUT.html\n"
               "options:\n  --version print the version\n";
     return 0;
   }
@@ -357,6 +426,8 @@ int main(int argc, const char **argv) {
     return run_diff(argc, argv);
   if (cmd == "cost")
     return run_cost(argc, argv);
+  if (cmd == "report")
+    return run_report(argc, argv);
   if (cmd != "analyze" && cmd != "emit" && cmd != "verify")
     return usage(("unknown command '" + cmd + "'").c_str());
   const bool verifying = cmd == "verify";
