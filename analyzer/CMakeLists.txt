@@ -41,7 +41,7 @@ target_compile_definitions(fx_cost PUBLIC ${LLVM_DEFINITIONS_LIST}
   PRIVATE FX_CLANG_RESOURCE_DIR="${FX_CLANG_RESOURCE_DIR}")
 target_link_libraries(fx_cost PUBLIC clang-cpp LLVM)
 
-add_library(fx_pipeline STATIC driver/Pipeline.cpp driver/Output.cpp driver/Target.cpp driver/Paths.cpp)
+add_library(fx_pipeline STATIC driver/Pipeline.cpp driver/Output.cpp driver/Target.cpp driver/Paths.cpp driver/Suppress.cpp)
 target_compile_definitions(fx_pipeline PRIVATE
   FX_CLANG_RESOURCE_DIR="${FX_CLANG_RESOURCE_DIR}"
   FX_ANNOTATIONS_DIR="${PROJECT_SOURCE_DIR}/annotations"

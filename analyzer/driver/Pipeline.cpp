@@ -1,6 +1,7 @@
 // Pipeline.cpp: see Pipeline.h.
 #include "driver/Pipeline.h"
 #include "driver/Paths.h"
+#include "driver/Suppress.h"
 
 #include "exec/Refute.h"
 #include "frontend/Frontend.h"
@@ -178,6 +179,11 @@ std::unique_ptr<Analysis> analyse(const ct::CompilationDatabase &db, const std::
   }
   if (stop_after_frontend)
     return a;
+  auto stage = [&](const char *what) {
+    if (cfg.progress)
+      cfg.progress(what);
+  };
+  stage("ranges (interval, affine and Z3 analysis of every value)");
   a->r = ranges::analyze(*a->m, cfg.range, a->diags);
   if (input_error(a->diags)) {
     keep_input_errors(a->diags);
@@ -188,6 +194,7 @@ std::unique_ptr<Analysis> analyse(const ct::CompilationDatabase &db, const std::
   // rounding can put outside those ranges; a price that cannot hold them is coarsened and
   // the pass rerun (prices only get coarser, so this settles; rarely more than once). The
   // findings are those of the plan the last pass confirmed.
+  stage("prices and error bounds");
   DiagList scratch, found;
   const scale::Locks *locks = cfg.locks.empty() ? nullptr : &cfg.locks;
   a->plan = scale::choose(*a->m, a->r, scratch, cfg.word_bits, locks);
@@ -218,8 +225,10 @@ std::unique_ptr<Analysis> analyse(const ct::CompilationDatabase &db, const std::
   }
   for (Diag &d : found.items)
     a->diags.items.push_back(std::move(d));
+  stage("checks and counterexample search");
   check::run(*a->m, a->r, a->plan, cfg.check, a->diags);
   refute_unproven(*a);
+  apply_suppressions(*a->m, a->diags);
   a->diags.sort();
   return a;
 }

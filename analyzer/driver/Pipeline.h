@@ -14,6 +14,7 @@
 #include "range/Analysis.h"
 #include "scale/Scale.h"
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -31,6 +32,8 @@ struct Config {
   int word_bits = 32;
   std::string kernels; // regex of entry points ("" = all)
   scale::Locks locks;  // analyze --lock: accepted prices kept where they still fit
+  // Called as each stage starts ("ranges", "prices", ...): progress for long runs.
+  std::function<void(const std::string &)> progress;
 };
 
 enum class Status { Ok, ParseError, InputError, NoKernel };

@@ -25,6 +25,10 @@
 #include "cost/Cost.h"
 #include "report/Html.h"
 #include <llvm/Support/Path.h>
+#include <llvm/Support/FormatVariadic.h>
+
+#include <chrono>
+#include <cstdlib>
 #include "emit/Emit.h"
 #include "report/Diff.h"
 #include "report/Report.h"
@@ -151,6 +155,23 @@ std::vector<std::string> reference_flags(const ct::CompilationDatabase &db, cons
     break;
   }
   return out;
+}
+
+// Progress on stderr for runs longer than a few seconds: each stage that starts 2 s or more
+// after the run began is named, when stderr is a terminal (FXSCALE_PROGRESS=1 forces it,
+// =0 silences it, =always names every stage from the start).
+void progress(const std::string &what) {
+  using clk = std::chrono::steady_clock;
+  static const clk::time_point t0 = clk::now();
+  static const int mode = [] {
+    const char *e = std::getenv("FXSCALE_PROGRESS");
+    const std::string v = e ? e : "";
+    return v == "always" ? 2 : v == "1" ? 1 : v == "0" ? 0 : sys::Process::StandardErrIsDisplayed() ? 1 : 0;
+  }();
+  const double s = std::chrono::duration<double>(clk::now() - t0).count();
+  if (mode == 0 || (mode == 1 && s < 2.0))
+    return;
+  errs() << "fxscale: [" << llvm::formatv("{0:f1}", s) << " s] " << what << "\n";
 }
 
 const char *const kDiffUsage = "usage: fxscale diff OLD.json NEW.json [--format text|json] [-o OUT]\n";
@@ -491,6 +512,7 @@ int main(int argc, const char **argv) {
   cfg.rounding = rounding;
   cfg.word_bits = static_cast<int>(WordBits);
   cfg.kernels = Kernels;
+  cfg.progress = progress;
   cfg.range.use_z3 = !NoZ3;
   cfg.range.z3.rlimit = Z3Rlimit;
   cfg.range.z3.budget_rlimit = Z3Budget;
@@ -548,6 +570,7 @@ int main(int argc, const char **argv) {
     eo.rounding = rounding;
     eo.sources = parsed->getSourcePathList();
     fx::DiagList ed;
+    progress("emit");
     std::vector<emit::File> files = emit::emit(*a->m, a->r, a->plan, eo, ed);
     if (files.empty()) {
       report::Input in{*a->m, a->r, a->plan, ed, rounding, parsed->getSourcePathList()};
@@ -567,6 +590,7 @@ int main(int argc, const char **argv) {
       vo.sources = parsed->getSourcePathList();
       for (const std::string &f : vo.sources)
         vo.source_flags.push_back(reference_flags(parsed->getCompilations(), f));
+      vo.progress = progress;
       const verify::Report vr = verify::run(*a, files, vo);
       if (!vr.ok) {
         errs() << verify::text(vr);
@@ -621,6 +645,8 @@ int main(int argc, const char **argv) {
   }
   int errors = 0, findings = 0;
   for (const fx::Diag &d : diags.items) {
+    if (d.suppressed)
+      continue;
     errors += d.severity == fx::Severity::Error;
     findings += d.severity != fx::Severity::Note;
   }

@@ -33,6 +33,10 @@ struct Diag {
   std::string message;
   std::vector<DiagNote> notes;
   std::string fix; // a suggested fix, when one exists ("" otherwise)
+  // Suppressed in the source by an fx-allow comment (driver/Suppress.h): reported with its
+  // justification, not counted for the exit status.
+  bool suppressed = false;
+  std::string justification;
 };
 
 class DiagList {

@@ -190,6 +190,9 @@ bool parse_run(const std::string &text, const std::string &path, Run &out, std::
       f.severity = s->str();
     if (auto s = o->getString("file"))
       f.file = s->str();
+    f.suppressed = o->getBoolean("suppressed").getValueOr(false);
+    if (auto s = o->getString("justification"))
+      f.justification = s->str();
     if (auto s = o->getString("source"))
       f.source = s->str();
     if (auto l = o->getInteger("line"))

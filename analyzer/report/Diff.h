@@ -34,6 +34,8 @@ struct Run {
   struct Finding {
     std::string id, severity, file, source, message;
     int line = 0, column = 0;
+    bool suppressed = false; // by an fx-allow comment, with its justification
+    std::string justification;
   };
   std::string path; // where it was read from
   std::string version;

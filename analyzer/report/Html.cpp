@@ -289,7 +289,10 @@ std::string html(const HtmlInput &in) {
     for (const Run::Finding &f : r.findings)
       o << "<tr data-finding=\"" << esc(f.id) << "\"><td><code>" << esc(f.id) << "</code></td><td class=\"sev-"
         << esc(f.severity) << "\">" << esc(f.severity) << "</td><td>" << esc(f.file) << ":" << f.line << ":" << f.column
-        << "</td><td>" << esc(f.message) << (f.source.empty() ? "" : "<pre>" + esc(f.source) + "</pre>")
+        << "</td><td>" << esc(f.message)
+        << (f.suppressed ? " <span class=\"muted\">(suppressed in the source: " + esc(f.justification) + ")</span>"
+                         : std::string())
+        << (f.source.empty() ? "" : "<pre>" + esc(f.source) + "</pre>")
         << "</td></tr>\n";
     o << "</table>";
   }

@@ -174,7 +174,7 @@ std::string json(const Input &in) {
     ops.push_back(std::move(o));
   }
   js::Array diags;
-  int errors = 0, warnings = 0;
+  int errors = 0, warnings = 0, suppressed = 0;
   Lines lines(in.m);
   for (const Diag &d : in.diags.items) {
     js::Object o = loc_obj(in.m, d.loc);
@@ -191,8 +191,14 @@ std::string json(const Input &in) {
     o["notes"] = std::move(notes);
     if (!d.fix.empty())
       o["fix"] = d.fix;
-    errors += d.severity == Severity::Error;
-    warnings += d.severity == Severity::Warning;
+    if (d.suppressed) {
+      o["suppressed"] = true;
+      o["justification"] = d.justification;
+      ++suppressed;
+    } else {
+      errors += d.severity == Severity::Error;
+      warnings += d.severity == Severity::Warning;
+    }
     diags.push_back(std::move(o));
   }
   js::Array inputs;
@@ -212,6 +218,7 @@ std::string json(const Input &in) {
       {"diagnostics", std::move(diags)},
       {"summary", js::Object{{"errors", errors},
                                {"warnings", warnings},
+                               {"suppressed", suppressed},
                                {"assumed_values", assumed},
                                {"z3_queries", static_cast<int64_t>(in.r.stats.z3_queries)},
                                {"z3_proved", static_cast<int64_t>(in.r.stats.z3_proved)},
@@ -285,6 +292,8 @@ std::string sarif(const Input &in) {
                      {"locations", js::Array{phys(d.loc)}}};
     if (!related.empty())
       res["relatedLocations"] = std::move(related);
+    if (d.suppressed) // SARIF 2.1.0 3.27.23: suppressed in the source, with its reason
+      res["suppressions"] = js::Array{js::Object{{"kind", "inSource"}, {"justification", d.justification}}};
     results.push_back(std::move(res));
   }
   js::Object root{

@@ -41,7 +41,12 @@ void text(const Input &in, llvm::raw_ostream &os, bool color) {
   de.setSourceManager(&sm);
   LangOptions lo;
   printer.BeginSourceFile(lo, nullptr);
+  int suppressed = 0;
   for (const Diag &d : in.diags.items) {
+    if (d.suppressed) { // counted below; JSON and SARIF list each with its justification
+      ++suppressed;
+      continue;
+    }
     const DiagnosticsEngine::Level level = d.severity == Severity::Error ? DiagnosticsEngine::Error
                                            : d.severity == Severity::Warning ? DiagnosticsEngine::Warning
                                                                              : DiagnosticsEngine::Note;
@@ -55,6 +60,9 @@ void text(const Input &in, llvm::raw_ostream &os, bool color) {
           << "suggested fix: " + d.fix;
   }
   printer.EndSourceFile();
+  if (suppressed)
+    os << "fxscale: " << suppressed << " finding" << (suppressed == 1 ? "" : "s")
+       << " suppressed in the source (fx-allow; --format json or sarif lists them with their reasons)\n";
 }
 
 } // namespace fx::report

@@ -400,6 +400,8 @@ Report run(const driver::Analysis &a, const std::vector<emit::File> &files, cons
   sources.push_back(opt.runtime_dir + "/fx_runtime.c");
   const bool truncate = a.pricing.rounding == ranges::Rounding::Truncate;
   const std::string fixed_so = dir + "/fxv.so", ubsan_so = dir + "/fxv_ubsan.so";
+  if (opt.progress)
+    opt.progress("verify: building the emitted code and the float original");
   if (!build_emitted(opt, dir, sources, truncate, false, fixed_so, rep.error))
     return rep;
   if (opt.ubsan && !build_emitted(opt, dir, sources, truncate, true, ubsan_so, rep.error))
@@ -450,7 +452,12 @@ Report run(const driver::Analysis &a, const std::vector<emit::File> &files, cons
   std::map<std::string, std::vector<std::map<int, double>>> given; // kernel -> rows (key -> value)
   if (!opt.inputs_csv.empty() && !read_inputs(a, kernels, opt.inputs_csv, given, rep.error))
     return rep;
+  size_t nth = 0;
   for (const ir::Function *fn : kernels) {
+    ++nth;
+    if (opt.progress)
+      opt.progress("verify: " + fn->name + " (kernel " + std::to_string(nth) + " of " + std::to_string(kernels.size()) +
+                   ", " + std::to_string(opt.trials) + " trials)");
     KernelReport kr;
     kr.name = fn->name;
     if (skipped.count(fn)) {

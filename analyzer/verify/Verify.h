@@ -26,6 +26,7 @@
 #include "driver/Pipeline.h"
 #include "emit/Emit.h"
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -64,6 +65,7 @@ struct Options {
   std::string cxx = "c++";
   std::string annotations_dir;
   bool ubsan = true; // replay every call in a UBSan build (trap on the first undefined behaviour)
+  std::function<void(const std::string &)> progress; // called as each build and kernel starts
 };
 
 struct KernelReport {
