@@ -197,3 +197,151 @@ static int32_t trig(int32_t x, int ex, int er, int is_cos) {
 
 int32_t fx_sin(int32_t x, int ex, int er) { return trig(x, ex, er, 0); }
 int32_t fx_cos(int32_t x, int ex, int er) { return trig(x, ex, er, 1); }
+
+/* ---- atan2, asin, acos: CORDIC in 64-bit integers ----
+ * atan(2^-i) 2^61 rounded to nearest, i = 0..61, and pi/2 2^61 (the sweeps of tests/runtime
+ * hold every result against atan2l, asinl and acosl). */
+static const int64_t cordic_atan[62] = {
+  INT64_C(1811004864519280711), INT64_C(1069098597953152948), INT64_C(564882337777596249),
+  INT64_C(286743094836456889), INT64_C(143927976672616092), INT64_C(72034151524184357),
+  INT64_C(36025865417378411), INT64_C(18014032019027246), INT64_C(9007153442175927),
+  INT64_C(4503593900760542), INT64_C(2251799097857775), INT64_C(1125899817364151),
+  INT64_C(562949942236502), INT64_C(281474975312555), INT64_C(140737488180565),
+  INT64_C(70368744155819), INT64_C(35184372086101), INT64_C(17592186044075),
+  INT64_C(8796093022165), INT64_C(4398046511099), INT64_C(2199023255551),
+  INT64_C(1099511627776), INT64_C(549755813888), INT64_C(274877906944),
+  INT64_C(137438953472), INT64_C(68719476736), INT64_C(34359738368),
+  INT64_C(17179869184), INT64_C(8589934592), INT64_C(4294967296),
+  INT64_C(2147483648), INT64_C(1073741824), INT64_C(536870912),
+  INT64_C(268435456), INT64_C(134217728), INT64_C(67108864),
+  INT64_C(33554432), INT64_C(16777216), INT64_C(8388608),
+  INT64_C(4194304), INT64_C(2097152), INT64_C(1048576),
+  INT64_C(524288), INT64_C(262144), INT64_C(131072),
+  INT64_C(65536), INT64_C(32768), INT64_C(16384),
+  INT64_C(8192), INT64_C(4096), INT64_C(2048),
+  INT64_C(1024), INT64_C(512), INT64_C(256),
+  INT64_C(128), INT64_C(64), INT64_C(32),
+  INT64_C(16), INT64_C(8), INT64_C(4),
+  INT64_C(2), INT64_C(1)};
+#define FX_HALF_PI_Q61 INT64_C(3622009729038561421)
+
+/* v = m 2^e with 2^57 <= |m| < 2^58 (m = 0 for v = 0): the operands of the CORDIC, so that
+ * its gain (1.65) and the half-plane rotation keep every iterate below 2^60. */
+static void normalise(int64_t v, int *e, int64_t *m) {
+  uint64_t a = v < 0 ? (uint64_t)0 - (uint64_t)v : (uint64_t)v;
+  int s = 0;
+  if (a == 0) {
+    *m = 0;
+    return;
+  }
+  while (a >= ((uint64_t)1 << 58)) {
+    a >>= 1; /* exact enough: the bits dropped are below 2^-57 of the magnitude */
+    ++s;
+  }
+  while (a < ((uint64_t)1 << 57)) {
+    a <<= 1;
+    --s;
+  }
+  *e += s;
+  *m = v < 0 ? -(int64_t)a : (int64_t)a;
+}
+
+/* The angle of (x, y) in [-pi, pi], in Q61 (rad 2^61), for x = mx 2^ex, y = my 2^ey not both
+ * zero: both brought to one exponent (the smaller operand shifted right, losing bits below
+ * 2^-57 of the larger), the right half-plane by a quarter turn, then 62 vectoring steps. The
+ * error is below 2^-52 rad. */
+static int64_t angle_q61(int64_t x, int ex, int64_t y, int ey) {
+  int64_t mx = 0, my = 0, z = 0;
+  normalise(x, &ex, &mx);
+  normalise(y, &ey, &my);
+  if (mx == 0)
+    ex = ey;
+  if (my == 0)
+    ey = ex;
+  if (ex > ey)
+    my = ex - ey > 62 ? (my < 0 ? -1 : 0) : fx_floor_shr64(my, ex - ey);
+  else if (ey > ex)
+    mx = ey - ex > 62 ? (mx < 0 ? -1 : 0) : fx_floor_shr64(mx, ey - ex);
+  if (mx < 0) { /* a quarter turn toward the right half-plane */
+    const int64_t t = mx;
+    if (my >= 0) {
+      mx = my;
+      my = -t;
+      z = FX_HALF_PI_Q61;
+    } else {
+      mx = -my;
+      my = t;
+      z = -FX_HALF_PI_Q61;
+    }
+  }
+  {
+    int i;
+    for (i = 0; i < 62; ++i) {
+      const int64_t dx = fx_floor_shr64(my, i), dy = fx_floor_shr64(mx, i);
+      if (my > 0) {
+        mx += dx;
+        my -= dy;
+        z += cordic_atan[i];
+      } else if (my < 0) {
+        mx -= dx;
+        my += dy;
+        z -= cordic_atan[i];
+      }
+    }
+  }
+  return z;
+}
+
+/* The angle in Q61 at price 2^er, rounded under FX_ROUNDING. */
+static int32_t angle_at(int64_t z, int er) { return fx_narrow(fx_scale64(z, 61 + er)); }
+
+int32_t fx_atan2(int32_t y, int ey, int32_t x, int ex, int er) {
+  if (x == 0 && y == 0) { /* the analysis refuses a box containing (0, 0); C gives 0 */
+    overflow();
+    return 0;
+  }
+  return angle_at(angle_q61(x, ex, y, ey), er);
+}
+
+/* x 2^ex in Q62, clamped to [-1, 1] (a rounded argument can lie an LSB outside). */
+static int64_t unit_q62(int32_t x, int ex) {
+  const int s = ex + 62;
+  const int64_t one = (int64_t)1 << 62;
+  int64_t v;
+  if (s >= 0) {
+    const int64_t lim = s > 62 ? 0 : one >> s; /* |x| above lim is above 1 */
+    if (x > lim)
+      return one;
+    if (x < -lim)
+      return -one;
+    v = (int64_t)x * ((int64_t)1 << s);
+  } else {
+    v = -s > 62 ? (x < 0 ? -1 : 0) : fx_floor_shr64(x, -s);
+  }
+  if (v > ((int64_t)1 << 62))
+    v = (int64_t)1 << 62;
+  if (v < -((int64_t)1 << 62))
+    v = -((int64_t)1 << 62);
+  return v;
+}
+/* sqrt(1 - u^2) for u in Q62, in Q62: sqrt(1 - u) sqrt(1 + u), each an integer square root of
+ * a Q62 value (a Q31 root); the product is within 2^-29 of the exact one. */
+static int64_t cosine_q62(int64_t u) {
+  const uint64_t one = (uint64_t)1 << 62;
+  const uint64_t a = isqrt64(one - (uint64_t)u), b = isqrt64(one + (uint64_t)u);
+  return (int64_t)(a * b);
+}
+
+int32_t fx_asin(int32_t x, int ex, int er) {
+  const int64_t u = unit_q62(x, ex), c = cosine_q62(u);
+  if (u == 0)
+    return 0;
+  return angle_at(angle_q61(c, -62, u, -62), er);
+}
+
+int32_t fx_acos(int32_t x, int ex, int er) {
+  const int64_t u = unit_q62(x, ex), c = cosine_q62(u);
+  if (c == 0) /* x = +-1 */
+    return u > 0 ? 0 : angle_at(2 * FX_HALF_PI_Q61, er);
+  return angle_at(angle_q61(u, -62, c, -62), er);
+}

@@ -21,7 +21,11 @@
  *   fx_sin, fx_cos: at most 3 LSB of the result for result prices of 2^-30 or coarser,
  *   3 * 2^-30 at finer prices (Horner evaluation at 2^-31 after an exact reduction to
  *   [-pi/4, pi/4]), for |angle| < 8 rad (larger angles count as an overflow; fxscale
- *   refuses an argument range that reaches 8 rad).
+ *   refuses an argument range that reaches 8 rad);
+ *   fx_atan2: within 2^-52 rad of the exact angle before its one rounding to the result's
+ *   price (so 1 LSB, truncating; half an LSB to nearest, plus 2^-52);
+ *   fx_asin, fx_acos: within 2^-28 rad of the exact angle before that rounding (the
+ *   cosine sqrt(1 - x^2) is formed from two 32-bit square roots).
  * Shift amounts: every function taking a shift is defined for any int shift.
  */
 #ifndef FX_RUNTIME_H
@@ -342,6 +346,11 @@ int32_t fx_sqrt(int32_t x, int ex, int er);
 /* sin and cos of the angle x * 2^ex (radians) at price 2^er. */
 int32_t fx_sin(int32_t x, int ex, int er);
 int32_t fx_cos(int32_t x, int ex, int er);
+/* atan2(y 2^ey, x 2^ex) in [-pi, pi] at price 2^er ((0, 0) counts as an overflow, result 0);
+ * asin, acos of x 2^ex (clamped to [-1, 1]) at price 2^er. */
+int32_t fx_atan2(int32_t y, int ey, int32_t x, int ex, int er);
+int32_t fx_asin(int32_t x, int ex, int er);
+int32_t fx_acos(int32_t x, int ex, int er);
 
 /* Operation counts of an instrumented run. Emitted code compiled with FX_COUNT_OPS
  * defined (fx_runtime.c itself is compiled without it) counts every call it makes of a
@@ -353,7 +362,7 @@ int32_t fx_cos(int32_t x, int ex, int er);
   X(fx_div64) X(fx_div_long) X(fx_div) X(fx_abs) X(fx_min) X(fx_max) X(fx_add) X(fx_sub)           \
   X(fx_align_at) X(fx_add64) X(fx_add_at) X(fx_sub_at) X(fx_neg) X(fx_trunc_int) X(fx_assume64)   \
   X(fx_assume) X(fx_cmp_at) X(fx_min_at) X(fx_max_at) X(fx_sqr) X(fx_div_wide) X(fx_mul_wide)      \
-  X(fx_sqrt) X(fx_sin) X(fx_cos)
+  X(fx_sqrt) X(fx_sin) X(fx_cos) X(fx_atan2) X(fx_asin) X(fx_acos)
 #define FX_OPC_ENUM(f) FX_OPC_##f,
 enum { FX_RUNTIME_FUNCTIONS(FX_OPC_ENUM) FX_OPC_N };
 #undef FX_OPC_ENUM
@@ -394,6 +403,9 @@ static inline void fx_count_op(int k) { ++fx_op_calls[k]; }
 #define fx_sqrt(...) (fx_count_op(FX_OPC_fx_sqrt), fx_sqrt(__VA_ARGS__))
 #define fx_sin(...) (fx_count_op(FX_OPC_fx_sin), fx_sin(__VA_ARGS__))
 #define fx_cos(...) (fx_count_op(FX_OPC_fx_cos), fx_cos(__VA_ARGS__))
+#define fx_atan2(...) (fx_count_op(FX_OPC_fx_atan2), fx_atan2(__VA_ARGS__))
+#define fx_asin(...) (fx_count_op(FX_OPC_fx_asin), fx_asin(__VA_ARGS__))
+#define fx_acos(...) (fx_count_op(FX_OPC_fx_acos), fx_acos(__VA_ARGS__))
 #endif
 
 #ifdef __cplusplus

@@ -567,6 +567,9 @@ const std::map<std::string, Counts> &runtime_kinds() {
       {"fx_sqrt", {{"sqrt", 1}}},
       {"fx_sin", {{"sin", 1}}},
       {"fx_cos", {{"cos", 1}}},
+      {"fx_atan2", {{"atan2", 1}}},
+      {"fx_asin", {{"asin", 1}}},
+      {"fx_acos", {{"acos", 1}}},
   };
   return k;
 }

@@ -206,6 +206,17 @@ std::string Emitter::expr(const ir::Expr *e) {
     const char *fn = e->op == ir::Op::Sin ? "fx_sin(" : e->op == ir::Op::Cos ? "fx_cos(" : "fx_sqrt(";
     return fn + a + ", " + std::to_string(ea) + ", " + E + ")";
   }
+  case ir::Op::Asin:
+  case ir::Op::Acos: {
+    int ea = 0;
+    const std::string a = pow2_operand(e->args[0], ea);
+    return std::string(e->op == ir::Op::Asin ? "fx_asin(" : "fx_acos(") + a + ", " + std::to_string(ea) + ", " + E + ")";
+  }
+  case ir::Op::Atan2: { // each operand at its own price: the runtime aligns them exactly
+    int ey = 0, ex = 0;
+    const std::string y = pow2_operand(e->args[0], ey), x = pow2_operand(e->args[1], ex);
+    return "fx_atan2(" + y + ", " + std::to_string(ey) + ", " + x + ", " + std::to_string(ex) + ", " + E + ")";
+  }
   case ir::Op::Fabs: return "fx_abs(" + at_e(e->args[0]) + ")";
   case ir::Op::Min:
   case ir::Op::Max: {

@@ -193,16 +193,29 @@ Machine::V Machine::eval_op(const ir::Expr *e, Frame &f) {
   }
   case ir::Op::Sin:
   case ir::Op::Cos:
-  case ir::Op::Sqrt: {
+  case ir::Op::Sqrt:
+  case ir::Op::Asin:
+  case ir::Op::Acos:
+  case ir::Op::Atan2: {
     const V a = eval(e->args[0], f);
     const long double x = real(e->args[0], a);
     long double y;
     const bool dbl = mode_ == Mode::Float; // libm in double, as the compiled source
+    // fixed point: the argument as the runtime reads it (asin, acos clamp to [-1, 1])
+    const long double u = fx ? std::max(-1.0L, std::min(1.0L, x)) : x;
     if (e->op == ir::Op::Sin)
       y = dbl ? std::sin(static_cast<double>(x)) : sinl(x);
     else if (e->op == ir::Op::Cos)
       y = dbl ? std::cos(static_cast<double>(x)) : cosl(x);
-    else
+    else if (e->op == ir::Op::Asin)
+      y = dbl ? std::asin(static_cast<double>(x)) : asinl(u);
+    else if (e->op == ir::Op::Acos)
+      y = dbl ? std::acos(static_cast<double>(x)) : acosl(u);
+    else if (e->op == ir::Op::Atan2) {
+      const V b = eval(e->args[1], f);
+      const long double xb = real(e->args[1], b);
+      y = dbl ? std::atan2(static_cast<double>(x), static_cast<double>(xb)) : atan2l(x, xb);
+    } else
       y = dbl ? std::sqrt(static_cast<double>(x)) : sqrtl(std::max(0.0L, x));
     r.f = static_cast<double>(y);
     if (fx)

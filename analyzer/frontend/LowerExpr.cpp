@@ -28,11 +28,14 @@ ir::Op intrinsic(const FunctionDecl *fd, unsigned nargs) {
     if (n == "sin" || n == "sinf" || n == "sinl") return ir::Op::Sin;
     if (n == "cos" || n == "cosf" || n == "cosl") return ir::Op::Cos;
     if (n == "sqrt" || n == "sqrtf" || n == "sqrtl") return ir::Op::Sqrt;
+    if (n == "asin" || n == "asinf" || n == "asinl") return ir::Op::Asin;
+    if (n == "acos" || n == "acosf" || n == "acosl") return ir::Op::Acos;
     if (n == "fabs" || n == "fabsf" || n == "fabsl" || n == "abs") return ir::Op::Fabs;
   }
   if (nargs == 2) {
     if (n == "fmin" || n == "fminf" || n == "min") return ir::Op::Min;
     if (n == "fmax" || n == "fmaxf" || n == "max") return ir::Op::Max;
+    if (n == "atan2" || n == "atan2f" || n == "atan2l") return ir::Op::Atan2;
   }
   return ir::Op::Const; // not an intrinsic
 }

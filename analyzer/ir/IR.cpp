@@ -17,6 +17,9 @@ const char *op_name(Op op) {
   case Op::Sin: return "sin";
   case Op::Cos: return "cos";
   case Op::Sqrt: return "sqrt";
+  case Op::Atan2: return "atan2";
+  case Op::Asin: return "asin";
+  case Op::Acos: return "acos";
   case Op::Fabs: return "fabs";
   case Op::Min: return "min";
   case Op::Max: return "max";

@@ -92,6 +92,7 @@ struct Place {
 enum class Op {
   Const, Load, Neg, Add, Sub, Mul, Div,
   Sin, Cos, Sqrt, Fabs, Min, Max,
+  Atan2, Asin, Acos, // atan2(args[0] = y, args[1] = x)
   Lt, Le, Gt, Ge, Eq, Ne, And, Or, Not,
   ToReal, ToInt, // conversions int <-> real (ToInt truncates toward zero, as C)
   Call, Assume,

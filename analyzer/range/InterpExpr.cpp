@@ -206,10 +206,13 @@ AVal Interp::eval_op(const ir::Expr *e, Frame &f) {
   case ir::Op::Sin:
   case ir::Op::Cos:
   case ir::Op::Sqrt:
+  case ir::Op::Asin:
+  case ir::Op::Acos:
   case ir::Op::Fabs: {
     AVal a = eval(e->args[0], f);
     return math(e, a, nullptr);
   }
+  case ir::Op::Atan2:
   case ir::Op::Min:
   case ir::Op::Max: {
     AVal a = eval(e->args[0], f);
@@ -463,6 +466,54 @@ AVal Interp::math(const ir::Expr *e, const AVal &a, const AVal *b) {
       const Interval fa = fixed_of(a);
       r.price = p;
       settle(r, rounded(widen(e->op == ir::Op::Sin ? sin(fa) : cos(fa), rt), p));
+    }
+    return r;
+  }
+  case ir::Op::Asin:
+  case ir::Op::Acos: {
+    const bool is_asin = e->op == ir::Op::Asin;
+    const char *name = is_asin ? "asin" : "acos";
+    if (ra.lo < -1 || ra.hi > 1)
+      domain(e, std::string(name) + " of an argument range " + ra.str() +
+                    " reaching outside [-1, 1]: clamp it first (fmin(fmax(x, -1.0), 1.0)) where rounding or "
+                    "noise can carry a ratio past 1");
+    AVal r = fresh(is_asin ? asin(ra) : acos(ra));
+    if (pricing_) {
+      // The runtime: within 2^-28 rad before its one rounding (fx_runtime.h), counted here as
+      // trig_err_lsb LSBs of the result plus 2^-28. Propagated: |f(x~) - f(x)| <= L |x~ - x|
+      // with L = 1 / sqrt(1 - m^2) (m the largest |x| either can take), and never more than
+      // the modulus of continuity acos(1 - d) (the steepest place is at +-1).
+      const double rt_inv = pricing_->trig_err_lsb * p + std::ldexp(1.0, -28);
+      const Interval fa = fixed_of(a);
+      const double m = std::min(1.0, widen(ra, a.err).mag());
+      const double lip = m < 1 ? a.err / std::sqrt((1 - m) * (1 + m)) : INFINITY;
+      const double cont = std::acos(std::max(-1.0, 1.0 - a.err));
+      r.err = up(std::min(lip, cont) * (1 + 1e-12) + rt_inv);
+      r.price = p;
+      settle(r, rounded(widen(is_asin ? asin(fa) : acos(fa), rt_inv), p));
+    }
+    return r;
+  }
+  case ir::Op::Atan2: {
+    const Interval rx = b->range(); // atan2(y = a, x = b)
+    if (ra.lo <= 0 && ra.hi >= 0 && rx.lo <= 0 && rx.hi >= 0)
+      domain(e, "atan2 of a box containing (0, 0): y " + ra.str() + ", x " + rx.str() +
+                    " (the angle is undefined there; bound one operand away from 0)");
+    AVal r = fresh(atan2(ra, rx));
+    if (pricing_) {
+      // The runtime: within 2^-52 rad before its one rounding. Propagated: the gradient of
+      // atan2 has length 1 / r, so |d angle| <= (e_y + e_x) / r_min over the box the exact and
+      // fixed operands span; a box touching the origin or the cut along the negative x axis
+      // can flip the angle by 2 pi.
+      const double rt_a = pricing_->trig_err_lsb * p + std::ldexp(1.0, -52);
+      const Interval wy = hull(widen(ra, a.err), fixed_of(a)), wx = hull(widen(rx, b->err), fixed_of(*b));
+      const bool cut = wx.lo < 0 && wy.lo <= 0 && wy.hi >= 0;
+      const double dy = wy.lo > 0 ? wy.lo : wy.hi < 0 ? -wy.hi : 0, dx = wx.lo > 0 ? wx.lo : wx.hi < 0 ? -wx.hi : 0;
+      const double rmin = std::sqrt(dx * dx + dy * dy) * (1 - 1e-12);
+      const double prop = cut || rmin == 0 ? 2 * M_PI : std::min(2 * M_PI, (a.err + b->err) / rmin);
+      r.err = up(prop * (1 + 1e-12) + rt_a);
+      r.price = p;
+      settle(r, rounded(widen(atan2(fixed_of(a), fixed_of(*b)), rt_a), p));
     }
     return r;
   }

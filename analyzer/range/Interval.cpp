@@ -135,6 +135,46 @@ Interval trig(double lo, double hi, bool is_cos) {
 Interval sin(const Interval &a) { return trig(a.lo, a.hi, false); }
 Interval cos(const Interval &a) { return trig(a.lo, a.hi, true); }
 
+// asin, acos of the part in [-1, 1] (monotone: the ends), and atan2 over a box: the
+// corners when the box stays off the origin and off the cut along the negative x axis (an
+// angle's extremes over a convex set away from both are at its extreme points), else all
+// of [-pi, pi] ([min, pi] for a box with y >= 0 touching the cut). libm's results widened
+// by a few ulps (glibc's are within 1 ulp).
+Interval asin(const Interval &a) {
+  const double lo = std::max(-1.0, a.lo), hi = std::min(1.0, a.hi);
+  if (lo > hi)
+    return {-M_PI / 2, M_PI / 2};
+  const double eps = 4.5e-16;
+  return {std::max(-M_PI / 2 - eps, std::asin(lo) - eps * 4), std::min(M_PI / 2 + eps, std::asin(hi) + eps * 4)};
+}
+Interval acos(const Interval &a) {
+  const double lo = std::max(-1.0, a.lo), hi = std::min(1.0, a.hi);
+  if (lo > hi)
+    return {0, M_PI};
+  const double eps = 4.5e-16;
+  return {std::max(0.0, std::acos(hi) - eps * 8), std::min(M_PI + eps * 8, std::acos(lo) + eps * 8)};
+}
+Interval atan2(const Interval &y, const Interval &x) {
+  const double pi_up = M_PI + 1e-15;
+  if (!std::isfinite(y.lo) || !std::isfinite(y.hi) || !std::isfinite(x.lo) || !std::isfinite(x.hi))
+    return {-pi_up, pi_up};
+  const bool on_cut = x.lo < 0 && y.lo <= 0 && y.hi >= 0;
+  const bool origin = x.lo <= 0 && x.hi >= 0 && y.lo <= 0 && y.hi >= 0;
+  double l = INFINITY, h = -INFINITY;
+  for (double yy : {y.lo, y.hi})
+    for (double xx : {x.lo, x.hi}) {
+      const double t = std::atan2(yy == 0 ? 0.0 : yy, xx); // +0: the angle C gives on the cut
+      l = std::min(l, t);
+      h = std::max(h, t);
+    }
+  if (origin || (on_cut && y.lo < 0))
+    return {-pi_up, pi_up};
+  const double eps = 1e-15;
+  if (on_cut) // y >= 0 touching the cut: up to pi
+    return {l - eps, pi_up};
+  return {std::max(-pi_up, l - eps), std::min(pi_up, h + eps)};
+}
+
 Interval fabs(const Interval &a) { return {a.mig(), a.mag()}; }
 Interval min(const Interval &a, const Interval &b) { return {std::min(a.lo, b.lo), std::min(a.hi, b.hi)}; }
 Interval max(const Interval &a, const Interval &b) { return {std::max(a.lo, b.lo), std::max(a.hi, b.hi)}; }

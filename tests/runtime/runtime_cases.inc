@@ -152,6 +152,73 @@ TEST(Runtime, SineAndCosineWithinThreeLsb) {
   EXPECT_EQ(fx_cos(0, -29, -30), 1 << 30);
 }
 
+// atan2 against atan2l: every quadrant, both axes, operands of very different prices and
+// magnitudes (down to one raw unit), results at 2^-29 .. 2^-60; within the stated error:
+// the result's one rounding (half an LSB to nearest, one LSB truncating) plus 2^-52 rad.
+TEST(Runtime, Atan2IsTheRoundedAngle) {
+  std::mt19937 g(4);
+  const long double half = kNearest ? 0.5L : 1.0L;
+  double worst = 0;
+  auto check = [&](int32_t y, int ey, int32_t x, int ex, int er) {
+    if (x == 0 && y == 0)
+      return;
+    const long double exact = atan2l(std::ldexp((long double)y, ey), std::ldexp((long double)x, ex));
+    if (std::fabs(std::ldexp(exact, -er)) >= 2147483646.0L) { // does not fit the result's word: saturates
+      ASSERT_EQ(std::llabs(fx_atan2(y, ey, x, ex, er)) >= INT32_MAX, true);
+      return;
+    }
+    const long double got = std::ldexp((long double)fx_atan2(y, ey, x, ex, er), er);
+    const long double tol = half * std::ldexp(1.0L, er) + std::ldexp(1.0L, -52);
+    worst = std::max(worst, (double)(std::fabs(got - exact) / tol));
+    ASSERT_LE(std::fabs(got - exact), tol) << y << "*2^" << ey << ", " << x << "*2^" << ex << " at 2^" << er;
+  };
+  for (int32_t y : {0, 1, -1, 7, -7, INT32_MAX, INT32_MIN, 1 << 29, -(1 << 29)})
+    for (int32_t x : {0, 1, -1, 5, -5, INT32_MAX, INT32_MIN, 1 << 30, -(1 << 30)})
+      for (int d : {-40, -3, 0, 2, 31, 70})
+        for (int er : {-29, -31, -45, -60})
+          check(y, -30 + d, x, -30, er);
+  for (int i = 0; i < 200000; ++i) {
+    const int32_t y = static_cast<int32_t>(g()) >> (g() % 31), x = static_cast<int32_t>(g()) >> (g() % 31);
+    check(y, -int(g() % 50), x, -int(g() % 50), -29 - int(g() % 32));
+  }
+  std::printf("  worst atan2 error: %.3f of its bound\n", worst);
+  // the tabled angles: atan(2^-i) 2^61 to nearest (runtime/fx_runtime.c)
+  EXPECT_EQ(fx_atan2(1, 0, 1, 0, -61), static_cast<int32_t>(INT32_MAX)); // pi/4 at 2^-61 does not fit: saturates
+  EXPECT_EQ(fx_atan2(1, 0, 1, 0, -30), static_cast<int32_t>(kNearest ? std::llround(atanl(1.0L) * (1 << 30))
+                                                                       : std::floor(atanl(1.0L) * (1 << 30))));
+  fx_overflow_count = 0;
+  EXPECT_EQ(fx_atan2(0, -3, 0, -7, -30), 0);
+  EXPECT_EQ(fx_overflow_count, 1);
+}
+
+// asin and acos against asinl/acosl over [-1, 1] at the prices a unit value takes (2^-30,
+// 2^-31 for |x| < 1) and finer ones, including +-1 and the arguments next to them, and an
+// argument one LSB past 1 (clamped); within the rounding plus 2^-28 rad.
+TEST(Runtime, AsinAcosAreTheRoundedAngle) {
+  const long double half = kNearest ? 0.5L : 1.0L;
+  double worst = 0;
+  auto check = [&](int32_t x, int ex, int er) {
+    long double v = std::ldexp((long double)x, ex);
+    v = std::max(-1.0L, std::min(1.0L, v));
+    const long double tol = half * std::ldexp(1.0L, er) + std::ldexp(1.0L, -28);
+    if (std::ldexp(acosl(v), -er) >= 2147483646.0L || std::ldexp(std::fabs(asinl(v)), -er) >= 2147483646.0L)
+      return; // a result price too fine for the angle (the analysis never picks one)
+    const long double s = std::ldexp((long double)fx_asin(x, ex, er), er), c = std::ldexp((long double)fx_acos(x, ex, er), er);
+    worst = std::max(worst, (double)(std::max(std::fabs(s - asinl(v)), std::fabs(c - acosl(v))) / tol));
+    ASSERT_LE(std::fabs(s - asinl(v)), tol) << "asin " << x << "*2^" << ex << " at 2^" << er;
+    ASSERT_LE(std::fabs(c - acosl(v)), tol) << "acos " << x << "*2^" << ex << " at 2^" << er;
+  };
+  for (int i = -100000; i <= 100000; ++i) {
+    check(static_cast<int32_t>(std::llround(std::ldexp(i / 100000.0L, 30))), -30, -30);
+    check(static_cast<int32_t>(std::llround(std::ldexp(i / 100000.0L, 30))), -30, -45);
+  }
+  for (int32_t x : {0, 1, -1, (1 << 30) - 1, -(1 << 30) + 1, 1 << 30, -(1 << 30), (1 << 30) + 1, INT32_MAX, INT32_MIN})
+    for (int ex : {-30, -31, -40})
+      for (int er : {-29, -30, -31, -50})
+        check(x, ex, er);
+  std::printf("  worst asin/acos error: %.3f of its bound\n", worst);
+}
+
 // Every shift amount is defined, far beyond a word (an operand far below its result's LSB
 // rounds away; far above it overflows): the reference is the exact rational rounded, with
 // shifts beyond 120 bits giving what 120 bits give (|v| < 2^63 is below half of 2^64).

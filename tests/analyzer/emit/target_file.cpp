@@ -8,7 +8,7 @@
 // RUN: sed -e 's/^cost_mul:/cost_mult:/' %t/my.target > %t/typo.target
 // RUN: %exitcode %fxscale emit %s --target %t/typo.target -o %t/gen2 -- 2>&1 | FileCheck %s --check-prefix=TYPO
 // RUN: not test -e %t/gen2
-// TYPO: fxscale: error: --target: {{.*}}typo.target:[[#]]:1: unknown key 'cost_mult' (known: clock_hz, cost_add,
+// TYPO: fxscale: error: --target: {{.*}}typo.target:[[#]]:1: unknown key 'cost_mult' (known: clock_hz, {{.*}}cost_mul,
 // TYPO: exit: 2
 // RUN: sed -e 's/^cost_div: .*/cost_div: eight/' %t/my.target > %t/value.target
 // RUN: %exitcode %fxscale verify %s --target %t/value.target -- 2>&1 | FileCheck %s --check-prefix=VALUE
