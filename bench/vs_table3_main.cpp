@@ -66,7 +66,7 @@ constexpr double kPaperTotal = 173222;
 const Counts kPrior = {{"add", 1},  {"sub", 1},   {"mul", 2},  {"div", 8},   {"shift", 1},
                        {"compare", 1}, {"branch", 1}, {"load", 1}, {"store", 1}, {"convert", 1},
                        {"sqrt", 20}, {"sin", 24},  {"cos", 24}, {"atan2", 32}, {"asin", 40},
-                       {"acos", 40}, {"call", 4}};
+                       {"acos", 40}, {"exp", 40},  {"log", 40}, {"call", 4}};
 constexpr double kRidge = 0.03; // weight of a 100 % change of one kind against a 100 % block misfit
 
 // The operation kinds of one interpreted call, as fxscale cost counts the emitted code
@@ -94,6 +94,8 @@ Counts ir_counts(const fx::exec::Machine &m) {
   k["atan2"] = n(O::Atan2);
   k["asin"] = n(O::Asin);
   k["acos"] = n(O::Acos);
+  k["exp"] = n(O::Exp);
+  k["log"] = n(O::Log);
   k["call"] = n(O::Call);
   return k;
 }
@@ -135,7 +137,7 @@ struct Fit {
 // Kinds the fit moves together (one adjustment each group): the same unit of the machine.
 const std::vector<std::vector<std::string>> kGroups = {
     {"add", "sub"}, {"mul"},  {"div"},         {"compare", "branch"}, {"load", "store"},
-    {"sqrt"},       {"sin", "cos"}, {"call"}, {"shift", "convert"}, {"atan2", "asin", "acos"}};
+    {"sqrt"},       {"sin", "cos"}, {"call"}, {"shift", "convert"}, {"atan2", "asin", "acos", "exp", "log"}};
 
 Fit calibrate(const std::map<std::string, Counts> &counts) {
   std::vector<const PaperBlock *> rows;
@@ -259,7 +261,7 @@ std::string target_text(const Fit &fit, const std::map<std::string, Counts> &cou
     if (b.fitted)
       o << " " << b.id << " " << pct(fit.stage2.at(b.id) / b.cycles - 1.0);
   o << ".\n#     cost_shift, cost_convert: not in the IR counts (prices are not yet chosen there), and\n"
-       "#     cost_atan2, cost_asin, cost_acos: in no block of the paper: the prior scaled by the common\n"
+       "#     cost_atan2, cost_asin, cost_acos, cost_exp, cost_log: in no block of the paper: the prior scaled by the common\n"
        "#     factor, an ASSUMPTION. Every kind rests on the assumed relative\n"
        "#     costs where the four block totals cannot tell kinds apart (reports/table3.md).\n";
   (void)counts;
@@ -493,9 +495,9 @@ int main(int argc, char **argv) {
     md << "\n";
   }
   md << "\nStage 1 scales the prior relative costs (assumptions: add, sub, compare, branch, load, store, shift, "
-        "convert 1; mul 2; div 8; call 4; sqrt 20; sin, cos 24; atan2 32; asin, acos 40) by one factor, "
+        "convert 1; mul 2; div 8; call 4; sqrt 20; sin, cos 24; atan2 32; asin, acos, exp, log 40) by one factor, "
      << num(fit.scale, 3) << "; stage 2 adjusts each group of kinds (add and sub, compare and branch, load and store, sin and cos, shift "
-        "and convert, atan2, asin and acos move together; mul, div, sqrt, call alone) by ridge regression toward the scaled prior "
+        "and convert, atan2, asin, acos, exp and log move together; mul, div, sqrt, call alone) by ridge regression toward the scaled prior "
         "(weight "
      << kRidge << " on a 100 % change of a group against a 100 % misfit of a block; no group below a tenth of its "
         "scaled prior). Four block totals cannot tell ten groups apart: where the blocks are silent, the "

@@ -345,3 +345,112 @@ int32_t fx_acos(int32_t x, int ex, int er) {
     return u > 0 ? 0 : angle_at(2 * FX_HALF_PI_Q61, er);
   return angle_at(angle_q61(u, -62, c, -62), er);
 }
+
+/* ---- exp and log: 64-bit integer arithmetic ---- */
+#define FX_LN2_Q56 INT64_C(49946518145322874) /* ln 2 2^56, to nearest */
+#define FX_LN2_Q55 INT64_C(24973259072661437) /* ln 2 2^55, to nearest */
+
+/* floor(a b / 2^62) for 0 <= a, b < 2^63, from 32-bit limbs (C99 has no 128-bit type). */
+static uint64_t mulhi62(uint64_t a, uint64_t b) {
+  const uint64_t a0 = a & 0xffffffffu, a1 = a >> 32, b0 = b & 0xffffffffu, b1 = b >> 32;
+  const uint64_t p00 = a0 * b0, p01 = a0 * b1, p10 = a1 * b0, p11 = a1 * b1;
+  const uint64_t mid = (p00 >> 32) + (p01 & 0xffffffffu) + (p10 & 0xffffffffu);
+  const uint64_t hi = p11 + (p01 >> 32) + (p10 >> 32) + (mid >> 32); /* bits 64.. */
+  const uint64_t lo = (mid << 32) | (p00 & 0xffffffffu);             /* bits 0..63 */
+  return (hi << 2) | (lo >> 62);
+}
+
+/* floor(a 2^62 / d) for 0 <= a < d < 2^63: restoring division, one bit at a time. */
+static uint64_t frac_div62(uint64_t a, uint64_t d) {
+  uint64_t q = 0;
+  int i;
+  for (i = 0; i < 62; ++i) {
+    a <<= 1; /* a < d < 2^63, so 2a < 2^64: no bit lost */
+    q <<= 1;
+    if (a >= d) {
+      a -= d;
+      q |= 1;
+    }
+  }
+  return q;
+}
+
+/* exp(x 2^ex) at price 2^er. X = k ln2 + r with r in [0, ln 2) (X at 2^-56); exp(r) by its
+ * Taylor series to r^17 / 17! in Q62 (Horner, each step rounded down); the result
+ * exp(r) 2^k brought to 2^er with the one rounding of FX_ROUNDING. Within 2^-46 of the
+ * exact value relative, before that rounding. |X| >= 128: an overflow above (saturated),
+ * 0 below (exp(-128) is below 2^-184). */
+int32_t fx_exp(int32_t x, int ex, int er) {
+  const int s = ex + 56;
+  int64_t X, k, r;
+  uint64_t acc;
+  int i;
+  if (s >= 0) {
+    /* |X| = |x| 2^s must stay below 2^63 (128 at 2^-56) */
+    const int64_t lim = s >= 63 ? 1 : s <= 31 ? INT64_MAX : ((int64_t)1 << (63 - s));
+    if (x > 0 && (int64_t)x >= lim) {
+      overflow();
+      return INT32_MAX;
+    }
+    if (x < 0 && -(int64_t)x >= lim)
+      return 0;
+    X = s >= 63 ? 0 : (int64_t)x * ((int64_t)1 << s);
+  } else {
+    X = -s > 62 ? (x < 0 ? -1 : 0) : fx_floor_shr64(x, -s);
+  }
+  k = X / FX_LN2_Q56;
+  r = X - k * FX_LN2_Q56;
+  if (r < 0) {
+    r += FX_LN2_Q56;
+    k -= 1;
+  }
+  {
+    const uint64_t r62 = (uint64_t)r << 6, one = (uint64_t)1 << 62;
+    acc = one;
+    for (i = 17; i >= 1; --i)
+      acc = one + mulhi62(acc, r62) / (uint64_t)i;
+  }
+  /* exp(X) = acc 2^-62 2^k, at 2^er: acc 2^(k - 62 - er) */
+  {
+    const int sh = 62 + er - (int)k;
+    if (sh < -62 + 2) {
+      overflow();
+      return INT32_MAX;
+    }
+    return fx_narrow(fx_scale64((int64_t)acc, sh));
+  }
+}
+
+/* log(x 2^ex) at price 2^er, x > 0: x = M 2^n with M in [1, 2) (M at 2^-62), then
+ * log M = 2 atanh(z), z = (M - 1) / (M + 1) in [0, 1/3), by its series to z^41 / 41 in Q62;
+ * n ln2 + log M at 2^-55, brought to 2^er with the one rounding of FX_ROUNDING. Within 2^-50
+ * of the exact value before that rounding. x <= 0: an overflow, the most negative word. */
+int32_t fx_log(int32_t x, int ex, int er) {
+  uint64_t m = (uint64_t)(x > 0 ? x : 0);
+  int n = ex;
+  if (x <= 0) {
+    overflow();
+    return INT32_MIN;
+  }
+  while (m < ((uint64_t)1 << 62)) {
+    m <<= 1;
+    --n;
+  }
+  n += 62; /* x 2^ex = (m / 2^62) 2^n */
+  {
+    /* M at 2^-61 (its last bit dropped, 2^-62 relative): (M - 1) / (M + 1) with both below 2^63 */
+    const uint64_t m61 = m >> 1, one61 = (uint64_t)1 << 61;
+    const uint64_t z = frac_div62(m61 - one61, m61 + one61);
+    const uint64_t z2 = mulhi62(z, z);
+    uint64_t term = z, sum = z;
+    int64_t l55;
+    int j;
+    for (j = 3; j <= 41; j += 2) {
+      term = mulhi62(term, z2);
+      sum += term / (uint64_t)j;
+    }
+    /* log M = 2 sum 2^-62 = sum 2^-61, at 2^-55: sum / 2^6 */
+    l55 = (int64_t)n * FX_LN2_Q55 + (int64_t)(sum >> 6);
+    return fx_narrow(fx_scale64(l55, 55 + er));
+  }
+}

@@ -25,7 +25,9 @@
  *   fx_atan2: within 2^-52 rad of the exact angle before its one rounding to the result's
  *   price (so 1 LSB, truncating; half an LSB to nearest, plus 2^-52);
  *   fx_asin, fx_acos: within 2^-28 rad of the exact angle before that rounding (the
- *   cosine sqrt(1 - x^2) is formed from two 32-bit square roots).
+ *   cosine sqrt(1 - x^2) is formed from two 32-bit square roots);
+ *   fx_exp: within 2^-46 of exp(x) relative before its one rounding; fx_log: within 2^-50
+ *   absolute before its one rounding.
  * Shift amounts: every function taking a shift is defined for any int shift.
  */
 #ifndef FX_RUNTIME_H
@@ -351,6 +353,9 @@ int32_t fx_cos(int32_t x, int ex, int er);
 int32_t fx_atan2(int32_t y, int ey, int32_t x, int ex, int er);
 int32_t fx_asin(int32_t x, int ex, int er);
 int32_t fx_acos(int32_t x, int ex, int er);
+/* exp(x 2^ex) and log(x 2^ex) (x > 0; else an overflow, INT32_MIN) at price 2^er. */
+int32_t fx_exp(int32_t x, int ex, int er);
+int32_t fx_log(int32_t x, int ex, int er);
 
 /* Operation counts of an instrumented run. Emitted code compiled with FX_COUNT_OPS
  * defined (fx_runtime.c itself is compiled without it) counts every call it makes of a
@@ -362,7 +367,8 @@ int32_t fx_acos(int32_t x, int ex, int er);
   X(fx_div64) X(fx_div_long) X(fx_div) X(fx_abs) X(fx_min) X(fx_max) X(fx_add) X(fx_sub)           \
   X(fx_align_at) X(fx_add64) X(fx_add_at) X(fx_sub_at) X(fx_neg) X(fx_trunc_int) X(fx_assume64)   \
   X(fx_assume) X(fx_cmp_at) X(fx_min_at) X(fx_max_at) X(fx_sqr) X(fx_div_wide) X(fx_mul_wide)      \
-  X(fx_sqrt) X(fx_sin) X(fx_cos) X(fx_atan2) X(fx_asin) X(fx_acos)
+  X(fx_sqrt) X(fx_sin) X(fx_cos) X(fx_atan2) X(fx_asin) X(fx_acos) X(fx_exp) \
+  X(fx_log)
 #define FX_OPC_ENUM(f) FX_OPC_##f,
 enum { FX_RUNTIME_FUNCTIONS(FX_OPC_ENUM) FX_OPC_N };
 #undef FX_OPC_ENUM
@@ -406,6 +412,8 @@ static inline void fx_count_op(int k) { ++fx_op_calls[k]; }
 #define fx_atan2(...) (fx_count_op(FX_OPC_fx_atan2), fx_atan2(__VA_ARGS__))
 #define fx_asin(...) (fx_count_op(FX_OPC_fx_asin), fx_asin(__VA_ARGS__))
 #define fx_acos(...) (fx_count_op(FX_OPC_fx_acos), fx_acos(__VA_ARGS__))
+#define fx_exp(...) (fx_count_op(FX_OPC_fx_exp), fx_exp(__VA_ARGS__))
+#define fx_log(...) (fx_count_op(FX_OPC_fx_log), fx_log(__VA_ARGS__))
 #endif
 
 #ifdef __cplusplus

@@ -570,6 +570,8 @@ const std::map<std::string, Counts> &runtime_kinds() {
       {"fx_atan2", {{"atan2", 1}}},
       {"fx_asin", {{"asin", 1}}},
       {"fx_acos", {{"acos", 1}}},
+      {"fx_exp", {{"exp", 1}}},
+      {"fx_log", {{"log", 1}}},
   };
   return k;
 }

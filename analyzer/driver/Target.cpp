@@ -11,7 +11,7 @@ namespace fx::driver {
 
 const char *const kCostKinds[] = {"add",    "sub",    "mul",   "div",   "shift", "compare", "branch", "load",
                                   "store",  "convert", "sqrt", "sin",   "cos",   "atan2",   "asin",
-                                  "acos",   "call",    nullptr};
+                                  "acos",   "exp",     "log",  "call",  nullptr};
 
 namespace {
 std::string trim(const std::string &s, size_t &first) {

@@ -207,10 +207,13 @@ std::string Emitter::expr(const ir::Expr *e) {
     return fn + a + ", " + std::to_string(ea) + ", " + E + ")";
   }
   case ir::Op::Asin:
-  case ir::Op::Acos: {
+  case ir::Op::Acos:
+  case ir::Op::Exp:
+  case ir::Op::Log: {
     int ea = 0;
     const std::string a = pow2_operand(e->args[0], ea);
-    return std::string(e->op == ir::Op::Asin ? "fx_asin(" : "fx_acos(") + a + ", " + std::to_string(ea) + ", " + E + ")";
+    const char *fn = e->op == ir::Op::Asin ? "fx_asin(" : e->op == ir::Op::Acos ? "fx_acos(" : e->op == ir::Op::Exp ? "fx_exp(" : "fx_log(";
+    return fn + a + ", " + std::to_string(ea) + ", " + E + ")";
   }
   case ir::Op::Atan2: { // each operand at its own price: the runtime aligns them exactly
     int ey = 0, ex = 0;

@@ -196,6 +196,8 @@ Machine::V Machine::eval_op(const ir::Expr *e, Frame &f) {
   case ir::Op::Sqrt:
   case ir::Op::Asin:
   case ir::Op::Acos:
+  case ir::Op::Exp:
+  case ir::Op::Log:
   case ir::Op::Atan2: {
     const V a = eval(e->args[0], f);
     const long double x = real(e->args[0], a);
@@ -211,6 +213,10 @@ Machine::V Machine::eval_op(const ir::Expr *e, Frame &f) {
       y = dbl ? std::asin(static_cast<double>(x)) : asinl(u);
     else if (e->op == ir::Op::Acos)
       y = dbl ? std::acos(static_cast<double>(x)) : acosl(u);
+    else if (e->op == ir::Op::Exp)
+      y = dbl ? std::exp(static_cast<double>(x)) : expl(x);
+    else if (e->op == ir::Op::Log)
+      y = dbl ? std::log(static_cast<double>(x)) : logl(x);
     else if (e->op == ir::Op::Atan2) {
       const V b = eval(e->args[1], f);
       const long double xb = real(e->args[1], b);

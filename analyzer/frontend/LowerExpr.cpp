@@ -30,6 +30,8 @@ ir::Op intrinsic(const FunctionDecl *fd, unsigned nargs) {
     if (n == "sqrt" || n == "sqrtf" || n == "sqrtl") return ir::Op::Sqrt;
     if (n == "asin" || n == "asinf" || n == "asinl") return ir::Op::Asin;
     if (n == "acos" || n == "acosf" || n == "acosl") return ir::Op::Acos;
+    if (n == "exp" || n == "expf" || n == "expl") return ir::Op::Exp;
+    if (n == "log" || n == "logf" || n == "logl") return ir::Op::Log;
     if (n == "fabs" || n == "fabsf" || n == "fabsl" || n == "abs") return ir::Op::Fabs;
   }
   if (nargs == 2) {

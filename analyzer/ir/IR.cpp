@@ -20,6 +20,8 @@ const char *op_name(Op op) {
   case Op::Atan2: return "atan2";
   case Op::Asin: return "asin";
   case Op::Acos: return "acos";
+  case Op::Exp: return "exp";
+  case Op::Log: return "log";
   case Op::Fabs: return "fabs";
   case Op::Min: return "min";
   case Op::Max: return "max";

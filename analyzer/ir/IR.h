@@ -93,6 +93,7 @@ enum class Op {
   Const, Load, Neg, Add, Sub, Mul, Div,
   Sin, Cos, Sqrt, Fabs, Min, Max,
   Atan2, Asin, Acos, // atan2(args[0] = y, args[1] = x)
+  Exp, Log,
   Lt, Le, Gt, Ge, Eq, Ne, And, Or, Not,
   ToReal, ToInt, // conversions int <-> real (ToInt truncates toward zero, as C)
   Call, Assume,

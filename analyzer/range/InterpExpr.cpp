@@ -208,6 +208,8 @@ AVal Interp::eval_op(const ir::Expr *e, Frame &f) {
   case ir::Op::Sqrt:
   case ir::Op::Asin:
   case ir::Op::Acos:
+  case ir::Op::Exp:
+  case ir::Op::Log:
   case ir::Op::Fabs: {
     AVal a = eval(e->args[0], f);
     return math(e, a, nullptr);
@@ -491,6 +493,41 @@ AVal Interp::math(const ir::Expr *e, const AVal &a, const AVal *b) {
       r.err = up(std::min(lip, cont) * (1 + 1e-12) + rt_inv);
       r.price = p;
       settle(r, rounded(widen(is_asin ? asin(fa) : acos(fa), rt_inv), p));
+    }
+    return r;
+  }
+  case ir::Op::Exp: {
+    if (ra.hi > 88)
+      domain(e, "exp of an argument range " + ra.str() + " reaching 88: its result leaves every word");
+    AVal r = fresh(exp(ra));
+    if (pricing_) {
+      // The runtime: within 2^-46 relative before its one rounding. Propagated: the slope
+      // e^x at the largest argument either can take.
+      const Interval fa = fixed_of(a);
+      const double top = std::exp(std::max(widen(ra, a.err).hi, fa.hi)) * (1 + 1e-15);
+      const double rt_e = pricing_->trig_err_lsb * p + top * std::ldexp(1.0, -46);
+      r.err = up(top * a.err * (1 + 1e-12) + rt_e);
+      r.price = p;
+      settle(r, meet(rounded(widen(exp(fa), rt_e), p), Interval(0, INFINITY)));
+    }
+    return r;
+  }
+  case ir::Op::Log: {
+    if (!(ra.lo > 0))
+      domain(e, "log of an argument range " + ra.str() + " reaching zero or below");
+    AVal r = fresh(log(meet(ra, Interval(std::max(ra.lo, 1e-300), INFINITY))));
+    if (pricing_) {
+      // The runtime: within 2^-50 before its one rounding. Propagated: the slope 1/x at the
+      // smallest argument either can take; a fixed argument that can reach 0 is a domain error.
+      const Interval fa = fixed_of(a);
+      const double bottom = std::min(widen(ra, a.err).lo, fa.lo);
+      if (ra.lo > 0 && !(bottom > 0))
+        domain(e, "log of an argument whose fixed-point value can reach zero (range " + ra.str() +
+                      ", its error bound " + std::to_string(a.err) + "): bound it further from 0");
+      const double rt_l = pricing_->trig_err_lsb * p + std::ldexp(1.0, -50);
+      r.err = bottom > 0 ? up(a.err / bottom * (1 + 1e-12) + rt_l) : INFINITY;
+      r.price = p;
+      settle(r, rounded(widen(log(meet(fa, Interval(std::max(bottom, 1e-300), INFINITY))), rt_l), p));
     }
     return r;
   }

@@ -175,6 +175,17 @@ Interval atan2(const Interval &y, const Interval &x) {
   return {std::max(-pi_up, l - eps), std::min(pi_up, h + eps)};
 }
 
+// exp and log, monotone: libm at the ends, widened by a few ulps (glibc's are within 1).
+Interval exp(const Interval &a) {
+  return {std::max(0.0, std::exp(a.lo) * (1 - 1e-15)), std::exp(a.hi) * (1 + 1e-15)};
+}
+Interval log(const Interval &a) {
+  if (!(a.hi > 0))
+    return {-INFINITY, -INFINITY};
+  const double lo = a.lo > 0 ? std::log(a.lo) : -INFINITY, hi = std::log(a.hi);
+  return {lo - 1e-15 * (1 + std::fabs(lo)), hi + 1e-15 * (1 + std::fabs(hi))};
+}
+
 Interval fabs(const Interval &a) { return {a.mig(), a.mag()}; }
 Interval min(const Interval &a, const Interval &b) { return {std::min(a.lo, b.lo), std::min(a.hi, b.hi)}; }
 Interval max(const Interval &a, const Interval &b) { return {std::max(a.lo, b.lo), std::max(a.hi, b.hi)}; }

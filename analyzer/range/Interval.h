@@ -58,6 +58,8 @@ Interval cos(const Interval &a);
 Interval asin(const Interval &a); // of the part in [-1, 1]
 Interval acos(const Interval &a);
 Interval atan2(const Interval &y, const Interval &x);
+Interval exp(const Interval &a);
+Interval log(const Interval &a); // of the part > 0
 Interval fabs(const Interval &a);
 Interval min(const Interval &a, const Interval &b);
 Interval max(const Interval &a, const Interval &b);

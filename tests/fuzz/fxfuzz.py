@@ -5,7 +5,7 @@ compilers.
 Each program is a random kernel in fxscale's subset: scalar inputs and struct inputs whose
 ranges span many magnitudes, dictated prices (powers of two and not), one struct type used
 both as an input and as state, arrays walked by constant-trip loops, branches, a helper
-call, sqrt/sin/cos/asin/acos/atan2/fabs/fmin/fmax, divisions by values kept away from zero, constants from
+call, sqrt/sin/cos/asin/acos/atan2/exp/log/fabs/fmin/fmax, divisions by values kept away from zero, constants from
 1e-8 to 1e6, and state saturated to its annotation. Every program goes through
 `fxscale verify` (analysis, emission, the checked build, the UBSan build, the float original
 compiled by a real compiler, the exact reference), from inputs drawn inside the
@@ -99,7 +99,12 @@ class Gen:
             fn = r.choice(["sin", "cos"])
             return f"{fn}(fmin(fmax({a}, -3.0), 3.0))"
         if k < 0.74:
-            fn = r.choice(["asin", "acos", "atan2"])
+            fn = r.choice(["asin", "acos", "atan2", "exp", "log"])
+            if fn == "exp":
+                return f"exp(fmin(fmax({a}, -4.0), 4.0))"
+            if fn == "log":
+                c = fmt(10.0 ** r.uniform(-2, 1))
+                return f"log(fabs({a}) + {c})"
             if fn == "atan2":
                 c = fmt(10.0 ** r.uniform(-2, 1))
                 return f"atan2({a}, fabs({self.expr(vars_, depth - 1)}) + {c})"

@@ -219,6 +219,49 @@ TEST(Runtime, AsinAcosAreTheRoundedAngle) {
   std::printf("  worst asin/acos error: %.3f of its bound\n", worst);
 }
 
+// exp and log against expl/logl: arguments at many prices (raw units from 1 to INT32_MAX,
+// both signs for exp), results at prices that hold them; within the result's one rounding
+// plus 2^-46 relative (exp) or 2^-50 absolute (log). Overflow and domain edges counted.
+TEST(Runtime, ExpAndLogAreTheRoundedValue) {
+  std::mt19937 g(5);
+  const long double half = kNearest ? 0.5L : 1.0L;
+  double worst_e = 0, worst_l = 0;
+  auto fits = [](long double v, int er) { return std::fabs(std::ldexp(v, -er)) < 2147483646.0L; };
+  for (int i = 0; i < 300000; ++i) {
+    const int32_t x = static_cast<int32_t>(g()) >> (g() % 31);
+    const int ex = -int(g() % 40) - 5, er = -int(g() % 62);
+    const long double X = std::ldexp((long double)x, ex);
+    if (X < 40) {
+      const long double e = expl(X);
+      if (fits(e, er)) {
+        const long double got = std::ldexp((long double)fx_exp(x, ex, er), er);
+        const long double tol = half * std::ldexp(1.0L, er) + e * std::ldexp(1.0L, -46);
+        worst_e = std::max(worst_e, (double)(std::fabs(got - e) / tol));
+        ASSERT_LE(std::fabs(got - e), tol) << "exp " << x << "*2^" << ex << " at 2^" << er;
+      }
+    }
+    if (x > 0) {
+      const long double l = logl(X);
+      const int erl = -int(g() % 27) - 4;
+      if (fits(l, erl)) {
+        const long double got = std::ldexp((long double)fx_log(x, ex, erl), erl);
+        const long double tol = half * std::ldexp(1.0L, erl) + std::ldexp(1.0L, -50);
+        worst_l = std::max(worst_l, (double)(std::fabs(got - l) / tol));
+        ASSERT_LE(std::fabs(got - l), tol) << "log " << x << "*2^" << ex << " at 2^" << erl;
+      }
+    }
+  }
+  std::printf("  worst exp error: %.3f, log error: %.3f of its bound\n", worst_e, worst_l);
+  EXPECT_EQ(fx_exp(0, -30, -30), 1 << 30);
+  EXPECT_EQ(fx_log(1 << 30, -30, -30), 0);
+  fx_overflow_count = 0;
+  EXPECT_EQ(fx_exp(INT32_MAX, -20, -30), INT32_MAX); // exp(2048)
+  EXPECT_EQ(fx_exp(INT32_MIN, -20, -30), 0);         // exp(-2048)
+  EXPECT_EQ(fx_log(0, -30, -30), INT32_MIN);
+  EXPECT_EQ(fx_log(-5, -30, -30), INT32_MIN);
+  EXPECT_EQ(fx_overflow_count, 3);
+}
+
 // Every shift amount is defined, far beyond a word (an operand far below its result's LSB
 // rounds away; far above it overflows): the reference is the exact rational rounded, with
 // shifts beyond 120 bits giving what 120 bits give (|v| < 2^63 is below half of 2^64).

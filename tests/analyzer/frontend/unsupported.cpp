@@ -26,8 +26,8 @@ FX_KERNEL void uses_variable_loop(S &s, int n FX_RANGE(0, 4)) {
 }
 
 FX_KERNEL void uses_library(S &s) {
-  s.x = __builtin_exp(s.x);
-  // CHECK: unsupported.cpp:[[@LINE-1]]:9: error: the library function '__builtin_exp' is outside the subset fxscale supports [fx-unsupported]
+  s.x = __builtin_tanh(s.x);
+  // CHECK: unsupported.cpp:[[@LINE-1]]:9: error: the library function '__builtin_tanh' is outside the subset fxscale supports [fx-unsupported]
 }
 
 // Quiet: the subset itself (constant loop, if/else, sqrt, fmin).
