@@ -90,7 +90,7 @@ int main(int argc, char **argv) {
     vssim::run_one(truth, so, 0, impl);
   }
   std::ofstream o(dir + "/observed.csv");
-  o.precision(10);
+  o.precision(17);
   o << "name,lo,hi\n";
   for (const auto &[name, key] : a->r.key_of)
     if (key >= 0 && static_cast<size_t>(key) < obs.keys.size() && obs.keys[key].seen)

@@ -309,8 +309,8 @@ private:
     else
       ok = false;
     if (!ok)
-      return error(f->getBeginLoc(), "a loop whose trip count is not a constant (emitted loops are "
-                                     "`for (int32_t i = A; i < B; i += S)`)");
+      return error(f->getBeginLoc(), "a loop not in the form emitted code has, `for (int32_t i = A; i < B; i += S)` "
+                                     "with constant A, B, S (so its trip count is not known here)");
     const Flow body = flow(f->getBody());
     if (body.has_ret)
       return error(f->getBeginLoc(), "a return inside a loop (the trip count is then not constant; not costed)");

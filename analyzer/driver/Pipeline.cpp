@@ -228,7 +228,13 @@ std::unique_ptr<Analysis> analyse(const ct::CompilationDatabase &db, const std::
   stage("checks and counterexample search");
   check::run(*a->m, a->r, a->plan, cfg.check, a->diags);
   refute_unproven(*a);
-  apply_suppressions(*a->m, a->diags);
+  bool malformed = false;
+  apply_suppressions(*a->m, a->diags, malformed);
+  if (malformed) { // a malformed fx-allow is a malformed annotation: the input's error
+    keep_input_errors(a->diags);
+    a->status = Status::InputError;
+    return a;
+  }
   a->diags.sort();
   return a;
 }

@@ -73,7 +73,8 @@ std::string all_ids() {
 
 } // namespace
 
-int apply_suppressions(const ir::Module &m, DiagList &diags) {
+int apply_suppressions(const ir::Module &m, DiagList &diags, bool &malformed) {
+  malformed = false;
   std::map<int, std::vector<Allow>> allows; // file index -> comments
   for (size_t f = 0; f < m.files.size(); ++f) {
     std::vector<Allow> a = scan(m.files[f]);
@@ -114,11 +115,13 @@ int apply_suppressions(const ir::Module &m, DiagList &diags) {
       e.id = FindingId::Annotation;
       e.loc = {file, a.line, a.col};
       e.severity = Severity::Error;
-      if (!known(a.id, sev))
+      if (!known(a.id, sev)) {
         e.message = "fx-allow(" + a.id + "): no such finding (fxscale's findings:" + all_ids() + ")";
-      else if (a.reason.empty())
+        malformed = true;
+      } else if (a.reason.empty()) {
         e.message = "fx-allow(" + a.id + ") needs a reason: `fx-allow(" + a.id + "): why this is acceptable`";
-      else if (!a.used) {
+        malformed = true;
+      } else if (!a.used) {
         e.severity = Severity::Warning;
         e.message = "fx-allow(" + a.id + ") suppresses nothing: no " + a.id + " finding on line " +
                     std::to_string(a.target);

@@ -9,7 +9,7 @@
 // every report: JSON and SARIF list it with its justification (SARIF `suppressions`, kind
 // inSource), the text report counts it, and it no longer counts for the exit status. What
 // cannot be suppressed, at the comment's place: an unknown ID or a missing reason
-// (fx-annotation errors), an error-level finding (the code would be wrong: the finding stands,
+// (fx-annotation errors, exit 2 as for any malformed annotation), an error-level finding (the code would be wrong: the finding stands,
 // with an fx-annotation error naming the comment); an fx-allow that suppresses nothing is an
 // fx-annotation warning.
 #ifndef FX_DRIVER_SUPPRESS_H
@@ -20,8 +20,9 @@
 namespace fx::driver {
 
 // Reads the module's files and marks the findings that an fx-allow comment suppresses;
-// returns how many it marked.
-int apply_suppressions(const ir::Module &m, DiagList &diags);
+// returns how many it marked. `malformed` is set when a comment names no finding or gives
+// no reason: a malformed annotation, which makes the input an input error (exit 2).
+int apply_suppressions(const ir::Module &m, DiagList &diags, bool &malformed);
 
 } // namespace fx::driver
 

@@ -329,6 +329,14 @@ int run_report(int argc, const char **argv) {
       (!series.empty() && !report::read_series_csv(series, in, err)) ||
       (!cost.empty() && !report::read_cost_json(cost, frames, in, err)))
     return errs() << "fxscale report: error: " << err << "\n", 2;
+  for (const auto &[name, range] : in.observed) {
+    bool known = false;
+    for (const report::Run::Value &v : in.run.values)
+      known = known || v.name == name;
+    if (!known)
+      return errs() << "fxscale report: error: " << observed << ": no value named '" << name << "' in " << run_path
+                    << "\n", 2;
+  }
   const std::string body = report::html(in);
   std::vector<std::string> inputs = {run_path};
   for (const std::string *p : {&baseline, &observed, &cost, &series})

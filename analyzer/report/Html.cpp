@@ -76,7 +76,7 @@ th{background:#f4f4f4}td.num{text-align:right;font-variant-numeric:tabular-nums}
 .budget .used{position:absolute;top:0;left:0;height:100%;background:#4a9a5a}.budget .used.over{background:#c0392b}
 .sev-error{color:#b00020;font-weight:bold}.sev-warning{color:#9a6700}.sev-note{color:#555}
 pre{margin:0;font-size:12px;background:#f7f7f7;padding:2px 4px}.legend span{display:inline-block;margin-right:1em}
-.muted{color:#777}.axis{font-size:11px;fill:#555})";
+.muted{color:#777}.axis{font-size:11px;fill:#555}tr.outside{background:#fde8e8})";
 
 } // namespace
 
@@ -170,6 +170,10 @@ bool read_series_csv(const std::string &path, HtmlInput &in, std::string &error)
     error = path + ":1:1: empty (expected a header x,series...)";
     return false;
   }
+  if (in.series_rows.empty()) {
+    error = path + ":2:1: a header and no rows: nothing to draw";
+    return false;
+  }
   return true;
 }
 
@@ -257,10 +261,15 @@ std::string html(const HtmlInput &in) {
   for (const Run::Value &v : r.values) {
     const bool real = v.type == "real" && v.price > 0;
     auto ob = in.observed.find(v.name);
-    o << "<tr data-value=\"" << esc(v.name) << "\"><td><code>" << esc(v.name) << "</code>"
+    // outside by more than decimal printing can explain (a relative 1e-12)
+    const double slack = 1e-12 * std::max(std::fabs(v.lo), std::fabs(v.hi));
+    const bool outside = ob != in.observed.end() && (ob->second.first < v.lo - slack || ob->second.second > v.hi + slack);
+    o << "<tr data-value=\"" << esc(v.name) << "\"" << (outside ? " class=\"outside\"" : "") << "><td><code>"
+      << esc(v.name) << "</code>"
       << (v.assumed ? " <span class=\"muted\">(assumed)</span>" : "") << "</td><td>" << esc(v.file) << ":" << v.line
       << "</td><td class=\"num\">[" << g(v.lo) << ", " << g(v.hi) << "]</td><td class=\"num\">"
       << (ob == in.observed.end() ? std::string("") : "[" + g(ob->second.first) + ", " + g(ob->second.second) + "]")
+      << (outside ? " <strong class=\"sev-error\">outside the static range</strong>" : "")
       << "</td><td class=\"num\">"
       << (real ? (v.has_exp ? "2<sup>" + std::to_string(v.exp) + "</sup>" : g(v.price)) : std::string(esc(v.type)))
       << "</td><td class=\"num\">" << (real ? g(v.error, 3) : std::string()) << "</td><td>";
@@ -365,11 +374,19 @@ std::string html(const HtmlInput &in) {
       return T + (H - T - B) * (1.0 - (std::max(l, ylo) - ylo) / (yhi - ylo));
     };
     const char *colors[] = {"#4a7fc1", "#e07b00", "#4a9a5a", "#c0392b", "#8e44ad", "#555555"};
-    o << "<p>|value| on a log<sub>10</sub> scale against <code>" << esc(in.series_columns[0]) << "</code>.</p>"
+    long zeros = 0;
+    for (const auto &row : in.series_rows)
+      for (size_t c = 1; c < row.size(); ++c)
+        zeros += row[c] == 0;
+    o << "<p>|value| on a log<sub>10</sub> scale against <code>" << esc(in.series_columns[0]) << "</code>"
+      << (zeros ? "; " + std::to_string(zeros) + " zero values, drawn on the bottom line and marked with a circle"
+                : std::string())
+      << ".</p>"
       << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << W << "\" height=\"" << H << "\" role=\"img\">"
       << "<rect x=\"" << L << "\" y=\"" << T << "\" width=\"" << W - L - R << "\" height=\"" << H - T - B
       << "\" fill=\"#fcfcfc\" stroke=\"#ccc\"/>";
-    for (double l = ylo; l <= yhi + 1e-9; l += 1)
+    const double step = std::max(1.0, std::ceil((yhi - ylo) / 8.0)); // at most 9 labels
+    for (double l = ylo; l <= yhi + 1e-9; l += step)
       o << "<text class=\"axis\" x=\"" << L - 6 << "\" y=\"" << py(std::pow(10.0, l)) + 4
         << "\" text-anchor=\"end\">1e" << g(l, 3) << "</text>";
     for (int i = 0; i <= 4; ++i) {
@@ -383,6 +400,10 @@ std::string html(const HtmlInput &in) {
       for (const auto &row : in.series_rows)
         o << g(px(row[0]), 6) << "," << g(py(row[c]), 6) << " ";
       o << "\"/>";
+      for (const auto &row : in.series_rows)
+        if (row[c] == 0)
+          o << "<circle data-zero=\"" << esc(in.series_columns[c]) << "\" cx=\"" << g(px(row[0]), 6) << "\" cy=\""
+            << g(py(0), 6) << "\" r=\"3\" fill=\"none\" stroke=\"" << colors[(c - 1) % 6] << "\"/>";
     }
     o << "</svg><p class=\"legend\">";
     for (size_t c = 1; c < in.series_columns.size(); ++c)

@@ -21,3 +21,7 @@ target_compile_features(lowpass_float PRIVATE cxx_std_17)
 
 add_executable(lowpass main.cpp)
 target_link_libraries(lowpass PRIVATE lowpass_fx lowpass_float)
+
+# The same library from plain C99 (the header's interface; the library brings libm along).
+add_executable(step_response step_response.c)
+target_link_libraries(step_response PRIVATE lowpass_fx)

@@ -26,6 +26,7 @@ grep -q "fxscale emit: lowpass_fx" "$work/build1.log"
 # the installed tool found its own runtime and annotations, not this source tree's
 grep -q "$work/prefix/share/fxscale/runtime" "$work/ex/build.ninja"
 "$work/ex/lowpass"
+"$work/ex/step_response"
 
 # nothing changed: nothing to do
 cmake --build "$work/ex" >"$work/build2.log"

@@ -35,7 +35,7 @@
 // COUNTS: y=1 fx_rescale=4 fx_mul=1 fx_add=4 fx_sub=1{{$}}
 // Bad input: a loop without constant bounds, a file that is not there, a file that does not parse.
 // RUN: %exitcode %fxscale cost %inputs/cost_hostile.c 2>&1 | FileCheck %s --check-prefix=LOOP
-// LOOP: fxscale cost: error: {{.*}}cost_hostile.c:7:3: cost: a loop whose trip count is not a constant
+// LOOP: fxscale cost: error: {{.*}}cost_hostile.c:7:3: cost: a loop not in the form emitted code has
 // LOOP: exit: 2
 // RUN: %exitcode %fxscale cost %t/none.c 2>&1 | FileCheck %s --check-prefix=NONE
 // NONE: fxscale cost: error: {{.*}}none.c: no such file

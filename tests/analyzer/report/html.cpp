@@ -45,6 +45,22 @@
 // CUT: fxscale report: error: {{.*}}cut.json
 // CUT: exit: 2
 // RUN: not test -e %t/bad.html
+// An observed range outside the static one is flagged; a name the analysis does not have
+// and a series with no rows are errors.
+// RUN: printf 'name,lo,hi\nGain::g,0.1,1.9\n' > %t/wide.csv
+// RUN: %fxscale report %t/now.json --observed %t/wide.csv -o %t/wide.html
+// RUN: FileCheck %s --check-prefix=WIDE < %t/wide.html
+// WIDE: <tr data-value="Gain::g" class="outside">
+// WIDE-SAME: outside the static range
+// RUN: printf 'name,lo,hi\nGain::gg,0.5,1.9\n' > %t/typo.csv
+// RUN: %exitcode %fxscale report %t/now.json --observed %t/typo.csv -o %t/bad.html 2>&1 | FileCheck %s --check-prefix=NAME
+// NAME: fxscale report: error: {{.*}}typo.csv: no value named 'Gain::gg' in {{.*}}now.json
+// NAME: exit: 2
+// RUN: printf 't,e\n' > %t/empty.csv
+// RUN: %exitcode %fxscale report %t/now.json --series %t/empty.csv -o %t/bad.html 2>&1 | FileCheck %s --check-prefix=EMPTY
+// EMPTY: empty.csv:2:1: a header and no rows
+// EMPTY: exit: 2
+// RUN: not test -e %t/bad.html
 #include "fx/annotate.h"
 struct Gain {
   double g FX_RANGE(0.25, 2.0);

@@ -25,13 +25,14 @@
 // that suppresses nothing is a warning.
 // RUN: sed -e 's|// fx-allow(fx-precision-loss): the small|// fx-allow(fx-precison-loss): the small|' %s > %t/typo.cpp
 // RUN: %exitcode %fxscale analyze %t/typo.cpp -- 2>&1 | FileCheck %s --check-prefix=TYPO
-// TYPO-DAG: typo.cpp:[[#]]:{{[0-9]+}}: error: fx-allow(fx-precison-loss): no such finding (fxscale's findings: fx-precision-loss
-// TYPO-DAG: warning: {{.*}}[fx-precision-loss]
-// TYPO: exit: 1
+// A malformed fx-allow is a malformed annotation: exit 2, and only the input's errors shown.
+// TYPO: typo.cpp:[[#]]:{{[0-9]+}}: error: fx-allow(fx-precison-loss): no such finding (fxscale's findings: fx-precision-loss
+// TYPO-NOT: warning:
+// TYPO: exit: 2
 // RUN: sed -e 's|// fx-allow(fx-precision-loss): the small term is below the sensor.s noise|// fx-allow(fx-precision-loss)|' %s > %t/noreason.cpp
 // RUN: %exitcode %fxscale analyze %t/noreason.cpp -- 2>&1 | FileCheck %s --check-prefix=REASON
 // REASON: error: fx-allow(fx-precision-loss) needs a reason
-// REASON: exit: 1
+// REASON: exit: 2
 // RUN: sed -e 's|return y;|return y / b; // fx-allow(fx-domain): hoping|' %s > %t/err.cpp
 // RUN: %exitcode %fxscale analyze %t/err.cpp -- 2>&1 | FileCheck %s --check-prefix=ERR
 // ERR-DAG: error: fx-allow(fx-domain) cannot suppress an error-level finding
