@@ -20,6 +20,15 @@ test -f "$work/prefix/lib/cmake/fxscale/fxscaleConfig.cmake"
 "$work/prefix/bin/fxscale" --version
 
 cp -r "$src_root/examples/lowpass" "$work/src"
+# without its accepted baseline, configure says how to make one
+mv "$work/src/accepted.json" "$work/accepted.json"
+if cmake -S "$work/src" -B "$work/ex-nobase" -G Ninja -DCMAKE_PREFIX_PATH="$work/prefix" >"$work/nobase.log" 2>&1; then
+  echo "example_package.sh: configure without the baseline succeeded" >&2
+  exit 1
+fi
+grep -q "fxscale_add_kernels(lowpass_fx): no baseline" "$work/nobase.log"
+grep -q "fxscale analyze lowpass.cpp --baseline accepted.json --accept -- -std=c++17" "$work/nobase.log"
+mv "$work/accepted.json" "$work/src/accepted.json"
 cmake -S "$work/src" -B "$work/ex" -G Ninja -DCMAKE_PREFIX_PATH="$work/prefix" >"$work/configure.log"
 cmake --build "$work/ex" >"$work/build1.log"
 grep -q "fxscale emit: lowpass_fx" "$work/build1.log"
