@@ -240,7 +240,7 @@ std::string pct(double v) {
   return b;
 }
 
-std::string target_text(const Fit &fit, const std::map<std::string, Counts> &counts, bool truncate) {
+std::string target_text(const Fit &fit, bool truncate) {
   std::ostringstream o;
   o << "# Target description: a \"Malachite-3\" class on-board computer (vs-algorithm.md section 10)"
     << (truncate ? ", with truncating (floor) arithmetic instead of rounding to nearest" : "") << ".\n"
@@ -264,7 +264,6 @@ std::string target_text(const Fit &fit, const std::map<std::string, Counts> &cou
        "#     cost_atan2, cost_asin, cost_acos, cost_exp, cost_log: in no block of the paper: the prior scaled by the common\n"
        "#     factor, an ASSUMPTION. Every kind rests on the assumed relative\n"
        "#     costs where the four block totals cannot tell kinds apart (reports/table3.md).\n";
-  (void)counts;
   o << "name: " << (truncate ? "truncating" : "malachite3") << "\nword_bits: 32\nproduct_bits: 64\nrounding: "
     << (truncate ? "truncate" : "nearest")
     << "\n# Right shift of a negative raw value on the target: arithmetic (floor). The emitted C never\n"
@@ -322,7 +321,7 @@ int main(int argc, char **argv) {
   const auto c_dense1 = count_blocks(*dense1, true), c_dense = count_blocks(*dense, true),
              c_split = count_blocks(*split, false), c_split1 = count_blocks(*split1, false);
   const Fit fit = calibrate(c_dense1);
-  const std::string t_near = target_text(fit, c_dense1, false), t_trunc = target_text(fit, c_dense1, true);
+  const std::string t_near = target_text(fit, false), t_trunc = target_text(fit, true);
   if (!write_dir.empty() || !check_dir.empty()) {
     const std::string dir = write_dir.empty() ? check_dir : write_dir;
     bool same = true;
@@ -389,23 +388,15 @@ int main(int argc, char **argv) {
     Seen &s = seen[block];
     ++s.calls;
     const fx::cost::FunctionCost *fc = emitted->find(fn_of[block]);
+    const std::string note = fc ? fx::cost::check_calls(*fc, fx_op_calls, fx_op_names, fx_op_calls_n)
+                                : "no emitted function " + fn_of[block];
+    if (!note.empty() && s.note.empty())
+      s.note = note;
+    s.outside += !note.empty();
     Counts calls;
-    bool out_of = false;
-    for (int i = 0; i < fx_op_calls_n; ++i) {
-      const double n = static_cast<double>(fx_op_calls[i]);
-      if (n > 0)
-        calls[fx_op_names[i]] = n;
-      auto get = [&](const Counts &c) {
-        auto it = c.find(fx_op_names[i]);
-        return it == c.end() ? 0.0 : it->second;
-      };
-      if (!fc || n < get(fc->calls_lo) || n > get(fc->calls_hi)) {
-        if (s.note.empty())
-          s.note = std::string(fx_op_names[i]) + " " + std::to_string(fx_op_calls[i]);
-        out_of = true;
-      }
-    }
-    s.outside += out_of;
+    for (int i = 0; i < fx_op_calls_n; ++i)
+      if (fx_op_calls[i])
+        calls[fx_op_names[i]] = static_cast<double>(fx_op_calls[i]);
     s.rt_cycles_max = std::max(s.rt_cycles_max, rt_cycles(calls));
   };
   const vssim::Truth truth = vssim::make_truth(vssim::Trajectory(600.0));

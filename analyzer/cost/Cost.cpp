@@ -388,10 +388,8 @@ private:
     if (isa<IntegerLiteral>(e) || isa<FloatingLiteral>(e) || isa<CharacterLiteral>(e) || isa<StringLiteral>(e) ||
         isa<UnaryExprOrTypeTraitExpr>(e))
       return {};
-    if (const auto *d = dyn_cast<DeclRefExpr>(e)) {
-      (void)d;
+    if (isa<DeclRefExpr>(e))
       return {}; // a register, or an lvalue whose access the enclosing cast or assignment counts
-    }
     if (const auto *ic = dyn_cast<ImplicitCastExpr>(e)) {
       if (ic->getCastKind() == CK_LValueToRValue) {
         const Expr *sub = ic->getSubExpr();
@@ -583,6 +581,20 @@ const FunctionCost *Result::find(const std::string &name) const {
   return nullptr;
 }
 
+std::string check_calls(const FunctionCost &f, const unsigned long long *calls, const char *const *names, int n) {
+  auto get = [](const Counts &c, const char *k) {
+    auto it = c.find(k);
+    return it == c.end() ? 0.0 : it->second;
+  };
+  for (int i = 0; i < n; ++i) {
+    const double lo = get(f.calls_lo, names[i]), hi = get(f.calls_hi, names[i]), got = static_cast<double>(calls[i]);
+    if (got < lo || got > hi)
+      return std::string(names[i]) + " called " + std::to_string(calls[i]) + " times, fxscale cost says " +
+             (lo == hi ? fmt(lo) : fmt(lo) + " to " + fmt(hi));
+  }
+  return {};
+}
+
 double cycles_of(const Counts &ops, const Counts &table, std::vector<std::string> *missing) {
   double c = 0;
   for (const auto &[k, n] : ops) {
@@ -635,16 +647,19 @@ llvm::Expected<Result> analyse(const std::vector<std::string> &files, const std:
       order.push_back(name);
     }
   }
+  // ClangTool names the files by absolute path; report them as the caller named them.
+  std::map<std::string, std::string> given;
+  for (const std::string &f : files)
+    given[ct::getAbsolutePath(f)] = f;
   Coster coster(table, defs);
   Result r;
   for (const std::string &name : order) {
     llvm::Expected<FunctionCost> fc = coster.function(name);
     if (!fc)
       return fc.takeError();
-    for (const std::string &f : files) // the file as the caller named it
-      if (llvm::sys::path::filename(f) == llvm::sys::path::filename(fc->file) &&
-          llvm::sys::path::filename(f).size() > 0 && llvm::StringRef(fc->file).endswith(f.rfind("./", 0) == 0 ? f.substr(2) : f))
-        fc->file = f;
+    auto g = given.find(fc->file);
+    if (g != given.end())
+      fc->file = g->second;
     r.functions.push_back(*fc);
   }
   return r;

@@ -46,6 +46,11 @@ struct Result {
   const FunctionCost *find(const std::string &name) const;
 };
 
+// The runtime calls one call made in an instrumented run (names[i] called calls[i] times,
+// i < n: fx_op_calls and fx_op_names of fx_runtime.h) against f's bounds: "" when every
+// count is within them, else a note on the first that is not.
+std::string check_calls(const FunctionCost &f, const unsigned long long *calls, const char *const *names, int n);
+
 // Cycles of an operation count under a cycle table (kind -> cycles; a kind the table does
 // not give costs 0 and is listed in `missing` when it occurs).
 double cycles_of(const Counts &ops, const Counts &table, std::vector<std::string> *missing = nullptr);

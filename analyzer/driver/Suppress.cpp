@@ -32,34 +32,30 @@ std::vector<Allow> scan(const std::string &path) {
     const size_t at = text.find_first_not_of(" \t", open + 2);
     if (at == std::string::npos || text.compare(at, 9, "fx-allow(") != 0)
       continue;
-    {
-      Allow a;
-      a.line = n;
-      a.col = static_cast<unsigned>(at + 1);
-      const size_t close = text.find(')', at);
-      a.id = close == std::string::npos ? "" : text.substr(at + 9, close - at - 9);
-      if (close != std::string::npos && close + 1 < text.size() && text[close + 1] == ':') {
-        std::string r = text.substr(close + 2);
-        const size_t end = r.find("*/");
-        if (end != std::string::npos)
-          r = r.substr(0, end);
-        const size_t b = r.find_first_not_of(" \t"), e = r.find_last_not_of(" \t\r");
-        a.reason = b == std::string::npos ? "" : r.substr(b, e - b + 1);
-      }
-      const bool alone = text.find_first_not_of(" \t") == open;
-      a.target = alone ? n + 1 : n;
-      out.push_back(a);
+    Allow a;
+    a.line = n;
+    a.col = static_cast<unsigned>(at + 1);
+    const size_t close = text.find(')', at);
+    a.id = close == std::string::npos ? "" : text.substr(at + 9, close - at - 9);
+    if (close != std::string::npos && close + 1 < text.size() && text[close + 1] == ':') {
+      std::string r = text.substr(close + 2);
+      const size_t end = r.find("*/");
+      if (end != std::string::npos)
+        r = r.substr(0, end);
+      const size_t b = r.find_first_not_of(" \t"), e = r.find_last_not_of(" \t\r");
+      a.reason = b == std::string::npos ? "" : r.substr(b, e - b + 1);
     }
+    const bool alone = text.find_first_not_of(" \t") == open;
+    a.target = alone ? n + 1 : n;
+    out.push_back(a);
   }
   return out;
 }
 
-bool known(const std::string &id, Severity &sev) {
+bool known(const std::string &id) {
 #define FX_FINDING(E, ID, SEV, DOC)                                                                                    \
-  if (id == ID) {                                                                                                      \
-    sev = Severity::SEV;                                                                                               \
-    return true;                                                                                                       \
-  }
+  if (id == ID)                                                                                                        \
+    return true;
 #include "ir/Findings.def"
   return false;
 }
@@ -110,12 +106,11 @@ int apply_suppressions(const ir::Module &m, DiagList &diags, bool &malformed) {
   }
   for (auto &[file, list] : allows)
     for (const Allow &a : list) {
-      Severity sev = Severity::Warning;
       Diag e;
       e.id = FindingId::Annotation;
       e.loc = {file, a.line, a.col};
       e.severity = Severity::Error;
-      if (!known(a.id, sev)) {
+      if (!known(a.id)) {
         e.message = "fx-allow(" + a.id + "): no such finding (fxscale's findings:" + all_ids() + ")";
         malformed = true;
       } else if (a.reason.empty()) {

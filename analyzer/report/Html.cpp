@@ -65,6 +65,22 @@ int column_of(const std::string &line, size_t field) {
   return col;
 }
 
+// Fields [from, end) of CSV line `n` as finite numbers; else `error` names FILE:LINE:COL.
+bool numbers(const std::string &path, int n, const std::string &line, const std::vector<std::string> &c, size_t from,
+             std::vector<double> &out, std::string &error) {
+  out.clear();
+  for (size_t i = from; i < c.size(); ++i) {
+    double v = 0;
+    if (!number(c[i], v)) {
+      error = path + ":" + std::to_string(n) + ":" + std::to_string(column_of(line, i)) + ": '" + c[i] +
+              "' is not a finite number";
+      return false;
+    }
+    out.push_back(v);
+  }
+  return true;
+}
+
 const char *kStyle = R"(body{font:14px/1.4 system-ui,sans-serif;margin:2em;color:#222}
 h1{font-size:1.5em}h2{font-size:1.2em;margin-top:2em;border-bottom:1px solid #ccc}
 table{border-collapse:collapse;margin:0.5em 0}td,th{padding:2px 8px;border-bottom:1px solid #eee;text-align:left;vertical-align:top}
@@ -100,20 +116,14 @@ bool read_observed_csv(const std::string &path, HtmlInput &in, std::string &erro
     if (line.empty())
       continue;
     const std::vector<std::string> c = split_csv(line);
-    double lo = 0, hi = 0;
     if (c.size() != 3) {
       error = path + ":" + std::to_string(n) + ":1: expected 3 fields (name,lo,hi), found " + std::to_string(c.size());
       return false;
     }
-    for (size_t i = 1; i < 3; ++i) {
-      double v = 0;
-      if (!number(c[i], v)) {
-        error = path + ":" + std::to_string(n) + ":" + std::to_string(column_of(line, i)) + ": '" + c[i] +
-                "' is not a finite number";
-        return false;
-      }
-      (i == 1 ? lo : hi) = v;
-    }
+    std::vector<double> v;
+    if (!numbers(path, n, line, c, 1, v, error))
+      return false;
+    const double lo = v[0], hi = v[1];
     if (lo > hi) {
       error = path + ":" + std::to_string(n) + ":1: lo " + c[1] + " is above hi " + c[2];
       return false;
@@ -155,15 +165,8 @@ bool read_series_csv(const std::string &path, HtmlInput &in, std::string &error)
       return false;
     }
     std::vector<double> row;
-    for (size_t i = 0; i < c.size(); ++i) {
-      double v = 0;
-      if (!number(c[i], v)) {
-        error = path + ":" + std::to_string(n) + ":" + std::to_string(column_of(line, i)) + ": '" + c[i] +
-                "' is not a finite number";
-        return false;
-      }
-      row.push_back(v);
-    }
+    if (!numbers(path, n, line, c, 0, row, error))
+      return false;
     in.series_rows.push_back(std::move(row));
   }
   if (in.series_columns.empty()) {

@@ -637,24 +637,10 @@ Report run(const driver::Analysis &a, const std::vector<emit::File> &files, cons
       if (const cost::FunctionCost *fc = costs.find(fn->name)) {
         kr.ops_exact = fc->exact;
         ++kr.ops_checked;
-        bool outside = false;
-        for (int i = 0; i < n_ops; ++i) {
-          auto get = [&](const cost::Counts &c) {
-            auto it = c.find(op_names[i]);
-            return it == c.end() ? 0.0 : it->second;
-          };
-          const double n = static_cast<double>(op_calls[i]), lo = get(fc->calls_lo), hi = get(fc->calls_hi);
-          if (n < lo || n > hi) {
-            if (kr.ops_note.empty())
-              kr.ops_note = std::string(op_names[i]) + " called " + std::to_string(op_calls[i]) +
-                            " times, fxscale cost says " +
-                            (lo == hi ? std::to_string(static_cast<long long>(lo))
-                                      : std::to_string(static_cast<long long>(lo)) + " to " +
-                                            std::to_string(static_cast<long long>(hi)));
-            outside = true;
-          }
-        }
-        kr.ops_outside += outside;
+        const std::string note = cost::check_calls(*fc, op_calls, op_names, n_ops);
+        if (!note.empty() && kr.ops_note.empty())
+          kr.ops_note = note;
+        kr.ops_outside += !note.empty();
       }
       const long trial_overflows = *overflow_count - overflow_before, trial_assume = *assume_count - assume_fixed_before;
       double fret = 0, eret = 0, cret = 0;
