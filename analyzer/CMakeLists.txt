@@ -26,7 +26,7 @@ target_link_libraries(fx_check PUBLIC fx_scale)
 add_library(fx_exec STATIC exec/Exec.cpp exec/ExecEval.cpp exec/Refute.cpp)
 target_link_libraries(fx_exec PUBLIC fx_range)
 
-add_library(fx_emit STATIC emit/Emit.cpp emit/EmitCode.cpp)
+add_library(fx_emit STATIC emit/Emit.cpp emit/EmitCode.cpp emit/Reuse.cpp)
 target_link_libraries(fx_emit PUBLIC fx_scale)
 
 add_library(fx_report STATIC report/Text.cpp report/Json.cpp report/Diff.cpp report/Html.cpp)

@@ -375,6 +375,16 @@ private:
     if ((name == "fx_rescale" && constant(1, x) && constant(2, y) && x == y) ||
         (name == "fx_scale64" && constant(1, x) && x == 0))
       kinds.erase("shift");
+    // fx_min_at / fx_max_at (a, ea, b, eb, e): a shift to compare when ea != eb, one to bring
+    // the winner to e when either operand is not at e already
+    long long e = 0;
+    if ((name == "fx_min_at" || name == "fx_max_at") && constant(1, x) && constant(3, y) && constant(4, e)) {
+      const double n = (x != y ? 1 : 0) + (x != e || y != e ? 1 : 0);
+      if (n == 0)
+        kinds.erase("shift");
+      else
+        kinds["shift"] = n;
+    }
     for (const auto &[k, v] : kinds)
       add(a, op(k, v));
     return a;

@@ -105,6 +105,10 @@ static cl::opt<std::string> CC("cc", cl::desc("verify: C compiler for the emitte
                                cl::init("cc"), cl::cat(Cat));
 static cl::opt<std::string> CXX("cxx", cl::desc("verify: C++ compiler for the float original (default c++)"),
                                 cl::init("c++"), cl::cat(Cat));
+static cl::opt<bool> NoReuse("no-reuse",
+                             cl::desc("emit, verify: compute every expression where the source does (no common "
+                                      "subexpressions or loop-invariant values computed once)"),
+                             cl::cat(Cat));
 static cl::opt<bool> NoUbsan("no-ubsan", cl::desc("verify: do not replay the calls in a UBSan build"), cl::cat(Cat));
 static cl::opt<std::string> Baseline("baseline",
                                      cl::desc("analyze: compare with an accepted run (an analyze JSON report) and "
@@ -577,6 +581,7 @@ int main(int argc, const char **argv) {
     eo.target = target.name;
     eo.rounding = rounding;
     eo.sources = parsed->getSourcePathList();
+    eo.reuse = !NoReuse;
     fx::DiagList ed;
     progress("emit");
     std::vector<emit::File> files = emit::emit(*a->m, a->r, a->plan, eo, ed);

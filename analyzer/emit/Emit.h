@@ -34,6 +34,9 @@ struct Options {
   // The input sources: each gets its unit (<stem>_fx.c, <stem>_fx.h) even when none of its
   // functions is emitted, so that a build system knows the outputs from the inputs alone.
   std::vector<std::string> sources;
+  // Compute a common subexpression once, and a loop-invariant value before its loop
+  // (emit/Reuse.cpp); off, every expression is computed where the source computes it.
+  bool reuse = true;
 };
 
 // Returns the files; an emission problem (a construct the emitter cannot express) is a

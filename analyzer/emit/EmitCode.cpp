@@ -12,11 +12,23 @@
 // Integers are plain int32_t C arithmetic (their ranges were checked against the word).
 #include "emit/Emitter.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace fx::emit {
 
 std::string Emitter::lvalue(const ir::Place &p) {
+  if (!recording_ && !promoted_.empty())
+    if (const auto t = place_text_.find(&p); t != place_text_.end())
+      if (const auto a = promoted_.find(t->second); a != promoted_.end())
+        return a->second;
+  std::string s = place_text(p);
+  if (recording_)
+    place_text_[&p] = s;
+  return s;
+}
+
+std::string Emitter::place_text(const ir::Place &p) {
   std::string s;
   if (p.root->kind == ir::Var::Global)
     used_globals_.insert(p.root);
@@ -47,7 +59,7 @@ std::string Emitter::convert(const std::string &v, double from_price, bool from_
   const bool to_pow2 = std::frexp(to_price, &to_exp) == 0.5;
   to_exp -= 1;
   if (from_pow2 && to_pow2)
-    return from_exp == to_exp ? v : "fx_rescale(" + v + ", " + std::to_string(from_exp) + ", " + std::to_string(to_exp) + ")";
+    return shift(v, std::to_string(from_exp), std::to_string(to_exp));
   if (from_pow2)
     from_price = std::ldexp(1.0, from_exp);
   const double ratio = from_price / to_price;
@@ -61,16 +73,96 @@ std::string Emitter::convert(const std::string &v, double from_price, bool from_
 std::string Emitter::to_key(const std::string &v, int from_exp, int key) {
   if (pow2_key(key)) {
     const int ke = exp_of_key(key);
-    return ke == from_exp ? v : "fx_rescale(" + v + ", " + std::to_string(from_exp) + ", " + std::to_string(ke) + ")";
+    return shift(v, std::to_string(from_exp), std::to_string(ke));
   }
   return convert(v, std::ldexp(1.0, from_exp), true, from_exp, plan_.keys[key].price);
 }
 std::string Emitter::from_key(const std::string &v, int key, int to_exp) {
   if (pow2_key(key)) {
     const int ke = exp_of_key(key);
-    return ke == to_exp ? v : "fx_rescale(" + v + ", " + std::to_string(ke) + ", " + std::to_string(to_exp) + ")";
+    return shift(v, std::to_string(ke), std::to_string(to_exp));
   }
   return convert(v, plan_.keys[key].price, false, 0, std::ldexp(1.0, to_exp));
+}
+
+namespace {
+bool int_literal(const std::string &s, long long &v) {
+  if (s.empty() || s.size() > 18)
+    return false;
+  size_t i = s[0] == '-' ? 1 : 0;
+  if (i == s.size())
+    return false;
+  for (size_t j = i; j < s.size(); ++j)
+    if (s[j] < '0' || s[j] > '9')
+      return false;
+  v = std::stoll(s);
+  return true;
+}
+// "INT32_C(n)", optionally followed by " /* comment */": n and the comment.
+bool word_literal(const std::string &v, long long &n, std::string &rest) {
+  if (v.rfind("INT32_C(", 0) != 0)
+    return false;
+  const size_t close = v.find(')');
+  if (close == std::string::npos || !int_literal(v.substr(8, close - 8), n))
+    return false;
+  rest = v.substr(close + 1);
+  return rest.empty() || (rest.rfind(" /* ", 0) == 0 && rest.find("*/") == rest.size() - 2);
+}
+// The whole of v is fx_rescale(x, a, b): x, a and b.
+bool rescale_call(const std::string &v, std::string &x, std::string &a, std::string &b) {
+  if (v.rfind("fx_rescale(", 0) != 0 || v.back() != ')')
+    return false;
+  int depth = 0;
+  for (size_t i = 10; i < v.size(); ++i) { // the parenthesis after the name closes at the end
+    depth += v[i] == '(' ? 1 : v[i] == ')' ? -1 : 0;
+    if (depth == 0 && i + 1 != v.size())
+      return false;
+  }
+  const std::string in = v.substr(11, v.size() - 12);
+  const size_t c2 = in.rfind(", ");
+  if (c2 == std::string::npos)
+    return false;
+  const size_t c1 = in.rfind(", ", c2 - 1);
+  if (c1 == std::string::npos || c1 == 0)
+    return false;
+  x = in.substr(0, c1);
+  a = in.substr(c1 + 2, c2 - c1 - 2);
+  b = in.substr(c2 + 2);
+  return true;
+}
+} // namespace
+
+std::string Emitter::shift(const std::string &v, const std::string &from, const std::string &to) {
+  if (from == to)
+    return v;
+  long long f = 0, t = 0;
+  if (int_literal(from, f) && int_literal(to, t)) {
+    long long n = 0;
+    std::string rest;
+    if (word_literal(v, n, rest)) { // a constant moved exactly: no bit lost, no saturation
+      long long m = 0;
+      bool exact = false;
+      if (n == 0) {
+        exact = true;
+      } else if (t > f && t - f < 62) {
+        const long long d = 1LL << (t - f);
+        exact = n % d == 0;
+        m = n / d;
+      } else if (f > t && f - t < 32) {
+        m = n * (1LL << (f - t));
+        exact = m >= INT32_MIN && m <= INT32_MAX;
+      }
+      if (exact)
+        return "INT32_C(" + std::to_string(m) + ")" + rest;
+    }
+    // into a finer price and straight out of it: one move (the finer price holds the value:
+    // the plan gave it that node's range)
+    std::string x, a, b;
+    long long av = 0, bv = 0;
+    if (rescale_call(v, x, a, b) && int_literal(a, av) && int_literal(b, bv) && bv == f && bv < av && bv < t)
+      return shift(x, a, to);
+  }
+  return "fx_rescale(" + v + ", " + from + ", " + to + ")";
 }
 
 // v (the C text of expression `from`) brought to 2^to_exp (a C expression).
@@ -81,13 +173,13 @@ std::string Emitter::rescale(const std::string &v, const ir::Expr *from, const s
       te = std::stoi(to_exp);
     } catch (...) {
       failed_ = true;
-      diags_.add(FindingId::Unsupported, from->loc, "emit: a dictated price meeting a per-element exponent table");
+      if (!quiet_)
+        diags_.add(FindingId::Unsupported, from->loc, "emit: a dictated price meeting a per-element exponent table");
       return v;
     }
     return convert(v, plan_.exprs[from->id].price, false, 0, std::ldexp(1.0, te));
   }
-  const std::string fe = std::to_string(expr_exp(from));
-  return fe == to_exp ? v : "fx_rescale(" + v + ", " + fe + ", " + to_exp + ")";
+  return shift(v, std::to_string(expr_exp(from)), to_exp);
 }
 
 // Two loads of the same place (same variable, same field path, same constant or loop-variable
@@ -113,6 +205,25 @@ bool same_value(const ir::Expr *a, const ir::Expr *b) {
 }
 
 std::string Emitter::expr(const ir::Expr *e) {
+  if (!recording_) {
+    if (!active_.empty())
+      if (const auto k = key_.find(e->id); k != key_.end())
+        if (const auto a = active_.find(k->second); a != active_.end())
+          return a->second;
+    return expr_node(e);
+  }
+  parent_[e->id] = expr_stack_.empty() ? -1 : expr_stack_.back();
+  expr_stack_.push_back(e->id);
+  std::string s = expr_node(e);
+  expr_stack_.pop_back();
+  text_[e->id] = s;
+  key_[e->id] = reuse_key(e, s);
+  if (rec_ && cond_depth_ == 0 && std::find(rec_->begin(), rec_->end(), e) == rec_->end())
+    rec_->push_back(e); // a node once, however many times its text is asked for
+  return s;
+}
+
+std::string Emitter::expr_node(const ir::Expr *e) {
   const ranges::ExprRange &er = r_.exprs[e->id];
   if (!er.seen)
     return "0 /* never evaluated */";
@@ -147,7 +258,7 @@ std::string Emitter::expr(const ir::Expr *e) {
     if (!er.keys.empty() && !pow2_key(er.keys[0]))
       return from_key(lv, er.keys[0], expr_exp(e)); // a dictated price, converted once at the load
     const std::string ke = place_exp(e->place, er.keys);
-    return ke == E ? lv : "fx_rescale(" + lv + ", " + ke + ", " + E + ")";
+    return shift(lv, ke, E);
   }
   case ir::Op::Neg:
     return real ? "fx_neg(" + at_e(e->args[0]) + ")" : "(-" + expr(e->args[0]) + ")";
@@ -248,22 +359,34 @@ std::string Emitter::expr(const ir::Expr *e) {
     return "(fx_scale64(" + x + ", " + std::to_string(em - ea) + ")" + op + "fx_scale64(" + y + ", " +
            std::to_string(em - eb) + "))";
   }
-  case ir::Op::And: return "(" + expr(e->args[0]) + " && " + expr(e->args[1]) + ")";
-  case ir::Op::Or: return "(" + expr(e->args[0]) + " || " + expr(e->args[1]) + ")";
+  case ir::Op::And:
+  case ir::Op::Or: {
+    const std::string a = expr(e->args[0]);
+    ++cond_depth_; // the right operand is evaluated only on one outcome of the left
+    const std::string b = expr(e->args[1]);
+    --cond_depth_;
+    return "(" + a + (e->op == ir::Op::And ? " && " : " || ") + b + ")";
+  }
   case ir::Op::Not: return "(!" + expr(e->args[0]) + ")";
-  case ir::Op::ToReal: return "fx_rescale(" + expr(e->args[0]) + ", 0, " + E + ")";
+  case ir::Op::ToReal: return "fx_rescale(" + expr(e->args[0]) + ", 0, " + E + ")"; // an int, not a word: no fold
   case ir::Op::ToInt: {
     int ea = 0;
     const std::string a = pow2_operand(e->args[0], ea);
     return "fx_trunc_int(" + a + ", " + std::to_string(ea) + ")";
   }
-  case ir::Op::Select:
-    return "(" + expr(e->args[0]) + " ? " + (real ? at_e(e->args[1]) : expr(e->args[1])) + " : " +
-           (real ? at_e(e->args[2]) : expr(e->args[2])) + ")";
+  case ir::Op::Select: {
+    const std::string c = expr(e->args[0]);
+    ++cond_depth_; // each arm is evaluated only on its outcome
+    const std::string a = real ? at_e(e->args[1]) : expr(e->args[1]);
+    const std::string b = real ? at_e(e->args[2]) : expr(e->args[2]);
+    --cond_depth_;
+    return "(" + c + " ? " + a + " : " + b + ")";
+  }
   case ir::Op::Assume: {
     // checked at the operand's own price, before it is brought to the assumed range's price
-    int ea = 0;
-    const std::string a = pow2_operand(e->args[0], ea);
+    // (the operand's text is made where it is used: a text made and dropped would count as
+    // an evaluation for reuse)
+    const int ea = expr_pow2(e->args[0]) ? expr_exp(e->args[0]) : expr_exp(e);
     const double p = std::ldexp(1.0, ea);
     const std::string lo = std::to_string(std::llround(std::max(std::ceil(e->lo / p), -2147483648.0)));
     const std::string hi = std::to_string(std::llround(std::min(std::floor(e->hi / p), 2147483647.0)));
@@ -278,10 +401,12 @@ std::string Emitter::expr(const ir::Expr *e) {
       const int sh = div ? xa - xb - expr_exp(x) : expr_exp(x) - xa - xb;
       const std::string q = std::string("fx_narrow(fx_assume64(") + (div ? "fx_div_wide(" : "fx_mul_wide(") + n + ", " +
                             d + ", " + std::to_string(sh) + "), " + lo + ", " + hi + "))";
-      return ea == expr_exp(e) ? q : "fx_rescale(" + q + ", " + std::to_string(ea) + ", " + E + ")";
+      return shift(q, std::to_string(ea), E);
     }
+    int ea2 = 0;
+    const std::string a = pow2_operand(e->args[0], ea2);
     const std::string chk = "fx_assume(" + a + ", INT32_C(" + lo + "), INT32_C(" + hi + "))";
-    return ea == expr_exp(e) ? chk : "fx_rescale(" + chk + ", " + std::to_string(ea) + ", " + E + ")";
+    return shift(chk, std::to_string(ea), E);
   }
   case ir::Op::Call: {
     std::string s = e->callee->name + "(";
@@ -315,6 +440,32 @@ std::string Emitter::expr(const ir::Expr *e) {
 }
 
 void Emitter::stmt(const ir::Stmt *s, int depth, std::ostringstream &o) {
+  const std::string ind(2 * depth, ' ');
+  if (recording_) {
+    // the nodes a simple statement (or an if's condition) evaluates every time it runs; none
+    // where a call of the statement writes through a reference (the order is the callee's)
+    std::vector<const ir::Expr *> *saved = rec_;
+    std::vector<const ir::Expr *> nodes;
+    const bool simple = s->kind != ir::Stmt::For && s->kind != ir::Stmt::Block;
+    rec_ = simple ? &nodes : nullptr;
+    if (s->kind == ir::Stmt::If) { // the condition only: the branches record their own
+      (void)expr(s->cond);
+      rec_ = nullptr;
+    }
+    stmt_text(s, depth, o);
+    rec_ = saved;
+    if (!nodes.empty() && !writes_by_calls(s))
+      recs_[s->id] = nodes;
+    return;
+  }
+  reuse_before(s, ind, o);
+  promote_before(s, ind, o);
+  stmt_text(s, depth, o);
+  promote_after(s, ind, o);
+  reuse_after(s);
+}
+
+void Emitter::stmt_text(const ir::Stmt *s, int depth, std::ostringstream &o) {
   const std::string ind(2 * depth, ' ');
   const std::string lc = loc_comment(s->loc);
   auto keys_of_stmt = [&](const ir::Stmt *st) {
@@ -406,25 +557,8 @@ void Emitter::stmt(const ir::Stmt *s, int depth, std::ostringstream &o) {
 namespace {
 // The variables an expression tree reads (loads, indices, places bound to references).
 void reads_of(const ir::Expr *e, std::set<const ir::Var *> &out);
-void reads_of(const ir::Place &p, std::set<const ir::Var *> &out) {
-  for (const ir::PathStep &st : p.path)
-    if (st.index)
-      reads_of(st.index, out);
-}
-void reads_of(const ir::Expr *e, std::set<const ir::Var *> &out) {
-  if (!e)
-    return;
-  if (e->op == ir::Op::Load) {
-    out.insert(e->place.root);
-    reads_of(e->place, out);
-  }
-  for (const ir::Expr *a : e->args)
-    reads_of(a, out);
-  for (const ir::Place &p : e->ref_args) {
-    out.insert(p.root);
-    reads_of(p, out);
-  }
-}
+void reads_of(const ir::Expr *e, std::set<const ir::Var *> &out) { reads(e, out); }
+void reads_of(const ir::Place &p, std::set<const ir::Var *> &out) { reads(p, out); }
 void reads_of(const std::vector<const ir::Stmt *> &body, std::set<const ir::Var *> &out) {
   for (const ir::Stmt *s : body) {
     reads_of(s->value, out);
@@ -507,6 +641,25 @@ void Emitter::function(const ir::Function *f, std::ostringstream &c, std::ostrin
   c << loc_comment(f->loc) << "\n" << sig << " {\n";
   for (const ir::Var *p : f->params)
     c << "  (void)" << p->name << ";\n";
+  // first pass: the texts (Reuse.cpp); second: the code, with the values computed once
+  text_.clear();
+  key_.clear();
+  place_text_.clear();
+  parent_.clear();
+  recs_.clear();
+  recording_ = quiet_ = true;
+  {
+    std::ostringstream scratch;
+    for (const ir::Stmt *s : f->body)
+      stmt(s, 1, scratch);
+  }
+  recording_ = quiet_ = false;
+  plan_reuse(f);
+  if (!opt_.reuse) {
+    temps_before_.clear();
+    temps_after_.clear();
+    promotions_.clear();
+  }
   for (const ir::Stmt *s : f->body)
     stmt(s, 1, c);
   c << "}\n\n";

@@ -33,15 +33,22 @@ public:
   std::string cell_name(const ir::Place &p, std::vector<const ir::PathStep *> &tail);
 
   // ---- expressions and statements (EmitCode.cpp) ----
-  std::string lvalue(const ir::Place &p);
-  std::string expr(const ir::Expr *e);          // int32_t at the node's price
+  std::string lvalue(const ir::Place &p);     // the place's C lvalue (a promoted local where one holds it)
+  std::string place_text(const ir::Place &p); // the place's own text
+  std::string expr(const ir::Expr *e);          // int32_t at the node's price (a reused temp where one holds it)
+  std::string expr_node(const ir::Expr *e);     // the node's own text
+  // v at 2^from brought to 2^to (exponents as C text: literals, or table lookups), folded
+  // where that is exact: a constant word moved without losing a bit, a move into a finer
+  // price and straight out again.
+  std::string shift(const std::string &v, const std::string &from, const std::string &to);
   std::string rescale(const std::string &v, const ir::Expr *from, const std::string &to_exp);
   std::string convert(const std::string &v, double from_price, bool from_pow2, int from_exp, double to_price);
   // A value at 2^from_exp brought to a key's price (a power of two or a dictated price), and
   // a key's raw value brought to 2^to_exp.
   std::string to_key(const std::string &v, int from_exp, int key);
   std::string from_key(const std::string &v, int key, int to_exp);
-  void stmt(const ir::Stmt *s, int depth, std::ostringstream &o);
+  void stmt(const ir::Stmt *s, int depth, std::ostringstream &o);      // with the temps before and after it
+  void stmt_text(const ir::Stmt *s, int depth, std::ostringstream &o); // the statement itself
   void function(const ir::Function *f, std::ostringstream &c, std::ostringstream &h);
   std::string type_decl(const ir::Type *t, const std::string &name);
   std::string loc_comment(ir::SrcLoc l) const;
@@ -61,8 +68,58 @@ public:
   std::string cell_assignments(const std::string &lv, const ir::Type *t, const std::string &struct_name,
                                const std::string &path, const ir::Var *root);
   bool failed_ = false;
+
+  // ---- reuse (Reuse.cpp): common subexpressions and loop-invariant values ----
+  // A function is emitted twice. The first pass records each node's text and, per simple
+  // statement, the nodes it evaluates unconditionally; plan_reuse then picks the texts to
+  // compute once (before the first of several statements that evaluate them with no write
+  // to what they read in between, or before a loop that writes nothing they read), and the
+  // second pass declares those temps and uses them. A temp holds exactly the integer the
+  // text computes, so the emitted code's results do not change.
+  struct Temp {
+    std::string name, text;
+    const ir::Expr *rep = nullptr; // a node with that text
+    std::string note;              // the comment on its declaration
+  };
+  void plan_reuse(const ir::Function *f);
+  std::string reuse_key(const ir::Expr *e, const std::string &text) const;
+  void plan_block(const std::vector<const ir::Stmt *> &blk, std::set<std::string> active);
+  void reuse_before(const ir::Stmt *s, const std::string &ind, std::ostringstream &o);
+  void reuse_after(const ir::Stmt *s);
+  // A cell a loop reads and writes at one place (an accumulator phi[j] += ... over i): held in
+  // a local across the loop, loaded before it and stored after it.
+  struct Promotion {
+    const ir::Place *rep = nullptr;
+    std::string text; // the place's first-pass text
+    bool load = true; // its first access in the loop reads it (else: written first)
+    std::string name;
+  };
+  void plan_promotions(const ir::Stmt *loop);
+  void promote_before(const ir::Stmt *s, const std::string &ind, std::ostringstream &o);
+  void promote_after(const ir::Stmt *s, const std::string &ind, std::ostringstream &o);
+  std::map<const ir::Place *, std::string> place_text_;   // first pass: each place's text
+  std::map<int, std::vector<Promotion>> promotions_;      // loop statement id -> its promoted cells
+  std::map<std::string, std::string> promoted_;          // place text -> local (second pass)
+  std::set<std::string> promoting_;                      // planning: cells enclosing loops hold
+  bool recording_ = false;
+  bool quiet_ = false;                                  // first pass: no diagnostics
+  int cond_depth_ = 0;                                  // inside a ?: arm or the right of && ||
+  std::vector<const ir::Expr *> *rec_ = nullptr;        // the statement being recorded
+  std::vector<int> expr_stack_;
+  std::map<int, std::string> text_;                     // node id -> its own text (first pass)
+  std::map<int, std::string> key_;                      // node id -> text and the variables it reads
+  std::map<int, int> parent_;                           // node id -> enclosing node id, -1 at the top
+  std::map<int, std::vector<const ir::Expr *>> recs_;   // statement id -> nodes it evaluates always
+  std::map<int, std::vector<Temp>> temps_before_;       // statement id -> temps declared before it
+  std::map<int, std::vector<std::string>> temps_after_; // statement id -> texts whose temp ends with it
+  std::map<std::string, std::string> active_;           // text -> temp name (second pass)
+  int temp_count_ = 0;
 };
 
+// The variables an expression or a place's indices read (loads, indices, reference bindings).
+void reads(const ir::Expr *e, std::set<const ir::Var *> &out);
+void reads(const ir::Place &p, std::set<const ir::Var *> &out);
+bool writes_by_calls(const ir::Stmt *s); // a call in the statement (not its body) writes through a reference
 std::string c_name(const std::string &s); // "VsState::W" -> "VsState_W"
 std::string short_num(double v);          // shortest decimal that reads back as v
 

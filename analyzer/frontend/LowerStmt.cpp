@@ -151,8 +151,17 @@ void Lowerer::stmt(const Stmt *st, std::vector<const ir::Stmt *> &out) {
   if (!st || isa<NullStmt>(st))
     return;
   if (const auto *cs = dyn_cast<CompoundStmt>(st)) {
-    for (const Stmt *c : cs->body())
+    for (const Stmt *c : cs->body()) {
+      if (const auto *inner = dyn_cast<CompoundStmt>(c)) {
+        // a scope of its own, kept as a block: the emitted C scopes its locals as C++ does
+        // (flattened, a local shadowing an outer one was declared twice in one C scope)
+        ir::Stmt *b = m_.new_stmt(ir::Stmt::Block, loc(inner->getLBracLoc()));
+        stmt(inner, b->body);
+        out.push_back(b);
+        continue;
+      }
       stmt(c, out);
+    }
     return;
   }
   if (const auto *ds = dyn_cast<DeclStmt>(st)) {
