@@ -1,8 +1,9 @@
 # bench: programs that measure fxscale on the VS algorithm and write reports/.
+set(VS_UNROLL 16) # fxscale emit --unroll of the shipped VS code; the benches emit it the same way
 add_library(vs_fx STATIC vs_fx.cpp)
 target_link_libraries(vs_fx PUBLIC vs_sim fx_pipeline fx_exec)
 target_include_directories(vs_fx PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_definitions(vs_fx PUBLIC FX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(vs_fx PUBLIC FX_SOURCE_DIR="${PROJECT_SOURCE_DIR}" FX_VS_UNROLL=${VS_UNROLL})
 
 
 add_executable(vs-analysis vs_analysis_main.cpp)
@@ -30,6 +31,9 @@ fxscale_add_kernels(vs_emitted
   BASE_DIR ${PROJECT_SOURCE_DIR}
   OUT ${VS_EMIT_DIR}
   FLAGS -std=c++17 -Ialgorithm/vs
+  # the 4-element loops of the split estimator unrolled: per-element prices become constant
+  # shifts and the loops' own counting goes (reports/table3.md has both forms)
+  EMIT_OPTIONS --unroll=${VS_UNROLL}
   DEPENDS ${VS_SRC}/vs.h ${VS_SRC}/vs_config.h
   CHECKED)
 target_compile_options(vs_emitted PRIVATE -Wall -Wextra -Werror -pedantic)
@@ -64,7 +68,7 @@ target_compile_definitions(vs_emitted_count PRIVATE FX_COUNT_OPS=1)
 target_compile_options(vs_emitted_count PRIVATE -std=c99 -Wall -Wextra -Werror -pedantic)
 target_link_libraries(vs_emitted_count PUBLIC fx_runtime_nearest)
 add_executable(vs-table3 vs_table3_main.cpp vs_fixed.cpp)
-target_link_libraries(vs-table3 PRIVATE vs_fx vs_emitted_count fx_cost)
+target_link_libraries(vs-table3 PRIVATE vs_fx vs_emitted_count fx_cost fx_emit)
 target_compile_definitions(vs-table3 PRIVATE FX_VS_EMIT_DIR="${VS_EMIT_DIR}"
   FX_RUNTIME_DIR="${PROJECT_SOURCE_DIR}/runtime")
 

@@ -84,7 +84,7 @@ def main():
             f.write("\n".join(lines))
         t_an, diff_text = run(analyze + ["--baseline", "base.json", "--format", "json", "-o", "new.json"] + FLAGS,
                               work, ok=(0, 1))
-        t_em, _ = run([fx, "emit"] + SOURCES + ["--kernels=" + KERNELS, "-o", "gen"] + FLAGS, work)
+        t_em, _ = run([fx, "emit"] + SOURCES + ["--kernels=" + KERNELS, "--unroll=16", "-o", "gen"] + FLAGS, work)
         t_ve, _ = run([fx, "verify"] + SOURCES + ["--kernels=^%s$" % kernel, "--trials", "200"] + FLAGS, work)
         t_di, dj = run([fx, "diff", "base.json", "new.json", "--format", "json"], work, ok=(0, 1))
         total = t_an + t_em + t_ve + t_di

@@ -7,8 +7,8 @@
 //
 // Calibration. The paper gives block totals only (cycles at 0.5 us). The operation counts of
 // the paper-faithful forms of those blocks are counted on the IR (fxscale's interpreter runs
-// each block once; the dense 16-state estimator with one update per cycle, VS_ITERATIONS=1,
-// as the paper's; it need not be emittable for this), and the cycle table is fitted to the
+// each block once; the dense 16-state estimator with one update per cycle, as the paper's;
+// it need not be emittable for this), and the cycle table is fitted to the
 // paper's totals in two stages: the prior relative costs below scaled by one common factor,
 // then each kind adjusted where the blocks tell it apart (ridge regression toward the scaled
 // prior). The residual of each block is reported after each stage.
@@ -22,7 +22,10 @@
 
 #include "cost/Cost.h"
 #include "driver/Target.h"
+#include "emit/Emit.h"
 #include "fx_runtime.h"
+
+#include <llvm/Support/FileSystem.h>
 
 #include <Eigen/Dense>
 
@@ -55,8 +58,8 @@ const PaperBlock kBlocks[] = {
      ""},
     {"4.1", "influence functions (per T0)", 7401, "block41_influence", "block41_influence", true, ""},
     {"4.2", "estimation (per cycle T)", 148274, "block42_estimate_dense", "block42_estimate_split", true,
-     "fitted on the dense 16-state filter with one update per cycle (the paper's); the project ships the split form "
-     "with 3 re-linearisations per cycle"},
+     "fitted on the dense 16-state filter (the paper's form); the project ships the split form: four 4-state "
+     "filters, the same estimate (one update per cycle, as the paper's)"},
     {"4.3", "correction of the parameters (per cycle T)", 9555, "block43_correct", "block43_correct", true, ""},
 };
 constexpr double kPaperTotal = 173222;
@@ -280,6 +283,28 @@ std::string target_text(const Fit &fit, bool truncate) {
   return o.str();
 }
 
+// The analysis emitted into dir (inside the build tree; only the files emit names are
+// written) and costed as the shipped emitted code is.
+llvm::Expected<fx::cost::Result> emit_and_cost(const fx::driver::Analysis &a, bool reuse, int unroll,
+                                               const std::string &dir, const Counts &table) {
+  fx::DiagList d;
+  fx::emit::Options eo;
+  eo.reuse = reuse;
+  eo.unroll = unroll;
+  const std::vector<fx::emit::File> files = fx::emit::emit(*a.m, a.r, a.plan, eo, d);
+  if (files.empty())
+    return llvm::createStringError(llvm::inconvertibleErrorCode(), "the split analysis does not emit");
+  if (std::error_code ec = llvm::sys::fs::create_directories(dir))
+    return llvm::createStringError(ec, "cannot create %s", dir.c_str());
+  for (const fx::emit::File &f : files) {
+    std::ofstream o(dir + "/" + f.name);
+    o << f.text;
+    if (!o)
+      return llvm::createStringError(llvm::inconvertibleErrorCode(), "cannot write %s/%s", dir.c_str(), f.name.c_str());
+  }
+  return fx::cost::analyse({dir + "/vs_blocks_fx.c", dir + "/vs_split_fx.c"}, {FX_RUNTIME_DIR, dir}, table);
+}
+
 std::string read_file(const std::string &p) {
   std::ifstream f(p);
   std::stringstream ss;
@@ -309,17 +334,14 @@ int main(int argc, char **argv) {
     return 2;
   }
   // ---- the IR counts and the fit ----
-  auto dense1 = vsfx::analyse_vs(vssim::Estimator::Dense, {"-DVS_ITERATIONS=1"});
-  auto dense = vsfx::analyse_vs(vssim::Estimator::Dense);
-  auto split = vsfx::analyse_vs(vssim::Estimator::Split);
-  auto split1 = vsfx::analyse_vs(vssim::Estimator::Split, {"-DVS_ITERATIONS=1"});
-  for (auto *a : {dense1.get(), dense.get(), split.get(), split1.get()})
+  auto dense1 = vsfx::analyse_vs(vssim::Estimator::Dense);
+  auto split1 = vsfx::analyse_vs(vssim::Estimator::Split);
+  for (auto *a : {dense1.get(), split1.get()})
     if (!a || !a->m) {
       std::fprintf(stderr, "vs-table3: the VS sources do not analyse\n");
       return 2;
     }
-  const auto c_dense1 = count_blocks(*dense1, true), c_dense = count_blocks(*dense, true),
-             c_split = count_blocks(*split, false), c_split1 = count_blocks(*split1, false);
+  const auto c_dense1 = count_blocks(*dense1, true), c_split1 = count_blocks(*split1, false);
   const Fit fit = calibrate(c_dense1);
   const std::string t_near = target_text(fit, false), t_trunc = target_text(fit, true);
   if (!write_dir.empty() || !check_dir.empty()) {
@@ -363,6 +385,16 @@ int main(int argc, char **argv) {
     std::fprintf(stderr, "vs-table3: %s\n", llvm::toString(emitted.takeError()).c_str());
     return 2;
   }
+  // The same split analysis emitted in the two other forms, side by side with the shipped
+  // one: literally (every expression where the source has it, loops kept) and with reuse
+  // but loops kept.
+  llvm::Expected<fx::cost::Result> literal = emit_and_cost(*split1, false, 0, FX_VS_EMIT_DIR "-literal", table);
+  llvm::Expected<fx::cost::Result> rolled = emit_and_cost(*split1, true, 0, FX_VS_EMIT_DIR "-rolled", table);
+  for (auto *r : {&literal, &rolled})
+    if (!*r) {
+      std::fprintf(stderr, "vs-table3: %s\n", llvm::toString(r->takeError()).c_str());
+      return 2;
+    }
   // The instrumented flight: the emitted code built with FX_COUNT_OPS, block by block.
   struct Seen {
     long calls = 0, outside = 0;
@@ -471,7 +503,7 @@ int main(int argc, char **argv) {
 
   md << "## Calibration of the cycle table\n\n"
         "Operation counts on the IR (fxscale's interpreter, one call of each block after one cycle of block 4.1), "
-        "of the paper-faithful forms: the dense 16-state estimator with one update per cycle (VS_ITERATIONS=1). "
+        "of the paper-faithful forms: the dense 16-state estimator, one update per cycle. "
         "Kinds as `fxscale cost` counts them (runtime/README.md): loop overhead is an add, a test and a branch per "
         "iteration; loads and stores are of memory (array elements, struct fields, references), not of locals.\n\n"
         "| block | add | sub | mul | div | compare | branch | load | store | sqrt | sin | cos | call |\n"
@@ -506,14 +538,18 @@ int main(int argc, char **argv) {
         "The same count on the IR for the forms the project ships, beside the emitted code's figure: the "
         "difference between the split IR and its emitted code is what scaling adds (re-pricing shifts, the "
         "comparisons of saturations) and what the C compiler would fold.\n\n"
-        "| block | dense, 1 update (paper's form) | dense, 3 updates (not emittable: one price cannot hold its P) | "
-        "split, 1 update (IR) | split, 3 updates (IR) | split, 3 updates (emitted C) |\n|---|---|---|---|---|---|\n";
+        "| block | dense (paper's form; not emittable: one price cannot hold its P) | split (IR) | "
+        "split, emitted C, literal (`--no-reuse`, loops kept) | with reuse, loops kept | shipped: reuse and "
+        "`--unroll=" << FX_VS_UNROLL << "` | shipped against literal |\n"
+        "|---|---|---|---|---|---|---|\n";
   for (const PaperBlock &b : kBlocks) {
-    const fx::cost::FunctionCost *fc = emitted->find(b.split_fn);
+    const fx::cost::FunctionCost *fc = emitted->find(b.split_fn), *lc = literal->find(b.split_fn),
+                                 *rc = rolled->find(b.split_fn);
+    const double on = fc ? fc->cycles : 0, off = lc ? lc->cycles : 0;
     md << "| " << b.id << " | " << num(fx::cost::cycles_of(c_dense1.at(b.id), table)) << " | "
-       << num(fx::cost::cycles_of(c_dense.at(b.id), table)) << " | "
-       << num(fx::cost::cycles_of(c_split1.at(b.id), table)) << " | " << num(fx::cost::cycles_of(c_split.at(b.id), table))
-       << " | " << num(fc ? fc->cycles : 0) << " |\n";
+       << num(fx::cost::cycles_of(c_split1.at(b.id), table)) << " | " << num(off) << " | "
+       << num(rc ? rc->cycles : 0) << " | " << num(on) << " | " << (off > 0 ? pct(on / off - 1.0) : std::string("-"))
+       << " |\n";
   }
   std::ofstream f(out);
   f << md.str();

@@ -270,6 +270,7 @@ int main(int argc, char **argv) {
   {
     fx::DiagList ed;
     fx::emit::Options eo;
+    eo.unroll = FX_VS_UNROLL; // as the build emits it
     const std::vector<fx::emit::File> files = fx::emit::emit(*a->m, a->r, a->plan, eo, ed);
     fx::verify::Options vo;
     vo.trials = 300;

@@ -14,6 +14,7 @@
 #                                    (default CMAKE_CURRENT_SOURCE_DIR; a baseline names its
 #                                    sources as they were given then)
 #       [FLAGS <flag>...]            compile flags of the sources for the analysis (-std, -I, -D)
+#       [EMIT_OPTIONS <option>...]   further options of fxscale emit (--unroll=4, --no-reuse)
 #       [DEPENDS <file>...]          further inputs (headers the sources include)
 #       [CHECKED])                   build the runtime in checked mode (overflows counted)
 #
@@ -27,7 +28,7 @@
 # Expects FXSCALE_EXECUTABLE, FXSCALE_RUNTIME_DIR and (optionally) FXSCALE_TOOL_TARGET (the
 # in-tree fxscale target, so that a rebuilt tool re-emits).
 function(fxscale_add_kernels target)
-  cmake_parse_arguments(FX "CHECKED" "KERNELS;TARGET_DESC;BASELINE;OUT;BASE_DIR" "SOURCES;FLAGS;DEPENDS" ${ARGN})
+  cmake_parse_arguments(FX "CHECKED" "KERNELS;TARGET_DESC;BASELINE;OUT;BASE_DIR" "SOURCES;FLAGS;DEPENDS;EMIT_OPTIONS" ${ARGN})
   if(FX_UNPARSED_ARGUMENTS)
     message(FATAL_ERROR "fxscale_add_kernels(${target}): unknown arguments: ${FX_UNPARSED_ARGUMENTS}")
   endif()
@@ -72,7 +73,7 @@ function(fxscale_add_kernels target)
     get_filename_component(a ${src} ABSOLUTE BASE_DIR ${FX_BASE_DIR})
     list(APPEND abs_sources ${a})
   endforeach()
-  set(args emit ${FX_SOURCES} --target=${desc} -o ${FX_OUT})
+  set(args emit ${FX_SOURCES} --target=${desc} -o ${FX_OUT} ${FX_EMIT_OPTIONS})
   if(FX_KERNELS)
     list(APPEND args "--kernels=${FX_KERNELS}")
   endif()

@@ -144,8 +144,9 @@ static int64_t cos_core(int64_t r) {
   return ((int64_t)1 << Q) + qmul(r2, p);
 }
 
-/* Reduce x 2^ex to r + k pi/2 with |r| <= pi/4 (at 2^-60, then 2^-31), then pick the core. */
-static int32_t trig(int32_t x, int ex, int er, int is_cos) {
+/* Reduce x 2^ex to r + k pi/2 with |r| <= pi/4 (at 2^-60, then 2^-31): r and the
+ * quadrant k mod 4; 0 where the angle is outside the exact reduction (an overflow). */
+static int reduce(int32_t x, int ex, int64_t *r_out, int *quadrant_out) {
   static const int64_t half_pi_60 = 1811004864519280711LL; /* pi/2 at 2^-60, rounded */
   const int sh = ex + 60;
   int64_t th;
@@ -175,10 +176,13 @@ static int32_t trig(int32_t x, int ex, int er, int is_cos) {
     r60 += half_pi_60;
     k -= 1;
   }
-  const int64_t r = fx_floor_shr64(r60 + ((int64_t)1 << 28), 29); /* to 2^-31 */
-  int quadrant = (int)(((k % 4) + 4) % 4);
-  if (is_cos)
-    quadrant = (quadrant + 1) % 4; /* cos x = sin(x + pi/2) */
+  *r_out = fx_floor_shr64(r60 + ((int64_t)1 << 28), 29); /* to 2^-31 */
+  *quadrant_out = (int)(((k % 4) + 4) % 4);
+  return 1;
+}
+
+/* sin (quadrant q) of the reduced angle r, at price 2^er */
+static int32_t trig_core(int64_t r, int quadrant, int er) {
   int64_t v;
   switch (quadrant) {
   case 0: v = sin_core(r); break;
@@ -195,8 +199,27 @@ static int32_t trig(int32_t x, int ex, int er, int is_cos) {
   return fx_narrow(fx_scale64(v, er + Q));
 }
 
+static int32_t trig(int32_t x, int ex, int er, int is_cos) {
+  int64_t r = 0;
+  int quadrant = 0;
+  if (!reduce(x, ex, &r, &quadrant))
+    return 0;
+  return trig_core(r, is_cos ? (quadrant + 1) % 4 : quadrant, er); /* cos x = sin(x + pi/2) */
+}
+
 int32_t fx_sin(int32_t x, int ex, int er) { return trig(x, ex, er, 0); }
 int32_t fx_cos(int32_t x, int ex, int er) { return trig(x, ex, er, 1); }
+void fx_sincos(int32_t x, int ex, int es, int ec, int32_t *s, int32_t *c) {
+  int64_t r = 0;
+  int quadrant = 0;
+  if (!reduce(x, ex, &r, &quadrant)) {
+    *s = 0;
+    *c = 0;
+    return;
+  }
+  *s = trig_core(r, quadrant, es);
+  *c = trig_core(r, (quadrant + 1) % 4, ec);
+}
 
 /* ---- atan2, asin, acos: CORDIC in 64-bit integers ----
  * atan(2^-i) 2^61 rounded to nearest, i = 0..61, and pi/2 2^61 (the sweeps of tests/runtime

@@ -348,6 +348,9 @@ int32_t fx_sqrt(int32_t x, int ex, int er);
 /* sin and cos of the angle x * 2^ex (radians) at price 2^er. */
 int32_t fx_sin(int32_t x, int ex, int er);
 int32_t fx_cos(int32_t x, int ex, int er);
+/* Both at once, from one reduction: *s = fx_sin(x, ex, es), *c = fx_cos(x, ex, ec), bit for
+ * bit (an angle outside the reduction counts one overflow, not two). */
+void fx_sincos(int32_t x, int ex, int es, int ec, int32_t *s, int32_t *c);
 /* atan2(y 2^ey, x 2^ex) in [-pi, pi] at price 2^er ((0, 0) counts as an overflow, result 0);
  * asin, acos of x 2^ex (clamped to [-1, 1]) at price 2^er. */
 int32_t fx_atan2(int32_t y, int ey, int32_t x, int ex, int er);
@@ -367,7 +370,7 @@ int32_t fx_log(int32_t x, int ex, int er);
   X(fx_div64) X(fx_div_long) X(fx_div) X(fx_abs) X(fx_min) X(fx_max) X(fx_add) X(fx_sub)           \
   X(fx_align_at) X(fx_add64) X(fx_add_at) X(fx_sub_at) X(fx_neg) X(fx_trunc_int) X(fx_assume64)   \
   X(fx_assume) X(fx_cmp_at) X(fx_min_at) X(fx_max_at) X(fx_sqr) X(fx_div_wide) X(fx_mul_wide)      \
-  X(fx_sqrt) X(fx_sin) X(fx_cos) X(fx_atan2) X(fx_asin) X(fx_acos) X(fx_exp) \
+  X(fx_sqrt) X(fx_sin) X(fx_cos) X(fx_sincos) X(fx_atan2) X(fx_asin) X(fx_acos) X(fx_exp) \
   X(fx_log)
 #define FX_OPC_ENUM(f) FX_OPC_##f,
 enum { FX_RUNTIME_FUNCTIONS(FX_OPC_ENUM) FX_OPC_N };
@@ -409,6 +412,7 @@ static inline void fx_count_op(int k) { ++fx_op_calls[k]; }
 #define fx_sqrt(...) (fx_count_op(FX_OPC_fx_sqrt), fx_sqrt(__VA_ARGS__))
 #define fx_sin(...) (fx_count_op(FX_OPC_fx_sin), fx_sin(__VA_ARGS__))
 #define fx_cos(...) (fx_count_op(FX_OPC_fx_cos), fx_cos(__VA_ARGS__))
+#define fx_sincos(...) (fx_count_op(FX_OPC_fx_sincos), fx_sincos(__VA_ARGS__))
 #define fx_atan2(...) (fx_count_op(FX_OPC_fx_atan2), fx_atan2(__VA_ARGS__))
 #define fx_asin(...) (fx_count_op(FX_OPC_fx_asin), fx_asin(__VA_ARGS__))
 #define fx_acos(...) (fx_count_op(FX_OPC_fx_acos), fx_acos(__VA_ARGS__))

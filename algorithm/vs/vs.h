@@ -13,8 +13,10 @@
 //          (P = S S^T). Because H is block-diagonal by gyro and P0, R are diagonal the two
 //          are mathematically identical; the split form keeps every value near unit size,
 //          which is what a 32-bit fixed-point version needs (spec section 9).
-// Both use the feedback form (estimate of x - x̂ restarts at 0 each cycle) and an iterated
-// update (kIterations re-linearisations of the measurement about the new iterate).
+// Both use the feedback form (estimate of x - x̂ restarts at 0 each cycle) and update once
+// per cycle, as the paper does (an EKF step linearised at the current estimate; three
+// re-linearisations, measured, changed no Table 2 cell past the paper's and cost 3.4x the
+// machine time: algorithm/README.md).
 //
 // Every FX_RANGE on an input or on loop-carried state has its justification next to it;
 // the numbers are in vs_config.h.
@@ -28,13 +30,6 @@
 
 namespace vs {
 
-// Measurement re-linearisations per cycle (block 4.2). The paper updates once per cycle (an
-// ordinary EKF step, VS_ITERATIONS=1): bench/vs_table3 counts that form for the machine-time
-// calibration against the paper's Table 3.
-#ifndef VS_ITERATIONS
-#define VS_ITERATIONS 3
-#endif
-constexpr int kIterations = VS_ITERATIONS;
 
 // Largest prior standard deviation of each group (the 60' case), for the range of P.
 constexpr double kMaxSigMisalign = 60.0 * kArcmin / 3.0;
@@ -125,6 +120,11 @@ constexpr double kMaxResidual =
 // A floor for sqrt(a) in Potter's g / a = 1 / (1 + sqrt a) (vs_split.cpp): 2^-29, far
 // below the proven minimum of sqrt a; it keeps the denominator visibly above 1 for EVA.
 constexpr double kSqrtFloor = 1.0 / (1 << 29);
+
+// A bound of Potter's rank-one correction g (S phi)_i phi_j of an entry of S (vs_split.cpp):
+// below 1 - 5.9e-5 (proven bounds of g / a and |K phi| < 1); 1 - 2^-20 leaves the fixed-
+// point rounding room and keeps S minus it inside the word at S's price.
+constexpr double kPotterBound = 1.0 - 1.0 / (1 << 20);
 
 // The normalised error estimate (x - x̂) / sig0 of the split filter: the draws are
 // truncated at 5 sigma; the estimate saturates at twice that.

@@ -574,6 +574,7 @@ const std::map<std::string, Counts> &runtime_kinds() {
       {"fx_max_at", {{"compare", 1}, {"branch", 1}, {"shift", 2}}},
       {"fx_sqrt", {{"sqrt", 1}}},
       {"fx_sin", {{"sin", 1}}},
+      {"fx_sincos", {{"sin", 1}, {"mul", 6}, {"add", 6}}},
       {"fx_cos", {{"cos", 1}}},
       {"fx_atan2", {{"atan2", 1}}},
       {"fx_asin", {{"asin", 1}}},

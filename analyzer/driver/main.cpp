@@ -109,6 +109,10 @@ static cl::opt<bool> NoReuse("no-reuse",
                              cl::desc("emit, verify: compute every expression where the source does (no common "
                                       "subexpressions or loop-invariant values computed once)"),
                              cl::cat(Cat));
+static cl::opt<int> Unroll("unroll",
+                           cl::desc("emit, verify: unroll every innermost loop of at most N iterations (default 0: "
+                                    "loops kept)"),
+                           cl::value_desc("N"), cl::init(0), cl::cat(Cat));
 static cl::opt<bool> NoUbsan("no-ubsan", cl::desc("verify: do not replay the calls in a UBSan build"), cl::cat(Cat));
 static cl::opt<std::string> Baseline("baseline",
                                      cl::desc("analyze: compare with an accepted run (an analyze JSON report) and "
@@ -125,11 +129,41 @@ static cl::opt<unsigned> WordBits("word-bits", cl::desc("target word size (defau
 
 namespace {
 
+std::string g_cmd = "analyze"; // the subcommand, for the usage line of an error
+
 int usage(const char *msg) {
-  errs() << "fxscale: " << msg << "\n"
-         << "usage: fxscale analyze FILE... [-p BUILD] [--format text|json|sarif|table] [-o OUT] "
-            "[-- FLAGS]\n       fxscale analyze --help\n";
+  errs() << "fxscale: " << msg << "\n";
+  if (g_cmd == "emit")
+    errs() << "usage: fxscale emit FILE... -o DIR [--target NAME|FILE] [--unroll N] [--no-reuse] [--lock FILE] "
+              "[-- FLAGS]\n";
+  else if (g_cmd == "verify")
+    errs() << "usage: fxscale verify FILE... [--trials N] [--seed S] [--inputs CSV] [--format text|json] [-o OUT] "
+              "[-- FLAGS]\n";
+  else
+    errs() << "usage: fxscale analyze FILE... [-p BUILD] [--format text|json|sarif|table] [-o OUT] [-- FLAGS]\n";
+  errs() << "       fxscale " << (g_cmd == "emit" || g_cmd == "verify" ? g_cmd : std::string("analyze")) << " --help\n";
   return 2;
+}
+
+// An option given to a subcommand that does not use it: an error, not silently ignored.
+const char *misplaced_option(const std::string &cmd) {
+  struct Opt {
+    const cl::Option &o;
+    const char *name;
+    bool analyze, emit, verify;
+  };
+  const Opt opts[] = {
+      {Trials, "--trials", false, false, true},     {Seed, "--seed", false, false, true},
+      {InputsCsv, "--inputs", false, false, true},  {CC, "--cc", false, false, true},
+      {CXX, "--cxx", false, false, true},           {NoUbsan, "--no-ubsan", false, false, true},
+      {NoReuse, "--no-reuse", false, true, true},   {Unroll, "--unroll", false, true, true},
+      {Target, "--target", false, true, true},      {Werror, "--werror", true, false, false},
+  };
+  for (const Opt &x : opts)
+    if (x.o.getNumOccurrences() > 0 &&
+        !((cmd == "analyze" && x.analyze) || (cmd == "emit" && x.emit) || (cmd == "verify" && x.verify)))
+      return x.name;
+  return nullptr;
 }
 
 // The flags of a source's compile command that the float original needs: includes,
@@ -465,6 +499,7 @@ int main(int argc, const char **argv) {
     return usage(("unknown command '" + cmd + "'").c_str());
   const bool verifying = cmd == "verify";
   const bool emitting = cmd == "emit" || verifying;
+  g_cmd = cmd;
   const std::string prog = "fxscale " + cmd; // so --help says "USAGE: fxscale emit [options] ..."
   std::vector<const char *> args{prog.c_str()};
   for (int i = 2; i < argc; ++i)
@@ -495,6 +530,12 @@ int main(int argc, const char **argv) {
     return usage("verify reports as text or json");
   if (verifying && Trials < 1)
     return usage("--trials must be at least 1");
+  if (const char *o = misplaced_option(cmd))
+    return usage((std::string(o) + " does not apply to " + cmd).c_str());
+  if (verifying && Trials.getNumOccurrences() > 0 && !InputsCsv.empty())
+    return usage("--trials and --inputs: with --inputs the calls are the file's rows");
+  if (Unroll < 0 || Unroll > 64)
+    return usage(("--unroll takes 0 to 64 iterations, not " + std::to_string(Unroll)).c_str());
   if (emitting) {
     if (Out.empty() && !verifying)
       return usage("emit needs -o DIR");
@@ -582,6 +623,7 @@ int main(int argc, const char **argv) {
     eo.rounding = rounding;
     eo.sources = parsed->getSourcePathList();
     eo.reuse = !NoReuse;
+    eo.unroll = Unroll;
     fx::DiagList ed;
     progress("emit");
     std::vector<emit::File> files = emit::emit(*a->m, a->r, a->plan, eo, ed);

@@ -101,7 +101,8 @@ std::string Emitter::place_exp(const ir::Place &p, const std::vector<int> &keys)
     same = same && exp_of_key(k) == exp_of_key(keys[0]);
   if (same || keys.empty())
     return std::to_string(keys.empty() ? 0 : exp_of_key(keys[0]));
-  // Elements differ: an exponent table over the value's array shape.
+  // Elements differ: an exponent table over the value's array shape, or, where the indices
+  // are constants (a loop being unrolled), the cell's own exponent.
   std::vector<const ir::PathStep *> tail;
   const std::string base = cell_name(p, tail);
   std::vector<int64_t> dims;
@@ -118,6 +119,21 @@ std::string Emitter::place_exp(const ir::Place &p, const std::vector<int> &keys)
     }
     for (const ir::Type *x = below; x->kind == ir::Type::ArrayT; x = x->elem)
       dims.push_back(x->length);
+  }
+  if (!bound_.empty() && dims.size() == tail.size()) {
+    // the tail's indices all constants: the flat index of the cell
+    long long flat = 0;
+    bool known = true;
+    for (size_t i = 0; i < tail.size() && known; ++i) {
+      long long v = 0;
+      known = int_value(tail[i]->index, v) && v >= 0 && v < dims[i];
+      flat = flat * dims[i] + v;
+    }
+    if (known) {
+      const int k = key_of(base + index_of(flat, dims));
+      if (k >= 0 && std::find(keys.begin(), keys.end(), k) != keys.end())
+        return std::to_string(exp_of_key(k));
+    }
   }
   const std::string table = "fxe_" + c_name(base);
   if (!exp_tables_.count(table)) {
@@ -202,15 +218,7 @@ std::vector<int> Emitter::cells_of(const std::string &base, const ir::Type *t) c
   return keys;
 }
 
-std::string short_num(double v) {
-  char b[40];
-  for (int prec = 1; prec <= 17; ++prec) {
-    std::snprintf(b, sizeof b, "%.*g", prec, v);
-    if (std::strtod(b, nullptr) == v)
-      break;
-  }
-  return b;
-}
+std::string short_num(double v) { return ir::shortest(v); }
 
 std::vector<File> Emitter::run() {
   std::vector<File> out;

@@ -37,6 +37,10 @@ struct Options {
   // Compute a common subexpression once, and a loop-invariant value before its loop
   // (emit/Reuse.cpp); off, every expression is computed where the source computes it.
   bool reuse = true;
+  // Unroll each innermost loop of at most this many iterations (0: every loop kept): each
+  // iteration a block, the induction variable a constant in it, so that per-element prices
+  // become constant shifts and the loop's own counting goes.
+  int unroll = 0;
 };
 
 // Returns the files; an emission problem (a construct the emitter cannot express) is a

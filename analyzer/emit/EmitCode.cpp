@@ -14,6 +14,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 
 namespace fx::emit {
 
@@ -131,6 +132,55 @@ bool rescale_call(const std::string &v, std::string &x, std::string &a, std::str
   return true;
 }
 } // namespace
+
+// An integer expression's value where it is a constant: literals, and the induction
+// variables of the loops being unrolled, under + - *.
+bool Emitter::int_value(const ir::Expr *e, long long &v) const {
+  if (e->type == ir::Scalar::Real)
+    return false;
+  long long a = 0, b = 0;
+  switch (e->op) {
+  case ir::Op::Const: v = static_cast<long long>(e->value); return true;
+  case ir::Op::Load: {
+    if (!e->place.path.empty())
+      return false;
+    const auto it = bound_.find(e->place.root);
+    if (it == bound_.end())
+      return false;
+    v = it->second;
+    return true;
+  }
+  case ir::Op::Neg:
+    if (!int_value(e->args[0], a))
+      return false;
+    v = -a;
+    return true;
+  case ir::Op::Add:
+  case ir::Op::Sub:
+  case ir::Op::Mul:
+    if (!int_value(e->args[0], a) || !int_value(e->args[1], b))
+      return false;
+    v = e->op == ir::Op::Add ? a + b : e->op == ir::Op::Sub ? a - b : a * b;
+    return true;
+  default: return false;
+  }
+}
+
+// An innermost loop of at most Options::unroll iterations (and at least one).
+bool Emitter::unrolled(const ir::Stmt *s) const {
+  if (opt_.unroll <= 0 || s->kind != ir::Stmt::For || s->step == 0)
+    return false;
+  const int64_t n = s->step > 0 ? (s->to - s->from + s->step - 1) / s->step : (s->from - s->to - s->step - 1) / -s->step;
+  if (n < 1 || n > opt_.unroll)
+    return false;
+  std::function<bool(const std::vector<const ir::Stmt *> &)> has_loop = [&](const std::vector<const ir::Stmt *> &b) {
+    for (const ir::Stmt *x : b)
+      if (x->kind == ir::Stmt::For || has_loop(x->body) || has_loop(x->other))
+        return true;
+    return false;
+  };
+  return !has_loop(s->body);
+}
 
 std::string Emitter::shift(const std::string &v, const std::string &from, const std::string &to) {
   if (from == to)
@@ -252,6 +302,8 @@ std::string Emitter::expr_node(const ir::Expr *e) {
     return "INT32_C(" + std::to_string(std::llround(e->value / plan_.exprs[e->id].price)) + ") /* " + short_num(e->value) +
            " */";
   case ir::Op::Load: {
+    if (long long v = 0; !real && !bound_.empty() && int_value(e, v))
+      return std::to_string(v); // the induction variable of a loop being unrolled
     const std::string lv = lvalue(e->place);
     if (!real)
       return lv;
@@ -264,8 +316,11 @@ std::string Emitter::expr_node(const ir::Expr *e) {
     return real ? "fx_neg(" + at_e(e->args[0]) + ")" : "(-" + expr(e->args[0]) + ")";
   case ir::Op::Add:
   case ir::Op::Sub:
-    if (!real)
+    if (!real) {
+      if (long long v = 0; !bound_.empty() && int_value(e, v))
+        return std::to_string(v);
       return "(" + expr(e->args[0]) + (e->op == ir::Op::Add ? " + " : " - ") + expr(e->args[1]) + ")";
+    }
   {
     // The plan says where an operand cannot be held at the result's price (scale::Price::wide).
     if (!plan_.exprs[e->id].wide)
@@ -276,8 +331,11 @@ std::string Emitter::expr_node(const ir::Expr *e) {
            ", " + std::to_string(eb) + ", " + E + ")";
   }
   case ir::Op::Mul: {
-    if (!real)
+    if (!real) {
+      if (long long v = 0; !bound_.empty() && int_value(e, v))
+        return std::to_string(v);
       return "(" + expr(e->args[0]) + " * " + expr(e->args[1]) + ")";
+    }
     int ea = 0, eb = 0;
     if (same_value(e->args[0], e->args[1])) { // a square: non-negative, and seen to be
       const std::string a = pow2_operand(e->args[0], ea);
@@ -517,6 +575,21 @@ void Emitter::stmt_text(const ir::Stmt *s, int depth, std::ostringstream &o) {
     return;
   }
   case ir::Stmt::For:
+    if (!recording_ && unrolled(s)) {
+      // each iteration a block of its own (its locals are its own), the induction variable
+      // a constant in it
+      o << ind << lc << " /* for " << s->var->name << " from " << s->from << (s->step > 0 ? " below " : " above ")
+        << s->to << " by " << s->step << ", unrolled */\n";
+      for (int64_t v = s->from; s->step > 0 ? v < s->to : v > s->to; v += s->step) {
+        bound_[s->var] = v;
+        o << ind << "{ /* " << s->var->name << " = " << v << " */\n";
+        for (const ir::Stmt *b : s->body)
+          stmt(b, depth + 1, o);
+        o << ind << "}\n";
+      }
+      bound_.erase(s->var);
+      return;
+    }
     o << ind << lc << " for (int32_t " << s->var->name << " = " << s->from << "; " << s->var->name
       << (s->step > 0 ? " < " : " > ") << s->to << "; " << s->var->name << " += " << s->step << ") {\n";
     for (const ir::Stmt *b : s->body)
@@ -649,9 +722,14 @@ void Emitter::function(const ir::Function *f, std::ostringstream &c, std::ostrin
   recs_.clear();
   recording_ = quiet_ = true;
   {
+    // what the first pass uses is not what the code uses (unrolled, a table is not read)
+    const std::set<std::string> tables = used_tables_;
+    const std::set<const ir::Var *> globals = used_globals_;
     std::ostringstream scratch;
     for (const ir::Stmt *s : f->body)
       stmt(s, 1, scratch);
+    used_tables_ = tables;
+    used_globals_ = globals;
   }
   recording_ = quiet_ = false;
   plan_reuse(f);

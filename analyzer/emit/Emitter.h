@@ -68,6 +68,10 @@ public:
   std::string cell_assignments(const std::string &lv, const ir::Type *t, const std::string &struct_name,
                                const std::string &path, const ir::Var *root);
   bool failed_ = false;
+  // Loops being unrolled (second pass): induction variable -> its value in this copy.
+  std::map<const ir::Var *, long long> bound_;
+  bool int_value(const ir::Expr *e, long long &v) const;
+  bool unrolled(const ir::Stmt *s) const;
 
   // ---- reuse (Reuse.cpp): common subexpressions and loop-invariant values ----
   // A function is emitted twice. The first pass records each node's text and, per simple
@@ -80,6 +84,10 @@ public:
     std::string name, text;
     const ir::Expr *rep = nullptr; // a node with that text
     std::string note;              // the comment on its declaration
+    // a sine and a cosine of one angle (rep the fx_sin node, cos_rep the fx_cos node): both
+    // from one fx_sincos call
+    const ir::Expr *cos_rep = nullptr;
+    std::string cos_text;
   };
   void plan_reuse(const ir::Function *f);
   std::string reuse_key(const ir::Expr *e, const std::string &text) const;

@@ -301,6 +301,62 @@ void Emitter::plan_block(const std::vector<const ir::Stmt *> &blk, std::set<std:
   }
   std::vector<std::set<std::string>> inside(blk.size(), active); // texts with a temp inside statement i
 
+  // A sine and a cosine of one angle (fx_sin(a, ea, ...) and fx_cos(a, ea, ...)) in the
+  // block's statements, with no write to what the angle reads between them: one fx_sincos.
+  std::set<std::string> paired;
+  {
+    auto angle_of = [&](const ir::Expr *n) { // "a, ea" of the text, or "" if not a call of its own
+      const std::string &t = text_.at(n->id);
+      const char *pre = n->op == ir::Op::Sin ? "fx_sin(" : "fx_cos(";
+      const size_t last = t.rfind(", ");
+      if (t.rfind(pre, 0) != 0 || last == std::string::npos || t.back() != ')')
+        return std::string();
+      return t.substr(7, last - 7) + "\x1f" + key_.at(n->args[0]->id);
+    };
+    std::vector<std::pair<size_t, const ir::Expr *>> sins, coss;
+    for (size_t i = 0; i < blk.size(); ++i)
+      if (const auto it = recs_.find(blk[i]->id); it != recs_.end())
+        for (const ir::Expr *n : it->second)
+          if ((n->op == ir::Op::Sin || n->op == ir::Op::Cos) && r_.exprs[n->id].seen && !active.count(key_.at(n->id)))
+            (n->op == ir::Op::Sin ? sins : coss).push_back({i, n});
+    std::set<const ir::Expr *> used;
+    for (const auto &[si, sn] : sins) {
+      const std::string a = angle_of(sn);
+      if (a.empty() || paired.count(key_.at(sn->id)))
+        continue;
+      for (const auto &[ci, cn] : coss) {
+        if (used.count(cn) || angle_of(cn) != a || paired.count(key_.at(cn->id)))
+          continue;
+        VarSet r;
+        reads(sn->args[0], r);
+        const size_t lo = std::min(si, ci), hi = std::max(si, ci);
+        bool clean = true;
+        for (size_t k = lo; k < hi && clean; ++k)
+          clean = !conflict(r, w[k]);
+        if (!clean)
+          continue;
+        Temp t;
+        t.text = key_.at(sn->id);
+        t.rep = sn;
+        t.cos_rep = cn;
+        t.cos_text = key_.at(cn->id);
+        const std::string ls = lines({sn, cn});
+        t.note = "sine and cosine of one angle: line" + std::string(ls.find(',') == std::string::npos ? " " : "s ") + ls;
+        temps_before_[blk[lo]->id].push_back(t);
+        temps_after_[blk[hi]->id].push_back(t.text);
+        temps_after_[blk[hi]->id].push_back(t.cos_text);
+        paired.insert(t.text);
+        paired.insert(t.cos_text);
+        for (size_t k = lo; k <= hi; ++k) {
+          inside[k].insert(t.text);
+          inside[k].insert(t.cos_text);
+        }
+        used.insert(cn);
+        break;
+      }
+    }
+  }
+
   // Common subexpressions among the block's statements.
   std::map<std::string, std::vector<std::pair<size_t, const ir::Expr *>>> occ;
   std::vector<std::string> order;
@@ -310,7 +366,7 @@ void Emitter::plan_block(const std::vector<const ir::Stmt *> &blk, std::set<std:
         if (!worth(n))
           continue;
         const std::string k = key_of_node(n);
-        if (active.count(k))
+        if (active.count(k) || paired.count(k))
           continue;
         if (!occ.count(k))
           order.push_back(k);
@@ -508,6 +564,16 @@ void Emitter::reuse_before(const ir::Stmt *s, const std::string &ind, std::ostri
   // inner ones first: a temp's text may contain another's
   std::stable_sort(ts.begin(), ts.end(), [](const Temp &a, const Temp &b) { return a.text.size() < b.text.size(); });
   for (Temp &t : ts) {
+    if (t.cos_rep) { // fx_sin(a, ea, es) -> fx_sincos(a, ea, es, ec, &s, &c)
+      const std::string sn = "fxt_" + std::to_string(++temp_count_), cn = "fxt_" + std::to_string(++temp_count_);
+      const std::string st = expr_node(t.rep);
+      o << ind << "int32_t " << sn << ", " << cn << "; /* " << t.note << " */\n"
+        << ind << "fx_sincos(" << st.substr(7, st.size() - 8) << ", " << expr_exp(t.cos_rep) << ", &" << sn << ", &"
+        << cn << ");\n";
+      active_[t.text] = sn;
+      active_[t.cos_text] = cn;
+      continue;
+    }
     t.name = "fxt_" + std::to_string(++temp_count_); // numbered in the order of the code
     o << ind << "const int32_t " << t.name << " = " << expr_node(t.rep) << "; /* " << t.note << " */\n";
     active_[t.text] = t.name;

@@ -119,8 +119,8 @@ ir::Annot Lowerer::read_annot(const Decl *d) {
     if (name == "fx.range") {
       if (v[0] > v[1]) {
         diags_.add(FindingId::Annotation, l,
-                   "range lower bound " + std::to_string(v[0]) + " exceeds upper bound " +
-                       std::to_string(v[1]));
+                   "range lower bound " + ir::shortest(v[0]) + " exceeds upper bound " +
+                       ir::shortest(v[1]));
         continue;
       }
       a.has_range = true;

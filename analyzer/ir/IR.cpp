@@ -1,6 +1,9 @@
 // IR.cpp: type construction, node allocation and cell naming of the IR.
 #include "ir/IR.h"
 
+#include <cstdio>
+#include <cstdlib>
+
 #include <sstream>
 
 namespace fx::ir {
@@ -174,6 +177,16 @@ void collect_locals(const std::vector<const Stmt *> &body, std::vector<const Var
     collect_locals(s->body, out);
     collect_locals(s->other, out);
   }
+}
+
+std::string shortest(double v) {
+  char b[40];
+  for (int prec = 1; prec <= 17; ++prec) {
+    std::snprintf(b, sizeof b, "%.*g", prec, v);
+    if (std::strtod(b, nullptr) == v)
+      break;
+  }
+  return b;
 }
 
 bool natural_less(const std::string &a, const std::string &b) {

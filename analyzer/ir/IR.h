@@ -103,6 +103,8 @@ const char *op_name(Op op);
 // Natural order of value names, as people read them: runs of digits compare by value
 // ("S::v[2]" before "S::v[10]"), the rest character by character. Reports list values in it.
 bool natural_less(const std::string &a, const std::string &b);
+// The shortest decimal that reads back as v (1e-09, not 0.000000): numbers in messages.
+std::string shortest(double v);
 
 struct Expr {
   int id = 0;

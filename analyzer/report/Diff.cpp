@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <tuple>
 
 namespace fx::report {
@@ -361,8 +362,8 @@ std::string diff_text(const DiffResult &d, const Run &old, const Run &now) {
     out += "note: the runs are of different fxscale versions (" + old.version + ", " + now.version +
            "): some changes may come from the tool, not the source\n";
   if (d.empty())
-    return out + "no change: " + std::to_string(d.values) + " values and " + std::to_string(d.findings) +
-           " findings as before\n";
+    return out + "no change: " + std::to_string(d.values) + (d.values == 1 ? " value and " : " values and ") +
+           std::to_string(d.findings) + (d.findings == 1 ? " finding" : " findings") + " as before\n";
   size_t i = 0;
   while (i < d.changes.size()) {
     const Change::Kind k = d.changes[i].kind;
@@ -403,7 +404,14 @@ std::string diff_text(const DiffResult &d, const Run &old, const Run &now) {
     const int n = d.count(static_cast<Change::Kind>(k));
     if (n == 0)
       continue;
-    out += sep + std::to_string(n) + " " + section_title(static_cast<Change::Kind>(k));
+    std::string title = section_title(static_cast<Change::Kind>(k));
+    if (n == 1) // "1 price moved", "1 error bound worse"
+      for (const char *w : {"prices", "ranges", "bounds", "values", "findings"})
+        if (const size_t at = title.find(w); at != std::string::npos) {
+          title.erase(at + std::strlen(w) - 1, 1);
+          break;
+        }
+    out += sep + std::to_string(n) + " " + title;
     sep = ", ";
   }
   if (d.errors_better > 0)

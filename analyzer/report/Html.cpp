@@ -236,7 +236,8 @@ std::string html(const HtmlInput &in) {
     << "-bit words, rounding " << esc(r.rounding) << " &middot; inputs:";
   for (const std::string &s : r.inputs)
     o << " <code>" << esc(s) << "</code>";
-  o << " &middot; " << r.values.size() << " values, " << r.findings.size() << " findings</p>\n";
+  o << " &middot; " << r.values.size() << (r.values.size() == 1 ? " value, " : " values, ") << r.findings.size()
+    << (r.findings.size() == 1 ? " finding" : " findings") << "</p>\n";
 
   // ---- values ----
   double emin = 0, emax = 0;

@@ -216,7 +216,7 @@ bool read_inputs(const driver::Analysis &a, const std::vector<const ir::Function
       }
       if (v < lo || v > hi) {
         error = where() + a.r.values[key].name + " = " + f[i] + " is outside the range the analysis covers [" +
-                std::to_string(lo) + ", " + std::to_string(hi) + "]";
+                ir::shortest(lo) + ", " + ir::shortest(hi) + "]";
         return false;
       }
       row[key] = v;

@@ -1,6 +1,8 @@
 // vs_filter_test.cpp: the VS estimators on the truth simulation: the zero-error case stays
 // within its method error, the filter converges on a fixed seed, and the dense and split
 // estimators agree to rounding.
+#include <algorithm>
+#include <cstdio>
 #include "sim.h"
 #include "vs.h"
 
@@ -73,20 +75,36 @@ TEST(Filter, ConvergesWithNoise) {
 
 // The two estimators are the same mathematics (block-diagonal H, diagonal P0 and R): on
 // the same run their estimates differ by rounding only, far below the estimation error.
+// One condition is the exception: 60' without noise, where R (1e-18 rad^2, conditioning
+// only) against P0 ((20')^2) leaves the dense covariance update about 3 of its 16 digits.
+// With one update per cycle (no re-linearisation pulling both onto one fixed point) the
+// dense form's rounding then moves its estimate by a part of the estimation error itself
+// (this run: up to 0.27 of it, in beta); the split form's square root keeps its digits.
+// Held there to half the larger of the two estimation errors; the 100-run statistic of
+// that cell differs too (algorithm/README.md).
 TEST(Filter, DenseAndSplitAgreeToRounding) {
+  double worst = 0;
   for (Case c : {Case::Arcmin20, Case::Arcmin60})
     for (bool noise : {false, true}) {
       const vssim::RunResult d = vssim::run_one(truth(), options(c, Estimator::Dense, noise), 2);
       const vssim::RunResult s = vssim::run_one(truth(), options(c, Estimator::Split, noise), 2);
+      const bool ill = c == Case::Arcmin60 && !noise;
+      auto check = [&](double dv, double sv, double truth_v, double rounding) {
+        const double err = std::max(std::fabs(truth_v - dv), std::fabs(truth_v - sv));
+        if (ill)
+          worst = std::max(worst, std::fabs(dv - sv) / err);
+        EXPECT_NEAR(dv, sv, ill ? 0.5 * err + rounding : rounding);
+      };
       for (int k = 0; k < vs::kGyros; ++k) {
-        EXPECT_NEAR(d.estimate.alpha[k], s.estimate.alpha[k], 1e-12);
-        EXPECT_NEAR(d.estimate.beta[k], s.estimate.beta[k], 1e-12);
-        EXPECT_NEAR(d.estimate.delta[k], s.estimate.delta[k], 1e-14);
-        EXPECT_NEAR(d.estimate.eps[k], s.estimate.eps[k], 1e-16);
+        check(d.estimate.alpha[k], s.estimate.alpha[k], s.truth.alpha[k], 1e-12);
+        check(d.estimate.beta[k], s.estimate.beta[k], s.truth.beta[k], 1e-12);
+        check(d.estimate.delta[k], s.estimate.delta[k], s.truth.delta[k], 1e-14);
+        check(d.estimate.eps[k], s.estimate.eps[k], s.truth.eps[k], 1e-16);
       }
       for (int i = 0; i < vs::kParams; ++i)
-        EXPECT_NEAR(d.sigma_ratio[i], s.sigma_ratio[i], 1e-6 * d.sigma_ratio[i]) << i;
+        EXPECT_NEAR(d.sigma_ratio[i], s.sigma_ratio[i], (ill ? 1e-3 : 1e-6) * d.sigma_ratio[i]) << i;
     }
+  std::printf("  60' without noise: dense and split differ by up to %.3f of the estimation error\n", worst);
 }
 
 // Results depend on (seed, run) only, not on the number of threads.

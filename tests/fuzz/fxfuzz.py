@@ -200,13 +200,20 @@ def seed_of(args, i):
     return args.seed * 1000003 + i
 
 
+def emit_opts(args, i):
+    """The emitted form a program is verified in: every other batch unrolled (--unroll=8),
+    the same for a program rerun alone as for its batch."""
+    return ["--unroll=8"] if (i // max(args.batch, 1)) % 2 else []
+
+
 def run_one(args, i):
     seed = seed_of(args, i)
     src = Gen(seed).program()
     path = os.path.join(args.work, f"p{i}.cpp")
     with open(path, "w") as f:
         f.write(src)
-    cmd = [args.fxscale, "verify", path, "--trials", str(args.trials), "--format=json", "--", "-std=c++17"]
+    cmd = [args.fxscale, "verify", path, "--trials", str(args.trials), "--format=json"] + emit_opts(args, i) + \
+        ["--", "-std=c++17"]
     t0 = time.time()
     try:
         p = subprocess.run(cmd, capture_output=True, text=True, timeout=args.timeout)
@@ -262,7 +269,7 @@ def run_batch(args, first):
     with open(path, "w") as f:
         f.write("\n".join(parts))
     cmd = [args.fxscale, "verify", path, "--trials", str(args.trials), "--format=json",
-           f"--z3-budget={2000000 * len(ids)}", "--", "-std=c++17"]
+           f"--z3-budget={2000000 * len(ids)}"] + emit_opts(args, ids[0]) + ["--", "-std=c++17"]
     t0 = time.time()
     try:
         p = subprocess.run(cmd, capture_output=True, text=True, timeout=args.timeout * len(ids))
@@ -331,7 +338,9 @@ def main():
                     "reference) from inputs drawn inside the annotations.\n\n")
             f.write(f"Programs: {args.count} (seed {args.seed}, {args.trials} calls each); wall time {wall:.0f} s "
                     f"on {args.jobs} jobs, {args.batch} programs per verify run (any program not clean "
-                    f"there is rerun alone).\n\n| outcome | programs |\n|---|---|\n")
+                    f"there is rerun alone); every other verify run emits with `--unroll=8`, the rest with loops kept, "
+                    f"both with common subexpressions, loop-invariant values and sin/cos pairs computed once.\n\n"
+                    f"| outcome | programs |\n|---|---|\n")
             for k in sorted(counts):
                 f.write(f"| {k} | {counts[k]} |\n")
             f.write("\nBugs (WRONG, CRASH, HANG): " + (str(len(bugs)) if bugs else "none") + "\n\n")

@@ -152,6 +152,31 @@ TEST(Runtime, SineAndCosineWithinThreeLsb) {
   EXPECT_EQ(fx_cos(0, -29, -30), 1 << 30);
 }
 
+// fx_sincos is the two calls at once: the same words, bit for bit, at any pair of result
+// prices, over the whole reduction range and at its edge (an overflow counts once).
+TEST(Runtime, SinCosIsBothCallsBitForBit) {
+  std::mt19937 g(11);
+  std::uniform_int_distribution<int32_t> word(INT32_MIN, INT32_MAX);
+  std::uniform_int_distribution<int> ex_d(-60, -28), er_d(-45, -26);
+  long n = 0;
+  for (int i = 0; i < 300000; ++i) {
+    const int32_t x = word(g);
+    const int ex = ex_d(g), es = er_d(g), ec = er_d(g);
+    int32_t s = 1, c = 1;
+    fx_sincos(x, ex, es, ec, &s, &c);
+    ASSERT_EQ(s, fx_sin(x, ex, es)) << x << "@" << ex << " -> 2^" << es;
+    ASSERT_EQ(c, fx_cos(x, ex, ec)) << x << "@" << ex << " -> 2^" << ec;
+    ++n;
+  }
+  fx_overflow_count = 0;
+  int32_t s = 1, c = 1;
+  fx_sincos(INT32_MAX, -27, -30, -30, &s, &c); // 16 rad: outside the reduction
+  EXPECT_EQ(s, 0);
+  EXPECT_EQ(c, 0);
+  EXPECT_EQ(fx_overflow_count, 1);
+  std::printf("  fx_sincos equal to fx_sin and fx_cos on %ld draws\n", n);
+}
+
 // atan2 against atan2l: every quadrant, both axes, operands of very different prices and
 // magnitudes (down to one raw unit), results at 2^-29 .. 2^-60; within the stated error:
 // the result's one rounding (half an LSB to nearest, one LSB truncating) plus 2^-52 rad.

@@ -4,7 +4,7 @@
 // RUN: %fxscale analyze %t/k.cpp --format json -o %t/old.json --
 // Same sources again: no change, exit 0.
 // RUN: %exitcode %fxscale diff %t/old.json %t/old.json | FileCheck %s --check-prefix=SAME
-// SAME: no change: {{[0-9]+}} values and {{[0-9]+}} findings as before
+// SAME: no change: {{[0-9]+}} values and {{1 finding|[0-9]+ findings}} as before
 // SAME: exit: 0
 // Lines added above every kernel move nothing: names and findings are followed.
 // RUN: sed -e '1i // a comment line' -e '1i // and another' %s > %t/k.cpp
@@ -30,7 +30,7 @@
 // WIDE: findings changed (1):
 // WIDE-NEXT: k.cpp:[[#]]:{{[0-9]+}}: warning: the right operand of '+' loses 26 bits to alignment (price 2^-52 -> 2^-26)
 // WIDE-NEXT: was: warning: the right operand of '+' loses 26 bits to alignment (price 2^-54 -> 2^-28)
-// WIDE: summary: 8 prices moved, 8 ranges grown, 8 error bounds worse, 1 findings new, 1 findings changed
+// WIDE: summary: 8 prices moved, 8 ranges grown, 8 error bounds worse, 1 finding new, 1 finding changed
 // WIDE: exit: 1
 // JSON entries name the value and what changed.
 // RUN: not %fxscale diff %t/old.json %t/new.json --format json | FileCheck %s --check-prefix=JSON

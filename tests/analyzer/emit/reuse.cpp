@@ -19,6 +19,7 @@
 // COST-OFF: twice 2
 // COST-OFF: scale4 8
 #include "fx/annotate.h"
+#include <cmath>
 
 struct Gains {
   double g FX_RANGE(0.5, 2);
@@ -120,4 +121,30 @@ FX_KERNEL void colsum(const double (&m)[3][3] FX_RANGE(-1, 1), double (&out)[3])
       acc[j] += m[i][j];
     out[j] = acc[j];
   }
+}
+
+// sin and cos of one angle: one fx_sincos (the same words as the two calls); with the
+// angle rewritten between them, two calls.
+// CHECK-LABEL: void rotate(
+// CHECK: int32_t [[S:fxt_[0-9]+]], [[C:fxt_[0-9]+]]; /* sine and cosine of one angle: line [[@LINE+10]] */
+// CHECK-NEXT: fx_sincos(th, {{-?[0-9]+}}, {{-?[0-9]+}}, {{-?[0-9]+}}, &[[S]], &[[C]]);
+// CHECK-LABEL: void rotate2(
+// CHECK-NOT: fx_sincos
+// CHECK: fx_sin(
+// CHECK: fx_cos(
+// RUN: %fxscale emit %s -o %t/sc -- && %fxscale cost %t/sc/reuse_fx.c --format json | python3 -c "import json,sys; [print(f['name'], f['calls'].get('fx_sincos', 0), f['calls'].get('fx_sin', 0)) for f in json.load(sys.stdin)['functions']]" | FileCheck %s --check-prefix=SINCOS
+// SINCOS: rotate 1 0
+// SINCOS: rotate2 0 1
+FX_KERNEL void rotate(double th FX_RANGE(-3, 3), double (&v)[2] FX_RANGE(-1, 1)) {
+  const double s = sin(th), c = cos(th);
+  const double x = c * v[0] - s * v[1];
+  v[1] = s * v[0] + c * v[1];
+  v[0] = x;
+}
+FX_KERNEL void rotate2(double th FX_RANGE(-1, 1), double (&v)[2] FX_RANGE(-1, 1)) {
+  double t = th;
+  const double s = sin(t);
+  t = 0.5 * t;
+  const double c = cos(t);
+  v[0] = c * v[0] - s * v[1];
 }

@@ -5,7 +5,7 @@
 
 struct Bad {
   double reversed FX_RANGE(1.0, -1.0);
-  // CHECK: annotations.cpp:[[@LINE-1]]:19: error: range lower bound 1.000000 exceeds upper bound -1.000000 [fx-annotation]
+  // CHECK: annotations.cpp:[[@LINE-1]]:19: error: range lower bound 1 exceeds upper bound -1 [fx-annotation]
   double nan_bound FX_RANGE(0.0, __builtin_nan(""));
   // CHECK: annotations.cpp:[[@LINE-1]]:20: error: annotation bound is NaN [fx-annotation]
   double inf_bound FX_RANGE(-__builtin_inf(), 1.0);

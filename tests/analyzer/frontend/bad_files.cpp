@@ -22,6 +22,29 @@
 // RUN: %exitcode %fxscale analyze %s --format=xml -- 2>&1 | FileCheck %s --check-prefix=FORMAT
 // FORMAT: unknown --format 'xml'
 // FORMAT: exit: 2
+// An option of another subcommand is an error, not ignored; the usage line is the
+// subcommand's own.
+// RUN: %exitcode %fxscale analyze %s --trials 5 -- 2>&1 | FileCheck %s --check-prefix=MISPLACED
+// MISPLACED: fxscale: --trials does not apply to analyze
+// MISPLACED-NEXT: usage: fxscale analyze FILE...
+// MISPLACED: exit: 2
+// RUN: %exitcode %fxscale emit %s -o %t.never --seed 3 -- 2>&1 | FileCheck %s --check-prefix=MISPLACED-EMIT
+// MISPLACED-EMIT: fxscale: --seed does not apply to emit
+// MISPLACED-EMIT-NEXT: usage: fxscale emit FILE... -o DIR
+// MISPLACED-EMIT: exit: 2
+// RUN: not test -e %t.never
+// RUN: %exitcode %fxscale verify %s --format=sarif -- 2>&1 | FileCheck %s --check-prefix=VERIFY-USAGE
+// VERIFY-USAGE: fxscale: verify reports as text or json
+// VERIFY-USAGE-NEXT: usage: fxscale verify FILE...
+// RUN: printf 'x\n' > %t.inputs.csv
+// RUN: %exitcode %fxscale verify %s --trials 9 --inputs %t.inputs.csv -- 2>&1 | FileCheck %s --check-prefix=BOTH
+// BOTH: fxscale: --trials and --inputs: with --inputs the calls are the file's rows
+// BOTH: exit: 2
+// A range whose bounds are tiny is printed as written, not as 0.000000.
+// RUN: printf '#include "fx/annotate.h"\nFX_KERNEL double k(double x FX_RANGE(3e-9, 1e-9)) { return x; }\n' > %t.tiny.cpp
+// RUN: %exitcode %fxscale analyze %t.tiny.cpp -- -I%fx_include 2>&1 | FileCheck %s --check-prefix=TINY
+// TINY: range lower bound 3e-09 exceeds upper bound 1e-09
+// TINY: exit: 2
 // A compiler-driver error (an unknown -std) stops the analysis: exit 2, no report written.
 // RUN: %exitcode %fxscale analyze %s --format=json -o %t.std.json -- -std=c++99 2>&1 | FileCheck %s --check-prefix=STD
 // STD: error: invalid value 'c++99' in '-std=c++99'
