@@ -1,10 +1,16 @@
 /* fx_runtime.c: the out-of-line parts of the fixed-point runtime (see fx_runtime.h). */
-/* the runtime itself is never instrumented (FX_COUNT_OPS counts the emitted code's calls) */
+/* the runtime itself is never instrumented (FX_COUNT_OPS counts the emitted code's calls,
+ * FX_CHECKED records their sites) */
 #undef FX_COUNT_OPS
+#define FX_RUNTIME_IMPL 1
 #include "fx_runtime.h"
 
 long fx_overflow_count = 0;
 long fx_assume_count = 0;
+const char *fx_site_file = 0;
+int fx_site_line = 0;
+const char *fx_first_overflow_file = 0, *fx_first_assume_file = 0;
+int fx_first_overflow_line = 0, fx_first_assume_line = 0;
 unsigned long long fx_op_calls[FX_OPC_N];
 const int fx_op_calls_n = FX_OPC_N;
 #define FX_OPC_NAME(f) #f,
@@ -13,7 +19,7 @@ const char *const fx_op_names[FX_OPC_N] = {FX_RUNTIME_FUNCTIONS(FX_OPC_NAME)};
 
 static void overflow(void) {
 #ifdef FX_CHECKED
-  ++fx_overflow_count;
+  fx_note_overflow();
 #endif
 }
 

@@ -47,6 +47,20 @@ extern "C" {
 
 /* Overflows counted in checked mode (defined in fx_runtime.c). */
 extern long fx_overflow_count;
+/* Checked mode also says where: each runtime call of the emitted code first records its
+ * file and line (the macros at the end of this header), and the first overflow and the
+ * first violated fx::range keep the site they happened at. The emitted line starts with
+ * its source line as a comment ("/ * vs_split.cpp:73 * /"), so a site names the source. */
+extern const char *fx_site_file;
+extern int fx_site_line;
+extern const char *fx_first_overflow_file, *fx_first_assume_file;
+extern int fx_first_overflow_line, fx_first_assume_line;
+static inline void fx_note_overflow(void) {
+  if (fx_overflow_count++ == 0) {
+    fx_first_overflow_file = fx_site_file;
+    fx_first_overflow_line = fx_site_line;
+  }
+}
 
 /* floor(v / 2^s), s >= 0, for any int64_t v. Written on |v| so that each bound of the
  * result is one exact expression of the same bound of v (an interval analyzer such as
@@ -76,13 +90,13 @@ static inline int32_t fx_narrow(int64_t v) {
 #endif
   if (v > INT32_MAX) {
 #ifdef FX_CHECKED
-    ++fx_overflow_count;
+    fx_note_overflow();
 #endif
     return INT32_MAX;
   }
   if (v < INT32_MIN) {
 #ifdef FX_CHECKED
-    ++fx_overflow_count;
+    fx_note_overflow();
 #endif
     return INT32_MIN;
   }
@@ -107,7 +121,7 @@ static inline int64_t fx_scale64(int64_t v, int s) {
     if (v == 0)
       return 0;
 #ifdef FX_CHECKED
-    ++fx_overflow_count;
+    fx_note_overflow();
 #endif
     return v > 0 ? INT64_MAX / 2 : -(INT64_MAX / 2);
   }
@@ -116,7 +130,7 @@ static inline int64_t fx_scale64(int64_t v, int s) {
     const int64_t m = (int64_t)1 << (-s);
     if (v > INT64_MAX / m || v < -(INT64_MAX / m)) {
 #ifdef FX_CHECKED
-      ++fx_overflow_count;
+      fx_note_overflow();
 #endif
       return v > 0 ? INT64_MAX / 2 : -(INT64_MAX / 2);
     }
@@ -164,7 +178,7 @@ static inline int64_t fx_div64(int64_t n, int64_t d) {
   }
   if (d == 0) { /* callers never divide by zero; this keeps the function total */
 #ifdef FX_CHECKED
-    ++fx_overflow_count;
+    fx_note_overflow();
 #endif
     return n >= 0 ? INT32_MAX : INT32_MIN;
   }
@@ -187,7 +201,7 @@ int32_t fx_div_long(int32_t a, int32_t b, int s);
 static inline int32_t fx_div(int32_t a, int32_t b, int s) {
   if (b == 0) {
 #ifdef FX_CHECKED
-    ++fx_overflow_count;
+    fx_note_overflow();
 #endif
     return a >= 0 ? INT32_MAX : INT32_MIN;
   }
@@ -231,7 +245,7 @@ static inline int fx_align_at(int ea, int eb, int e) {
 static inline int64_t fx_add64(int64_t x, int64_t y) {
   if ((y > 0 && x > INT64_MAX - y) || (y < 0 && x < INT64_MIN - y)) {
 #ifdef FX_CHECKED
-    ++fx_overflow_count;
+    fx_note_overflow();
 #endif
     return y > 0 ? INT64_MAX / 2 : -(INT64_MAX / 2);
   }
@@ -260,10 +274,16 @@ static inline int32_t fx_trunc_int(int32_t a, int e) {
  * identity whenever the assumption holds: EVA then proves the code under the assumptions
  * the analysis stated (and reported). */
 extern long fx_assume_count;
+static inline void fx_note_assume(void) {
+  if (fx_assume_count++ == 0) {
+    fx_first_assume_file = fx_site_file;
+    fx_first_assume_line = fx_site_line;
+  }
+}
 static inline int64_t fx_assume64(int64_t a, int64_t lo, int64_t hi) {
 #ifdef FX_CHECKED
   if (a < lo || a > hi)
-    ++fx_assume_count;
+    fx_note_assume();
 #endif
 #ifdef FX_PROVE_NO_OVERFLOW
   return a < lo ? lo : a > hi ? hi : a;
@@ -378,9 +398,18 @@ enum { FX_RUNTIME_FUNCTIONS(FX_OPC_ENUM) FX_OPC_N };
 extern unsigned long long fx_op_calls[FX_OPC_N];
 extern const int fx_op_calls_n; /* FX_OPC_N, for a program that loads the code */
 extern const char *const fx_op_names[FX_OPC_N];
+#if (defined(FX_COUNT_OPS) || defined(FX_CHECKED)) && !defined(FX_RUNTIME_IMPL)
+/* A function, so that two counts in the arguments of one call are sequenced (C99 6.5.2.2):
+ * counts the call (FX_COUNT_OPS) and records its site (FX_CHECKED). */
+static inline void fx_count_op_at(int k, const char *file, int line) {
 #if defined(FX_COUNT_OPS)
-/* A function, so that two counts in the arguments of one call are sequenced (C99 6.5.2.2). */
-static inline void fx_count_op(int k) { ++fx_op_calls[k]; }
+  ++fx_op_calls[k];
+#endif
+  fx_site_file = file;
+  fx_site_line = line;
+  (void)k;
+}
+#define fx_count_op(k) fx_count_op_at(k, __FILE__, __LINE__)
 #define fx_narrow(...) (fx_count_op(FX_OPC_fx_narrow), fx_narrow(__VA_ARGS__))
 #define fx_scale64(...) (fx_count_op(FX_OPC_fx_scale64), fx_scale64(__VA_ARGS__))
 #define fx_floor_shr64(...) (fx_count_op(FX_OPC_fx_floor_shr64), fx_floor_shr64(__VA_ARGS__))

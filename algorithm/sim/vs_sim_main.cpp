@@ -16,6 +16,9 @@
 #include <fstream>
 #include <string>
 
+#include <sys/stat.h>
+#include <unistd.h>
+
 using namespace vssim;
 
 namespace {
@@ -65,6 +68,7 @@ int main(int argc, char **argv) {
   SimOptions opt;
   bool fixed = false;
   std::string json;
+  bool json_given = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto value = [&]() -> const char * {
@@ -105,6 +109,7 @@ int main(int argc, char **argv) {
         usage_error(std::string("invalid value '") + v + "' for --meas-sigma");
     } else if (a == "--json") {
       json = value();
+      json_given = true;
     } else if (a == "--impl") {
       const std::string v = value();
       if (v == "float") fixed = false;
@@ -120,6 +125,23 @@ int main(int argc, char **argv) {
     }
   }
 
+  if (json_given) {
+    // an output that cannot be written is an error before any work (nothing is created or
+    // truncated here: the file is written once the run is done)
+    std::string dir = json.substr(0, json.find_last_of('/') == std::string::npos ? 0 : json.find_last_of('/'));
+    if (json.find('/') != std::string::npos && dir.empty())
+      dir = "/";
+    if (json.empty() || json.back() == '/')
+      usage_error("--json needs a file name");
+    struct stat st {};
+    const bool exists = ::stat(json.c_str(), &st) == 0;
+    if ((exists && (!S_ISREG(st.st_mode) || ::access(json.c_str(), W_OK) != 0)) ||
+        (!exists && ::access(dir.empty() ? "." : dir.c_str(), W_OK) != 0)) {
+      std::fprintf(stderr, "vs-sim: --json '%s': cannot write there (%s)\n", json.c_str(),
+                   exists ? (S_ISREG(st.st_mode) ? "not writable" : "not a regular file") : "no writable directory");
+      return 2;
+    }
+  }
   const Truth truth = make_truth(Trajectory(opt.duration_s));
   if (fixed && opt.estimator != Estimator::Split) {
     std::fprintf(stderr, "vs-sim: the dense estimator has no fixed-point code: fxscale's analysis "
@@ -169,9 +191,13 @@ int main(int argc, char **argv) {
   if (fixed && (vsfixed::overflows() > 0 || vsfixed::assumption_violations() > 0)) {
     std::fprintf(stderr, "vs-sim: the fixed-point run is not valid: %ld overflows, %ld fx::range violations\n",
                  vsfixed::overflows(), vsfixed::assumption_violations());
+    if (vsfixed::overflows() > 0)
+      std::fprintf(stderr, "  first overflow at %s\n", vsfixed::first_overflow_site().c_str());
+    if (vsfixed::assumption_violations() > 0)
+      std::fprintf(stderr, "  first fx::range violated at %s\n", vsfixed::first_violation_site().c_str());
     return 1;
   }
-  if (!json.empty()) {
+  if (json_given) {
     std::ofstream f(json);
     f << to_json(opt, r);
     if (!f) {

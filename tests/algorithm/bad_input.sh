@@ -10,4 +10,17 @@ for args in "--bogus" "--case 30arcmin" "--noise maybe" "--estimator sparse" "--
     echo "FAIL: vs-sim $args -> exit $rc"; echo "$out"; fail=1
   fi
 done
+# --json: an empty name, a directory, a missing directory: exit 2 before any work, nothing
+# created (the scratch folder is this test's own, under the build tree's working folder).
+tmp=$(mktemp -d "$PWD/vs-sim-json.XXXXXX")
+out=$("$sim" --runs 1 --json '' 2>&1); rc=$?
+if [ $rc -ne 2 ] || ! grep -q "needs a file name" <<<"$out"; then echo "FAIL: --json '' -> exit $rc"; echo "$out"; fail=1; fi
+for path in "$tmp" "$tmp/no-such-dir/out.json"; do
+  out=$("$sim" --runs 1 --quiet --json "$path" 2>&1); rc=$?
+  if [ $rc -ne 2 ] || ! grep -q "cannot write there" <<<"$out" || grep -q "VS Monte Carlo" <<<"$out"; then
+    echo "FAIL: --json $path -> exit $rc"; echo "$out"; fail=1
+  fi
+done
+if [ -e "$tmp/no-such-dir" ]; then echo "FAIL: --json created a directory"; fail=1; fi
+rm -rf "$tmp"
 exit $fail

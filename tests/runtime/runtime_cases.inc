@@ -152,6 +152,27 @@ TEST(Runtime, SineAndCosineWithinThreeLsb) {
   EXPECT_EQ(fx_cos(0, -29, -30), 1 << 30);
 }
 
+// Checked mode keeps where the first overflow and the first violated fx::range happened:
+// the file and line of the runtime call (in emitted code, a line that names its source).
+TEST(Runtime, CheckedModeKeepsTheFirstSite) {
+  fx_overflow_count = 0;
+  fx_assume_count = 0;
+  fx_first_overflow_file = fx_first_assume_file = nullptr;
+  (void)fx_add(1, 2);
+  const int line = __LINE__ + 1;
+  (void)fx_narrow(INT64_C(1) << 40);
+  (void)fx_narrow(INT64_C(1) << 41); // a second one: the first site stays
+  EXPECT_EQ(fx_overflow_count, 2);
+  EXPECT_EQ(fx_first_overflow_line, line);
+  EXPECT_STREQ(fx_first_overflow_file, __FILE__);
+  const int aline = __LINE__ + 1;
+  (void)fx_assume(5, INT32_C(0), INT32_C(3));
+  EXPECT_EQ(fx_assume_count, 1);
+  EXPECT_EQ(fx_first_assume_line, aline);
+  fx_overflow_count = 0;
+  fx_assume_count = 0;
+}
+
 // fx_sincos is the two calls at once: the same words, bit for bit, at any pair of result
 // prices, over the whole reduction range and at its edge (an overflow counts once).
 TEST(Runtime, SinCosIsBothCallsBitForBit) {

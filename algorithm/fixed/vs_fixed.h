@@ -2,13 +2,14 @@
 // build time by `fxscale emit`) as an implementation the simulation drives: physical values
 // are converted to raw integers at the price sheet's prices on the way in, and back on the
 // way out; everything in between is the emitted C.
-#ifndef FX_BENCH_VS_FIXED_H
-#define FX_BENCH_VS_FIXED_H
+#ifndef FX_ALGORITHM_VS_FIXED_H
+#define FX_ALGORITHM_VS_FIXED_H
 
 #include "sim.h"
 
 #include <functional>
 #include <memory>
+#include <string>
 
 namespace vsfixed {
 
@@ -24,6 +25,11 @@ std::unique_ptr<vssim::Impl> make_fixed_by_block(BlockHook around);
 long overflows();
 long assumption_violations();
 void reset_counters();
+// Where the first overflow and the first violated fx::range since the reset happened: the
+// source line the emitted statement comes from and the emitted file's line
+// ("vs_split.cpp:73 (vs_split_fx.c:88)"), or "" when there was none.
+std::string first_overflow_site();
+std::string first_violation_site();
 
 } // namespace vsfixed
 
