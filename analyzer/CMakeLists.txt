@@ -50,7 +50,7 @@ target_link_libraries(fx_pipeline PUBLIC fx_frontend fx_check fx_exec)
 
 add_library(fx_verify STATIC verify/Verify.cpp verify/Build.cpp)
 target_include_directories(fx_verify SYSTEM PUBLIC ${LLVM_INCLUDE_DIRS})
-target_link_libraries(fx_verify PUBLIC fx_pipeline fx_exec fx_emit fx_cost LLVM ${CMAKE_DL_LIBS})
+target_link_libraries(fx_verify PUBLIC fx_scale fx_exec fx_emit fx_cost LLVM ${CMAKE_DL_LIBS}) # not the driver: it takes an analysis, whoever made it
 
 add_executable(fxscale driver/main.cpp)
 target_link_libraries(fxscale PRIVATE fx_pipeline fx_report fx_emit fx_verify fx_cost)

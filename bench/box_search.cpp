@@ -52,6 +52,7 @@ double pick_in(std::mt19937_64 &g, const Slot &s, int how, double from) {
 } // namespace
 
 Result search(const fx::driver::Analysis &a, const Options &o) {
+  const fx::verify::Analysed va{a.m.get(), a.r, a.plan, a.pricing};
   const auto t0 = std::chrono::steady_clock::now();
   const size_t nkeys = a.r.values.size();
   Result res;
@@ -93,7 +94,7 @@ Result search(const fx::driver::Analysis &a, const Options &o) {
       if (p->is_ref) {
         const int oi = static_cast<int>(objs.size());
         objs.push_back(m.object(p->type->st->name));
-        const fx::verify::CellMap c = fx::verify::cells_of(a, p->type->st->name);
+        const fx::verify::CellMap c = fx::verify::cells_of(va, p->type->st->name);
         for (size_t i = 0; i < c.path.size(); ++i) {
           Slot s;
           s.obj = oi;
@@ -101,7 +102,7 @@ Result search(const fx::driver::Analysis &a, const Options &o) {
           s.st = p->type->st->name;
           s.cell = i;
           s.integer = !c.real[i];
-          s.fixed = !fx::verify::entry_range(a, c.key[i], s.lo, s.hi);
+          s.fixed = !fx::verify::entry_range(va, c.key[i], s.lo, s.hi);
           slots.push_back(s);
         }
       } else {
@@ -109,7 +110,7 @@ Result search(const fx::driver::Analysis &a, const Options &o) {
         s.scalar = nscalars++;
         s.integer = p->type->scalar != fx::ir::Scalar::Real;
         auto k = a.r.key_of.find(fn->name + "::" + p->name);
-        s.fixed = k == a.r.key_of.end() || !fx::verify::entry_range(a, k->second, s.lo, s.hi);
+        s.fixed = k == a.r.key_of.end() || !fx::verify::entry_range(va, k->second, s.lo, s.hi);
         slots.push_back(s);
       }
     }

@@ -7,12 +7,16 @@
 #include "driver/Pipeline.h"
 #include "exec/Exec.h"
 #include "sim.h"
+#include "verify/Verify.h"
 
 #include <functional>
 #include <memory>
 #include <mutex>
 
 namespace vsfx {
+
+// The parts of a driver analysis verify reads.
+inline fx::verify::Analysed analysed(const fx::driver::Analysis &a) { return {a.m.get(), a.r, a.plan, a.pricing}; }
 
 // Analyse the VS sources for one estimator ("split" or "dense": the kernels of the other
 // estimator are left out so that its values do not widen the shared helpers' ranges).

@@ -80,9 +80,9 @@ int main(int argc, char **argv) {
   vsfx::Observations obs;
   // Seeds for the box search: the objects on entry to steps that run the estimator (the
   // cycle's last interval), at a few cycles of every run.
-  const fx::verify::CellMap st_cells = fx::verify::cells_of(*a, "VsState"),
-                            f_cells = fx::verify::cells_of(*a, "VsSplit"),
-                            in_cells = fx::verify::cells_of(*a, "VsInput");
+  const fx::verify::CellMap st_cells = fx::verify::cells_of(vsfx::analysed(*a), "VsState"),
+                            f_cells = fx::verify::cells_of(vsfx::analysed(*a), "VsSplit"),
+                            in_cells = fx::verify::cells_of(vsfx::analysed(*a), "VsInput");
   std::mutex seeds_mu;
   std::vector<boxsearch::Seed> seeds, stress_seeds; // ascent, stress flights
   bool stress_flight = false; // set while the stress flights run (before their threads start)

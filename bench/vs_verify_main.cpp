@@ -54,7 +54,7 @@ int main(int argc, char **argv) {
 
   // ---- 1. per call ----
   {
-    const CellMap sm = cells_of(*a, "VsState"), fm = cells_of(*a, "VsSplit");
+    const CellMap sm = cells_of(vsfx::analysed(*a), "VsState"), fm = cells_of(vsfx::analysed(*a), "VsSplit");
     fx::exec::Machine fl(*a->m, a->r, fx::exec::Mode::Float);
     const int ost = fl.object("VsState"), ofl = fl.object("VsSplit"), oin = fl.object("VsInput");
     struct VsState cs;
@@ -275,7 +275,7 @@ int main(int argc, char **argv) {
     fx::verify::Options vo;
     vo.trials = 300;
     vo.runtime_dir = FX_RUNTIME_DIR;
-    const fx::verify::Report vr = fx::verify::run(*a, files, vo);
+    const fx::verify::Report vr = fx::verify::run(vsfx::analysed(*a), files, vo);
     md << "## fxscale verify: each kernel from arbitrary inputs and state inside the ranges\n\n"
           "`fxscale verify` (the same emitted code, built in checked mode) runs every kernel "
        << vo.trials

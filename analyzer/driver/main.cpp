@@ -646,7 +646,7 @@ int main(int argc, const char **argv) {
       for (const std::string &f : vo.sources)
         vo.source_flags.push_back(reference_flags(parsed->getCompilations(), f));
       vo.progress = progress;
-      const verify::Report vr = verify::run(*a, files, vo);
+      const verify::Report vr = verify::run({a->m.get(), a->r, a->plan, a->pricing}, files, vo);
       if (!vr.ok) {
         errs() << verify::text(vr);
         return 2;

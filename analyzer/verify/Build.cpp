@@ -63,7 +63,7 @@ std::string quote(const std::string &s) {
   return q + "'";
 }
 
-bool build_reference(const driver::Analysis &a, const Options &opt, const std::string &dir, std::string &so,
+bool build_reference(const Analysed &a, const Options &opt, const std::string &dir, std::string &so,
                      std::string &error) {
   std::vector<std::string> objs;
   for (size_t fi = 0; fi < opt.sources.size(); ++fi) {

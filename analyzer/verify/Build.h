@@ -20,7 +20,7 @@ std::string quote(const std::string &s);
 // keep them), calls it and writes the reference arguments back; per FX_DRAW function of K
 //   extern "C" void fxd_K(double *const *refs, double *vals)
 // which passes the arguments through it and writes all of them back.
-bool build_reference(const driver::Analysis &a, const Options &opt, const std::string &dir, std::string &so,
+bool build_reference(const Analysed &a, const Options &opt, const std::string &dir, std::string &so,
                      std::string &error);
 
 // The emitted code as the shared object `so`: the checked mode (overflow counters), or with

@@ -27,7 +27,7 @@
 
 namespace fx::verify {
 
-CellMap cells_of(const driver::Analysis &a, const std::string &st_name) {
+CellMap cells_of(const Analysed &a, const std::string &st_name) {
   CellMap c;
   for (auto &st : a.m->structs) {
     if (st->name != st_name)
@@ -52,7 +52,7 @@ CellMap cells_of(const driver::Analysis &a, const std::string &st_name) {
 
 // The range a cell's value is drawn from on entry: what the analysis started it from (the
 // refined entry of state, else the annotation).
-bool entry_range(const driver::Analysis &a, int key, double &lo, double &hi) {
+bool entry_range(const Analysed &a, int key, double &lo, double &hi) {
   if (key < 0)
     return false;
   const ranges::ValueRange &v = a.r.values[key];
@@ -153,7 +153,7 @@ std::vector<std::string> split_csv(const std::string &line) {
 // The inputs file: a header `kernel,NAME,NAME,...` (NAME as in the JSON report: `k::x`,
 // `Filt::y`, `VsInput::dgamma[3][1]`), then one call per line: the kernel's name and the
 // values (physical units; an empty field is drawn inside its range). `#` starts a comment.
-bool read_inputs(const driver::Analysis &a, const std::vector<const ir::Function *> &kernels,
+bool read_inputs(const Analysed &a, const std::vector<const ir::Function *> &kernels,
                  const std::string &file, std::map<std::string, std::vector<std::map<int, double>>> &given,
                  std::string &error) {
   std::ifstream in(file);
@@ -313,7 +313,7 @@ void judge(KernelReport &kr, const ranges::ValueRange &v, double price, const Sa
   }
 }
 
-Report run(const driver::Analysis &a, const std::vector<emit::File> &files, const Options &opt) {
+Report run(const Analysed &a, const std::vector<emit::File> &files, const Options &opt) {
   Report rep;
   std::string dir = opt.work_dir;
   const bool temp = dir.empty();

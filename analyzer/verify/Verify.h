@@ -23,14 +23,25 @@
 #ifndef FX_VERIFY_VERIFY_H
 #define FX_VERIFY_VERIFY_H
 
-#include "driver/Pipeline.h"
 #include "emit/Emit.h"
+#include "ir/IR.h"
+#include "range/Analysis.h"
+#include "scale/Scale.h"
 
 #include <functional>
 #include <string>
 #include <vector>
 
 namespace fx::verify {
+
+// What verify reads of an analysis: the IR, its ranges, the plan of scale and the pricing
+// the roundoff used (the driver's Analysis holds them; verify does not depend on the driver).
+struct Analysed {
+  ir::Module *m; // non-const: struct_type() interns the type of a struct it is asked for
+  const ranges::Result &r;
+  const scale::Plan &plan;
+  const ranges::Pricing &pricing;
+};
 
 // The cells of a struct, in the IR's cell order (which the emitted int32_t structs keep),
 // with the names the interpreter and the analysis use.
@@ -40,12 +51,12 @@ struct CellMap {
   std::vector<double> price;      // the key's price (1 for integers)
   std::vector<bool> real;
 };
-CellMap cells_of(const driver::Analysis &a, const std::string &struct_name);
+CellMap cells_of(const Analysed &a, const std::string &struct_name);
 
 // The range an input or state cell (analysis key) holds on entry to a kernel: what the
 // analysis started it from (the refined entry of state, else the annotation). False for a
 // value a kernel computes before reading it.
-bool entry_range(const driver::Analysis &a, int key, double &lo, double &hi);
+bool entry_range(const Analysed &a, int key, double &lo, double &hi);
 
 // Why a kernel cannot be called with drawn arguments (empty: it can): a reference parameter
 // that is not a struct, or a value parameter that is not a scalar.
@@ -118,7 +129,7 @@ struct Sample {
 void judge(KernelReport &kr, const ranges::ValueRange &v, double price, const Sample &s);
 
 // Emit, build and run. `files` is what emit::emit returned for `a`.
-Report run(const driver::Analysis &a, const std::vector<emit::File> &files, const Options &opt);
+Report run(const Analysed &a, const std::vector<emit::File> &files, const Options &opt);
 std::string text(const Report &r);
 std::string json(const Report &r);
 

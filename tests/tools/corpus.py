@@ -10,7 +10,8 @@ sources) through the whole loop, one row per file:
             compatibility warning: the emitted code declares where it computes, as C99 allows)
   link      the emitted units, the runtime and a main() calling nothing, linked into a program
   verify    fxscale verify (checked and UBSan builds, the float original compiled by g++, the
-            exact reference), both targets (round to nearest, truncation)
+            exact reference), both targets (round to nearest with loops kept, truncation with
+            emit --unroll=8)
 
 Exit 1 when a kernel that the analysis accepts does not compile, link or verify clean, or when
 the analysis rejects one (exit 2: outside the subset); prints the table, and writes it to
@@ -80,8 +81,10 @@ for src in sorted(glob.glob(os.path.join(args.corpus, "*.cpp"))):
     row["link"] = "yes" if l.returncode == 0 else "FAILED"
     verdicts = []
     for target in ("malachite3", "truncating"):
+        # the truncating target's run also emits with small loops unrolled: both emitted forms
+        unroll = [] if target == "malachite3" else ["--unroll=8"]
         v = subprocess.run([args.fxscale, "verify", src, "--trials", str(args.trials), "--target", target,
-                            "--format=json", "--", "-std=c++17"], capture_output=True, text=True)
+                            "--format=json"] + unroll + ["--", "-std=c++17"], capture_output=True, text=True)
         if v.returncode == 2 or not v.stdout.strip():
             verdicts.append("not run: " + (v.stderr.strip().splitlines() or ["?"])[-1][:60])
             continue
@@ -113,7 +116,8 @@ if args.report:
                 "`tests/corpus/README.md` says what each is and where its ranges come from. Each goes through "
                 "analyze, emit, gcc `-std=c99 -Wall -Wextra -Werror -pedantic`, clang `-Weverything -Werror` (except "
                 "`-Wdeclaration-after-statement`, a C90 compatibility warning), a link with the runtime, and "
-                f"`fxscale verify` with {args.trials} calls under both targets (inputs drawn inside the annotations, off "
+                f"`fxscale verify` with {args.trials} calls under both targets (the truncating one's code emitted with "
+                "`--unroll=8`; inputs drawn inside the annotations, off "
                 "the price grid; the float original compiled by g++; the UBSan build). The error/bound column is the "
                 "largest observed |fixed − exact| over its static bound (at most 1 when the bound holds).\n\n")
         f.write(table)
