@@ -3,6 +3,7 @@
 // estimators agree to rounding.
 #include <algorithm>
 #include <cstdio>
+#include "paper.h"
 #include "sim.h"
 #include "vs.h"
 
@@ -105,6 +106,48 @@ TEST(Filter, DenseAndSplitAgreeToRounding) {
         EXPECT_NEAR(d.sigma_ratio[i], s.sigma_ratio[i], (ill ? 1e-3 : 1e-6) * d.sigma_ratio[i]) << i;
     }
   std::printf("  60' without noise: dense and split differ by up to %.3f of the estimation error\n", worst);
+}
+
+// The Table 2 figures of a short seeded run (30 runs, seed 1, 600 s, split), held within
+// 15 % of what this code gives: a regression guard for the numbers reports/table2.md
+// prints (100 runs). A deliberate change of the filter updates the values here, with the
+// reason in its commit. The noise-free 20' and 60' cells must also stay at or below the
+// paper's (its Table 2). The noise-free 60' alpha cell is heavy-tailed with one update per
+// cycle (100 runs: 0.04" to 0.17" over seeds 1, 2, 3, 7; algorithm/README.md): the value
+// here is this seed's.
+TEST(Table2, ShortSeededRunHoldsItsFigures) {
+  struct Row {
+    Case c;
+    bool noise;
+    vssim::GroupStat want;
+  };
+  const Row rows[] = {
+      {Case::Zero, false, {0.001392, 0.0006672, 2.955e-07, 1.68e-06}},
+      {Case::Zero, true, {10.53, 17.44, 0.008358, 0.001419}},
+      {Case::Arcmin20, false, {0.005524, 0.002954, 3.345e-06, 2.622e-05}},
+      {Case::Arcmin20, true, {10.41, 17.34, 0.008202, 0.009211}},
+      {Case::Arcmin60, false, {0.0399, 0.03, 2.905e-05, 0.0002271}},
+      {Case::Arcmin60, true, {10.55, 17.52, 0.008284, 0.009214}},
+  };
+  for (const Row &row : rows) {
+    vssim::SimOptions o = options(row.c, Estimator::Split, row.noise);
+    o.seed = 1;
+    o.runs = 30;
+    const vssim::GroupStat g = vssim::monte_carlo(truth(), o).stat;
+    const double got[4] = {g.alpha_arcsec, g.beta_arcsec, g.delta_percent, g.eps_arcsec_per_s};
+    const double want[4] = {row.want.alpha_arcsec, row.want.beta_arcsec, row.want.delta_percent,
+                            row.want.eps_arcsec_per_s};
+    for (int i = 0; i < 4; ++i)
+      EXPECT_NEAR(got[i], want[i], 0.15 * want[i]) << "case " << static_cast<int>(row.c) << " noise " << row.noise
+                                                   << " group " << i;
+    if (!row.noise && row.c != Case::Zero) {
+      const vssim::GroupStat p = vssim::paper_table2(row.c);
+      EXPECT_LE(g.alpha_arcsec, p.alpha_arcsec);
+      EXPECT_LE(g.beta_arcsec, p.beta_arcsec);
+      EXPECT_LE(g.delta_percent, p.delta_percent);
+      EXPECT_LE(g.eps_arcsec_per_s, p.eps_arcsec_per_s);
+    }
+  }
 }
 
 // Results depend on (seed, run) only, not on the number of threads.
