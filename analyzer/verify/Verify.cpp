@@ -313,6 +313,33 @@ void judge(KernelReport &kr, const ranges::ValueRange &v, double price, const Sa
   }
 }
 
+// The source line an emitted line comes from: the "/* file.cpp:N */" that starts it or the
+// nearest statement above it (a declaration's initialisation follows its comment's line).
+static std::string site_of(const char *file, int line) {
+  if (!file || line <= 0)
+    return "";
+  std::ifstream in(file);
+  std::vector<std::string> lines;
+  for (std::string l; static_cast<int>(lines.size()) < line && std::getline(in, l);)
+    lines.push_back(l);
+  const std::string base = llvm::sys::path::filename(file).str() + ":" + std::to_string(line);
+  for (int i = static_cast<int>(lines.size()) - 1; i >= 0; --i) {
+    const std::string &l = lines[i];
+    const size_t a = l.find("/* ");
+    const size_t b = a == std::string::npos ? a : l.find(" */", a);
+    if (b == std::string::npos)
+      continue;
+    const std::string t = l.substr(a + 3, b - a - 3); // "vs_split.cpp:73"
+    const size_t colon = t.rfind(':');
+    const bool loc = colon != std::string::npos && colon > 0 && colon + 1 < t.size() &&
+                     t.find_first_not_of("0123456789", colon + 1) == std::string::npos &&
+                     t.find(' ') == std::string::npos && t.find('.') < colon;
+    if (loc)
+      return t + " (" + base + ")";
+  }
+  return base;
+}
+
 Report run(const Analysed &a, const std::vector<emit::File> &files, const Options &opt) {
   Report rep;
   std::string dir = opt.work_dir;
@@ -427,10 +454,16 @@ Report run(const Analysed &a, const std::vector<emit::File> &files, const Option
   }
   long *overflow_count = static_cast<long *>(::dlsym(so, "fx_overflow_count"));
   long *assume_count = static_cast<long *>(::dlsym(so, "fx_assume_count"));
+  // the checked runtime's sites of the first overflow and violation since the counts were 0
+  auto *first_ov_file = static_cast<const char **>(::dlsym(so, "fx_first_overflow_file"));
+  auto *first_ov_line = static_cast<int *>(::dlsym(so, "fx_first_overflow_line"));
+  auto *first_as_file = static_cast<const char **>(::dlsym(so, "fx_first_assume_file"));
+  auto *first_as_line = static_cast<int *>(::dlsym(so, "fx_first_assume_line"));
   auto *op_calls = static_cast<unsigned long long *>(::dlsym(so, "fx_op_calls"));
   auto *op_names = static_cast<const char *const *>(::dlsym(so, "fx_op_names"));
   const auto *op_calls_n = static_cast<const int *>(::dlsym(so, "fx_op_calls_n"));
-  if (!overflow_count || !assume_count || !op_calls || !op_names || !op_calls_n) {
+  if (!overflow_count || !assume_count || !op_calls || !op_names || !op_calls_n || !first_ov_file || !first_ov_line ||
+      !first_as_file || !first_as_line) {
     rep.error = "the runtime's checked-mode counters are missing from the build";
     return rep;
   }
@@ -631,7 +664,9 @@ Report run(const Analysed &a, const std::vector<emit::File> &files, const Option
       for (auto &r : refv)
         rrefs.push_back(r.data());
       const long long assumed_before = ex.assumption_violations();
-      const long overflow_before = *overflow_count, assume_fixed_before = *assume_count;
+      *overflow_count = 0; // each call from 0, so that the runtime keeps this call's first site
+      *assume_count = 0;
+      const long overflow_before = 0, assume_fixed_before = 0;
       std::fill(op_calls, op_calls + n_ops, 0ULL);
       const int64_t ret_raw = entry(refs.data(), vals.data());
       if (const cost::FunctionCost *fc = costs.find(fn->name)) {
@@ -659,6 +694,10 @@ Report run(const Analysed &a, const std::vector<emit::File> &files, const Option
         ++kr.assume_trials;
         continue;
       }
+      if (trial_overflows > 0 && kr.overflow_at.empty())
+        kr.overflow_at = site_of(*first_ov_file, *first_ov_line);
+      if (trial_assume > 0 && kr.assume_at.empty())
+        kr.assume_at = site_of(*first_as_file, *first_as_line);
       kr.overflows += trial_overflows;
       kr.assume_fixed += trial_assume;
       if (ret_key >= 0) {
@@ -718,6 +757,12 @@ std::string text(const Report &r) {
                                     : std::string("not compiled"))
       << " | " << (k.ub ? k.ub_note : std::string("clean")) << " |\n";
   }
+  for (const KernelReport &k : r.kernels) {
+    if (!k.overflow_at.empty())
+      o << "`" << k.name << "`: first overflow at " << k.overflow_at << "\n";
+    if (!k.assume_at.empty())
+      o << "`" << k.name << "`: the emitted code first broke an fx::range at " << k.assume_at << "\n";
+  }
   for (const KernelReport &k : r.kernels)
     if (!k.draw.empty())
       o << "`" << k.name << "`: inputs drawn through `" << k.draw << "` (FX_DRAW); " << k.draw_rejected
@@ -768,6 +813,10 @@ std::string json(const Report &r) {
       o["worst_fixed_minus_float"] = k.worst_float_diff;
       o["outside_static_range"] = static_cast<int64_t>(k.outside_range);
       o["overflows"] = static_cast<int64_t>(k.overflows);
+      if (!k.overflow_at.empty())
+        o["first_overflow_at"] = k.overflow_at;
+      if (!k.assume_at.empty())
+        o["first_violation_at"] = k.assume_at;
       o["assumptions_violated_fixed"] = static_cast<int64_t>(k.assume_fixed);
       o["assumptions_violated_float"] = static_cast<int64_t>(k.assume_float);
       o["trials_outside_assumptions"] = static_cast<int64_t>(k.assume_trials);

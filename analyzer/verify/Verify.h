@@ -92,6 +92,8 @@ struct KernelReport {
   std::string worst_float_cell;
   long outside_range = 0;    // float or fixed values outside their static range (proven cells)
   long overflows = 0;        // counted by the checked build
+  std::string overflow_at;   // where the first one happened: "src.cpp:73 (unit_fx.c:88)"
+  std::string assume_at;     // where the emitted code first broke an fx::range
   long assume_fixed = 0;     // fx::range violations, fixed code
   long long assume_float = 0; // fx::range violations, exact reference
   long assume_trials = 0;    // trials whose inputs break an fx::range (not compared)
