@@ -240,6 +240,14 @@ void Emitter::plan_block(const std::vector<const ir::Stmt *> &blk, std::set<std:
   // A node worth a temp: it computes something (not a constant or a local scalar), in
   // statements whose calls write nothing (recorded that way), and no call of the user's.
   auto key_of_node = [&](const ir::Expr *e) { return key_.at(e->id); };
+  // A node inside one whose value a temp of an enclosing region already holds is never
+  // emitted there: a temp for it would be declared and not read.
+  auto under = [&](const ir::Expr *e, const std::set<std::string> &held) {
+    for (int p = parent_.at(e->id); p >= 0; p = parent_.at(p))
+      if (held.count(key_.at(p)))
+        return true;
+    return false;
+  };
   auto worth = [&](const ir::Expr *e) {
     if (e->op == ir::Op::Const || !r_.exprs[e->id].seen || contains_call(e))
       return false;
@@ -317,7 +325,8 @@ void Emitter::plan_block(const std::vector<const ir::Stmt *> &blk, std::set<std:
     for (size_t i = 0; i < blk.size(); ++i)
       if (const auto it = recs_.find(blk[i]->id); it != recs_.end())
         for (const ir::Expr *n : it->second)
-          if ((n->op == ir::Op::Sin || n->op == ir::Op::Cos) && r_.exprs[n->id].seen && !active.count(key_.at(n->id)))
+          if ((n->op == ir::Op::Sin || n->op == ir::Op::Cos) && r_.exprs[n->id].seen && !active.count(key_.at(n->id)) &&
+              !under(n, active))
             (n->op == ir::Op::Sin ? sins : coss).push_back({i, n});
     std::set<const ir::Expr *> used;
     for (const auto &[si, sn] : sins) {
@@ -366,7 +375,7 @@ void Emitter::plan_block(const std::vector<const ir::Stmt *> &blk, std::set<std:
         if (!worth(n))
           continue;
         const std::string k = key_of_node(n);
-        if (active.count(k) || paired.count(k))
+        if (active.count(k) || paired.count(k) || under(n, active))
           continue;
         if (!occ.count(k))
           order.push_back(k);
@@ -430,7 +439,7 @@ void Emitter::plan_block(const std::vector<const ir::Stmt *> &blk, std::set<std:
       if (!worth(n))
         continue;
       const std::string k = key_of_node(n);
-      if (inside[i].count(k))
+      if (inside[i].count(k) || under(n, inside[i]))
         continue;
       auto it = chosen.find(k);
       if (it == chosen.end()) {

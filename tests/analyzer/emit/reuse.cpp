@@ -7,6 +7,9 @@
 // RUN: rm -rf %t && mkdir -p %t
 // RUN: %fxscale emit %s -o %t/on -- && FileCheck %s < %t/on/reuse_fx.c
 // RUN: %fxscale emit %s --no-reuse -o %t/off -- && FileCheck %s --check-prefix=OFF < %t/off/reuse_fx.c
+// Every temp is read: the emitted units build with -Wall -Wextra -Werror, in both forms.
+// RUN: cc -std=c99 -Wall -Wextra -Werror -pedantic -I%runtime -I%t/on -c %t/on/reuse_fx.c -o %t/on.o
+// RUN: %fxscale emit %s --unroll=8 -o %t/unrolled -- && cc -std=c99 -Wall -Wextra -Werror -pedantic -I%runtime -I%t/unrolled -c %t/unrolled/reuse_fx.c -o %t/unrolled.o
 // RUN: %exitcode %fxscale verify %s --trials 200 -- 2>&1 | FileCheck %s --check-prefix=VERIFY
 // RUN: %exitcode %fxscale verify %s --trials 200 --no-reuse -- 2>&1 | FileCheck %s --check-prefix=VERIFY
 // VERIFY: verify: clean
@@ -147,4 +150,27 @@ FX_KERNEL void rotate2(double th FX_RANGE(-1, 1), double (&v)[2] FX_RANGE(-1, 1)
   t = 0.5 * t;
   const double c = cos(t);
   v[0] = c * v[0] - s * v[1];
+}
+
+// g * h invariant in both loops: one temp before the outer loop, and none for g or h alone
+// inside it (their only uses are inside the hoisted product; an outsider's case: the
+// operands were hoisted too, and the unused temps failed -Werror).
+// CHECK-LABEL: void probe(
+// CHECK: const int32_t [[GH:fxt_[0-9]+]] = fx_mul(in->g, in->h,
+// CHECK-NEXT: for (int32_t i = 0;
+// CHECK-NOT: = in->g;
+// CHECK-NOT: = in->h;
+// CHECK: [[GH]]
+struct Probe {
+  double A[3][4] FX_RANGE(-1.0, 1.0);
+  double x[4] FX_RANGE(-1.0, 1.0);
+  double g FX_RANGE(0.5, 1.0);
+  double h FX_RANGE(-1.0, 1.0);
+};
+FX_KERNEL void probe(double (&y)[3], const Probe &in) {
+  for (int i = 0; i < 3; ++i) {
+    y[i] = 0.0;
+    for (int j = 0; j < 4; ++j)
+      y[i] += in.A[i][j] * in.x[j] * (in.g * in.h);
+  }
 }
