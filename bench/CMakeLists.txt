@@ -34,7 +34,7 @@ target_compile_options(vs_emitted_ubsan PRIVATE -std=c99 -Wall -Wextra -Werror -
                        -fsanitize=undefined -fno-sanitize-recover=all)
 add_executable(vs-ubsan vs_ubsan_main.cpp ${VS_FIXED_DIR}/vs_fixed.cpp)
 target_link_libraries(vs-ubsan PRIVATE vs_sim vs_emitted_ubsan)
-target_include_directories(vs-ubsan PRIVATE ${VS_FIXED_DIR})
+target_include_directories(vs-ubsan PRIVATE ${VS_FIXED_DIR} ${PROJECT_SOURCE_DIR}/analyzer)
 target_compile_options(vs-ubsan PRIVATE -fsanitize=undefined -fno-sanitize-recover=all)
 target_link_options(vs-ubsan PRIVATE -fsanitize=undefined)
 

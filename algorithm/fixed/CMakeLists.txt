@@ -25,3 +25,4 @@ set(VS_EMITTED ${vs_emitted_FX_C_SOURCES} CACHE INTERNAL "the emitted VS C files
 add_library(vs_fixed STATIC vs_fixed.cpp)
 target_link_libraries(vs_fixed PUBLIC vs_sim vs_emitted)
 target_include_directories(vs_fixed PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(vs_fixed PRIVATE ${PROJECT_SOURCE_DIR}/analyzer) # emit/Sites.h (header-only)

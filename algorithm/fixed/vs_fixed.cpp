@@ -1,15 +1,14 @@
 // vs_fixed.cpp: see vs_fixed.h.
 #include "vs_fixed.h"
 
+#include "emit/Sites.h"
+
 #include "fx_convert.h"
 #include "vs_blocks_fx.h"
 #include "vs_split_fx.h"
 
 #include <cmath>
 #include <cstring>
-#include <fstream>
-#include <regex>
-#include <vector>
 
 namespace vsfixed {
 namespace {
@@ -102,29 +101,7 @@ void reset_counters() {
   fx_first_overflow_line = fx_first_assume_line = 0;
 }
 
-namespace {
-// The emitted line's source, from the "/* file.cpp:N */" that starts it or the nearest
-// statement above it (a declaration's initialisation is on the line after its comment).
-std::string describe(const char *file, int line) {
-  if (!file || line <= 0)
-    return "";
-  std::ifstream in(file);
-  std::vector<std::string> lines;
-  for (std::string l; std::getline(in, l) && static_cast<int>(lines.size()) < line;)
-    lines.push_back(l);
-  const char *base = std::strrchr(file, '/');
-  const std::string emitted = std::string(base ? base + 1 : file) + ":" + std::to_string(line);
-  static const std::regex src(R"(/\* ([A-Za-z0-9_.+-]+:[0-9]+) \*/)");
-  for (int i = std::min<int>(line, static_cast<int>(lines.size())) - 1; i >= 0; --i) {
-    std::smatch m;
-    if (std::regex_search(lines[i], m, src))
-      return m[1].str() + " (" + emitted + ")";
-  }
-  return emitted;
-}
-} // namespace
-
-std::string first_overflow_site() { return describe(fx_first_overflow_file, fx_first_overflow_line); }
-std::string first_violation_site() { return describe(fx_first_assume_file, fx_first_assume_line); }
+std::string first_overflow_site() { return fx::emit::source_of_line(fx_first_overflow_file, fx_first_overflow_line); }
+std::string first_violation_site() { return fx::emit::source_of_line(fx_first_assume_file, fx_first_assume_line); }
 
 } // namespace vsfixed

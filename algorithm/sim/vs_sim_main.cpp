@@ -128,15 +128,14 @@ int main(int argc, char **argv) {
   if (json_given) {
     // an output that cannot be written is an error before any work (nothing is created or
     // truncated here: the file is written once the run is done)
-    std::string dir = json.substr(0, json.find_last_of('/') == std::string::npos ? 0 : json.find_last_of('/'));
-    if (json.find('/') != std::string::npos && dir.empty())
-      dir = "/";
     if (json.empty() || json.back() == '/')
       usage_error("--json needs a file name");
+    const size_t slash = json.rfind('/');
+    const std::string dir = slash == std::string::npos ? "." : slash == 0 ? "/" : json.substr(0, slash);
     struct stat st {};
     const bool exists = ::stat(json.c_str(), &st) == 0;
     if ((exists && (!S_ISREG(st.st_mode) || ::access(json.c_str(), W_OK) != 0)) ||
-        (!exists && ::access(dir.empty() ? "." : dir.c_str(), W_OK) != 0)) {
+        (!exists && ::access(dir.c_str(), W_OK) != 0)) {
       std::fprintf(stderr, "vs-sim: --json '%s': cannot write there (%s)\n", json.c_str(),
                    exists ? (S_ISREG(st.st_mode) ? "not writable" : "not a regular file") : "no writable directory");
       return 2;

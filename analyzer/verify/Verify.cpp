@@ -2,13 +2,12 @@
 #include "verify/Verify.h"
 
 #include "cost/Cost.h"
+#include "emit/Sites.h"
 #include "exec/Exec.h"
 #include "verify/Build.h"
 
 #include <llvm/Support/FileSystem.h>
 #include <llvm/Support/Path.h>
-#include <llvm/Support/FormatVariadic.h>
-#include <llvm/Support/JSON.h>
 
 #include <dlfcn.h>
 #include <sys/wait.h>
@@ -311,33 +310,6 @@ void judge(KernelReport &kr, const ranges::ValueRange &v, double price, const Sa
     kr.outside_range += s.exact < v.range.lo || s.exact > v.range.hi || s.flt < v.range.lo - slack ||
                         s.flt > v.range.hi + slack || s.fixed < fr.lo || s.fixed > fr.hi;
   }
-}
-
-// The source line an emitted line comes from: the "/* file.cpp:N */" that starts it or the
-// nearest statement above it (a declaration's initialisation follows its comment's line).
-static std::string site_of(const char *file, int line) {
-  if (!file || line <= 0)
-    return "";
-  std::ifstream in(file);
-  std::vector<std::string> lines;
-  for (std::string l; static_cast<int>(lines.size()) < line && std::getline(in, l);)
-    lines.push_back(l);
-  const std::string base = llvm::sys::path::filename(file).str() + ":" + std::to_string(line);
-  for (int i = static_cast<int>(lines.size()) - 1; i >= 0; --i) {
-    const std::string &l = lines[i];
-    const size_t a = l.find("/* ");
-    const size_t b = a == std::string::npos ? a : l.find(" */", a);
-    if (b == std::string::npos)
-      continue;
-    const std::string t = l.substr(a + 3, b - a - 3); // "vs_split.cpp:73"
-    const size_t colon = t.rfind(':');
-    const bool loc = colon != std::string::npos && colon > 0 && colon + 1 < t.size() &&
-                     t.find_first_not_of("0123456789", colon + 1) == std::string::npos &&
-                     t.find(' ') == std::string::npos && t.find('.') < colon;
-    if (loc)
-      return t + " (" + base + ")";
-  }
-  return base;
 }
 
 Report run(const Analysed &a, const std::vector<emit::File> &files, const Options &opt) {
@@ -695,9 +667,9 @@ Report run(const Analysed &a, const std::vector<emit::File> &files, const Option
         continue;
       }
       if (trial_overflows > 0 && kr.overflow_at.empty())
-        kr.overflow_at = site_of(*first_ov_file, *first_ov_line);
+        kr.overflow_at = emit::source_of_line(*first_ov_file, *first_ov_line);
       if (trial_assume > 0 && kr.assume_at.empty())
-        kr.assume_at = site_of(*first_as_file, *first_as_line);
+        kr.assume_at = emit::source_of_line(*first_as_file, *first_as_line);
       kr.overflows += trial_overflows;
       kr.assume_fixed += trial_assume;
       if (ret_key >= 0) {
@@ -725,121 +697,6 @@ Report run(const Analysed &a, const std::vector<emit::File> &files, const Option
   }
   rep.ok = true;
   return rep;
-}
-
-std::string text(const Report &r) {
-  std::ostringstream o;
-  if (!r.ok) {
-    o << "fxscale verify: " << r.error << "\n";
-    return o.str();
-  }
-  o << "| kernel | trials | values compared | above bound | largest diff / bound | largest diff (LSB) | "
-       "largest fixed − float | outside static range | overflows | fx::range violated (fixed / float) | "
-       "trials rejected (inputs break an fx::range) | original vs IR | UBSan |\n"
-       "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
-  char buf[64];
-  auto g = [&](double v) {
-    std::snprintf(buf, sizeof buf, "%.4g", v);
-    return std::string(buf);
-  };
-  for (const KernelReport &k : r.kernels) {
-    if (!k.skipped.empty()) {
-      o << "| `" << k.name << "` | not run: " << k.skipped << " | | | | | | | | | | | |\n";
-      continue;
-    }
-    o << "| `" << k.name << "` | " << k.trials << " | " << k.compared << " | " << k.above_bound << " | "
-      << g(k.worst_ratio) << (k.worst_ratio_cell.empty() ? "" : " (`" + k.worst_ratio_cell + "`)") << " | "
-      << g(k.worst_lsb) << " | " << g(k.worst_float_diff) << " | " << k.outside_range << " | " << k.overflows
-      << " | " << k.assume_fixed << " / " << k.assume_float << " | " << k.assume_trials << " | "
-      << (k.reference == "compiled" ? (k.lowering_mismatch ? std::to_string(k.lowering_mismatch) + " differ (`" +
-                                                                  k.worst_lowering_cell + "`, " + g(k.worst_lowering) + ")"
-                                                            : std::string("same"))
-                                    : std::string("not compiled"))
-      << " | " << (k.ub ? k.ub_note : std::string("clean")) << " |\n";
-  }
-  for (const KernelReport &k : r.kernels) {
-    if (!k.overflow_at.empty())
-      o << "`" << k.name << "`: first overflow at " << k.overflow_at << "\n";
-    if (!k.assume_at.empty())
-      o << "`" << k.name << "`: the emitted code first broke an fx::range at " << k.assume_at << "\n";
-  }
-  for (const KernelReport &k : r.kernels)
-    if (!k.draw.empty())
-      o << "`" << k.name << "`: inputs drawn through `" << k.draw << "` (FX_DRAW); " << k.draw_rejected
-        << " trials rejected (the draw function left an annotation)\n";
-  long checked = 0, exact = 0;
-  for (const KernelReport &k : r.kernels) {
-    checked += k.ops_checked;
-    exact += k.ops_exact ? k.ops_checked : 0;
-    if (k.ops_outside)
-      o << "`" << k.name << "`: operation counts of " << k.ops_outside << " of " << k.ops_checked
-        << " calls outside what fxscale cost derives from the emitted code (first: " << k.ops_note << ")\n";
-  }
-  if (!r.ops_unchecked.empty())
-    o << "operation counts: not checked (" << r.ops_unchecked << ")\n";
-  if (checked)
-    o << "operation counts: the runtime calls of " << checked << " calls (instrumented build) against fxscale cost: "
-      << (std::all_of(r.kernels.begin(), r.kernels.end(), [](const KernelReport &k) { return k.ops_outside == 0; })
-              ? std::string("all within its bounds")
-              : std::string("OUTSIDE for some"))
-      << " (" << exact << " of them of branch-free kernels, checked for equality)\n";
-  long rejected = 0;
-  for (const KernelReport &k : r.kernels)
-    rejected += k.assume_trials;
-  o << (r.clean() ? "verify: clean" : "verify: FAILED")
-    << (rejected ? " (" + std::to_string(rejected) + " trials rejected: their inputs break an fx::range)" : std::string())
-    << "\n";
-  return o.str();
-}
-
-std::string json(const Report &r) {
-  namespace js = llvm::json;
-  js::Array ks;
-  for (const KernelReport &k : r.kernels) {
-    js::Object o{{"name", k.name}};
-    if (!k.skipped.empty()) {
-      o["skipped"] = k.skipped;
-    } else {
-      o["trials"] = static_cast<int64_t>(k.trials);
-      o["compared"] = static_cast<int64_t>(k.compared);
-      o["above_bound"] = static_cast<int64_t>(k.above_bound);
-      if (!k.draw.empty()) {
-        o["draw"] = k.draw;
-        o["draw_rejected"] = static_cast<int64_t>(k.draw_rejected);
-      }
-      o["worst_diff_over_bound"] = std::isfinite(k.worst_ratio) ? js::Value(k.worst_ratio) : js::Value("inf");
-      o["worst_diff_over_bound_value"] = k.worst_ratio_cell;
-      o["worst_diff_lsb"] = k.worst_lsb;
-      o["worst_fixed_minus_float"] = k.worst_float_diff;
-      o["outside_static_range"] = static_cast<int64_t>(k.outside_range);
-      o["overflows"] = static_cast<int64_t>(k.overflows);
-      if (!k.overflow_at.empty())
-        o["first_overflow_at"] = k.overflow_at;
-      if (!k.assume_at.empty())
-        o["first_violation_at"] = k.assume_at;
-      o["assumptions_violated_fixed"] = static_cast<int64_t>(k.assume_fixed);
-      o["assumptions_violated_float"] = static_cast<int64_t>(k.assume_float);
-      o["trials_outside_assumptions"] = static_cast<int64_t>(k.assume_trials);
-      o["reference"] = k.reference;
-      o["original_vs_ir_mismatches"] = static_cast<int64_t>(k.lowering_mismatch);
-      o["ubsan_trapped"] = k.ub;
-      o["op_counts_checked"] = static_cast<int64_t>(k.ops_checked);
-      o["op_counts_outside_cost"] = static_cast<int64_t>(k.ops_outside);
-      if (!k.ops_note.empty())
-        o["op_counts_note"] = k.ops_note;
-    }
-    ks.push_back(std::move(o));
-  }
-  js::Object top{{"tool", "fxscale verify"}, {"ok", r.ok}, {"clean", r.clean()}, {"kernels", std::move(ks)}};
-  if (!r.ops_unchecked.empty())
-    top["op_counts_unchecked"] = r.ops_unchecked;
-  if (!r.ok)
-    top["error"] = r.error;
-  std::string s;
-  llvm::raw_string_ostream os(s);
-  os << llvm::formatv("{0:2}", js::Value(std::move(top))) << "\n";
-  os.flush();
-  return s;
 }
 
 } // namespace fx::verify
