@@ -27,6 +27,7 @@ void run_pass(const ir::Module &m, const Options &opt, DiagList &diags, Result &
     if (ps.fatal)
       return;
   }
+  hull_exit_values(ps, res, pricing != nullptr);
 }
 
 // The name of a cell without its indices: "VsSplit::S[1][2][3]" -> "VsSplit::S".

@@ -602,6 +602,22 @@ void Interp::run_kernel(const ir::Function *k) {
   stack_.push_back(k);
   exec(k->body, f);
   stack_.pop_back();
+  // What the call leaves in its state: a cell a path does not write keeps its entry value
+  // (an early return, a branch that skips the store), and that is a value the cell holds
+  // too. Recorded here and hulled into the cell's range at the end of the pass, where
+  // every kernel's loads and stores are known (PassState::exit_vals).
+  if (!abort_) {
+    std::vector<AVal> exit = f.dead && f.exit_mem ? *f.exit_mem : mem_;
+    if (f.exit_mem && !f.dead)
+      join_into(exit, *f.exit_mem);
+    for (auto &[p, b] : params) {
+      if (!p->is_ref || p->is_const)
+        continue;
+      for (int64_t i = 0; i < p->type->cells(); ++i)
+        if (exit[b + i].init)
+          ps_.exit_vals[cell_key_[b + i]].push_back(exit[b + i]);
+    }
+  }
   if (k->ret && !f.dead && !abort_)
     fatal(k->loc, "'" + k->name + "' can reach the end of its body without returning a value (undefined in C++)");
   if (k->ret && f.ret && !abort_)
@@ -636,6 +652,30 @@ void Interp::run_kernel(const ir::Function *k) {
         ps_.input_keys.insert(key);
     }
   }
+}
+
+void hull_exit_values(PassState &ps, Result &res, bool priced) {
+  for (auto &[key, vals] : ps.exit_vals) {
+    ValueRange &vr = res.values[key];
+    if (!vr.seen) // a cell no kernel reads or writes stays out of the reports
+      continue;
+    for (const AVal &v : vals) {
+      vr.range = hull(vr.range, v.range());
+      if (v.assumed() && !vr.assumed) {
+        vr.assumed = true;
+        vr.origin_reason = "its entry range is an annotation the kernels could not be shown to keep";
+      }
+      if (priced) {
+        vr.err = std::max(vr.err, v.err);
+        if (vr.scalar == ir::Scalar::Real) {
+          const Interval fx = v.has_fx ? v.fx : widen(v.range(), v.err);
+          vr.fixed = vr.has_fixed ? hull(vr.fixed, fx) : fx;
+          vr.has_fixed = true;
+        }
+      }
+    }
+  }
+  ps.exit_vals.clear();
 }
 
 } // namespace fx::ranges

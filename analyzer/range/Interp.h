@@ -57,6 +57,8 @@ struct PassState {
   // of the stores (architecture.md: a struct type's field is the hull over every role it
   // plays).
   std::set<int> input_keys;
+  // key -> the values a kernel's state cells hold when it returns (Interp::run_kernel)
+  std::map<int, std::vector<AVal>> exit_vals;
   struct Violation {
     ir::SrcLoc loc;
     Interval value;
@@ -152,6 +154,10 @@ private:
   bool abort_ = false; // an unrecoverable finding in this kernel (recursion, bad index)
   std::set<std::pair<int, int>> reported_; // (finding kind, node id) already reported
 };
+
+// After every kernel of a pass: the values state cells hold on return join their ranges
+// (and, with prices, their error bounds and fixed-point hulls).
+void hull_exit_values(PassState &ps, Result &res, bool priced);
 
 } // namespace fx::ranges
 

@@ -41,6 +41,8 @@ std::string text(const Report &r) {
       << " | " << (k.ub ? k.ub_note : std::string("clean")) << " |\n";
   }
   for (const KernelReport &k : r.kernels) {
+    if (!k.outside_note.empty())
+      o << "`" << k.name << "`: first value outside its static range: " << k.outside_note << "\n";
     if (!k.overflow_at.empty())
       o << "`" << k.name << "`: first overflow at " << k.overflow_at << "\n";
     if (!k.assume_at.empty())
@@ -96,6 +98,8 @@ std::string json(const Report &r) {
       o["worst_fixed_minus_float"] = k.worst_float_diff;
       o["outside_static_range"] = static_cast<int64_t>(k.outside_range);
       o["overflows"] = static_cast<int64_t>(k.overflows);
+      if (!k.outside_note.empty())
+        o["first_outside_static_range"] = k.outside_note;
       if (!k.overflow_at.empty())
         o["first_overflow_at"] = k.overflow_at;
       if (!k.assume_at.empty())

@@ -307,8 +307,17 @@ void judge(KernelReport &kr, const ranges::ValueRange &v, double price, const Sa
   if (!v.assumed) { // proven ranges hold the real values; the fixed one stays in fixed_range
     const ranges::Interval fr = v.has_fixed ? hull(v.range, v.fixed) : v.range;
     const double slack = 1e-12 * std::max(v.range.mag(), 1e-300); // the float original's rounding
-    kr.outside_range += s.exact < v.range.lo || s.exact > v.range.hi || s.flt < v.range.lo - slack ||
-                        s.flt > v.range.hi + slack || s.fixed < fr.lo || s.fixed > fr.hi;
+    const bool exact_out = s.exact < v.range.lo || s.exact > v.range.hi;
+    const bool float_out = s.flt < v.range.lo - slack || s.flt > v.range.hi + slack;
+    const bool fixed_out = s.fixed < fr.lo || s.fixed > fr.hi;
+    if (exact_out || float_out || fixed_out) {
+      if (!kr.outside_range) { // name the first one
+        const double val = exact_out ? s.exact : float_out ? s.flt : s.fixed;
+        kr.outside_note = "`" + v.name + "`, " + (exact_out ? "exact" : float_out ? "float" : "fixed") + " value " +
+                          ir::shortest(val) + " outside " + (exact_out || float_out ? v.range : fr).str();
+      }
+      ++kr.outside_range;
+    }
   }
 }
 

@@ -91,6 +91,7 @@ struct KernelReport {
   double worst_float_diff = 0; // largest |fixed − float|, physical units
   std::string worst_float_cell;
   long outside_range = 0;    // float or fixed values outside their static range (proven cells)
+  std::string outside_note;  // the first of them: "`St::b`, fixed value 2.03 outside [-1.94, 1.94]"
   long overflows = 0;        // counted by the checked build
   std::string overflow_at;   // where the first one happened: "src.cpp:73 (unit_fx.c:88)"
   std::string assume_at;     // where the emitted code first broke an fx::range
