@@ -446,8 +446,10 @@ std::string Emitter::expr_node(const ir::Expr *e) {
     // an evaluation for reuse)
     const int ea = expr_pow2(e->args[0]) ? expr_exp(e->args[0]) : expr_exp(e);
     const double p = std::ldexp(1.0, ea);
-    const std::string lo = std::to_string(std::llround(std::max(std::ceil(e->lo / p), -2147483648.0)));
-    const std::string hi = std::to_string(std::llround(std::min(std::floor(e->hi / p), 2147483647.0)));
+    // the grid points that enclose [lo, hi]: a fixed value rounded to the point just past a
+    // bound off the grid keeps the assumption (the exact value may be at the bound)
+    const std::string lo = std::to_string(std::llround(std::max(std::floor(e->lo / p), -2147483648.0)));
+    const std::string hi = std::to_string(std::llround(std::min(std::ceil(e->hi / p), 2147483647.0)));
     const ir::Expr *x = e->args[0];
     if ((x->op == ir::Op::Div || x->op == ir::Op::Mul) && x->type == ir::Scalar::Real && expr_pow2(x) &&
         !same_value(x->args[0], x->args[1])) {

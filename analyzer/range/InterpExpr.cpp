@@ -61,6 +61,12 @@ Interval on_grid(const Interval &x, double p) {
   const Interval g(std::ceil(x.lo / p) * p, std::floor(x.hi / p) * p);
   return g.lo <= g.hi ? g : x;
 }
+// The grid points of price p that enclose x (x itself off a power-of-two grid).
+Interval grid_hull(const Interval &x, double p) {
+  if (p <= 0 || !x.bounded() || !pow2(p))
+    return x;
+  return Interval(std::floor(x.lo / p) * p, std::ceil(x.hi / p) * p);
+}
 } // namespace
 
 Interval Interp::fixed_of(const AVal &a) const { return a.has_fx ? a.fx : widen(a.range(), a.err); }
@@ -341,9 +347,12 @@ AVal Interp::eval_op(const ir::Expr *e, Frame &f) {
     AVal c = make(meet(r, ann), true);
     c.err = a.err;
     c.why = e->id;
-    if (pricing_) { // the checked build tests the fixed value against [lo, hi]
+    if (pricing_) {
+      // The checked build tests the fixed value against the grid points of its price that
+      // enclose [lo, hi]: a bound off the grid lets the fixed value round to the point
+      // beyond it, where the exact value never goes (emit/EmitCode.cpp, Op::Assume).
       c.price = a.price;
-      settle(c, meet(fixed_of(a), ann)); // both values in [lo, hi]: |fixed − exact| ≤ hi − lo
+      settle(c, meet(fixed_of(a), grid_hull(ann, a.price)));
     }
     return c;
   }
