@@ -1,11 +1,11 @@
 # analyzer: the fxscale tool, one static library per pipeline stage and the driver.
-# Link graph: ir <- frontend (Clang); ir <- range (Z3) <- scale <- check; report (Clang's
+# Link graph: ir <- frontend (Clang); ir <- range (Z3) <- scale <- roundoff, check; report (Clang's
 # diagnostics rendering, llvm::json) <- driver; verify (exec, emit, dlopen) <- driver; cost
 # (Clang: it parses the emitted C) <- driver. Only frontend, report, cost and driver include
 # Clang or LLVM headers. The shared clang-cpp and LLVM libraries are linked, not the
 # static component libraries, to keep the build lean.
 
-add_library(fx_ir STATIC ir/IR.cpp ir/Printer.cpp ir/Diag.cpp)
+add_library(fx_ir STATIC ir/IR.cpp ir/Values.cpp ir/Printer.cpp ir/Diag.cpp)
 target_include_directories(fx_ir PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
 add_library(fx_frontend STATIC frontend/LowerDecl.cpp frontend/LowerExpr.cpp frontend/LowerStmt.cpp)
@@ -19,6 +19,9 @@ target_link_libraries(fx_range PUBLIC fx_ir PkgConfig::Z3)
 
 add_library(fx_scale STATIC scale/Scale.cpp)
 target_link_libraries(fx_scale PUBLIC fx_range)
+
+add_library(fx_roundoff STATIC roundoff/Roundoff.cpp)
+target_link_libraries(fx_roundoff PUBLIC fx_scale)
 
 add_library(fx_check STATIC check/Check.cpp)
 target_link_libraries(fx_check PUBLIC fx_scale)
@@ -46,7 +49,7 @@ target_compile_definitions(fx_pipeline PRIVATE
   FX_CLANG_RESOURCE_DIR="${FX_CLANG_RESOURCE_DIR}"
   FX_ANNOTATIONS_DIR="${PROJECT_SOURCE_DIR}/annotations"
   FX_RUNTIME_DIR="${PROJECT_SOURCE_DIR}/runtime")
-target_link_libraries(fx_pipeline PUBLIC fx_frontend fx_check fx_exec)
+target_link_libraries(fx_pipeline PUBLIC fx_frontend fx_roundoff fx_check fx_exec)
 
 add_library(fx_verify STATIC verify/Verify.cpp verify/Build.cpp verify/Output.cpp)
 target_include_directories(fx_verify SYSTEM PUBLIC ${LLVM_INCLUDE_DIRS})

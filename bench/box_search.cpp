@@ -1,5 +1,6 @@
 // box_search.cpp: see box_search.h.
 #include "box_search.h"
+#include "ir/Values.h"
 
 #include "exec/Exec.h"
 #include "verify/Verify.h"
@@ -109,8 +110,8 @@ Result search(const fx::driver::Analysis &a, const Options &o) {
         Slot s;
         s.scalar = nscalars++;
         s.integer = p->type->scalar != fx::ir::Scalar::Real;
-        auto k = a.r.key_of.find(fn->name + "::" + p->name);
-        s.fixed = k == a.r.key_of.end() || !fx::verify::entry_range(va, k->second, s.lo, s.hi);
+        const int key = a.r.key(a.m->values().cell(p, 0));
+        s.fixed = key < 0 || !fx::verify::entry_range(va, key, s.lo, s.hi);
         slots.push_back(s);
       }
     }

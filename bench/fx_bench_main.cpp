@@ -10,6 +10,7 @@
 //
 //   fx-bench [--out FILE] [--samples N]
 #include "driver/Pipeline.h"
+#include "ir/Values.h"
 #include "exec/Exec.h"
 
 #include <algorithm>
@@ -158,7 +159,7 @@ int main(int argc, char **argv) {
         std::fprintf(stderr, "fx-bench: %s does not analyse\n", c.name);
         return 1;
       }
-      const double bound = a->r.values[a->r.key_of.at("k::return")].err;
+      const double bound = a->r.values.at(a->r.key(a->m->values().find("k::return"))).err;
       fx::exec::Machine exact(*a->m, a->r, fx::exec::Mode::Exact);
       fx::exec::Machine fixed(*a->m, a->r, fx::exec::Mode::Fixed, &a->pricing);
       const fx::ir::Function *k = nullptr;

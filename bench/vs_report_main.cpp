@@ -8,6 +8,9 @@
 //
 //   vs-report-data --out-dir DIR
 #include "vs_fixed.h"
+#include "ir/Values.h"
+
+#include <algorithm>
 #include "vs_fx.h"
 
 #include <cmath>
@@ -92,8 +95,12 @@ int main(int argc, char **argv) {
   std::ofstream o(dir + "/observed.csv");
   o.precision(17);
   o << "name,lo,hi\n";
-  for (const auto &[name, key] : a->r.key_of)
-    if (key >= 0 && static_cast<size_t>(key) < obs.keys.size() && obs.keys[key].seen)
+  std::vector<std::pair<std::string, int>> by_name; // every analysed value, in name order
+  for (size_t key = 0; key < a->r.values.size(); ++key)
+    by_name.push_back({a->r.values[key].name, static_cast<int>(key)});
+  std::sort(by_name.begin(), by_name.end());
+  for (const auto &[name, key] : by_name)
+    if (static_cast<size_t>(key) < obs.keys.size() && obs.keys[key].seen)
       o << name << "," << obs.keys[key].lo << "," << obs.keys[key].hi << "\n";
   // fixed against float over the flight
   std::ofstream s(dir + "/series.csv");

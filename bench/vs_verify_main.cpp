@@ -11,6 +11,7 @@
 //
 //   vs-verify [--runs N] [--out FILE]
 #include "vs_blocks_fx.h"
+#include "ir/Values.h"
 #include "vs_fixed.h"
 #include "vs_fx.h"
 #include "vs_split_fx.h"
@@ -139,7 +140,7 @@ int main(int argc, char **argv) {
        << "| above their static bound | " << exceed << " |\n"
        << "| largest difference / bound | " << worst_ratio << " (`" << worst_name << "`) |\n"
        << "| largest difference in LSBs of the value's price | " << worst_lsb << " (`" << worst_lsb_name
-       << "`, whose bound is " << a->r.values[a->r.key_of.at(worst_lsb_name)].err << ") |\n";
+       << "`, whose bound is " << a->r.values.at(a->r.key(a->m->values().find(worst_lsb_name))).err << ") |\n";
     // How informative the bounds are: a bound at or above the value's own magnitude says
     // nothing a range does not (worst-case propagation through the Potter update's loose
     // ranges); one below 2^-10 of it is a useful accuracy statement.

@@ -1,5 +1,7 @@
 // Pipeline.cpp: see Pipeline.h.
 #include "driver/Pipeline.h"
+#include "ir/Values.h"
+#include "roundoff/Roundoff.h"
 #include "driver/Paths.h"
 #include "driver/Suppress.h"
 
@@ -83,10 +85,12 @@ void refute_unproven(Analysis &a) {
           l->second.col == d.loc.col && v.annot && v.annot->has_range)
         keys.insert(sk.second);
     }
-    for (auto &[name, key] : a.r.key_of) // a kernel's result, checked at its return
-      if (name.size() > 8 && name.compare(name.size() - 8, 8, "::return") == 0 && a.r.values[key].decl_loc.line == d.loc.line &&
-          a.r.values[key].decl_loc.file == d.loc.file && a.r.values[key].annot && a.r.values[key].annot->has_range)
-        keys.insert(key);
+    for (size_t key = 0; key < a.r.values.size(); ++key) { // a kernel's result, checked at its return
+      const ranges::ValueRange &v = a.r.values[key];
+      if (a.m->values().info(v.value).result && v.decl_loc.line == d.loc.line && v.decl_loc.file == d.loc.file &&
+          v.annot && v.annot->has_range)
+        keys.insert(static_cast<int>(key));
+    }
     all.insert(keys.begin(), keys.end());
     sites.push_back({&d, keys});
   }
@@ -190,41 +194,15 @@ std::unique_ptr<Analysis> analyse(const ct::CompilationDatabase &db, const std::
     a->status = Status::InputError;
     return a;
   }
-  // Prices for the exact ranges; the roundoff pass then bounds the fixed-point values, which
-  // rounding can put outside those ranges; a price that cannot hold them is coarsened and
-  // the pass rerun (prices only get coarser, so this settles; rarely more than once). The
-  // findings are those of the plan the last pass confirmed.
   stage("prices and error bounds");
-  DiagList scratch, found;
-  const scale::Locks *locks = cfg.locks.empty() ? nullptr : &cfg.locks;
-  a->plan = scale::choose(*a->m, a->r, scratch, cfg.word_bits, locks);
-  for (int round = 1;; ++round) {
-    a->pricing = scale::to_pricing(a->plan, cfg.rounding);
-    ranges::roundoff(*a->m, cfg.range, a->pricing, a->r);
-    found = DiagList();
-    scale::Plan next = scale::choose(*a->m, a->r, found, cfg.word_bits, locks);
-    if (scale::same_prices(next, a->plan))
-      break;
-    if (round == kMaxPriceRounds) {
-      // Sound or say so: the error bounds are those of a->plan, whose words may not hold
-      // every fixed-point value; name the first value whose price still had to change.
-      std::string name = "a value";
-      ir::SrcLoc loc;
-      for (size_t k = 0; k < next.keys.size(); ++k)
-        if (next.keys[k].price != a->plan.keys[k].price) {
-          name = "'" + a->r.values[k].name + "'";
-          loc = a->r.values[k].decl_loc;
-          break;
-        }
-      found.add(FindingId::Overflow, loc,
-                "after " + std::to_string(round) + " rounds of price selection the prices still change: the "
-                "fixed-point values of " + name + " may not fit its word");
-      break;
-    }
-    a->plan = std::move(next);
-  }
-  for (Diag &d : found.items)
-    a->diags.items.push_back(std::move(d));
+  roundoff::Config rc;
+  rc.range = cfg.range;
+  rc.rounding = cfg.rounding;
+  rc.word_bits = cfg.word_bits;
+  rc.locks = cfg.locks.empty() ? nullptr : &cfg.locks;
+  roundoff::Priced priced = roundoff::settle(*a->m, a->r, rc, a->diags);
+  a->plan = std::move(priced.plan);
+  a->pricing = std::move(priced.pricing);
   stage("checks and counterexample search");
   check::run(*a->m, a->r, a->plan, cfg.check, a->diags);
   refute_unproven(*a);

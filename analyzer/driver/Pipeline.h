@@ -1,8 +1,8 @@
 // Pipeline.h: the whole analysis as one call, for the driver and for programs that build
 // on its results (the VS benchmarks, the verification harness).
 //
-// parse (Clang, through a compilation database) -> frontend -> range -> scale -> check
-// -> roundoff. Status: Ok; InputError (the input does not parse, uses constructs outside the
+// parse (Clang, through a compilation database) -> frontend -> range -> roundoff (scale's
+// prices and the error bounds, to their fixpoint) -> check. Status: Ok; InputError (the input does not parse, uses constructs outside the
 // subset, has malformed annotations, or no kernel): diags say why and later stages did not
 // run.
 #ifndef FX_DRIVER_PIPELINE_H
@@ -12,6 +12,7 @@
 #include "ir/Diag.h"
 #include "ir/IR.h"
 #include "range/Analysis.h"
+#include "roundoff/Roundoff.h"
 #include "scale/Scale.h"
 
 #include <functional>
@@ -47,9 +48,6 @@ struct Analysis {
   Status status = Status::Ok;
   std::string error; // for ParseError / NoKernel / a bad --kernels
 };
-
-// Roundoff passes at most, until the prices hold every fixed-point value (else fx-overflow).
-constexpr int kMaxPriceRounds = 4;
 
 // Analyse `files`. Clang's own diagnostics (parse errors) go to stderr.
 std::unique_ptr<Analysis> analyse(const clang::tooling::CompilationDatabase &db,

@@ -1,5 +1,6 @@
 // Emit.cpp: prices, exponent tables, the types header and the price sheet (see Emit.h).
 #include "emit/Emitter.h"
+#include "ir/Values.h"
 
 #include <algorithm>
 #include <cctype>
@@ -38,20 +39,6 @@ std::string nested(const std::vector<std::string> &vals, const std::vector<int64
   }
   return o + "}";
 }
-// "[i][j]" of the flattened element `i` of an array of shape dims.
-std::string index_of(int64_t i, const std::vector<int64_t> &dims) {
-  int64_t n = 1;
-  for (int64_t d : dims)
-    n *= d;
-  std::string idx;
-  int64_t rem = i, stride = n;
-  for (int64_t d : dims) {
-    stride /= d;
-    idx += "[" + std::to_string(rem / stride) + "]";
-    rem %= stride;
-  }
-  return idx;
-}
 std::string num(double v) {
   char b[40];
   std::snprintf(b, sizeof b, "%.17g", v);
@@ -65,10 +52,11 @@ std::string unit_of(const std::string &file) {
 }
 } // namespace
 
-int Emitter::key_of(const std::string &name) const {
-  auto it = r_.key_of.find(name);
-  return it == r_.key_of.end() ? -1 : it->second;
+int Emitter::key_of_cell(const ir::Var *root, int64_t cell) const { return r_.key(m_.values().cell(root, cell)); }
+int Emitter::key_of_field(const ir::StructType *st, int field, int64_t elem) const {
+  return r_.key(m_.values().field(st, field, elem));
 }
+int Emitter::key_of_result(const ir::Function *fn) const { return r_.key(m_.values().result(fn)); }
 bool Emitter::pow2_key(int key) const { return key < 0 || plan_.keys[key].pow2 || plan_.keys[key].price == 1.0; }
 int Emitter::exp_of_key(int key) const { return key < 0 ? 0 : plan_.keys[key].exp; }
 bool Emitter::expr_pow2(const ir::Expr *e) const { return plan_.exprs[e->id].pow2 || plan_.exprs[e->id].price == 0; }
@@ -76,15 +64,14 @@ int Emitter::expr_exp(const ir::Expr *e) const { return plan_.exprs[e->id].exp; 
 
 // The name of the value a place's cells belong to, and the index steps below it: the
 // innermost struct field ("VsAxes::v", indices [a][i]) or the root variable.
-std::string Emitter::cell_name(const ir::Place &p, std::vector<const ir::PathStep *> &tail) {
-  std::string base = p.root->kind == ir::Var::Global
-                         ? p.root->name
-                         : (p.root->owner ? p.root->owner->name + "::" : std::string()) + p.root->name;
+std::string Emitter::cell_name(const ir::Place &p, std::vector<const ir::PathStep *> &tail, PlaceBase *b) {
+  PlaceBase pb;
   const ir::Type *t = p.root->type;
   tail.clear();
   for (const ir::PathStep &st : p.path) {
     if (st.field >= 0) {
-      base = t->st->name + "::" + t->st->fields[st.field].name;
+      pb.st = t->st;
+      pb.field = st.field;
       t = t->st->fields[st.field].type;
       tail.clear();
     } else {
@@ -92,7 +79,14 @@ std::string Emitter::cell_name(const ir::Place &p, std::vector<const ir::PathSte
       t = t->elem;
     }
   }
-  return base;
+  if (b)
+    *b = pb;
+  const int first = pb.st ? m_.values().field(pb.st, pb.field, 0) : m_.values().cell(p.root, 0);
+  return ir::without_index(m_.values().info(first).name);
+}
+
+int Emitter::key_below(const ir::Place &p, const PlaceBase &b, int64_t flat) const {
+  return b.st ? key_of_field(b.st, b.field, flat) : key_of_cell(p.root, flat);
 }
 
 std::string Emitter::place_exp(const ir::Place &p, const std::vector<int> &keys) {
@@ -104,7 +98,8 @@ std::string Emitter::place_exp(const ir::Place &p, const std::vector<int> &keys)
   // Elements differ: an exponent table over the value's array shape, or, where the indices
   // are constants (a loop being unrolled), the cell's own exponent.
   std::vector<const ir::PathStep *> tail;
-  const std::string base = cell_name(p, tail);
+  PlaceBase pb;
+  const std::string base = cell_name(p, tail, &pb);
   std::vector<int64_t> dims;
   {
     // the array type below `base`: walk the place again to find it
@@ -130,7 +125,7 @@ std::string Emitter::place_exp(const ir::Place &p, const std::vector<int> &keys)
       flat = flat * dims[i] + v;
     }
     if (known) {
-      const int k = key_of(base + index_of(flat, dims));
+      const int k = key_below(p, pb, flat);
       if (k >= 0 && std::find(keys.begin(), keys.end(), k) != keys.end())
         return std::to_string(exp_of_key(k));
     }
@@ -145,7 +140,7 @@ std::string Emitter::place_exp(const ir::Place &p, const std::vector<int> &keys)
       def += "[" + std::to_string(d) + "]";
     std::vector<std::string> vals;
     for (int64_t i = 0; i < n; ++i)
-      vals.push_back(std::to_string(exp_of_key(key_of(base + index_of(i, dims)))));
+      vals.push_back(std::to_string(exp_of_key(key_below(p, pb, i))));
     def += " = " + nested(vals, dims) + "; /* price exponents of " + base + " */\n";
     exp_tables_[table] = def;
   }
@@ -205,16 +200,17 @@ std::string Emitter::interface(const std::string &id, const std::string &what, c
   return o.str();
 }
 
-std::vector<int> Emitter::cells_of(const std::string &base, const ir::Type *t) const {
-  std::vector<int64_t> dims;
-  for (; t->kind == ir::Type::ArrayT; t = t->elem)
-    dims.push_back(t->length);
-  int64_t n = 1;
-  for (int64_t d : dims)
-    n *= d;
+std::vector<int> Emitter::cells_of(const ir::Var *v) const {
   std::vector<int> keys;
-  for (int64_t i = 0; i < n; ++i)
-    keys.push_back(key_of(base + index_of(i, dims)));
+  for (int64_t i = 0; i < v->type->cells(); ++i)
+    keys.push_back(key_of_cell(v, i));
+  return keys;
+}
+
+std::vector<int> Emitter::cells_of(const ir::StructType *st, int field) const {
+  std::vector<int> keys;
+  for (int64_t i = 0; i < st->fields[field].type->cells(); ++i)
+    keys.push_back(key_of_field(st, field, i));
   return keys;
 }
 
@@ -233,16 +229,14 @@ std::vector<File> Emitter::run() {
         "#include \"fx_types.h\"\n\n";
   for (auto &st : m_.structs) {
     th << "struct " << st->name << " {\n";
-    for (const ir::Field &f : st->fields) {
+    for (size_t fi = 0; fi < st->fields.size(); ++fi) {
+      const ir::Field &f = st->fields[fi];
       th << "  " << type_decl(f.type, f.name) << ";";
       const ir::Type *t = f.type;
       while (t->kind == ir::Type::ArrayT)
         t = t->elem;
       if (t->kind == ir::Type::ScalarT) {
-        std::string first = st->name + "::" + f.name;
-        for (const ir::Type *x = f.type; x->kind == ir::Type::ArrayT; x = x->elem)
-          first += "[0]";
-        const int k = key_of(first);
+        const int k = key_of_field(st.get(), static_cast<int>(fi), 0);
         if (k >= 0 && t->scalar == ir::Scalar::Real && !r_.values[k].seen && r_.values[k].annot &&
             r_.values[k].annot->has_range)
           th << " /* not used by these kernels; annotated "
@@ -256,7 +250,8 @@ std::vector<File> Emitter::run() {
     }
     th << "};\n";
     // the price tables
-    for (const ir::Field &f : st->fields) {
+    for (size_t fi = 0; fi < st->fields.size(); ++fi) {
+      const ir::Field &f = st->fields[fi];
       const ir::Type *t = f.type;
       std::vector<int64_t> dims;
       while (t->kind == ir::Type::ArrayT) {
@@ -274,11 +269,12 @@ std::vector<File> Emitter::run() {
       }
       th << "extern " << decl << "; /* price of each " << st->name << "::" << f.name << " */\n";
       if (t->scalar == ir::Scalar::Real)
-        th << interface(c_name(st->name + "_" + f.name), st->name + "::" + f.name,
-                        cells_of(st->name + "::" + f.name, f.type));
+        th << interface(c_name(st->name + "_" + f.name),
+                        ir::without_index(m_.values().info(m_.values().field(st.get(), static_cast<int>(fi), 0)).name),
+                        cells_of(st.get(), static_cast<int>(fi)));
       std::vector<std::string> vals;
       for (int64_t i = 0; i < n; ++i) {
-        const int k = key_of(st->name + "::" + f.name + index_of(i, dims));
+        const int k = key_of_field(st.get(), static_cast<int>(fi), i);
         vals.push_back(num(k >= 0 && plan_.keys[k].price > 0 ? plan_.keys[k].price : 1.0));
       }
       tc << decl << " = " << (dims.empty() ? vals[0] : nested(vals, dims)) << ";\n";
@@ -417,7 +413,7 @@ std::string Emitter::global_def(const ir::Var *g) {
     dims.push_back(t->length);
   std::vector<std::string> vals;
   for (size_t i = 0; i < g->init.size(); ++i) {
-    const int k = key_of(ir::describe_cell(g, static_cast<int64_t>(i)).name);
+    const int k = key_of_cell(g, static_cast<int64_t>(i));
     const double p = k >= 0 && plan_.keys[k].price > 0 ? plan_.keys[k].price : 1.0;
     vals.push_back("INT32_C(" + std::to_string(std::llround(g->init[i] / p)) + ")");
   }
@@ -431,22 +427,19 @@ std::string Emitter::global_def(const ir::Var *g) {
 
 // Frama_C_interval for every cell of an object, at its raw range: the value's range (from
 // the analysis: proven, or the annotation it assumes) divided by its price.
-std::string Emitter::cell_assignments(const std::string &lv, const ir::Type *t, const std::string &struct_name,
-                                      const std::string &path, const ir::Var *root) {
+std::string Emitter::cell_assignments(const std::string &lv, const ir::Type *t, const ir::Var *root, int64_t &cell) {
   std::string o;
   if (t->kind == ir::Type::ArrayT) {
     for (int64_t i = 0; i < t->length; ++i)
-      o += cell_assignments(lv + "[" + std::to_string(i) + "]", t->elem, struct_name, path + "[" + std::to_string(i) + "]", root);
+      o += cell_assignments(lv + "[" + std::to_string(i) + "]", t->elem, root, cell);
     return o;
   }
   if (t->kind == ir::Type::StructT) {
     for (const ir::Field &f : t->st->fields)
-      o += cell_assignments(lv + "." + f.name, f.type, t->st->name, f.name, root);
+      o += cell_assignments(lv + "." + f.name, f.type, root, cell);
     return o;
   }
-  const std::string name = struct_name.empty() ? (root->owner ? root->owner->name + "::" : "") + root->name + path
-                                               : struct_name + "::" + path;
-  const int k = key_of(name);
+  const int k = key_of_cell(root, cell++);
   double lo = 0, hi = 0;
   if (k >= 0) {
     const double p = t->scalar == ir::Scalar::Real && plan_.keys[k].price > 0 ? plan_.keys[k].price : 1.0;
@@ -475,11 +468,12 @@ std::string Emitter::eva_driver(const std::string &unit, const std::vector<const
       const ir::Var *p = k->params[i];
       const std::string v = "p" + std::to_string(i);
       call += i ? ", " : "";
+      int64_t first_cell = 0;
       if (p->is_ref) {
-        o << "  static " << type_decl(p->type, v) << ";\n" << cell_assignments(v, p->type, "", "", p);
+        o << "  static " << type_decl(p->type, v) << ";\n" << cell_assignments(v, p->type, p, first_cell);
         call += p->type->kind == ir::Type::StructT ? "&" + v : v;
       } else {
-        o << "  int32_t " << v << ";\n" << cell_assignments(v, p->type, "", "", p);
+        o << "  int32_t " << v << ";\n" << cell_assignments(v, p->type, p, first_cell);
         call += v;
       }
     }

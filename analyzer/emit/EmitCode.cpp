@@ -11,6 +11,7 @@
 //   sqrt, sin, cos fx_sqrt(a, ea, e), ...
 // Integers are plain int32_t C arithmetic (their ranges were checked against the word).
 #include "emit/Emitter.h"
+#include "ir/Values.h"
 
 #include <algorithm>
 #include <cmath>
@@ -369,20 +370,14 @@ std::string Emitter::expr_node(const ir::Expr *e) {
   }
   case ir::Op::Sin:
   case ir::Op::Cos:
-  case ir::Op::Sqrt: {
-    int ea = 0;
-    const std::string a = pow2_operand(e->args[0], ea);
-    const char *fn = e->op == ir::Op::Sin ? "fx_sin(" : e->op == ir::Op::Cos ? "fx_cos(" : "fx_sqrt(";
-    return fn + a + ", " + std::to_string(ea) + ", " + E + ")";
-  }
+  case ir::Op::Sqrt:
   case ir::Op::Asin:
   case ir::Op::Acos:
   case ir::Op::Exp:
-  case ir::Op::Log: {
+  case ir::Op::Log: { // the runtime function of Ops.def: the argument and both exponents
     int ea = 0;
     const std::string a = pow2_operand(e->args[0], ea);
-    const char *fn = e->op == ir::Op::Asin ? "fx_asin(" : e->op == ir::Op::Acos ? "fx_acos(" : e->op == ir::Op::Exp ? "fx_exp(" : "fx_log(";
-    return fn + a + ", " + std::to_string(ea) + ", " + E + ")";
+    return std::string(ir::op_info(e->op).runtime) + "(" + a + ", " + std::to_string(ea) + ", " + E + ")";
   }
   case ir::Op::Atan2: { // each operand at its own price: the runtime aligns them exactly
     int ey = 0, ex = 0;
@@ -485,7 +480,7 @@ std::string Emitter::expr_node(const ir::Expr *e) {
       } else {
         const ir::Expr *a = e->args[ai++];
         if (a->type == ir::Scalar::Real)
-          s += to_key(rescale(expr(a), a, std::to_string(expr_exp(a))), expr_exp(a), key_of(ir::describe_cell(p, 0).name));
+          s += to_key(rescale(expr(a), a, std::to_string(expr_exp(a))), expr_exp(a), key_of_cell(p, 0));
         else
           s += expr(a);
       }
@@ -493,7 +488,7 @@ std::string Emitter::expr_node(const ir::Expr *e) {
     s += ")";
     if (!real)
       return s;
-    return from_key(s, key_of(e->callee->name + "::return"), expr_exp(e));
+    return from_key(s, key_of_result(e->callee), expr_exp(e));
   }
   }
   return "0";
@@ -613,7 +608,7 @@ void Emitter::stmt_text(const ir::Stmt *s, int depth, std::ostringstream &o) {
     if (!s->value) {
       o << ind << lc << " return;\n";
     } else if (s->value->type == ir::Scalar::Real) {
-      o << ind << lc << " return " << to_key(expr(s->value), expr_exp(s->value), key_of(cur_->name + "::return"))
+      o << ind << lc << " return " << to_key(expr(s->value), expr_exp(s->value), key_of_result(cur_))
         << ";\n";
     } else {
       o << ind << lc << " return " << expr(s->value) << ";\n";
@@ -695,7 +690,7 @@ void Emitter::function(const ir::Function *f, std::ostringstream &c, std::ostrin
     }
   std::string ret_price;
   if (f->ret && f->ret->scalar == ir::Scalar::Real) {
-    const int k = key_of(f->name + "::return");
+    const int k = key_of_result(f);
     if (k >= 0)
       ret_price = " /* returns at price " + scale::price_str(plan_.keys[k]) + " */";
   }
@@ -704,10 +699,10 @@ void Emitter::function(const ir::Function *f, std::ostringstream &c, std::ostrin
     std::string iface;
     for (const ir::Var *p : f->params)
       if (p->type->kind != ir::Type::StructT)
-        iface += interface(c_name(f->name + "_" + p->name), f->name + "::" + p->name,
-                           cells_of(f->name + "::" + p->name, p->type));
+        iface += interface(c_name(f->name + "_" + p->name), ir::without_index(m_.values().info(m_.values().cell(p, 0)).name),
+                           cells_of(p));
     if (f->ret && f->ret->scalar == ir::Scalar::Real)
-      iface += interface(c_name(f->name + "_return"), f->name + "'s result", {key_of(f->name + "::return")});
+      iface += interface(c_name(f->name + "_return"), f->name + "'s result", {key_of_result(f)});
     if (!iface.empty())
       h << "/* the interface of " << f->name << ": prices (the value of one LSB; raw = value / price, rounded as the "
         << "target rounds) */\n" << iface;

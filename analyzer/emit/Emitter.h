@@ -18,11 +18,16 @@ public:
   std::vector<File> run();
 
   // ---- prices (Emit.cpp) ----
-  int key_of(const std::string &name) const;
+  // Keys by value identity (ir::Values): a variable's cell, a struct field's element, a
+  // function's result (-1: no analysed kernel reaches it).
+  int key_of_cell(const ir::Var *root, int64_t cell) const;
+  int key_of_field(const ir::StructType *st, int field, int64_t elem) const;
+  int key_of_result(const ir::Function *fn) const;
   // The header's interface constants of a value (FX_PRICE_id, FX_EXP_id, id_to_raw,
-  // id_from_raw) from its cells' keys; cells_of lists the keys of `base` of type t.
+  // id_from_raw) from its cells' keys.
   std::string interface(const std::string &id, const std::string &what, const std::vector<int> &keys) const;
-  std::vector<int> cells_of(const std::string &base, const ir::Type *t) const;
+  std::vector<int> cells_of(const ir::Var *v) const;                           // every cell's key
+  std::vector<int> cells_of(const ir::StructType *st, int field) const;        // every element's
   bool pow2_const(const ir::Expr *e, int &k) const; // a positive constant 2^k, raw a power of two
   int exp_of_key(int key) const;               // the key's price as 2^exp (pow2 keys)
   bool pow2_key(int key) const;
@@ -30,7 +35,14 @@ public:
   bool expr_pow2(const ir::Expr *e) const;
   // C expression for the exponent of the cell a place designates ("-33" or a table lookup).
   std::string place_exp(const ir::Place &p, const std::vector<int> &keys);
-  std::string cell_name(const ir::Place &p, std::vector<const ir::PathStep *> &tail);
+  // The name of the value a place's cells belong to (for C names and comments), the index
+  // steps below it, and its identity: the innermost struct field (st, field) or the root.
+  struct PlaceBase {
+    const ir::StructType *st = nullptr;
+    int field = -1;
+  };
+  std::string cell_name(const ir::Place &p, std::vector<const ir::PathStep *> &tail, PlaceBase *base = nullptr);
+  int key_below(const ir::Place &p, const PlaceBase &b, int64_t flat) const; // element `flat` below the base
 
   // ---- expressions and statements (EmitCode.cpp) ----
   std::string lvalue(const ir::Place &p);     // the place's C lvalue (a promoted local where one holds it)
@@ -65,8 +77,7 @@ public:
   std::set<const ir::Var *> used_globals_;
   std::string global_def(const ir::Var *g);
   std::string eva_driver(const std::string &unit, const std::vector<const ir::Function *> &kernels);
-  std::string cell_assignments(const std::string &lv, const ir::Type *t, const std::string &struct_name,
-                               const std::string &path, const ir::Var *root);
+  std::string cell_assignments(const std::string &lv, const ir::Type *t, const ir::Var *root, int64_t &cell);
   bool failed_ = false;
   // Loops being unrolled (second pass): induction variable -> its value in this copy.
   std::map<const ir::Var *, long long> bound_;

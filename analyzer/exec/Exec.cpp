@@ -1,5 +1,6 @@
 // Exec.cpp: the reference interpreter (see Exec.h).
 #include "exec/Exec.h"
+#include "ir/Values.h"
 
 #include <cmath>
 #include <stdexcept>
@@ -65,15 +66,15 @@ const Machine::Layout &Machine::layout(const ir::Var *v) {
     return it->second;
   Layout l;
   for (int64_t i = 0; i < v->type->cells(); ++i) {
-    const ir::CellInfo info = ir::describe_cell(v, i);
-    auto k = keys_.key_of.find(info.name);
-    const int key = k == keys_.key_of.end() ? -1 : k->second;
+    const int value = m_.values().cell(v, i);
+    const int key = keys_.key(value);
+    const ir::Scalar scalar = value >= 0 ? m_.values().info(value).scalar : ir::describe_cell(v, i).scalar;
     double price = 1.0;
-    if (mode_ == Mode::Fixed && info.scalar == ir::Scalar::Real && key >= 0 && pricing_->key_price[key] > 0)
+    if (mode_ == Mode::Fixed && scalar == ir::Scalar::Real && key >= 0 && pricing_->key_price[key] > 0)
       price = pricing_->key_price[key];
     l.key.push_back(key);
     l.price.push_back(price);
-    l.scalar.push_back(info.scalar);
+    l.scalar.push_back(scalar);
   }
   return layouts_.emplace(v, std::move(l)).first->second;
 }
@@ -262,13 +263,13 @@ Machine::V Machine::run(const ir::Function *fn, std::vector<int64_t> ref_bases, 
   last_ret_price_ = f.ret_price;
   if (fn->ret && fn->ret->scalar == ir::Scalar::Real) {
     // Observe the result as `function::return`, at that key's price in fixed mode.
-    auto k = keys_.key_of.find(fn->name + "::return");
-    if (k != keys_.key_of.end()) {
-      if (mode_ == Mode::Fixed && pricing_->key_price[k->second] > 0) {
-        r.raw = rescale(r.raw, f.ret_price, pricing_->key_price[k->second]);
-        last_ret_price_ = pricing_->key_price[k->second];
+    const int key = keys_.key(m_.values().result(fn));
+    if (key >= 0) {
+      if (mode_ == Mode::Fixed && pricing_->key_price[key] > 0) {
+        r.raw = rescale(r.raw, f.ret_price, pricing_->key_price[key]);
+        last_ret_price_ = pricing_->key_price[key];
       }
-      obs_[k->second].add(mode_ != Mode::Fixed ? static_cast<double>(r.f) : r.raw * last_ret_price_);
+      obs_[key].add(mode_ != Mode::Fixed ? static_cast<double>(r.f) : r.raw * last_ret_price_);
     }
   }
   mem_.resize(arena);

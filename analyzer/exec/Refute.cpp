@@ -1,5 +1,6 @@
 // Refute.cpp: see Refute.h.
 #include "exec/Refute.h"
+#include "ir/Values.h"
 
 #include <chrono>
 #include <cmath>
@@ -81,9 +82,9 @@ std::map<int, Witness> refute(const ir::Module &m, const ranges::Result &r, cons
           }
           // State the analysis re-entered from the proven hull of its stores (an inductive
           // invariant, range/Analysis.h): the claim under test is relative to that box.
-          auto k = r.key_of.find(ci.name);
-          if (k != r.key_of.end()) {
-            auto re = r.refined_entry.find(k->second);
+          const int key = r.key(m.values().cell(p, c));
+          if (key >= 0) {
+            auto re = r.refined_entry.find(key);
             if (re != r.refined_entry.end() && re->second.bounded()) {
               x.lo = re->second.lo;
               x.hi = re->second.hi;
@@ -94,7 +95,7 @@ std::map<int, Witness> refute(const ir::Module &m, const ranges::Result &r, cons
       } else {
         Input x;
         x.scalar = scalars++;
-        x.name = k->name + "::" + p->name;
+        x.name = m.values().info(m.values().cell(p, 0)).name;
         x.integer = p->type->scalar != ir::Scalar::Real;
         if (p->annot.has_range) {
           x.lo = p->annot.lo;

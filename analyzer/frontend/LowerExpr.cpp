@@ -24,21 +24,18 @@ ir::Op intrinsic(const FunctionDecl *fd, unsigned nargs) {
     n = n.substr(10);
   if (!in_std && q.rfind("__builtin_", 0) != 0)
     return ir::Op::Const;
-  if (nargs == 1) {
-    if (n == "sin" || n == "sinf" || n == "sinl") return ir::Op::Sin;
-    if (n == "cos" || n == "cosf" || n == "cosl") return ir::Op::Cos;
-    if (n == "sqrt" || n == "sqrtf" || n == "sqrtl") return ir::Op::Sqrt;
-    if (n == "asin" || n == "asinf" || n == "asinl") return ir::Op::Asin;
-    if (n == "acos" || n == "acosf" || n == "acosl") return ir::Op::Acos;
-    if (n == "exp" || n == "expf" || n == "expl") return ir::Op::Exp;
-    if (n == "log" || n == "logf" || n == "logl") return ir::Op::Log;
-    if (n == "fabs" || n == "fabsf" || n == "fabsl" || n == "abs") return ir::Op::Fabs;
+  // the math functions of Ops.def, in their double, float and long double forms
+  for (int i = 0; i <= static_cast<int>(ir::Op::Select); ++i) {
+    const ir::OpInfo &oi = ir::op_info(static_cast<ir::Op>(i));
+    const std::string src = oi.source;
+    if (oi.kind == ir::OpKind::Math && oi.arity == static_cast<int>(nargs) &&
+        (n == src || n == src + "f" || n == src + "l"))
+      return static_cast<ir::Op>(i);
   }
-  if (nargs == 2) {
-    if (n == "fmin" || n == "fminf" || n == "min") return ir::Op::Min;
-    if (n == "fmax" || n == "fmaxf" || n == "max") return ir::Op::Max;
-    if (n == "atan2" || n == "atan2f" || n == "atan2l") return ir::Op::Atan2;
-  }
+  // and the C++ forms of three of them
+  if (nargs == 1 && n == "abs") return ir::Op::Fabs;
+  if (nargs == 2 && n == "min") return ir::Op::Min;
+  if (nargs == 2 && n == "max") return ir::Op::Max;
   return ir::Op::Const; // not an intrinsic
 }
 

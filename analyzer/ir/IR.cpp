@@ -1,5 +1,6 @@
 // IR.cpp: type construction, node allocation and cell naming of the IR.
 #include "ir/IR.h"
+#include "ir/Values.h"
 
 #include <cstdio>
 #include <cstdlib>
@@ -8,42 +9,12 @@
 
 namespace fx::ir {
 
-const char *op_name(Op op) {
-  switch (op) {
-  case Op::Const: return "const";
-  case Op::Load: return "load";
-  case Op::Neg: return "neg";
-  case Op::Add: return "add";
-  case Op::Sub: return "sub";
-  case Op::Mul: return "mul";
-  case Op::Div: return "div";
-  case Op::Sin: return "sin";
-  case Op::Cos: return "cos";
-  case Op::Sqrt: return "sqrt";
-  case Op::Atan2: return "atan2";
-  case Op::Asin: return "asin";
-  case Op::Acos: return "acos";
-  case Op::Exp: return "exp";
-  case Op::Log: return "log";
-  case Op::Fabs: return "fabs";
-  case Op::Min: return "min";
-  case Op::Max: return "max";
-  case Op::Lt: return "lt";
-  case Op::Le: return "le";
-  case Op::Gt: return "gt";
-  case Op::Ge: return "ge";
-  case Op::Eq: return "eq";
-  case Op::Ne: return "ne";
-  case Op::And: return "and";
-  case Op::Or: return "or";
-  case Op::Not: return "not";
-  case Op::ToReal: return "toreal";
-  case Op::ToInt: return "toint";
-  case Op::Call: return "call";
-  case Op::Assume: return "assume";
-  case Op::Select: return "select";
-  }
-  return "?";
+const OpInfo &op_info(Op op) {
+  static const OpInfo table[] = {
+#define FX_OP(E, name, arity, kind, source, runtime) {name, arity, OpKind::kind, source, runtime},
+#include "ir/Ops.def"
+  };
+  return table[static_cast<int>(op)];
 }
 
 int64_t Type::cells() const {
@@ -112,6 +83,15 @@ Stmt *Module::new_stmt(Stmt::Kind kind, SrcLoc loc) {
   s->kind = kind;
   s->loc = loc;
   return s;
+}
+
+Module::Module() = default;
+Module::~Module() = default;
+
+const Values &Module::values() const {
+  if (!values_)
+    values_ = std::make_unique<Values>(*this);
+  return *values_;
 }
 
 std::vector<const Function *> Module::kernels() const {

@@ -90,16 +90,20 @@ struct Place {
 };
 
 enum class Op {
-  Const, Load, Neg, Add, Sub, Mul, Div,
-  Sin, Cos, Sqrt, Fabs, Min, Max,
-  Atan2, Asin, Acos, // atan2(args[0] = y, args[1] = x)
-  Exp, Log,
-  Lt, Le, Gt, Ge, Eq, Ne, And, Or, Not,
-  ToReal, ToInt, // conversions int <-> real (ToInt truncates toward zero, as C)
-  Call, Assume,
-  Select, // args[0] ? args[1] : args[2]
+#define FX_OP(E, name, arity, kind, source, runtime) E,
+#include "ir/Ops.def"
 };
-const char *op_name(Op op);
+enum class OpKind { Leaf, Arith, Math, Compare, Logic, Convert, Special };
+// What Ops.def says of an operation.
+struct OpInfo {
+  const char *name;
+  int arity;           // operands (-1: a call's, any number)
+  OpKind kind;
+  const char *source;  // Math: the C math function it is lowered from ("" otherwise)
+  const char *runtime; // Math: the runtime function the emitted code calls ("" if none)
+};
+const OpInfo &op_info(Op op);
+inline const char *op_name(Op op) { return op_info(op).name; }
 // Natural order of value names, as people read them: runs of digits compare by value
 // ("S::v[2]" before "S::v[10]"), the rest character by character. Reports list values in it.
 bool natural_less(const std::string &a, const std::string &b);
@@ -153,8 +157,12 @@ struct DrawHook {
   SrcLoc loc;
 };
 
+class Values; // Values.h
+
 class Module {
 public:
+  Module();
+  ~Module();
   std::vector<std::string> files;
   std::vector<DrawHook> draws;
   std::vector<std::unique_ptr<StructType>> structs;
@@ -174,8 +182,11 @@ public:
   const Var *var(int id) const { return vars_[id].get(); }
   std::vector<const Function *> kernels() const;
   std::string loc_str(SrcLoc l) const;
+  // Value identity (Values.h), computed on first use, once the module is complete.
+  const Values &values() const;
 
 private:
+  mutable std::unique_ptr<Values> values_;
   std::vector<std::unique_ptr<Type>> types_;
   std::vector<std::unique_ptr<Var>> vars_;
   std::vector<std::unique_ptr<Expr>> exprs_;

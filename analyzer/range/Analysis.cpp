@@ -15,7 +15,7 @@ namespace {
 void run_pass(const ir::Module &m, const Options &opt, DiagList &diags, Result &res, Prover *prover,
               PassState &ps, const Pricing *pricing, unsigned long long &ops) {
   res.values.clear();
-  res.key_of.clear();
+  res.key_of_value.clear();
   res.stores.clear();
   res.store_locs.clear();
   res.exprs.assign(m.expr_count(), ExprRange{});
@@ -121,26 +121,26 @@ void roundoff(const ir::Module &m, const Options &opt, const Pricing &p, Result 
   unsigned long long ops = 0;
   Prover prover(opt.z3);
   run_pass(m, o, scratch, res, &prover, ps, &p, ops);
-  for (auto &[name, key] : r.key_of) {
-    auto it = res.key_of.find(name);
-    if (it != res.key_of.end()) {
-      const ValueRange &fv = res.values[it->second];
-      if (!r.values[key].seen && fv.seen) { // read or written only where a branch flips
-        r.values[key].seen = true;
-        r.values[key].range = fv.range;
-        r.values[key].written = r.values[key].written || fv.written;
-      }
-      r.values[key].err = res.values[it->second].err;
-      r.values[key].fixed = res.values[it->second].fixed;
-      r.values[key].has_fixed = res.values[it->second].has_fixed;
+  for (size_t fk = 0; fk < res.values.size(); ++fk) {
+    const int key = r.key(res.values[fk].value);
+    if (key < 0)
+      continue;
+    const ValueRange &fv = res.values[fk];
+    if (!r.values[key].seen && fv.seen) { // read or written only where a branch flips
+      r.values[key].seen = true;
+      r.values[key].range = fv.range;
+      r.values[key].written = r.values[key].written || fv.written;
     }
+    r.values[key].err = fv.err;
+    r.values[key].fixed = fv.fixed;
+    r.values[key].has_fixed = fv.has_fixed;
   }
   // Stores only the fixed-point code may execute (a branch flip), so that they are emitted.
   for (const auto &[at, hull_] : res.stores) {
-    auto it = r.key_of.find(res.values[at.second].name);
-    if (it == r.key_of.end() || r.stores.count({at.first, it->second}))
+    const int key = r.key(res.values[at.second].value);
+    if (key < 0 || r.stores.count({at.first, key}))
       continue;
-    r.stores[{at.first, it->second}] = hull_;
+    r.stores[{at.first, key}] = hull_;
     if (res.store_locs.count(at.first))
       r.store_locs[at.first] = res.store_locs.at(at.first);
   }
@@ -152,11 +152,9 @@ void roundoff(const ir::Module &m, const Options &opt, const Pricing &p, Result 
       r.exprs[i].range = res.exprs[i].range;
       r.exprs[i].assumed = res.exprs[i].assumed;
       r.exprs[i].keys.clear();
-      for (int k : res.exprs[i].keys) {
-        auto it = r.key_of.find(res.values[k].name);
-        if (it != r.key_of.end())
-          r.exprs[i].keys.push_back(it->second);
-      }
+      for (int k : res.exprs[i].keys)
+        if (r.key(res.values[k].value) >= 0)
+          r.exprs[i].keys.push_back(r.key(res.values[k].value));
     }
     r.exprs[i].err = res.exprs[i].err;
     r.exprs[i].fixed = res.exprs[i].fixed;

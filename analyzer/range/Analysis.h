@@ -36,6 +36,7 @@ namespace fx::ranges {
 enum class Rounding { Nearest, Truncate };
 
 struct ValueRange {
+  int value = -1;          // its identity (ir::Values)
   std::string name;
   const ir::Annot *annot = nullptr;
   ir::Scalar scalar = ir::Scalar::Real;
@@ -83,7 +84,10 @@ struct Stats {
 
 struct Result {
   std::vector<ValueRange> values;
-  std::map<std::string, int> key_of;
+  std::vector<int> key_of_value; // ir::Values id -> key (-1: no analysed kernel reaches it)
+  int key(int value) const {
+    return value >= 0 && value < static_cast<int>(key_of_value.size()) ? key_of_value[value] : -1;
+  }
   std::vector<ExprRange> exprs;                      // by expr id
   std::map<std::pair<int, int>, Interval> stores;    // (stmt id, key) -> stored hull
   std::map<int, ir::SrcLoc> store_locs;              // stmt id -> its location

@@ -1,5 +1,6 @@
 // Interp.cpp: memory, statements and calls of the abstract interpreter (see Interp.h).
 #include "range/Interp.h"
+#include "ir/Values.h"
 
 #include <set>
 
@@ -16,24 +17,30 @@ int Interp::key_for(const ir::Var *root, int64_t cell) {
   auto it = key_cache_.find(ck);
   if (it != key_cache_.end())
     return it->second;
-  ir::CellInfo info = ir::describe_cell(root, cell);
-  int key;
-  auto k = res_.key_of.find(info.name);
-  if (k != res_.key_of.end()) {
-    key = k->second;
-  } else {
-    key = static_cast<int>(res_.values.size());
+  const int key = value_key(m_.values().cell(root, cell));
+  key_cache_[ck] = key;
+  return key;
+}
+
+// The key of a value (ir::Values id): made when a kernel first reaches it.
+int Interp::value_key(int value) {
+  const ir::Values &vals = m_.values();
+  if (res_.key_of_value.size() < static_cast<size_t>(vals.size()))
+    res_.key_of_value.resize(vals.size(), -1);
+  int &slot = res_.key_of_value.at(value);
+  if (slot < 0) {
+    const ir::ValueInfo &info = vals.info(value);
+    slot = static_cast<int>(res_.values.size());
     ValueRange v;
+    v.value = value;
     v.name = info.name;
     v.annot = info.annot;
     v.scalar = info.scalar;
     v.decl_loc = info.decl_loc;
-    v.global = root->kind == ir::Var::Global;
+    v.global = info.global;
     res_.values.push_back(v);
-    res_.key_of[info.name] = key;
   }
-  key_cache_[ck] = key;
-  return key;
+  return slot;
 }
 
 int64_t Interp::alloc(const ir::Var *v) {
@@ -539,21 +546,7 @@ std::optional<AVal> Interp::call(const ir::Expr *e, Frame &f) {
 // A function's result is a value of its own, `function::return`, checked against the
 // function's FX_RANGE like a store.
 AVal Interp::returned(const ir::Function *fn, AVal r) {
-  const std::string name = fn->name + "::return";
-  auto k = res_.key_of.find(name);
-  int key;
-  if (k == res_.key_of.end()) {
-    key = static_cast<int>(res_.values.size());
-    ValueRange v;
-    v.name = name;
-    v.annot = &fn->ret_annot;
-    v.scalar = fn->ret->scalar;
-    v.decl_loc = fn->loc;
-    res_.values.push_back(v);
-    res_.key_of[name] = key;
-  } else {
-    key = k->second;
-  }
+  const int key = value_key(m_.values().result(fn));
   mem_.push_back(r);
   cell_key_.push_back(key);
   store(static_cast<int64_t>(mem_.size()) - 1, r, nullptr, false);

@@ -99,6 +99,7 @@ private:
 
   // ---- memory (Interp.cpp) ----
   int key_for(const ir::Var *root, int64_t cell);
+  int value_key(int value);
   int64_t alloc(const ir::Var *v);
   void init_entry(const ir::Var *v, int64_t base, bool input);
   std::vector<int64_t> resolve(const ir::Place &p, Frame &f, ir::SrcLoc loc);

@@ -1,5 +1,6 @@
 // Verify.cpp: see Verify.h.
 #include "verify/Verify.h"
+#include "ir/Values.h"
 
 #include "cost/Cost.h"
 #include "emit/Sites.h"
@@ -31,19 +32,15 @@ CellMap cells_of(const Analysed &a, const std::string &st_name) {
   for (auto &st : a.m->structs) {
     if (st->name != st_name)
       continue;
-    ir::Var v;
-    v.name = st_name;
-    v.type = a.m->struct_type(st.get());
-    v.kind = ir::Var::Param;
-    for (int64_t i = 0; i < v.type->cells(); ++i) {
-      const ir::CellInfo info = ir::describe_cell(&v, i);
-      auto k = a.r.key_of.find(info.name);
-      const int key = k == a.r.key_of.end() ? -1 : k->second;
-      const bool real = info.scalar == ir::Scalar::Real;
+    const ir::Type *type = a.m->struct_type(st.get());
+    for (int64_t i = 0; i < type->cells(); ++i) {
+      const int value = a.m->values().in_struct(st.get(), i);
+      const int key = a.r.key(value);
+      const bool real = a.m->values().info(value).scalar == ir::Scalar::Real;
       c.key.push_back(key);
       c.real.push_back(real);
       c.price.push_back(key >= 0 && real && a.plan.keys[key].price > 0 ? a.plan.keys[key].price : 1.0);
-      c.path.push_back(exec::cell_path(v.type, i));
+      c.path.push_back(exec::cell_path(type, i));
     }
   }
   return c;
@@ -178,12 +175,12 @@ bool read_inputs(const Analysed &a, const std::vector<const ir::Function *> &ker
         return false;
       }
       for (size_t i = 1; i < f.size(); ++i) {
-        auto k = a.r.key_of.find(f[i]);
-        if (k == a.r.key_of.end()) {
+        const int key = a.r.key(a.m->values().find(f[i])); // a name from outside: looked up
+        if (key < 0) {
           error = where() + "no value named '" + f[i] + "' (names as in the JSON report)";
           return false;
         }
-        cols.push_back(k->second);
+        cols.push_back(key);
       }
       if (cols.empty())
         cols.push_back(-1); // a header without values: every value drawn
@@ -509,8 +506,7 @@ Report run(const Analysed &a, const std::vector<emit::File> &files, const Option
       if (p->is_ref) {
         q.cells = cells_of(a, p->type->st->name);
       } else {
-        auto k = a.r.key_of.find(fn->name + "::" + p->name);
-        q.key = k == a.r.key_of.end() ? -1 : k->second;
+        q.key = a.r.key(a.m->values().cell(p, 0));
         if (q.key >= 0 && p->type->scalar == ir::Scalar::Real && a.plan.keys[q.key].price > 0)
           q.price = a.plan.keys[q.key].price;
       }
@@ -527,10 +523,7 @@ Report run(const Analysed &a, const std::vector<emit::File> &files, const Option
         raw.emplace_back(p.cells.path.size(), 0);
         refv.emplace_back(p.cells.path.size(), 0.0);
       }
-    const int ret_key = fn->ret ? [&] {
-      auto k = a.r.key_of.find(fn->name + "::return");
-      return k == a.r.key_of.end() ? -1 : k->second;
-    }() : -1;
+    const int ret_key = a.r.key(a.m->values().result(fn));
     std::mt19937_64 g(opt.seed);
     // One compared value: fixed (emitted code, quantised inputs), exact (long double, the
     // real inputs), flt (the compiled original, or fxscale's interpreter in double without

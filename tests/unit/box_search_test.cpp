@@ -2,6 +2,7 @@
 // never reports a witness from a call that violates an fx::range assumption, and searches
 // around seeds where random points of the box are all rejected.
 #include "box_search.h"
+#include "ir/Values.h"
 
 #include <gtest/gtest.h>
 
@@ -48,8 +49,7 @@ protected:
     ASSERT_EQ(a->status, fx::driver::Status::Ok) << a->error;
   }
   int key(const std::string &n) const {
-    auto it = a->r.key_of.find(n);
-    return it == a->r.key_of.end() ? -1 : it->second;
+    return a->r.key(a->m->values().find(n));
   }
   Source src{kCode};
   std::unique_ptr<fx::driver::Analysis> a;

@@ -4,6 +4,7 @@
 #define FX_TESTS_UNIT_SUPPORT_H
 
 #include "check/Check.h"
+#include "ir/Values.h"
 #include "frontend/Frontend.h"
 #include "ir/IR.h"
 #include "range/Analysis.h"
@@ -23,8 +24,7 @@ struct Analysed {
   bool ok = false;
   // the analysis key of a value by name (-1 if absent)
   int key(const std::string &name) const {
-    auto it = r.key_of.find(name);
-    return it == r.key_of.end() ? -1 : it->second;
+    return r.key(m->values().find(name));
   }
 };
 

@@ -1,0 +1,50 @@
+// Roundoff.h: the roundoff stage: sound error bounds of every value under the plan, and the
+// price fixpoint (architecture.md, stage 5).
+//
+// In: the module and the range stage's result (exact ranges). Out: the plan (scale::choose)
+// whose words hold every fixed-point value, the pricing derived from it, and the result
+// filled with error bounds and fixed-point hulls (ValueRange::err / fixed, ExprRange::err /
+// fixed). The bounds include input quantisation and every rounding and rescale of the plan.
+//
+// The fixpoint: prices for the exact ranges; the roundoff pass bounds the fixed-point
+// values, which rounding can put outside those ranges; a price that cannot hold them is
+// coarsened and the pass rerun. Prices only get coarser, so this settles, rarely after more
+// than one round; after kMaxRounds the last plan is kept and an fx-overflow finding names
+// the first value whose price still moved (sound or say so). The driver and the tests call
+// this one function.
+//
+// The error transfer of each operation is evaluated by the range stage's interpreter in
+// its priced mode (ranges::roundoff, range/InterpExpr.cpp): the same walk that computes
+// ranges, so that each value's error is bounded on the range it has there.
+#ifndef FX_ROUNDOFF_ROUNDOFF_H
+#define FX_ROUNDOFF_ROUNDOFF_H
+
+#include "ir/Diag.h"
+#include "ir/IR.h"
+#include "range/Analysis.h"
+#include "scale/Scale.h"
+
+namespace fx::roundoff {
+
+constexpr int kMaxRounds = 4;
+
+struct Config {
+  ranges::Options range;
+  ranges::Rounding rounding = ranges::Rounding::Nearest;
+  int word_bits = 32;
+  const scale::Locks *locks = nullptr; // analyze --lock
+};
+
+struct Priced {
+  scale::Plan plan;
+  ranges::Pricing pricing;
+  int rounds = 0; // roundoff passes run
+};
+
+// Prices and error bounds (see above). r gets its error bounds; the findings of the plan the
+// last pass confirmed (scale's, and the fixpoint's own) go to diags.
+Priced settle(const ir::Module &m, ranges::Result &r, const Config &cfg, DiagList &diags);
+
+} // namespace fx::roundoff
+
+#endif // FX_ROUNDOFF_ROUNDOFF_H
