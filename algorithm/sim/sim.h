@@ -30,6 +30,11 @@ struct SimOptions {
   Case error_case = Case::Arcmin20;
   bool noise = false;        // ARW, gyro and GSP quantisation (the realistic mode)
   bool gsp_exact = false;    // with noise: keep the GSP angles unquantised (error budget)
+  // With noise: each run draws the zero phase of the GSP angle encoders and of the gyros'
+  // pulse counters (uniform over one LSB), as a real unit is switched on at an arbitrary
+  // angle; off: every run quantises the same trajectory on the same grid, so the
+  // quantisation error is one realisation shared by all runs (a mean error, not noise).
+  bool random_phase = true;
   Estimator estimator = Estimator::Split;
   int runs = 100;
   std::uint64_t seed = 1;
@@ -85,6 +90,7 @@ struct RunResult {
   vs::VsParams truth;
   vs::VsParams estimate;
   double sigma_ratio[vs::kParams]; // final sigma / prior sigma, paper state order
+  double sigma[vs::kParams];       // the filter's own final sigma (rad, 1, rad/s), same order
   int cycles = 0;
 };
 RunResult run_one(const Truth &truth, const SimOptions &opt, int run_index);
@@ -95,9 +101,19 @@ RunResult run_one(const Truth &truth, const SimOptions &opt, int run_index, Impl
 struct GroupStat {
   double alpha_arcsec, beta_arcsec, delta_percent, eps_arcsec_per_s;
 };
+// Per group, the gyro that sets the statistic: its mean error m and standard deviation σ
+// over the runs (report units), and the filter's consistency over all runs and gyros: the
+// mean normalised estimation error squared, (x − x̂)² / σ̂², whose expected value is 1 for a
+// filter that knows its accuracy (NEES; above 1: it is overconfident).
+struct GroupDetail {
+  double m[4], s[4], nees[4];
+};
+GroupDetail group_detail(const std::vector<RunResult> &runs);
+
 struct MonteCarloResult {
   std::vector<RunResult> runs;
   GroupStat stat;
+  GroupDetail detail;
   double sigma_ratio_mean[vs::kParams];
   double wall_s = 0.0;
 };

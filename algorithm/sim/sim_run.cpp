@@ -86,9 +86,24 @@ RunResult run_one(const Truth &truth, const SimOptions &opt, int run_index, Impl
     cfg.meas_sigma = opt.meas_sigma;
   f.start(cfg);
 
+  // The quantisers' zero phase (SimOptions::random_phase), drawn after the errors so that a
+  // run's errors do not depend on it.
+  double gsp_phase[3] = {0, 0, 0}, gyro_phase[vs::kGyros] = {0, 0, 0, 0};
+  if (opt.noise && opt.random_phase) {
+    std::uniform_real_distribution<double> u(-0.5, 0.5);
+    for (double &p : gsp_phase)
+      p = u(rng) * vs::kGspLsb;
+    for (double &p : gyro_phase)
+      p = u(rng) * vs::kGyroLsb;
+  }
+
   // Gyro output with the residual carried: the cumulative output angle is quantised, the
   // increment is the difference of successive quantised values.
-  double cum[vs::kGyros] = {0, 0, 0, 0}, cum_q[vs::kGyros] = {0, 0, 0, 0};
+  double cum[vs::kGyros], cum_q[vs::kGyros];
+  for (int k = 0; k < vs::kGyros; ++k) {
+    cum[k] = gyro_phase[k];
+    cum_q[k] = quantise(gyro_phase[k], vs::kGyroLsb);
+  }
   const double arw_tick = kArwRadPerSqrtS * std::sqrt(vs::kDt);
   vs::VsInput in;
   const int n_int = truth.intervals();
@@ -113,16 +128,58 @@ RunResult run_one(const Truth &truth, const SimOptions &opt, int run_index, Impl
     }
     const Eigen::Vector3d &q = truth.gsp[c];
     const bool quantise_gsp = opt.noise && !opt.gsp_exact;
-    in.psi = quantise_gsp ? quantise(q[0], vs::kGspLsb) : q[0];
-    in.theta = quantise_gsp ? quantise(q[1], vs::kGspLsb) : q[1];
-    in.gamma = quantise_gsp ? quantise(q[2], vs::kGspLsb) : q[2];
+    // an encoder reads its angle from its own zero: the count of (q + phase), less the phase
+    // the unit's software knows at switch-on
+    in.psi = quantise_gsp ? quantise(q[0] + gsp_phase[0], vs::kGspLsb) - gsp_phase[0] : q[0];
+    in.theta = quantise_gsp ? quantise(q[1] + gsp_phase[1], vs::kGspLsb) - gsp_phase[1] : q[1];
+    in.gamma = quantise_gsp ? quantise(q[2] + gsp_phase[2], vs::kGspLsb) - gsp_phase[2] : q[2];
     f.step(in);
   }
   res.estimate = f.estimate();
   res.cycles = f.cycles();
-  for (int i = 0; i < vs::kParams; ++i)
+  const double prior[4] = {cfg.sig_misalign, cfg.sig_misalign, cfg.sig_scale, cfg.sig_bias};
+  for (int i = 0; i < vs::kParams; ++i) {
     res.sigma_ratio[i] = f.sigma_ratio(i);
+    res.sigma[i] = res.sigma_ratio[i] * prior[i / vs::kGyros];
+  }
   return res;
+}
+
+namespace {
+double param(const vs::VsParams &p, int i) {
+  const int g = i / vs::kGyros, k = i % vs::kGyros;
+  return g == 0 ? p.alpha[k] : g == 1 ? p.beta[k] : g == 2 ? p.delta[k] : p.eps[k];
+}
+// report units of each group: arcsec, arcsec, percent, arcsec/s
+const double kUnit[4] = {1.0 / vs::kArcsec, 1.0 / vs::kArcsec, 100.0, 1.0 / vs::kArcsec};
+} // namespace
+
+GroupDetail group_detail(const std::vector<RunResult> &runs) {
+  GroupDetail d{};
+  const double n = static_cast<double>(runs.size());
+  for (int g = 0; g < 4; ++g) {
+    double worst = -1.0, nees = 0.0;
+    for (int k = 0; k < vs::kGyros; ++k) {
+      const int i = g * vs::kGyros + k;
+      double m = 0.0, m2 = 0.0;
+      for (const RunResult &r : runs) {
+        const double e = param(r.truth, i) - param(r.estimate, i);
+        m += e;
+        m2 += e * e;
+        nees += r.sigma[i] > 0 ? e * e / (r.sigma[i] * r.sigma[i]) : 0.0;
+      }
+      m /= n;
+      const double var = n > 1 ? std::fmax((m2 - n * m * m) / (n - 1), 0.0) : 0.0;
+      const double stat = 3.0 * std::sqrt(m * m + var);
+      if (stat > worst) { // the gyro group_stat reports
+        worst = stat;
+        d.m[g] = m * kUnit[g];
+        d.s[g] = std::sqrt(var) * kUnit[g];
+      }
+    }
+    d.nees[g] = n > 0 ? nees / (n * vs::kGyros) : 0.0;
+  }
+  return d;
 }
 
 GroupStat group_stat(const std::vector<RunResult> &runs) {
@@ -184,6 +241,7 @@ MonteCarloResult monte_carlo(const Truth &truth, const SimOptions &opt, const Im
     std::fprintf(stderr, "\n");
   out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   out.stat = group_stat(out.runs);
+  out.detail = group_detail(out.runs);
   for (int i = 0; i < vs::kParams; ++i) {
     double m = 0.0;
     for (const RunResult &r : out.runs)
@@ -197,7 +255,8 @@ std::string to_json(const SimOptions &opt, const MonteCarloResult &r) {
   std::ostringstream o;
   o.precision(6);
   o << "{\n  \"case\": \"" << case_name(opt.error_case) << "\",\n  \"noise\": \""
-    << (opt.noise ? (opt.gsp_exact ? "gyro-only" : "on") : "off") << "\",\n  \"estimator\": \"" << estimator_name(opt.estimator)
+    << (opt.noise ? (opt.gsp_exact ? "gyro-only" : "on") : "off") << "\",\n  \"random_phase\": "
+    << (opt.noise && opt.random_phase ? "true" : "false") << ",\n  \"estimator\": \"" << estimator_name(opt.estimator)
     << "\",\n  \"runs\": " << opt.runs << ",\n  \"seed\": " << opt.seed
     << ",\n  \"duration_s\": " << opt.duration_s << ",\n  \"stat\": {\"alpha_arcsec\": "
     << r.stat.alpha_arcsec << ", \"beta_arcsec\": " << r.stat.beta_arcsec
@@ -206,6 +265,15 @@ std::string to_json(const SimOptions &opt, const MonteCarloResult &r) {
     << "},\n  \"observability\": [";
   for (int i = 0; i < vs::kParams; ++i)
     o << (i ? ", " : "") << r.sigma_ratio_mean[i];
+  o << "],\n  \"mean_error\": [";
+  for (int g = 0; g < 4; ++g)
+    o << (g ? ", " : "") << r.detail.m[g];
+  o << "],\n  \"sigma\": [";
+  for (int g = 0; g < 4; ++g)
+    o << (g ? ", " : "") << r.detail.s[g];
+  o << "],\n  \"nees\": [";
+  for (int g = 0; g < 4; ++g)
+    o << (g ? ", " : "") << r.detail.nees[g];
   o << "],\n  \"cycles\": " << (r.runs.empty() ? 0 : r.runs[0].cycles)
     << ",\n  \"wall_s\": " << r.wall_s << "\n}\n";
   return o.str();

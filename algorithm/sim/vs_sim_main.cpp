@@ -26,12 +26,14 @@ namespace {
 const char kUsage[] =
     "usage: vs-sim [--runs N] [--seed S] [--case zero|20arcmin|60arcmin] [--noise off|on|gyro-only]\n"
     "              [--estimator dense|split] [--duration SEC] [--threads N] [--meas-sigma R]\n"
-    "              [--impl float|fixed] [--json FILE] [--quiet]\n"
+    "              [--phase random|fixed] [--impl float|fixed] [--json FILE] [--quiet]\n"
     "  --runs N        Monte Carlo runs, 1..100000 (default 100)\n"
     "  --seed S        seed, a non-negative integer (default 1)\n"
     "  --case C        error case (default 20arcmin)\n"
     "  --noise M       off: the paper's noise-free conditions; on: ARW, gyro and GSP\n"
     "                  quantisation; gyro-only: ARW and gyro quantisation, exact GSP\n"
+    "  --phase P       with noise: random (default): each run draws the zero phase of the\n"
+    "                  GSP encoders and gyro counters; fixed: every run quantises on one grid\n"
     "  --estimator E   dense: the paper's 16-state filter; split: four 4-state filters\n"
     "                  (default split)\n"
     "  --duration SEC  flight segment, 60..3600 s (default 600)\n"
@@ -92,6 +94,11 @@ int main(int argc, char **argv) {
       else if (v == "on") opt.noise = true;
       else if (v == "gyro-only") opt.noise = opt.gsp_exact = true;
       else usage_error("invalid value '" + v + "' for --noise");
+    } else if (a == "--phase") {
+      const std::string v = value();
+      if (v == "random") opt.random_phase = true;
+      else if (v == "fixed") opt.random_phase = false;
+      else usage_error("invalid value '" + v + "' for --phase");
     } else if (a == "--estimator") {
       const std::string v = value();
       if (v == "dense") opt.estimator = Estimator::Dense;
@@ -168,9 +175,10 @@ int main(int argc, char **argv) {
   if (fixed)
     std::printf("fixed point (fxscale emit, checked build): %ld overflows, %ld fx::range violations\n",
                 vsfixed::overflows(), vsfixed::assumption_violations());
-  std::printf("VS Monte Carlo: case %s, noise %s, estimator %s, %d runs, seed %llu, %.0f s "
+  std::printf("VS Monte Carlo: case %s, noise %s%s, estimator %s, %d runs, seed %llu, %.0f s "
               "(%d cycles), %.2f s wall\n",
               case_name(opt.error_case), opt.noise ? (opt.gsp_exact ? "gyro-only" : "on") : "off",
+              opt.noise ? (opt.random_phase ? " (random quantiser phase)" : " (one quantiser phase)") : "",
               estimator_name(opt.estimator), opt.runs,
               static_cast<unsigned long long>(opt.seed), opt.duration_s, r.runs[0].cycles,
               r.wall_s);
@@ -179,6 +187,12 @@ int main(int argc, char **argv) {
   print_row("measured", r.stat);
   print_row("paper Table 2", paper_table2(opt.error_case));
   print_row("paper Table 1 (3s)", paper_table1_stability());
+  std::printf("  %-22s %12.4g %12.4g %12.4g %12.4g\n", "  its gyro's mean m", r.detail.m[0], r.detail.m[1],
+              r.detail.m[2], r.detail.m[3]);
+  std::printf("  %-22s %12.4g %12.4g %12.4g %12.4g\n", "  its gyro's sigma", r.detail.s[0], r.detail.s[1],
+              r.detail.s[2], r.detail.s[3]);
+  std::printf("  %-22s %12.4g %12.4g %12.4g %12.4g\n", "NEES (expected 1)", r.detail.nees[0], r.detail.nees[1],
+              r.detail.nees[2], r.detail.nees[3]);
   std::printf("  observability (final sigma / prior sigma), gyro 1..4:\n");
   const char *groups[4] = {"alpha", "beta", "delta", "eps"};
   for (int g = 0; g < 4; ++g) {

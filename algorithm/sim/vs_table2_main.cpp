@@ -116,6 +116,15 @@ int main(int argc, char **argv) {
   budget.opt.seed = seed;
   budget.res = monte_carlo(truth, budget.opt);
 
+  // The same realistic mode with one quantiser phase shared by every run (the runs then
+  // share one realisation of the quantisation error: a mean error, not noise).
+  Cell one_phase;
+  one_phase.opt.noise = true;
+  one_phase.opt.random_phase = false;
+  one_phase.opt.runs = runs;
+  one_phase.opt.seed = seed;
+  one_phase.res = monte_carlo(truth, one_phase.opt);
+
   // Speed: 100 runs of one 600 s case (noise on, the costliest), truth included.
   SimOptions speed;
   speed.noise = true;
@@ -151,7 +160,9 @@ int main(int argc, char **argv) {
      << " Monte Carlo runs per condition, 600 s default trajectory (algorithm/README.md), "
         "statistic per group: max over gyros of 3·sqrt(m² + σ²) of the final error x − x̂. "
         "Paper values are its Table 2 (noise-free); the noisy rows are compared with its "
-        "Table 1 in-run stability (3σ).\n\n";
+        "Table 1 in-run stability (3σ). With noise every run draws the gyro noise, the 16 "
+        "errors, and the zero phase of the GSP angle encoders and of the gyro pulse counters "
+        "(uniform over one LSB: a unit is switched on at an arbitrary angle).\n\n";
   md << "| condition | sensor noise | estimator | α (″) | β (″) | δ (%) | ε (″/s) |\n"
      << "|---|---|---|---|---|---|---|\n";
   for (const Cell &c : cells)
@@ -205,6 +216,18 @@ int main(int argc, char **argv) {
       noisy_met &= row(std::string("with noise, ") + case_name(c) + ", " + gname[g] +
                            " < Table 1 stability",
                        worst(c, true, g), get(t1, g), gunit[g]);
+  // Consistency: the filter's own σ against its actual error, NEES per group (expected 1).
+  for (Case c : {Case::Arcmin20, Case::Arcmin60})
+    for (const Cell &cell : cells)
+      if (cell.opt.error_case == c && cell.opt.noise && !cell.fixed)
+        for (int g = 0; g < 3; ++g) {
+          const double nees = cell.res.detail.nees[g];
+          const bool met = nees >= 0.8 && nees <= 1.25;
+          all_met = all_met && met;
+          md << "| with noise, " << case_name(c) << ", " << estimator_name(cell.opt.estimator) << ", " << gname[g]
+             << ": NEES (the filter's σ against its error) | " << fmt(nees) << " | 0.8 .. 1.25 | "
+             << (met ? "yes" : "**no**") << " |\n";
+        }
   row("100 runs of one 600 s case (noise on, truth included), wall", speed_wall, 60.0, " s");
   // The fixed-point code fxscale emitted against the float split estimator, with noise.
   for (Case c : {Case::Zero, Case::Arcmin20, Case::Arcmin60})
@@ -221,6 +244,30 @@ int main(int argc, char **argv) {
           100.0 * std::fabs(ratio - 1.0), 10.0, " %");
     }
   (void)speed_res;
+
+  // m and σ separately, and the consistency, of every noisy cell.
+  md << "\n## With noise: mean error m, spread σ and consistency\n\n"
+     << "Per group, the gyro that sets the statistic: its mean error m and standard deviation "
+        "σ over the runs (3·sqrt(m² + σ²) is the statistic above), and NEES, the mean over runs "
+        "and gyros of (x − x̂)² / σ̂² with σ̂ the filter's own final σ: 1 for a filter that knows "
+        "its accuracy, above 1 overconfident, below 1 pessimistic. The last row quantises every "
+        "run on one grid (the encoders' and counters' phase fixed, as before this table drew it): "
+        "its mean error is one realisation of the quantisation shared by all runs.\n\n"
+     << "| condition | estimator | α m / σ (″) | β m / σ (″) | δ m / σ (%) | ε m / σ (″/s) | NEES α | NEES β | NEES δ | NEES ε |\n"
+     << "|---|---|---|---|---|---|---|---|---|---|\n";
+  auto detail_row = [&](const Cell &c, const std::string &label) {
+    md << "| " << case_name(c.opt.error_case) << label << " | " << estimator_name(c.opt.estimator)
+       << (c.fixed ? ", fixed point" : "");
+    for (int g = 0; g < 4; ++g)
+      md << " | " << fmt(c.res.detail.m[g]) << " / " << fmt(c.res.detail.s[g]);
+    for (int g = 0; g < 4; ++g)
+      md << " | " << fmt(c.res.detail.nees[g]);
+    md << " |\n";
+  };
+  for (const Cell &c : cells)
+    if (c.opt.noise)
+      detail_row(c, "");
+  detail_row(one_phase, ", one quantiser phase");
 
   md << "\n## Error budget with noise (20arcmin, split)\n\n"
      << "| sensor noise | α (″) | β (″) | δ (%) | ε (″/s) |\n|---|---|---|---|---|\n";

@@ -123,11 +123,11 @@ TEST(Table2, ShortSeededRunHoldsItsFigures) {
   };
   const Row rows[] = {
       {Case::Zero, false, {0.001392, 0.0006672, 2.955e-07, 1.68e-06}},
-      {Case::Zero, true, {10.53, 17.44, 0.008358, 0.001419}},
+      {Case::Zero, true, {8.751, 10.82, 0.004446, 0.0009145}},
       {Case::Arcmin20, false, {0.005524, 0.002954, 3.345e-06, 2.622e-05}},
-      {Case::Arcmin20, true, {10.41, 17.34, 0.008202, 0.009211}},
+      {Case::Arcmin20, true, {8.964, 11.17, 0.004957, 0.008768}},
       {Case::Arcmin60, false, {0.0399, 0.03, 2.905e-05, 0.0002271}},
-      {Case::Arcmin60, true, {10.55, 17.52, 0.008284, 0.009214}},
+      {Case::Arcmin60, true, {8.965, 10.96, 0.004954, 0.008762}},
   };
   for (const Row &row : rows) {
     vssim::SimOptions o = options(row.c, Estimator::Split, row.noise);
@@ -147,6 +147,26 @@ TEST(Table2, ShortSeededRunHoldsItsFigures) {
       EXPECT_LE(g.delta_percent, p.delta_percent);
       EXPECT_LE(g.eps_arcsec_per_s, p.eps_arcsec_per_s);
     }
+  }
+}
+
+// With one quantiser phase for every run, the GSP quantisation is one realisation shared by
+// all runs: the β error of the gyro that sets the statistic is mostly a mean (m > σ). With
+// the phase drawn per run (the default) that mean is gone, and the filter's own σ matches
+// its actual error to within a factor of two in every group (NEES near 1).
+TEST(MonteCarlo, RandomQuantiserPhaseRemovesTheSharedMeanError) {
+  vssim::SimOptions o = options(Case::Arcmin20, Estimator::Split, true);
+  o.seed = 1;
+  o.runs = 30;
+  o.random_phase = false;
+  const vssim::GroupDetail one = vssim::monte_carlo(truth(), o).detail;
+  EXPECT_GT(std::fabs(one.m[1]), one.s[1]);
+  o.random_phase = true;
+  const vssim::GroupDetail drawn = vssim::monte_carlo(truth(), o).detail;
+  EXPECT_LT(std::fabs(drawn.m[1]), 0.5 * drawn.s[1]);
+  for (int g = 0; g < 4; ++g) {
+    EXPECT_GT(drawn.nees[g], 0.5) << g;
+    EXPECT_LT(drawn.nees[g], 2.0) << g;
   }
 }
 
