@@ -6,6 +6,7 @@
 
 #include "verify/Verify.h"
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,31 @@ bool build_reference(const Analysed &a, const Options &opt, const std::string &d
 // UBSan trapping on the first undefined behaviour.
 bool build_emitted(const Options &opt, const std::string &dir, const std::vector<std::string> &sources, bool truncate,
                    bool ubsan, const std::string &so, std::string &error);
+
+// fxv_wrap.c: per kernel K that `skipped` does not name, an entry with one signature,
+//   int64_t fxv_K(void *const *refs, const int32_t *vals)
+// calling the emitted K with its reference arguments from refs and the others from vals.
+std::string wrapper_source(const std::vector<const ir::Function *> &kernels,
+                           const std::map<const ir::Function *, std::string> &skipped,
+                           const std::vector<std::string> &headers);
+
+// The built code, loaded: the emitted code in checked mode with its runtime's counters
+// (overflows, fx::range violations, the sites of the first of each since they were last 0,
+// calls per runtime function), and the float original when one was built.
+struct Loaded {
+  void *fixed = nullptr, *ref = nullptr;
+  long *overflow_count = nullptr, *assume_count = nullptr;
+  const char **first_ov_file = nullptr, **first_as_file = nullptr;
+  int *first_ov_line = nullptr, *first_as_line = nullptr;
+  unsigned long long *op_calls = nullptr;
+  const char *const *op_names = nullptr;
+  int n_ops = 0;
+  Loaded() = default;
+  Loaded(const Loaded &) = delete;
+  Loaded &operator=(const Loaded &) = delete;
+  ~Loaded();
+};
+bool load(const std::string &fixed_so, const std::string &ref_so, Loaded &l, std::string &error);
 
 } // namespace fx::verify
 
