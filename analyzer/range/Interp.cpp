@@ -606,9 +606,11 @@ void Interp::run_kernel(const ir::Function *k) {
     for (auto &[p, b] : params) {
       if (!p->is_ref || p->is_const)
         continue;
-      for (int64_t i = 0; i < p->type->cells(); ++i)
-        if (exit[b + i].init)
-          ps_.exit_vals[cell_key_[b + i]].push_back(exit[b + i]);
+      for (int64_t i = 0; i < p->type->cells(); ++i) {
+        const AVal &v = exit[b + i];
+        if (v.init)
+          ps_.exit_vals[cell_key_[b + i]].push_back({v.range(), fixed_of(v), v.err, v.assumed()});
+      }
     }
   }
   if (k->ret && !f.dead && !abort_)
@@ -652,17 +654,16 @@ void hull_exit_values(PassState &ps, Result &res, bool priced) {
     ValueRange &vr = res.values[key];
     if (!vr.seen) // a cell no kernel reads or writes stays out of the reports
       continue;
-    for (const AVal &v : vals) {
-      vr.range = hull(vr.range, v.range());
-      if (v.assumed() && !vr.assumed) {
+    for (const PassState::ExitVal &v : vals) {
+      vr.range = hull(vr.range, v.range);
+      if (v.assumed && !vr.assumed) {
         vr.assumed = true;
         vr.origin_reason = "its entry range is an annotation the kernels could not be shown to keep";
       }
       if (priced) {
         vr.err = std::max(vr.err, v.err);
         if (vr.scalar == ir::Scalar::Real) {
-          const Interval fx = v.has_fx ? v.fx : widen(v.range(), v.err);
-          vr.fixed = vr.has_fixed ? hull(vr.fixed, fx) : fx;
+          vr.fixed = vr.has_fixed ? hull(vr.fixed, v.fixed) : v.fixed;
           vr.has_fixed = true;
         }
       }

@@ -58,7 +58,12 @@ struct PassState {
   // plays).
   std::set<int> input_keys;
   // key -> the values a kernel's state cells hold when it returns (Interp::run_kernel)
-  std::map<int, std::vector<AVal>> exit_vals;
+  struct ExitVal {
+    Interval range, fixed; // fixed: its fixed-point values (roundoff pass)
+    double err = 0;
+    bool assumed = false;
+  };
+  std::map<int, std::vector<ExitVal>> exit_vals;
   struct Violation {
     ir::SrcLoc loc;
     Interval value;
