@@ -103,6 +103,17 @@ private:
   };
   V eval(const ir::Expr *e, Frame &f);
   V eval_op(const ir::Expr *e, Frame &f);
+  // the transfer function of each operation (ExecEval.cpp), and what they share
+#define FX_OP(E, name, arity, kind, source, runtime) V op_##E(const ir::Expr *e, Frame &f);
+#include "ir/Ops.def"
+  V operand(const ir::Expr *e, const ir::Expr *a, Frame &f);
+  long double real(const ir::Expr *a, const V &v) const;
+  bool truth(const V &v) const;
+  V add_sub(const ir::Expr *e, Frame &f, bool add);
+  V min_max(const ir::Expr *e, Frame &f, bool mn);
+  V and_or(const ir::Expr *e, Frame &f, bool is_and);
+  V math(const ir::Expr *e, Frame &f, long double (*exact)(long double), double (*dbl)(double), bool clamp_unit);
+  template <typename Cmp> V compare(const ir::Expr *e, Frame &f, Cmp cmp);
   void exec(const std::vector<const ir::Stmt *> &body, Frame &f);
   bool exec(const ir::Stmt *s, Frame &f); // false: returned
   int64_t cell_of(const ir::Place &p, Frame &f);

@@ -94,244 +94,287 @@ Machine::V Machine::eval(const ir::Expr *e, Frame &f) {
   return r;
 }
 
+// Per operation, a transfer function (Ops.def lists them; a missing one does not compile).
+// In fixed mode a real value is the raw integer at its node's price; operand() brings an
+// operand to the node's price, real() reads an operand as a number.
+Machine::V Machine::operand(const ir::Expr *e, const ir::Expr *a, Frame &f) {
+  V v = eval(a, f);
+  if (mode_ == Mode::Fixed && a->type == ir::Scalar::Real && e->type == ir::Scalar::Real)
+    v.raw = rescale(v.raw, eprice(a), eprice(e));
+  return v;
+}
+
+long double Machine::real(const ir::Expr *a, const V &v) const {
+  return mode_ == Mode::Fixed ? static_cast<long double>(v.raw) * eprice(a) : v.f;
+}
+
 Machine::V Machine::eval_op(const ir::Expr *e, Frame &f) {
+  using Transfer = V (Machine::*)(const ir::Expr *, Frame &);
+  static const Transfer table[] = {
+#define FX_OP(E, name, arity, kind, source, runtime) &Machine::op_##E,
+#include "ir/Ops.def"
+  };
+  return (this->*table[static_cast<int>(e->op)])(e, f);
+}
+
+Machine::V Machine::op_Const(const ir::Expr *e, Frame &) {
+  V r;
+  r.f = e->value;
+  r.raw = e->type == ir::Scalar::Real && mode_ == Mode::Fixed ? to_raw(e->value, eprice(e))
+                                                               : static_cast<long long>(e->value);
+  return r;
+}
+
+Machine::V Machine::op_Load(const ir::Expr *e, Frame &f) { return load(cell_of(e->place, f), e); }
+
+Machine::V Machine::op_Neg(const ir::Expr *e, Frame &f) {
+  V r = operand(e, e->args[0], f);
+  r.f = -r.f;
+  r.raw = -r.raw;
+  return r;
+}
+
+Machine::V Machine::add_sub(const ir::Expr *e, Frame &f, bool add) {
+  V r;
+  if (e->type != ir::Scalar::Real || mode_ != Mode::Fixed) { // float values, or integers (exact)
+    const V a = eval(e->args[0], f), b = eval(e->args[1], f);
+    if (mode_ == Mode::Float) // in double, as the compiled code (no double rounding)
+      r.f = add ? double(a.f) + double(b.f) : double(a.f) - double(b.f);
+    else
+      r.f = add ? a.f + b.f : a.f - b.f;
+    r.raw = add ? a.raw + b.raw : a.raw - b.raw;
+    return r;
+  }
+  const V a = operand(e, e->args[0], f), b = operand(e, e->args[1], f);
+  r.raw = add ? a.raw + b.raw : a.raw - b.raw;
+  check_word(r.raw, word_bits_);
+  return r;
+}
+Machine::V Machine::op_Add(const ir::Expr *e, Frame &f) { return add_sub(e, f, true); }
+Machine::V Machine::op_Sub(const ir::Expr *e, Frame &f) { return add_sub(e, f, false); }
+
+Machine::V Machine::op_Mul(const ir::Expr *e, Frame &f) {
+  V r;
+  const V a = eval(e->args[0], f), b = eval(e->args[1], f);
+  if (mode_ != Mode::Fixed || e->type != ir::Scalar::Real) {
+    r.f = mode_ == Mode::Float ? static_cast<long double>(double(a.f) * double(b.f)) : a.f * b.f;
+    r.raw = a.raw * b.raw;
+    return r;
+  }
+  const double p = eprice(e);
+  const __int128 prod = static_cast<__int128>(a.raw) * b.raw; // at pa * pb
+  const double pp = eprice(e->args[0]) * eprice(e->args[1]);
+  // rescale a 128-bit product: powers of two by a rounding shift
+  int ea = 0;
+  if (std::frexp(pp, &ea) == 0.5 && std::frexp(p, &ea) == 0.5) {
+    int e1 = 0, e2 = 0;
+    std::frexp(pp, &e1);
+    std::frexp(p, &e2);
+    const int s = e2 - e1;
+    r.raw = s <= 0 ? static_cast<long long>(prod << -s) : div_round(prod, static_cast<__int128>(1) << s);
+  } else {
+    r.raw = static_cast<long long>(std::llround(static_cast<long double>(prod) * pp / p));
+  }
+  check_word(r.raw, word_bits_);
+  return r;
+}
+
+Machine::V Machine::op_Div(const ir::Expr *e, Frame &f) {
+  V r;
+  const V a = eval(e->args[0], f), b = eval(e->args[1], f);
+  const bool fx = mode_ == Mode::Fixed;
+  if (!fx || e->type != ir::Scalar::Real) {
+    if (e->type == ir::Scalar::Int) {
+      const long long x = fx ? a.raw : int_of(a.f);
+      const long long y = fx ? b.raw : int_of(b.f);
+      if (y == 0) throw std::domain_error("integer division by zero");
+      const long long q = x / y;
+      r.f = static_cast<double>(q);
+      r.raw = q;
+      return r;
+    }
+    r.f = mode_ == Mode::Float ? static_cast<long double>(double(a.f) / double(b.f)) : a.f / b.f;
+    return r;
+  }
+  if (b.raw == 0)
+    throw std::domain_error("fixed-point division by zero");
+  // q = (raw_a pa) / (raw_b pb) / p = raw_a * 2^s / raw_b with 2^s = pa / (pb p)
+  const long double ratio = static_cast<long double>(eprice(e->args[0])) / (eprice(e->args[1]) * eprice(e));
+  int s = 0;
+  const long double m = std::frexp(ratio, &s);
+  if (m == 0.5L) {
+    s -= 1;
+    if (s >= 0)
+      r.raw = div_round(static_cast<__int128>(a.raw) << s, b.raw);
+    else
+      r.raw = div_round(a.raw, static_cast<__int128>(b.raw) << -s);
+  } else {
+    r.raw = static_cast<long long>(std::llround(static_cast<long double>(a.raw) * ratio / b.raw));
+  }
+  check_word(r.raw, word_bits_);
+  return r;
+}
+
+// A function of the math library: in float mode libm in double, as the compiled source; else
+// in long double (fixed point: the argument as the runtime reads it, asin and acos clamped to
+// [-1, 1]), the result rounded to the node's price.
+Machine::V Machine::math(const ir::Expr *e, Frame &f, long double (*exact)(long double), double (*dbl)(double),
+                         bool clamp_unit) {
+  V r;
+  const V a = eval(e->args[0], f);
+  const long double x = real(e->args[0], a);
+  const bool fx = mode_ == Mode::Fixed;
+  const long double u = fx && clamp_unit ? std::max(-1.0L, std::min(1.0L, x)) : x;
+  const long double y = mode_ == Mode::Float ? dbl(static_cast<double>(x)) : exact(u);
+  r.f = static_cast<double>(y);
+  if (fx)
+    r.raw = std::llround(y / eprice(e));
+  return r;
+}
+namespace {
+long double sqrt0(long double x) { return sqrtl(std::max(0.0L, x)); }
+double sin_d(double x) { return std::sin(x); }
+double cos_d(double x) { return std::cos(x); }
+double sqrt_d(double x) { return std::sqrt(x); }
+double asin_d(double x) { return std::asin(x); }
+double acos_d(double x) { return std::acos(x); }
+double exp_d(double x) { return std::exp(x); }
+double log_d(double x) { return std::log(x); }
+long double sin_l(long double x) { return sinl(x); }
+long double cos_l(long double x) { return cosl(x); }
+long double asin_l(long double x) { return asinl(x); }
+long double acos_l(long double x) { return acosl(x); }
+long double exp_l(long double x) { return expl(x); }
+long double log_l(long double x) { return logl(x); }
+} // namespace
+Machine::V Machine::op_Sin(const ir::Expr *e, Frame &f) { return math(e, f, sin_l, sin_d, false); }
+Machine::V Machine::op_Cos(const ir::Expr *e, Frame &f) { return math(e, f, cos_l, cos_d, false); }
+Machine::V Machine::op_Sqrt(const ir::Expr *e, Frame &f) { return math(e, f, sqrt0, sqrt_d, false); }
+Machine::V Machine::op_Asin(const ir::Expr *e, Frame &f) { return math(e, f, asin_l, asin_d, true); }
+Machine::V Machine::op_Acos(const ir::Expr *e, Frame &f) { return math(e, f, acos_l, acos_d, true); }
+Machine::V Machine::op_Exp(const ir::Expr *e, Frame &f) { return math(e, f, exp_l, exp_d, false); }
+Machine::V Machine::op_Log(const ir::Expr *e, Frame &f) { return math(e, f, log_l, log_d, false); }
+
+Machine::V Machine::op_Atan2(const ir::Expr *e, Frame &f) {
+  V r;
+  const V a = eval(e->args[0], f);
+  const long double y = real(e->args[0], a);
+  const V b = eval(e->args[1], f);
+  const long double x = real(e->args[1], b);
+  const long double t = mode_ == Mode::Float ? std::atan2(static_cast<double>(y), static_cast<double>(x)) : atan2l(y, x);
+  r.f = static_cast<double>(t);
+  if (mode_ == Mode::Fixed)
+    r.raw = std::llround(t / eprice(e));
+  return r;
+}
+
+Machine::V Machine::op_Fabs(const ir::Expr *e, Frame &f) {
+  V r = operand(e, e->args[0], f);
+  r.f = std::fabs(r.f);
+  r.raw = r.raw < 0 ? -r.raw : r.raw;
+  return r;
+}
+
+Machine::V Machine::min_max(const ir::Expr *e, Frame &f, bool mn) {
+  V r;
+  const V a = operand(e, e->args[0], f), b = operand(e, e->args[1], f);
+  if (mode_ == Mode::Fixed)
+    r.raw = mn ? std::min(a.raw, b.raw) : std::max(a.raw, b.raw);
+  r.f = mn ? std::fmin(a.f, b.f) : std::fmax(a.f, b.f);
+  return r;
+}
+Machine::V Machine::op_Min(const ir::Expr *e, Frame &f) { return min_max(e, f, true); }
+Machine::V Machine::op_Max(const ir::Expr *e, Frame &f) { return min_max(e, f, false); }
+
+// A comparison: both operands as numbers (reals at their prices, integers as they are).
+template <typename Cmp> Machine::V Machine::compare(const ir::Expr *e, Frame &f, Cmp cmp) {
   V r;
   const bool fx = mode_ == Mode::Fixed;
-  const double p = fx ? eprice(e) : 1.0;
-  auto operand = [&](const ir::Expr *a) {
-    V v = eval(a, f);
-    if (fx && a->type == ir::Scalar::Real && e->type == ir::Scalar::Real)
-      v.raw = rescale(v.raw, eprice(a), p);
-    return v;
-  };
-  auto real = [&](const ir::Expr *a, const V &v) -> long double {
-    return fx ? static_cast<long double>(v.raw) * eprice(a) : v.f;
-  };
-  switch (e->op) {
-  case ir::Op::Const:
-    r.f = e->value;
-    r.raw = e->type == ir::Scalar::Real && fx ? to_raw(e->value, p) : static_cast<long long>(e->value);
-    return r;
-  case ir::Op::Load: return load(cell_of(e->place, f), e);
-  case ir::Op::Neg: {
-    r = operand(e->args[0]);
-    r.f = -r.f;
-    r.raw = -r.raw;
-    return r;
-  }
-  case ir::Op::Add:
-  case ir::Op::Sub: {
-    if (e->type != ir::Scalar::Real || !fx) { // float values, or integers (exact)
-      const V a = eval(e->args[0], f), b = eval(e->args[1], f);
-      if (mode_ == Mode::Float) // in double, as the compiled code (no double rounding)
-        r.f = e->op == ir::Op::Add ? double(a.f) + double(b.f) : double(a.f) - double(b.f);
-      else
-        r.f = e->op == ir::Op::Add ? a.f + b.f : a.f - b.f;
-      r.raw = e->op == ir::Op::Add ? a.raw + b.raw : a.raw - b.raw;
-      return r;
-    }
-    const V a = operand(e->args[0]), b = operand(e->args[1]);
-    r.raw = e->op == ir::Op::Add ? a.raw + b.raw : a.raw - b.raw;
-    check_word(r.raw, word_bits_);
-    return r;
-  }
-  case ir::Op::Mul: {
-    const V a = eval(e->args[0], f), b = eval(e->args[1], f);
-    if (!fx || e->type != ir::Scalar::Real) {
-      r.f = mode_ == Mode::Float ? static_cast<long double>(double(a.f) * double(b.f)) : a.f * b.f;
-      r.raw = a.raw * b.raw;
-      return r;
-    }
-    const __int128 prod = static_cast<__int128>(a.raw) * b.raw; // at pa * pb
-    const double pp = eprice(e->args[0]) * eprice(e->args[1]);
-    // rescale a 128-bit product: powers of two by a rounding shift
-    int ea = 0;
-    if (std::frexp(pp, &ea) == 0.5 && std::frexp(p, &ea) == 0.5) {
-      int e1 = 0, e2 = 0;
-      std::frexp(pp, &e1);
-      std::frexp(p, &e2);
-      const int s = e2 - e1;
-      r.raw = s <= 0 ? static_cast<long long>(prod << -s) : div_round(prod, static_cast<__int128>(1) << s);
-    } else {
-      r.raw = static_cast<long long>(std::llround(static_cast<long double>(prod) * pp / p));
-    }
-    check_word(r.raw, word_bits_);
-    return r;
-  }
-  case ir::Op::Div: {
-    const V a = eval(e->args[0], f), b = eval(e->args[1], f);
-    if (!fx || e->type != ir::Scalar::Real) {
-      if (e->type == ir::Scalar::Int) {
-        const long long x = fx ? a.raw : int_of(a.f);
-        const long long y = fx ? b.raw : int_of(b.f);
-        if (y == 0) throw std::domain_error("integer division by zero");
-        const long long q = x / y;
-        r.f = static_cast<double>(q);
-        r.raw = q;
-        return r;
-      }
-      r.f = mode_ == Mode::Float ? static_cast<long double>(double(a.f) / double(b.f)) : a.f / b.f;
-      return r;
-    }
-    if (b.raw == 0)
-      throw std::domain_error("fixed-point division by zero");
-    // q = (raw_a pa) / (raw_b pb) / p = raw_a * 2^s / raw_b with 2^s = pa / (pb p)
-    const long double ratio = static_cast<long double>(eprice(e->args[0])) / (eprice(e->args[1]) * p);
-    int s = 0;
-    const long double m = std::frexp(ratio, &s);
-    if (m == 0.5L) {
-      s -= 1;
-      if (s >= 0)
-        r.raw = div_round(static_cast<__int128>(a.raw) << s, b.raw);
-      else
-        r.raw = div_round(a.raw, static_cast<__int128>(b.raw) << -s);
-    } else {
-      r.raw = static_cast<long long>(std::llround(static_cast<long double>(a.raw) * ratio / b.raw));
-    }
-    check_word(r.raw, word_bits_);
-    return r;
-  }
-  case ir::Op::Sin:
-  case ir::Op::Cos:
-  case ir::Op::Sqrt:
-  case ir::Op::Asin:
-  case ir::Op::Acos:
-  case ir::Op::Exp:
-  case ir::Op::Log:
-  case ir::Op::Atan2: {
-    const V a = eval(e->args[0], f);
-    const long double x = real(e->args[0], a);
-    long double y;
-    const bool dbl = mode_ == Mode::Float; // libm in double, as the compiled source
-    // fixed point: the argument as the runtime reads it (asin, acos clamp to [-1, 1])
-    const long double u = fx ? std::max(-1.0L, std::min(1.0L, x)) : x;
-    if (e->op == ir::Op::Sin)
-      y = dbl ? std::sin(static_cast<double>(x)) : sinl(x);
-    else if (e->op == ir::Op::Cos)
-      y = dbl ? std::cos(static_cast<double>(x)) : cosl(x);
-    else if (e->op == ir::Op::Asin)
-      y = dbl ? std::asin(static_cast<double>(x)) : asinl(u);
-    else if (e->op == ir::Op::Acos)
-      y = dbl ? std::acos(static_cast<double>(x)) : acosl(u);
-    else if (e->op == ir::Op::Exp)
-      y = dbl ? std::exp(static_cast<double>(x)) : expl(x);
-    else if (e->op == ir::Op::Log)
-      y = dbl ? std::log(static_cast<double>(x)) : logl(x);
-    else if (e->op == ir::Op::Atan2) {
-      const V b = eval(e->args[1], f);
-      const long double xb = real(e->args[1], b);
-      y = dbl ? std::atan2(static_cast<double>(x), static_cast<double>(xb)) : atan2l(x, xb);
-    } else
-      y = dbl ? std::sqrt(static_cast<double>(x)) : sqrtl(std::max(0.0L, x));
-    r.f = static_cast<double>(y);
-    if (fx)
-      r.raw = std::llround(y / p);
-    return r;
-  }
-  case ir::Op::Fabs: {
-    r = operand(e->args[0]);
-    r.f = std::fabs(r.f);
-    r.raw = r.raw < 0 ? -r.raw : r.raw;
-    return r;
-  }
-  case ir::Op::Min:
-  case ir::Op::Max: {
-    const V a = operand(e->args[0]), b = operand(e->args[1]);
-    const bool mn = e->op == ir::Op::Min;
-    if (fx)
-      r.raw = mn ? std::min(a.raw, b.raw) : std::max(a.raw, b.raw);
-    r.f = mn ? std::fmin(a.f, b.f) : std::fmax(a.f, b.f);
-    return r;
-  }
-  case ir::Op::Lt:
-  case ir::Op::Le:
-  case ir::Op::Gt:
-  case ir::Op::Ge:
-  case ir::Op::Eq:
-  case ir::Op::Ne: {
-    const V a = eval(e->args[0], f), b = eval(e->args[1], f);
-    const long double x = e->args[0]->type == ir::Scalar::Real ? real(e->args[0], a) : (fx ? a.raw : a.f);
-    const long double y = e->args[1]->type == ir::Scalar::Real ? real(e->args[1], b) : (fx ? b.raw : b.f);
-    bool t = false;
-    switch (e->op) {
-    case ir::Op::Lt: t = x < y; break;
-    case ir::Op::Le: t = x <= y; break;
-    case ir::Op::Gt: t = x > y; break;
-    case ir::Op::Ge: t = x >= y; break;
-    case ir::Op::Eq: t = x == y; break;
-    default: t = x != y; break;
-    }
-    r.f = t;
-    r.raw = t;
-    return r;
-  }
-  case ir::Op::And:
-  case ir::Op::Or: {
-    const V a = eval(e->args[0], f);
-    const bool av = fx ? a.raw != 0 : a.f != 0;
-    if (e->op == ir::Op::And && !av) return r;
-    if (e->op == ir::Op::Or && av) { r.f = 1; r.raw = 1; return r; }
-    const V b = eval(e->args[1], f);
-    const bool bv = fx ? b.raw != 0 : b.f != 0;
-    r.f = bv;
-    r.raw = bv;
-    return r;
-  }
-  case ir::Op::Not: {
-    const V a = eval(e->args[0], f);
-    const bool av = fx ? a.raw != 0 : a.f != 0;
-    r.f = !av;
-    r.raw = !av;
-    return r;
-  }
-  case ir::Op::ToReal: {
-    const V a = eval(e->args[0], f);
-    const long long i = fx ? a.raw : int_of(a.f);
-    r.f = static_cast<double>(i);
-    if (fx)
-      r.raw = to_raw(static_cast<long double>(i), p);
-    return r;
-  }
-  case ir::Op::ToInt: {
-    const V a = eval(e->args[0], f);
-    const long double x = real(e->args[0], a);
-    r.raw = static_cast<long long>(std::trunc(x));
-    r.f = static_cast<double>(r.raw);
-    return r;
-  }
-  case ir::Op::Select: {
-    const V c = eval(e->args[0], f);
-    const bool t = fx ? c.raw != 0 : c.f != 0;
-    return operand(e->args[t ? 1 : 2]);
-  }
-  case ir::Op::Assume: {
-    r = operand(e->args[0]);
-    const long double x = fx ? static_cast<long double>(r.raw) * p : r.f;
-    if (x < e->lo || x > e->hi) {
-      ++assume_viol_;
-      ++assume_by_expr_[e->id];
-    }
-    return r;
-  }
-  case ir::Op::Call: {
-    std::vector<int64_t> refs;
-    for (const ir::Place &pl : e->ref_args)
-      refs.push_back(cell_of(pl, f));
-    std::vector<V> args;
-    std::vector<double> prices;
-    for (const ir::Expr *a : e->args) {
-      args.push_back(eval(a, f));
-      prices.push_back(fx ? eprice(a) : 1.0);
-    }
-    V v = run(e->callee, refs, args, prices);
-    // The callee's result comes back at its return expression's price; bring it to the
-    // call node's price.
-    if (fx && e->type == ir::Scalar::Real)
-      v.raw = rescale(v.raw, last_ret_price_, p);
-    return v;
-  }
+  const V a = eval(e->args[0], f), b = eval(e->args[1], f);
+  const long double x = e->args[0]->type == ir::Scalar::Real ? real(e->args[0], a) : (fx ? a.raw : a.f);
+  const long double y = e->args[1]->type == ir::Scalar::Real ? real(e->args[1], b) : (fx ? b.raw : b.f);
+  const bool t = cmp(x, y);
+  r.f = t;
+  r.raw = t;
+  return r;
+}
+Machine::V Machine::op_Lt(const ir::Expr *e, Frame &f) { return compare(e, f, std::less<long double>()); }
+Machine::V Machine::op_Le(const ir::Expr *e, Frame &f) { return compare(e, f, std::less_equal<long double>()); }
+Machine::V Machine::op_Gt(const ir::Expr *e, Frame &f) { return compare(e, f, std::greater<long double>()); }
+Machine::V Machine::op_Ge(const ir::Expr *e, Frame &f) { return compare(e, f, std::greater_equal<long double>()); }
+Machine::V Machine::op_Eq(const ir::Expr *e, Frame &f) { return compare(e, f, std::equal_to<long double>()); }
+Machine::V Machine::op_Ne(const ir::Expr *e, Frame &f) { return compare(e, f, std::not_equal_to<long double>()); }
+
+bool Machine::truth(const V &v) const { return mode_ == Mode::Fixed ? v.raw != 0 : v.f != 0; }
+
+// && and ||: the right operand only when the left one does not decide
+Machine::V Machine::and_or(const ir::Expr *e, Frame &f, bool is_and) {
+  V r;
+  const bool av = truth(eval(e->args[0], f));
+  const bool v = av != is_and ? av : truth(eval(e->args[1], f));
+  r.f = v;
+  r.raw = v;
+  return r;
+}
+Machine::V Machine::op_And(const ir::Expr *e, Frame &f) { return and_or(e, f, true); }
+Machine::V Machine::op_Or(const ir::Expr *e, Frame &f) { return and_or(e, f, false); }
+Machine::V Machine::op_Not(const ir::Expr *e, Frame &f) {
+  V r;
+  const bool av = truth(eval(e->args[0], f));
+  r.f = !av;
+  r.raw = !av;
+  return r;
+}
+
+Machine::V Machine::op_ToReal(const ir::Expr *e, Frame &f) {
+  V r;
+  const V a = eval(e->args[0], f);
+  const bool fx = mode_ == Mode::Fixed;
+  const long long i = fx ? a.raw : int_of(a.f);
+  r.f = static_cast<double>(i);
+  if (fx)
+    r.raw = to_raw(static_cast<long double>(i), eprice(e));
+  return r;
+}
+Machine::V Machine::op_ToInt(const ir::Expr *e, Frame &f) {
+  V r;
+  const V a = eval(e->args[0], f);
+  r.raw = static_cast<long long>(std::trunc(real(e->args[0], a)));
+  r.f = static_cast<double>(r.raw);
+  return r;
+}
+
+Machine::V Machine::op_Select(const ir::Expr *e, Frame &f) {
+  return operand(e, e->args[truth(eval(e->args[0], f)) ? 1 : 2], f);
+}
+
+Machine::V Machine::op_Assume(const ir::Expr *e, Frame &f) {
+  V r = operand(e, e->args[0], f);
+  const long double x = mode_ == Mode::Fixed ? static_cast<long double>(r.raw) * eprice(e) : r.f;
+  if (x < e->lo || x > e->hi) {
+    ++assume_viol_;
+    ++assume_by_expr_[e->id];
   }
   return r;
+}
+
+Machine::V Machine::op_Call(const ir::Expr *e, Frame &f) {
+  const bool fx = mode_ == Mode::Fixed;
+  std::vector<int64_t> refs;
+  for (const ir::Place &pl : e->ref_args)
+    refs.push_back(cell_of(pl, f));
+  std::vector<V> args;
+  std::vector<double> prices;
+  for (const ir::Expr *a : e->args) {
+    args.push_back(eval(a, f));
+    prices.push_back(fx ? eprice(a) : 1.0);
+  }
+  V v = run(e->callee, refs, args, prices);
+  // The callee's result comes back at its return expression's price; bring it to the
+  // call node's price.
+  if (fx && e->type == ir::Scalar::Real)
+    v.raw = rescale(v.raw, last_ret_price_, eprice(e));
+  return v;
 }
 
 } // namespace fx::exec
