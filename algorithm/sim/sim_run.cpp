@@ -152,58 +152,61 @@ double param(const vs::VsParams &p, int i) {
 }
 // report units of each group: arcsec, arcsec, percent, arcsec/s
 const double kUnit[4] = {1.0 / vs::kArcsec, 1.0 / vs::kArcsec, 100.0, 1.0 / vs::kArcsec};
+
+// Over the runs, the mean m and the variance (unbiased, at least 0) of parameter i's final
+// error x − x̂, and the paper's statistic of that parameter, 3 sqrt(m² + σ²).
+struct Moments {
+  double m = 0, var = 0;
+  double stat() const { return 3.0 * std::sqrt(m * m + var); }
+};
+Moments moments(const std::vector<RunResult> &runs, int i) {
+  const double n = static_cast<double>(runs.size());
+  Moments mo;
+  double m2 = 0.0;
+  for (const RunResult &r : runs) {
+    const double e = param(r.truth, i) - param(r.estimate, i);
+    mo.m += e;
+    m2 += e * e;
+  }
+  mo.m /= n;
+  mo.var = n > 1 ? std::fmax((m2 - n * mo.m * mo.m) / (n - 1), 0.0) : 0.0;
+  return mo;
+}
+// The gyro whose parameter of group g sets the group's statistic.
+int worst_gyro(const std::vector<RunResult> &runs, int g) {
+  int worst = 0;
+  for (int k = 1; k < vs::kGyros; ++k)
+    if (moments(runs, g * vs::kGyros + k).stat() > moments(runs, g * vs::kGyros + worst).stat())
+      worst = k;
+  return worst;
+}
 } // namespace
 
 GroupDetail group_detail(const std::vector<RunResult> &runs) {
   GroupDetail d{};
   const double n = static_cast<double>(runs.size());
   for (int g = 0; g < 4; ++g) {
-    double worst = -1.0, nees = 0.0;
-    for (int k = 0; k < vs::kGyros; ++k) {
-      const int i = g * vs::kGyros + k;
-      double m = 0.0, m2 = 0.0;
+    const Moments mo = moments(runs, g * vs::kGyros + worst_gyro(runs, g));
+    d.m[g] = mo.m * kUnit[g];
+    d.s[g] = std::sqrt(mo.var) * kUnit[g];
+    double nees = 0.0;
+    for (int i = g * vs::kGyros; i < (g + 1) * vs::kGyros; ++i)
       for (const RunResult &r : runs) {
         const double e = param(r.truth, i) - param(r.estimate, i);
-        m += e;
-        m2 += e * e;
         nees += r.sigma[i] > 0 ? e * e / (r.sigma[i] * r.sigma[i]) : 0.0;
       }
-      m /= n;
-      const double var = n > 1 ? std::fmax((m2 - n * m * m) / (n - 1), 0.0) : 0.0;
-      const double stat = 3.0 * std::sqrt(m * m + var);
-      if (stat > worst) { // the gyro group_stat reports
-        worst = stat;
-        d.m[g] = m * kUnit[g];
-        d.s[g] = std::sqrt(var) * kUnit[g];
-      }
-    }
     d.nees[g] = n > 0 ? nees / (n * vs::kGyros) : 0.0;
   }
   return d;
 }
 
 GroupStat group_stat(const std::vector<RunResult> &runs) {
-  const double n = static_cast<double>(runs.size());
-  auto stat = [&](auto field) {
-    double worst = 0.0;
-    for (int k = 0; k < vs::kGyros; ++k) {
-      double m = 0.0, m2 = 0.0;
-      for (const RunResult &r : runs) {
-        const double e = field(r.truth, k) - field(r.estimate, k);
-        m += e;
-        m2 += e * e;
-      }
-      m /= n;
-      const double var = n > 1 ? (m2 - n * m * m) / (n - 1) : 0.0;
-      worst = std::fmax(worst, 3.0 * std::sqrt(m * m + std::fmax(var, 0.0)));
-    }
-    return worst;
-  };
+  auto stat = [&](int g) { return moments(runs, g * vs::kGyros + worst_gyro(runs, g)).stat(); };
   GroupStat g;
-  g.alpha_arcsec = stat([](const vs::VsParams &p, int k) { return p.alpha[k]; }) / vs::kArcsec;
-  g.beta_arcsec = stat([](const vs::VsParams &p, int k) { return p.beta[k]; }) / vs::kArcsec;
-  g.delta_percent = stat([](const vs::VsParams &p, int k) { return p.delta[k]; }) * 100.0;
-  g.eps_arcsec_per_s = stat([](const vs::VsParams &p, int k) { return p.eps[k]; }) / vs::kArcsec;
+  g.alpha_arcsec = stat(0) / vs::kArcsec;
+  g.beta_arcsec = stat(1) / vs::kArcsec;
+  g.delta_percent = stat(2) * 100.0;
+  g.eps_arcsec_per_s = stat(3) / vs::kArcsec;
   return g;
 }
 
@@ -265,15 +268,14 @@ std::string to_json(const SimOptions &opt, const MonteCarloResult &r) {
     << "},\n  \"observability\": [";
   for (int i = 0; i < vs::kParams; ++i)
     o << (i ? ", " : "") << r.sigma_ratio_mean[i];
-  o << "],\n  \"mean_error\": [";
-  for (int g = 0; g < 4; ++g)
-    o << (g ? ", " : "") << r.detail.m[g];
-  o << "],\n  \"sigma\": [";
-  for (int g = 0; g < 4; ++g)
-    o << (g ? ", " : "") << r.detail.s[g];
-  o << "],\n  \"nees\": [";
-  for (int g = 0; g < 4; ++g)
-    o << (g ? ", " : "") << r.detail.nees[g];
+  auto per_group = [&](const char *key, const double *v) {
+    o << "],\n  \"" << key << "\": [";
+    for (int g = 0; g < 4; ++g)
+      o << (g ? ", " : "") << v[g];
+  };
+  per_group("mean_error", r.detail.m);
+  per_group("sigma", r.detail.s);
+  per_group("nees", r.detail.nees);
   o << "],\n  \"cycles\": " << (r.runs.empty() ? 0 : r.runs[0].cycles)
     << ",\n  \"wall_s\": " << r.wall_s << "\n}\n";
   return o.str();

@@ -59,9 +59,11 @@ long parse_int(const char *flag, const char *v, long lo, long hi) {
   return n;
 }
 
+void print_row(const char *label, const double (&v)[4]) {
+  std::printf("  %-22s %12.4g %12.4g %12.4g %12.4g\n", label, v[0], v[1], v[2], v[3]);
+}
 void print_row(const char *label, const GroupStat &g) {
-  std::printf("  %-22s %12.4g %12.4g %12.4g %12.4g\n", label, g.alpha_arcsec, g.beta_arcsec,
-              g.delta_percent, g.eps_arcsec_per_s);
+  print_row(label, {g.alpha_arcsec, g.beta_arcsec, g.delta_percent, g.eps_arcsec_per_s});
 }
 
 } // namespace
@@ -187,12 +189,9 @@ int main(int argc, char **argv) {
   print_row("measured", r.stat);
   print_row("paper Table 2", paper_table2(opt.error_case));
   print_row("paper Table 1 (3s)", paper_table1_stability());
-  std::printf("  %-22s %12.4g %12.4g %12.4g %12.4g\n", "  its gyro's mean m", r.detail.m[0], r.detail.m[1],
-              r.detail.m[2], r.detail.m[3]);
-  std::printf("  %-22s %12.4g %12.4g %12.4g %12.4g\n", "  its gyro's sigma", r.detail.s[0], r.detail.s[1],
-              r.detail.s[2], r.detail.s[3]);
-  std::printf("  %-22s %12.4g %12.4g %12.4g %12.4g\n", "NEES (expected 1)", r.detail.nees[0], r.detail.nees[1],
-              r.detail.nees[2], r.detail.nees[3]);
+  print_row("  its gyro's mean m", r.detail.m);
+  print_row("  its gyro's sigma", r.detail.s);
+  print_row("NEES (expected 1)", r.detail.nees);
   std::printf("  observability (final sigma / prior sigma), gyro 1..4:\n");
   const char *groups[4] = {"alpha", "beta", "delta", "eps"};
   for (int g = 0; g < 4; ++g) {

@@ -2,9 +2,9 @@
 // on its results (the VS benchmarks, the verification harness).
 //
 // parse (Clang, through a compilation database) -> frontend -> range -> roundoff (scale's
-// prices and the error bounds, to their fixpoint) -> check. Status: Ok; InputError (the input does not parse, uses constructs outside the
-// subset, has malformed annotations, or no kernel): diags say why and later stages did not
-// run.
+// prices and the error bounds, to their fixpoint) -> check. Status: Ok; InputError (the
+// input does not parse, uses constructs outside the subset, has malformed annotations, or
+// no kernel): diags say why and later stages did not run.
 #ifndef FX_DRIVER_PIPELINE_H
 #define FX_DRIVER_PIPELINE_H
 
@@ -12,7 +12,6 @@
 #include "ir/Diag.h"
 #include "ir/IR.h"
 #include "range/Analysis.h"
-#include "roundoff/Roundoff.h"
 #include "scale/Scale.h"
 
 #include <functional>

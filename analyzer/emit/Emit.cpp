@@ -468,12 +468,12 @@ std::string Emitter::eva_driver(const std::string &unit, const std::vector<const
       const ir::Var *p = k->params[i];
       const std::string v = "p" + std::to_string(i);
       call += i ? ", " : "";
-      int64_t first_cell = 0;
+      int64_t cell = 0; // the next cell of p, counted by cell_assignments
       if (p->is_ref) {
-        o << "  static " << type_decl(p->type, v) << ";\n" << cell_assignments(v, p->type, p, first_cell);
+        o << "  static " << type_decl(p->type, v) << ";\n" << cell_assignments(v, p->type, p, cell);
         call += p->type->kind == ir::Type::StructT ? "&" + v : v;
       } else {
-        o << "  int32_t " << v << ";\n" << cell_assignments(v, p->type, p, first_cell);
+        o << "  int32_t " << v << ";\n" << cell_assignments(v, p->type, p, cell);
         call += v;
       }
     }

@@ -25,7 +25,7 @@ ir::Op intrinsic(const FunctionDecl *fd, unsigned nargs) {
   if (!in_std && q.rfind("__builtin_", 0) != 0)
     return ir::Op::Const;
   // the math functions of Ops.def, in their double, float and long double forms
-  for (int i = 0; i <= static_cast<int>(ir::Op::Select); ++i) {
+  for (int i = 0; i < ir::kOpCount; ++i) {
     const ir::OpInfo &oi = ir::op_info(static_cast<ir::Op>(i));
     const std::string src = oi.source;
     if (oi.kind == ir::OpKind::Math && oi.arity == static_cast<int>(nargs) &&

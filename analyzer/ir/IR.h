@@ -93,6 +93,10 @@ enum class Op {
 #define FX_OP(E, name, arity, kind, source, runtime) E,
 #include "ir/Ops.def"
 };
+constexpr int kOpCount = 0
+#define FX_OP(E, name, arity, kind, source, runtime) +1
+#include "ir/Ops.def"
+    ;
 enum class OpKind { Leaf, Arith, Math, Compare, Logic, Convert, Special };
 // What Ops.def says of an operation.
 struct OpInfo {

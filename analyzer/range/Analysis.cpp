@@ -153,8 +153,8 @@ void roundoff(const ir::Module &m, const Options &opt, const Pricing &p, Result 
       r.exprs[i].assumed = res.exprs[i].assumed;
       r.exprs[i].keys.clear();
       for (int k : res.exprs[i].keys)
-        if (r.key(res.values[k].value) >= 0)
-          r.exprs[i].keys.push_back(r.key(res.values[k].value));
+        if (const int key = r.key(res.values[k].value); key >= 0)
+          r.exprs[i].keys.push_back(key);
     }
     r.exprs[i].err = res.exprs[i].err;
     r.exprs[i].fixed = res.exprs[i].fixed;

@@ -600,9 +600,9 @@ void Interp::run_kernel(const ir::Function *k) {
   // too. Recorded here and hulled into the cell's range at the end of the pass, where
   // every kernel's loads and stores are known (PassState::exit_vals).
   if (!abort_) {
-    std::vector<AVal> exit = f.dead && f.exit_mem ? *f.exit_mem : mem_;
-    if (f.exit_mem && !f.dead)
-      join_into(exit, *f.exit_mem);
+    if (f.exit_mem && !f.dead) // the end of the body joins the returns
+      join_into(*f.exit_mem, mem_);
+    const std::vector<AVal> &exit = f.exit_mem ? *f.exit_mem : mem_;
     for (auto &[p, b] : params) {
       if (!p->is_ref || p->is_const)
         continue;

@@ -13,7 +13,6 @@ Priced settle(const ir::Module &m, ranges::Result &r, const Config &cfg, DiagLis
   for (int round = 1;; ++round) {
     out.pricing = scale::to_pricing(out.plan, cfg.rounding);
     ranges::roundoff(m, cfg.range, out.pricing, r);
-    out.rounds = round;
     found = DiagList();
     scale::Plan next = scale::choose(m, r, found, cfg.word_bits, cfg.locks);
     if (scale::same_prices(next, out.plan))

@@ -38,7 +38,6 @@ struct Config {
 struct Priced {
   scale::Plan plan;
   ranges::Pricing pricing;
-  int rounds = 0; // roundoff passes run
 };
 
 // Prices and error bounds (see above). r gets its error bounds; the findings of the plan the

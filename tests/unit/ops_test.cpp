@@ -29,11 +29,12 @@ TEST(Ops, EveryLoweredNodeHasItsTablesArity) {
     const fx::ir::Expr *e = a->m->expr(i);
     const fx::ir::OpInfo &oi = fx::ir::op_info(e->op);
     seen.insert(e->op);
-    if (oi.arity >= 0)
+    if (oi.arity >= 0) {
       EXPECT_EQ(static_cast<int>(e->args.size()), oi.arity) << oi.name;
+    }
   }
-  // every operation of the table occurs (Const through Select)
-  for (int i = 0; i <= static_cast<int>(fx::ir::Op::Select); ++i)
+  // every operation of the table occurs
+  for (int i = 0; i < fx::ir::kOpCount; ++i)
     EXPECT_TRUE(seen.count(static_cast<fx::ir::Op>(i))) << fx::ir::op_info(static_cast<fx::ir::Op>(i)).name;
   // the textual IR names each operation as the table does
   const std::string ir = fx::ir::print(*a->m);
@@ -43,12 +44,13 @@ TEST(Ops, EveryLoweredNodeHasItsTablesArity) {
 
 TEST(Ops, MathOperationsNameTheirSourceAndRuntime) {
   std::set<std::string> names;
-  for (int i = 0; i <= static_cast<int>(fx::ir::Op::Select); ++i) {
+  for (int i = 0; i < fx::ir::kOpCount; ++i) {
     const fx::ir::OpInfo &oi = fx::ir::op_info(static_cast<fx::ir::Op>(i));
     EXPECT_TRUE(names.insert(oi.name).second) << oi.name; // names are unique
     EXPECT_EQ(oi.kind == fx::ir::OpKind::Math, std::string(oi.source) != "") << oi.name;
-    if (std::string(oi.runtime) != "")
+    if (std::string(oi.runtime) != "") {
       EXPECT_EQ(std::string(oi.runtime).rfind("fx_", 0), 0u) << oi.name;
+    }
   }
 }
 
