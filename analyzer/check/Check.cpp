@@ -33,23 +33,18 @@ void additions(const ir::Module &m, const ranges::Result &r, const scale::Plan &
         !r.exprs[i].seen)
       continue;
     const scale::Price &pr = plan.exprs[i];
-    if (pr.unbounded || pr.zero)
-      continue;
+    // what each addend's alignment loses is the plan's (scale::Align): check only reports it
     for (int side = 0; side < 2; ++side) {
       const ir::Expr *x = e->args[side];
+      const scale::Operand &op = plan.align[i].ops[side];
+      if (op.lost <= 0 || (!op.vanishes && op.lost < opt.min_lost_bits))
+        continue;
       const ranges::ExprRange &xr = r.exprs[x->id];
       const scale::Price &px = plan.exprs[x->id];
-      if (!xr.seen || px.unbounded || px.price <= 0 || px.price >= pr.price)
-        continue;
-      const double mag = xr.range.mag();
-      if (mag == 0)
-        continue; // an exact zero addend costs nothing
-      if (x->op == ir::Op::Const && std::fmod(x->value, pr.price) == 0)
-        continue; // a constant the result's price holds exactly loses nothing
-      const double lost = std::log2(pr.price / px.price);
+      const double lost = op.lost;
       const double err = opt.rounding == ranges::Rounding::Nearest ? 0.5 * pr.price : pr.price;
       const std::string side_s = side == 0 ? "left" : "right";
-      if (mag < pr.price) {
+      if (op.vanishes) {
         Diag &d = diags.add(FindingId::OperandLost, x->loc,
                             "the " + side_s + " operand of '" + (e->op == ir::Op::Add ? "+" : "-") +
                                 "' is lost: its range " + xr.range.str() +
@@ -59,7 +54,7 @@ void additions(const ir::Module &m, const ranges::Result &r, const scale::Plan &
                                        " sets its price to " + scale::price_str(pr)});
         d.fix = "accumulate the small terms separately before adding them, or keep the sum in a "
                 "wider (64-bit) accumulator";
-      } else if (lost >= opt.min_lost_bits) {
+      } else {
         Diag &d = diags.add(FindingId::PrecisionLoss, x->loc,
                             "the " + side_s + " operand of '" + (e->op == ir::Op::Add ? "+" : "-") +
                                 "' loses " + std::to_string(static_cast<int>(std::floor(lost + 1e-9))) +
@@ -170,7 +165,7 @@ void stores(const ir::Module &m, const ranges::Result &r, const scale::Plan &pla
       continue;
     if (!hullv.contains_zero())
       continue; // a range away from zero is fx-dynamic-range's finding
-    const double bits = std::log2(pk.price / pv.price);
+    const double bits = scale::shift_bits(pv.price, pk.price); // the store's rescale
     Worst &w = per_stmt[sk.first];
     if (bits > w.bits) {
       w.bits = bits;

@@ -415,7 +415,7 @@ std::string Emitter::global_def(const ir::Var *g) {
   for (size_t i = 0; i < g->init.size(); ++i) {
     const int k = key_of_cell(g, static_cast<int64_t>(i));
     const double p = k >= 0 && plan_.keys[k].price > 0 ? plan_.keys[k].price : 1.0;
-    vals.push_back("INT32_C(" + std::to_string(std::llround(g->init[i] / p)) + ")");
+    vals.push_back("INT32_C(" + std::to_string(scale::quantise(g->init[i], p)) + ")");
   }
   return "static const int32_t " + g->name + [&] {
     std::string d;
@@ -440,16 +440,12 @@ std::string Emitter::cell_assignments(const std::string &lv, const ir::Type *t, 
     return o;
   }
   const int k = key_of_cell(root, cell++);
-  double lo = 0, hi = 0;
+  std::pair<long long, long long> raw{0, 0};
   if (k >= 0) {
     const double p = t->scalar == ir::Scalar::Real && plan_.keys[k].price > 0 ? plan_.keys[k].price : 1.0;
-    lo = std::ceil(r_.values[k].range.lo / p);
-    hi = std::floor(r_.values[k].range.hi / p);
-    lo = std::max(lo, -2147483648.0);
-    hi = std::min(hi, 2147483647.0);
+    raw = scale::raw_inside(r_.values[k].range.lo, r_.values[k].range.hi, p);
   }
-  return "  " + lv + " = Frama_C_interval(" + std::to_string(static_cast<long long>(lo)) + ", " +
-         std::to_string(static_cast<long long>(hi)) + ");\n";
+  return "  " + lv + " = Frama_C_interval(" + std::to_string(raw.first) + ", " + std::to_string(raw.second) + ");\n";
 }
 
 // The EVA driver: every kernel of the unit once, from every input and state cell anywhere

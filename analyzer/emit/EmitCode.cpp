@@ -5,10 +5,11 @@
 //   const          INT32_C(round(c / 2^e))
 //   load           fx_rescale(cell, e_cell, e)    (e_cell a constant or an exponent table)
 //   a ± b          fx_add(fx_rescale(a, ea, e), fx_rescale(b, eb, e)), or, when an operand
-//                  does not fit the result's word (the plan: scale::Price::wide), fx_add_at(...)
-//   a · b          fx_mul(a, b, e - ea - eb)      (64-bit product, rounding shift)
-//   a / b          fx_div(a, b, ea - eb - e)      (pre-shifted dividend)
+//                  does not fit the result's word (scale::Form::Wide), fx_add_at(...)
+//   a · b          fx_mul(a, b, s)                (64-bit product, rounding shift)
+//   a / b          fx_div(a, b, s)                (pre-shifted dividend)
 //   sqrt, sin, cos fx_sqrt(a, ea, e), ...
+// Every exponent and shift is the plan's (scale::Align): emit decides nothing about scaling.
 // Integers are plain int32_t C arithmetic (their ranges were checked against the word).
 #include "emit/Emitter.h"
 #include "ir/Values.h"
@@ -54,22 +55,11 @@ std::string Emitter::place_text(const ir::Place &p) {
   return s;
 }
 
-// A value at a price (pow2 2^from_exp, or a dictated price) to 2^to: shifts, or a
-// multiplication by the constant ratio m 2^-s for a non-power-of-two price.
-std::string Emitter::convert(const std::string &v, double from_price, bool from_pow2, int from_exp, double to_price) {
-  int to_exp = 0;
-  const bool to_pow2 = std::frexp(to_price, &to_exp) == 0.5;
-  to_exp -= 1;
-  if (from_pow2 && to_pow2)
-    return shift(v, std::to_string(from_exp), std::to_string(to_exp));
-  if (from_pow2)
-    from_price = std::ldexp(1.0, from_exp);
-  const double ratio = from_price / to_price;
-  int e = 0;
-  std::frexp(ratio, &e);
-  const int s = 30 - e; // m = ratio 2^s in [2^29, 2^30)
-  const long long m = std::llround(std::ldexp(ratio, s));
-  return "fx_rescale_const(" + v + ", INT32_C(" + std::to_string(m) + "), " + std::to_string(s) + ")";
+// A value between a power of two and a dictated price that is not one: a multiplication
+// by the plan's constant ratio m 2^-s (scale::ratio).
+std::string Emitter::convert(const std::string &v, double from_price, double to_price) {
+  const scale::Ratio q = scale::ratio(from_price, to_price);
+  return "fx_rescale_const(" + v + ", INT32_C(" + std::to_string(q.m) + "), " + std::to_string(q.s) + ")";
 }
 
 std::string Emitter::to_key(const std::string &v, int from_exp, int key) {
@@ -77,14 +67,14 @@ std::string Emitter::to_key(const std::string &v, int from_exp, int key) {
     const int ke = exp_of_key(key);
     return shift(v, std::to_string(from_exp), std::to_string(ke));
   }
-  return convert(v, std::ldexp(1.0, from_exp), true, from_exp, plan_.keys[key].price);
+  return convert(v, std::ldexp(1.0, from_exp), plan_.keys[key].price);
 }
 std::string Emitter::from_key(const std::string &v, int key, int to_exp) {
   if (pow2_key(key)) {
     const int ke = exp_of_key(key);
     return shift(v, std::to_string(ke), std::to_string(to_exp));
   }
-  return convert(v, plan_.keys[key].price, false, 0, std::ldexp(1.0, to_exp));
+  return convert(v, plan_.keys[key].price, std::ldexp(1.0, to_exp));
 }
 
 namespace {
@@ -228,31 +218,9 @@ std::string Emitter::rescale(const std::string &v, const ir::Expr *from, const s
         diags_.add(FindingId::Unsupported, from->loc, "emit: a dictated price meeting a per-element exponent table");
       return v;
     }
-    return convert(v, plan_.exprs[from->id].price, false, 0, std::ldexp(1.0, te));
+    return convert(v, plan_.exprs[from->id].price, std::ldexp(1.0, te));
   }
   return shift(v, std::to_string(expr_exp(from)), to_exp);
-}
-
-// Two loads of the same place (same variable, same field path, same constant or loop-variable
-// indices) are one value.
-bool same_value(const ir::Expr *a, const ir::Expr *b) {
-  if (a->op != ir::Op::Load || b->op != ir::Op::Load || a->place.root != b->place.root ||
-      a->place.path.size() != b->place.path.size())
-    return false;
-  for (size_t i = 0; i < a->place.path.size(); ++i) {
-    const ir::PathStep &x = a->place.path[i], &y = b->place.path[i];
-    if (x.field != y.field)
-      return false;
-    if (x.field < 0) {
-      const ir::Expr *p = x.index, *q = y.index;
-      const bool same_const = p->op == ir::Op::Const && q->op == ir::Op::Const && p->value == q->value;
-      const bool same_var = p->op == ir::Op::Load && q->op == ir::Op::Load && p->place.path.empty() &&
-                            q->place.path.empty() && p->place.root == q->place.root;
-      if (!same_const && !same_var)
-        return false;
-    }
-  }
-  return true;
 }
 
 std::string Emitter::expr(const ir::Expr *e) {
@@ -280,28 +248,22 @@ std::string Emitter::expr_node(const ir::Expr *e) {
     return "0 /* never evaluated */";
   const bool real = e->type == ir::Scalar::Real;
   const std::string E = real ? std::to_string(expr_exp(e)) : "0";
-  auto at_e = [&](const ir::Expr *a) { return rescale(expr(a), a, E); };
-  // an operand as a power-of-two value: its text and exponent
-  auto pow2_operand = [&](const ir::Expr *a, int &ex) {
-    if (expr_pow2(a)) {
-      ex = expr_exp(a);
-      return expr(a);
-    }
-    ex = expr_exp(e);
-    return rescale(expr(a), a, E);
-  };
-  // A product or quotient by a power of two: the operand's raw word read at price 2^from,
-  // brought to the result's price (nothing to do when the two are equal).
-  auto by_pow2 = [&](const std::string &a, int from, const std::string &note) {
-    const std::string moved = convert(a, 0, true, from, std::ldexp(1.0, expr_exp(e)));
+  // The plan says how each operand is brought to the operation (scale::Align): operand
+  // `side` of the plan, the C text of expression `a`, at the exponent the plan reads it at.
+  const scale::Align &al = plan_.align[e->id];
+  auto operand = [&](const ir::Expr *a, int side) { return rescale(expr(a), a, std::to_string(al.ops[side].exp)); };
+  auto exp_of = [&](int side) { return std::to_string(al.ops[side].exp); };
+  // A product or quotient by a power of two: the other operand's raw word read at the
+  // plan's exponent, brought to the result's price (nothing to do when the two are equal).
+  auto by_pow2 = [&](const std::string &a, const std::string &note) {
+    const std::string moved = shift(a, std::to_string(al.shift), E);
     return moved == a ? "(" + a + note + ")" : moved + note;
   };
   switch (e->op) {
   case ir::Op::Const:
     if (!real)
       return std::to_string(static_cast<long long>(e->value));
-    return "INT32_C(" + std::to_string(std::llround(e->value / plan_.exprs[e->id].price)) + ") /* " + short_num(e->value) +
-           " */";
+    return "INT32_C(" + std::to_string(al.raw) + ") /* " + short_num(e->value) + " */";
   case ir::Op::Load: {
     if (long long v = 0; !real && !bound_.empty() && int_value(e, v))
       return std::to_string(v); // the induction variable of a loop being unrolled
@@ -314,7 +276,7 @@ std::string Emitter::expr_node(const ir::Expr *e) {
     return shift(lv, ke, E);
   }
   case ir::Op::Neg:
-    return real ? "fx_neg(" + at_e(e->args[0]) + ")" : "(-" + expr(e->args[0]) + ")";
+    return real ? "fx_neg(" + operand(e->args[0], 0) + ")" : "(-" + expr(e->args[0]) + ")";
   case ir::Op::Add:
   case ir::Op::Sub:
     if (!real) {
@@ -323,13 +285,14 @@ std::string Emitter::expr_node(const ir::Expr *e) {
       return "(" + expr(e->args[0]) + (e->op == ir::Op::Add ? " + " : " - ") + expr(e->args[1]) + ")";
     }
   {
-    // The plan says where an operand cannot be held at the result's price (scale::Price::wide).
-    if (!plan_.exprs[e->id].wide)
-      return std::string(e->op == ir::Op::Add ? "fx_add(" : "fx_sub(") + at_e(e->args[0]) + ", " + at_e(e->args[1]) + ")";
-    int ea = 0, eb = 0;
-    const std::string a = pow2_operand(e->args[0], ea), b = pow2_operand(e->args[1], eb);
-    return std::string(e->op == ir::Op::Add ? "fx_add_at(" : "fx_sub_at(") + a + ", " + std::to_string(ea) + ", " + b +
-           ", " + std::to_string(eb) + ", " + E + ")";
+    if (al.form == scale::Form::Word) {
+      // (the right operand's text first: common subexpressions keep the numbers they had)
+      const std::string b = operand(e->args[1], 1), a = operand(e->args[0], 0);
+      return std::string(e->op == ir::Op::Add ? "fx_add(" : "fx_sub(") + a + ", " + b + ")";
+    }
+    const std::string a = operand(e->args[0], 0), b = operand(e->args[1], 1);
+    return std::string(e->op == ir::Op::Add ? "fx_add_at(" : "fx_sub_at(") + a + ", " + exp_of(0) + ", " + b + ", " +
+           exp_of(1) + ", " + E + ")";
   }
   case ir::Op::Mul: {
     if (!real) {
@@ -337,36 +300,21 @@ std::string Emitter::expr_node(const ir::Expr *e) {
         return std::to_string(v);
       return "(" + expr(e->args[0]) + " * " + expr(e->args[1]) + ")";
     }
-    int ea = 0, eb = 0;
-    if (same_value(e->args[0], e->args[1])) { // a square: non-negative, and seen to be
-      const std::string a = pow2_operand(e->args[0], ea);
-      return "fx_sqr(" + a + ", " + std::to_string(expr_exp(e) - 2 * ea) + ")";
-    }
-    // By a positive power of two 2^k: a shift, or a free change of price. fx_mul(a, 2^j, s)
-    // rounds a 2^j / 2^s, which is fx_rescale(a, ea + k, E) exactly (same real value, same
-    // rounding, same saturation), without the 64-bit product.
-    for (int side = 0; side < 2; ++side) {
-      int k = 0;
-      if (!pow2_const(e->args[side], k))
-        continue;
-      const ir::Expr *other = e->args[1 - side];
-      int eo = 0;
-      const std::string a = pow2_operand(other, eo);
-      return by_pow2(a, eo + k, " /* x " + short_num(e->args[side]->value) + " */");
-    }
-    const std::string a = pow2_operand(e->args[0], ea), b = pow2_operand(e->args[1], eb);
-    return "fx_mul(" + a + ", " + b + ", " + std::to_string(expr_exp(e) - ea - eb) + ")";
+    if (al.form == scale::Form::Square) // non-negative, and seen to be
+      return "fx_sqr(" + operand(e->args[0], 0) + ", " + std::to_string(al.shift) + ")";
+    if (al.form == scale::Form::Scaled) // by a positive power of two: a shift, or a free change of price
+      return by_pow2(operand(e->args[1 - al.scaled_side], 1 - al.scaled_side),
+                     " /* x " + short_num(e->args[al.scaled_side]->value) + " */");
+    const std::string a = operand(e->args[0], 0), b = operand(e->args[1], 1);
+    return "fx_mul(" + a + ", " + b + ", " + std::to_string(al.shift) + ")";
   }
   case ir::Op::Div: {
     if (!real)
       return "(" + expr(e->args[0]) + " / " + expr(e->args[1]) + ")";
-    int ea = 0, eb = 0, k = 0;
-    if (pow2_const(e->args[1], k)) { // by a positive power of two: a shift (as for a product)
-      const std::string a = pow2_operand(e->args[0], ea);
-      return by_pow2(a, ea - k, " /* / " + short_num(e->args[1]->value) + " */");
-    }
-    const std::string a = pow2_operand(e->args[0], ea), b = pow2_operand(e->args[1], eb);
-    return "fx_div(" + a + ", " + b + ", " + std::to_string(ea - eb - expr_exp(e)) + ")";
+    if (al.form == scale::Form::Scaled) // by a positive power of two: a shift (as for a product)
+      return by_pow2(operand(e->args[0], 0), " /* / " + short_num(e->args[1]->value) + " */");
+    const std::string a = operand(e->args[0], 0), b = operand(e->args[1], 1);
+    return "fx_div(" + a + ", " + b + ", " + std::to_string(al.shift) + ")";
   }
   case ir::Op::Sin:
   case ir::Op::Cos:
@@ -375,23 +323,19 @@ std::string Emitter::expr_node(const ir::Expr *e) {
   case ir::Op::Acos:
   case ir::Op::Exp:
   case ir::Op::Log: { // the runtime function of Ops.def: the argument and both exponents
-    int ea = 0;
-    const std::string a = pow2_operand(e->args[0], ea);
-    return std::string(ir::op_info(e->op).runtime) + "(" + a + ", " + std::to_string(ea) + ", " + E + ")";
+    return std::string(ir::op_info(e->op).runtime) + "(" + operand(e->args[0], 0) + ", " + exp_of(0) + ", " + E + ")";
   }
   case ir::Op::Atan2: { // each operand at its own price: the runtime aligns them exactly
-    int ey = 0, ex = 0;
-    const std::string y = pow2_operand(e->args[0], ey), x = pow2_operand(e->args[1], ex);
-    return "fx_atan2(" + y + ", " + std::to_string(ey) + ", " + x + ", " + std::to_string(ex) + ", " + E + ")";
+    const std::string y = operand(e->args[0], 0), x = operand(e->args[1], 1);
+    return "fx_atan2(" + y + ", " + exp_of(0) + ", " + x + ", " + exp_of(1) + ", " + E + ")";
   }
-  case ir::Op::Fabs: return "fx_abs(" + at_e(e->args[0]) + ")";
+  case ir::Op::Fabs: return "fx_abs(" + operand(e->args[0], 0) + ")";
   case ir::Op::Min:
   case ir::Op::Max: {
     // compared exactly at the operands' own prices: the loser may not fit the result's price
-    int ea = 0, eb = 0;
-    const std::string a = pow2_operand(e->args[0], ea), b = pow2_operand(e->args[1], eb);
-    return std::string(e->op == ir::Op::Min ? "fx_min_at(" : "fx_max_at(") + a + ", " + std::to_string(ea) + ", " + b +
-           ", " + std::to_string(eb) + ", " + E + ")";
+    const std::string a = operand(e->args[0], 0), b = operand(e->args[1], 1);
+    return std::string(e->op == ir::Op::Min ? "fx_min_at(" : "fx_max_at(") + a + ", " + exp_of(0) + ", " + b + ", " +
+           exp_of(1) + ", " + E + ")";
   }
   case ir::Op::Lt:
   case ir::Op::Le:
@@ -404,13 +348,11 @@ std::string Emitter::expr_node(const ir::Expr *e) {
     const ir::Expr *a = e->args[0], *b = e->args[1];
     if (a->type != ir::Scalar::Real || b->type != ir::Scalar::Real)
       return "(" + expr(a) + op + expr(b) + ")";
-    int ea = 0, eb = 0;
-    const std::string x = pow2_operand(a, ea), y = pow2_operand(b, eb);
-    if (std::abs(ea - eb) > 31) // the coarser one scaled to the finer price may not fit 64 bits
-      return "(fx_cmp_at(" + x + ", " + std::to_string(ea) + ", " + y + ", " + std::to_string(eb) + ")" + op + "0)";
-    const int em = std::min(ea, eb); // compare exactly, both at the finer price
-    return "(fx_scale64(" + x + ", " + std::to_string(em - ea) + ")" + op + "fx_scale64(" + y + ", " +
-           std::to_string(em - eb) + "))";
+    const std::string x = operand(a, 0), y = operand(b, 1);
+    if (al.form == scale::Form::CompareWide)
+      return "(fx_cmp_at(" + x + ", " + exp_of(0) + ", " + y + ", " + exp_of(1) + ")" + op + "0)";
+    return "(fx_scale64(" + x + ", " + std::to_string(al.shift - al.ops[0].exp) + ")" + op + "fx_scale64(" + y + ", " +
+           std::to_string(al.shift - al.ops[1].exp) + "))";
   }
   case ir::Op::And:
   case ir::Op::Or: {
@@ -422,16 +364,12 @@ std::string Emitter::expr_node(const ir::Expr *e) {
   }
   case ir::Op::Not: return "(!" + expr(e->args[0]) + ")";
   case ir::Op::ToReal: return "fx_rescale(" + expr(e->args[0]) + ", 0, " + E + ")"; // an int, not a word: no fold
-  case ir::Op::ToInt: {
-    int ea = 0;
-    const std::string a = pow2_operand(e->args[0], ea);
-    return "fx_trunc_int(" + a + ", " + std::to_string(ea) + ")";
-  }
+  case ir::Op::ToInt: return "fx_trunc_int(" + operand(e->args[0], 0) + ", " + exp_of(0) + ")";
   case ir::Op::Select: {
     const std::string c = expr(e->args[0]);
     ++cond_depth_; // each arm is evaluated only on its outcome
-    const std::string a = real ? at_e(e->args[1]) : expr(e->args[1]);
-    const std::string b = real ? at_e(e->args[2]) : expr(e->args[2]);
+    const std::string a = real ? operand(e->args[1], 0) : expr(e->args[1]);
+    const std::string b = real ? operand(e->args[2], 1) : expr(e->args[2]);
     --cond_depth_;
     return "(" + c + " ? " + a + " : " + b + ")";
   }
@@ -439,29 +377,20 @@ std::string Emitter::expr_node(const ir::Expr *e) {
     // checked at the operand's own price, before it is brought to the assumed range's price
     // (the operand's text is made where it is used: a text made and dropped would count as
     // an evaluation for reuse)
-    const int ea = expr_pow2(e->args[0]) ? expr_exp(e->args[0]) : expr_exp(e);
-    const double p = std::ldexp(1.0, ea);
-    // the grid points that enclose [lo, hi]: a fixed value rounded to the point just past a
-    // bound off the grid keeps the assumption (the exact value may be at the bound)
-    const std::string lo = std::to_string(std::llround(std::max(std::floor(e->lo / p), -2147483648.0)));
-    const std::string hi = std::to_string(std::llround(std::min(std::ceil(e->hi / p), 2147483647.0)));
+    // (the grid points that enclose [lo, hi]: a fixed value rounded to the point just past a
+    // bound off the grid keeps the assumption, as the exact value may be at the bound)
+    const std::string lo = std::to_string(al.lo_raw), hi = std::to_string(al.hi_raw);
     const ir::Expr *x = e->args[0];
-    if ((x->op == ir::Op::Div || x->op == ir::Op::Mul) && x->type == ir::Scalar::Real && expr_pow2(x) &&
-        !same_value(x->args[0], x->args[1])) {
-      // a product or quotient computed at the assumed range's price: assume on the wide
-      // value, then narrow
-      int xa = 0, xb = 0;
-      const std::string n = pow2_operand(x->args[0], xa), d = pow2_operand(x->args[1], xb);
-      const bool div = x->op == ir::Op::Div;
-      const int sh = div ? xa - xb - expr_exp(x) : expr_exp(x) - xa - xb;
-      const std::string q = std::string("fx_narrow(fx_assume64(") + (div ? "fx_div_wide(" : "fx_mul_wide(") + n + ", " +
-                            d + ", " + std::to_string(sh) + "), " + lo + ", " + hi + "))";
-      return shift(q, std::to_string(ea), E);
+    if (al.form == scale::Form::AssumeWide) {
+      // a product or quotient computed at the assumed range's price: assumed on the wide
+      // value, then narrowed
+      const std::string n = operand(x->args[0], 0), d = operand(x->args[1], 1);
+      const std::string q = std::string("fx_narrow(fx_assume64(") + (x->op == ir::Op::Div ? "fx_div_wide(" : "fx_mul_wide(") +
+                            n + ", " + d + ", " + std::to_string(al.shift) + "), " + lo + ", " + hi + "))";
+      return shift(q, std::to_string(al.check_exp), E);
     }
-    int ea2 = 0;
-    const std::string a = pow2_operand(e->args[0], ea2);
-    const std::string chk = "fx_assume(" + a + ", INT32_C(" + lo + "), INT32_C(" + hi + "))";
-    return shift(chk, std::to_string(ea), E);
+    const std::string chk = "fx_assume(" + operand(x, 0) + ", INT32_C(" + lo + "), INT32_C(" + hi + "))";
+    return shift(chk, std::to_string(al.check_exp), E);
   }
   case ir::Op::Call: {
     std::string s = e->callee->name + "(";
@@ -647,21 +576,6 @@ void reads_of(const std::vector<const ir::Stmt *> &body, std::set<const ir::Var 
   }
 }
 } // namespace
-
-// A real constant that is a positive power of two 2^k, held at a power-of-two price with a
-// raw word that is itself a power of two (so multiplying by it only moves bits).
-bool Emitter::pow2_const(const ir::Expr *e, int &k) const {
-  if (e->op != ir::Op::Const || e->type != ir::Scalar::Real || !(e->value > 0) || !plan_.exprs[e->id].pow2 ||
-      plan_.exprs[e->id].price <= 0)
-    return false;
-  int x = 0;
-  if (std::frexp(e->value, &x) != 0.5)
-    return false;
-  k = x - 1;
-  const double raw = e->value / plan_.exprs[e->id].price;
-  int rx = 0;
-  return raw >= 1 && std::frexp(raw, &rx) == 0.5 && std::fabs(k) < 400;
-}
 
 void Emitter::function(const ir::Function *f, std::ostringstream &c, std::ostringstream &h) {
   cur_ = f;

@@ -28,7 +28,6 @@ public:
   std::string interface(const std::string &id, const std::string &what, const std::vector<int> &keys) const;
   std::vector<int> cells_of(const ir::Var *v) const;                           // every cell's key
   std::vector<int> cells_of(const ir::StructType *st, int field) const;        // every element's
-  bool pow2_const(const ir::Expr *e, int &k) const; // a positive constant 2^k, raw a power of two
   int exp_of_key(int key) const;               // the key's price as 2^exp (pow2 keys)
   bool pow2_key(int key) const;
   int expr_exp(const ir::Expr *e) const;       // the node's price as 2^exp
@@ -54,7 +53,7 @@ public:
   // price and straight out again.
   std::string shift(const std::string &v, const std::string &from, const std::string &to);
   std::string rescale(const std::string &v, const ir::Expr *from, const std::string &to_exp);
-  std::string convert(const std::string &v, double from_price, bool from_pow2, int from_exp, double to_price);
+  std::string convert(const std::string &v, double from_price, double to_price);
   // A value at 2^from_exp brought to a key's price (a power of two or a dictated price), and
   // a key's raw value brought to 2^to_exp.
   std::string to_key(const std::string &v, int from_exp, int key);

@@ -125,4 +125,24 @@ int Values::find(const std::string &name) const {
   return it == by_name_.end() ? -1 : it->second;
 }
 
+bool same_loaded_value(const Expr *a, const Expr *b) {
+  if (a->op != Op::Load || b->op != Op::Load || a->place.root != b->place.root ||
+      a->place.path.size() != b->place.path.size())
+    return false;
+  for (size_t i = 0; i < a->place.path.size(); ++i) {
+    const PathStep &x = a->place.path[i], &y = b->place.path[i];
+    if (x.field != y.field)
+      return false;
+    if (x.field < 0) {
+      const Expr *p = x.index, *q = y.index;
+      const bool same_const = p->op == Op::Const && q->op == Op::Const && p->value == q->value;
+      const bool same_var = p->op == Op::Load && q->op == Op::Load && p->place.path.empty() &&
+                            q->place.path.empty() && p->place.root == q->place.root;
+      if (!same_const && !same_var)
+        return false;
+    }
+  }
+  return true;
+}
+
 } // namespace fx::ir

@@ -56,6 +56,10 @@ private:
   std::map<const Function *, int> by_result_;
 };
 
+// Two loads of one place (the same variable, field path, and constant or loop-variable
+// indices): one value read twice (a · a of it is a square).
+bool same_loaded_value(const Expr *a, const Expr *b);
+
 // A value's name without its indices ("VsSplit::S[1][2]" -> "VsSplit::S"): the array it is in.
 inline std::string without_index(const std::string &name) { return name.substr(0, name.find('[')); }
 

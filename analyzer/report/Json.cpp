@@ -159,16 +159,16 @@ std::string json(const Input &in) {
     if (er.has_fixed)
       o["fixed_range"] = js::Array{number(er.fixed.lo), number(er.fixed.hi)};
     js::Array operands;
+    // the shifts are the plan's (scale::Align)
+    const scale::Align &al = in.plan.align[i];
     const double pa = in.plan.exprs[e->args[0]->id].price, pb = in.plan.exprs[e->args[1]->id].price;
-    auto shift = [](double from, double to) { return from > 0 && to > 0 ? std::log2(to / from) : 0.0; };
     if (e->op == ir::Op::Add || e->op == ir::Op::Sub) {
-      operands.push_back(js::Object{{"price", number(pa)}, {"shift", number(shift(pa, p.price))}});
-      operands.push_back(js::Object{{"price", number(pb)}, {"shift", number(shift(pb, p.price))}});
+      operands.push_back(js::Object{{"price", number(pa)}, {"shift", number(al.ops[0].bits)}});
+      operands.push_back(js::Object{{"price", number(pb)}, {"shift", number(al.ops[1].bits)}});
     } else {
       operands.push_back(js::Object{{"price", number(pa)}});
       operands.push_back(js::Object{{"price", number(pb)}});
-      o[e->op == ir::Op::Mul ? "product_shift" : "dividend_preshift"] =
-          e->op == ir::Op::Mul ? number(shift(pa * pb, p.price)) : number(shift(p.price * pb, pa));
+      o[e->op == ir::Op::Mul ? "product_shift" : "dividend_preshift"] = number(al.wide_bits);
     }
     o["operands"] = std::move(operands);
     ops.push_back(std::move(o));

@@ -2,6 +2,7 @@
 // 0.24 / (2^31 − 1) = 1.118e-10, log2 = −33.06, so Exp = −33 (2^-33 = 1.164e-10) and the
 // raw maximum is 0.24 / 2^-33 = 2.06e9 < 2^31 − 1: one bit finer (Exp −34) would overflow.
 #include "scale/Scale.h"
+#include "ir/Values.h"
 
 #include <cmath>
 #include <cstdio>
@@ -41,6 +42,193 @@ Price held_price(const ranges::Interval &range, double held, int bits) {
     p.headroom_bits = headroom(p.raw_max, bits);
   }
   return p;
+}
+
+// The exponent an operand's raw word is read at where the runtime takes it at its own price
+// (every expression's price is a power of two; an unpriced one reads as its default).
+int own_exp(const Plan &plan, const ir::Expr *a, int result_exp) {
+  const Price &p = plan.exprs[a->id];
+  return p.pow2 || p.price == 0 ? p.exp : result_exp;
+}
+
+// A real constant that is a positive power of two 2^k, held at a power-of-two price with a
+// raw word that is itself a power of two (so multiplying by it only moves bits).
+bool pow2_const(const Plan &plan, const ir::Expr *e, int &k) {
+  const Price &p = plan.exprs[e->id];
+  if (e->op != ir::Op::Const || e->type != ir::Scalar::Real || !(e->value > 0) || !p.pow2 || p.price <= 0)
+    return false;
+  int x = 0;
+  if (std::frexp(e->value, &x) != 0.5)
+    return false;
+  k = x - 1;
+  const double raw = e->value / p.price;
+  int rx = 0;
+  return raw >= 1 && std::frexp(raw, &rx) == 0.5 && std::fabs(k) < 400;
+}
+
+// An addend of a ± b aligned to the result's price: in the word, unless it cannot be held
+// there; what the alignment loses (check's precision findings read it).
+Operand addend(const Plan &plan, const ranges::Result &r, const ir::Expr *x, const Price &pr, int bits, bool &wide) {
+  const Price &px = plan.exprs[x->id];
+  const ranges::ExprRange &xr = r.exprs[x->id];
+  Operand o;
+  o.bits = shift_bits(px.price, pr.price);
+  const double held = held_mag(xr.range, xr.has_fixed, xr.fixed);
+  if (pr.pow2 && pr.price > 0 && !(held / std::ldexp(1.0, pr.exp) + 0.5 <= word_max(bits)))
+    wide = true;
+  const bool drops = !pr.unbounded && !pr.zero && xr.seen && !px.unbounded && px.price > 0 && px.price < pr.price;
+  const double mag = xr.range.mag();
+  const bool exact = mag == 0 || (x->op == ir::Op::Const && std::fmod(x->value, pr.price) == 0);
+  if (drops && !exact) {
+    o.lost = o.bits;
+    o.vanishes = mag < pr.price;
+  }
+  return o;
+}
+
+// The alignment plan of every operation (Scale.h, Form).
+void align(const ir::Module &m, const ranges::Result &r, Plan &plan) {
+  plan.align.assign(m.expr_count(), Align());
+  for (int i = 0; i < m.expr_count(); ++i) {
+    const ir::Expr *e = m.expr(i);
+    if (!r.exprs[i].seen)
+      continue;
+    const bool real = e->type == ir::Scalar::Real;
+    const Price &p = plan.exprs[i];
+    const int E = p.exp;
+    Align &al = plan.align[i];
+    auto own = [&](int side) {
+      Operand o;
+      o.exp = own_exp(plan, e->args[side], E);
+      return o;
+    };
+    auto at_result = [&](int side) {
+      Operand o;
+      o.exp = E;
+      o.bits = shift_bits(plan.exprs[e->args[side]->id].price, p.price);
+      return o;
+    };
+    switch (e->op) {
+    case ir::Op::Const:
+      if (real) {
+        al.form = Form::Constant;
+        al.raw = quantise(e->value, p.price);
+      }
+      break;
+    case ir::Op::Neg:
+    case ir::Op::Fabs:
+      if (real) {
+        al.form = Form::Word;
+        al.ops[0] = at_result(0);
+      }
+      break;
+    case ir::Op::Select:
+      if (real) { // the arms (args 1 and 2) at the result's price
+        al.form = Form::Word;
+        Operand a, b;
+        a.exp = b.exp = E;
+        al.ops[0] = a;
+        al.ops[1] = b;
+      }
+      break;
+    case ir::Op::Add:
+    case ir::Op::Sub: {
+      if (!real)
+        break;
+      bool wide = false;
+          for (int side = 0; side < 2; ++side)
+        al.ops[side] = addend(plan, r, e->args[side], p, plan.word_bits, wide);
+      al.form = wide ? Form::Wide : Form::Word;
+      for (int side = 0; side < 2; ++side)
+        al.ops[side].exp = wide ? own_exp(plan, e->args[side], E) : E;
+      break;
+    }
+    case ir::Op::Mul:
+    case ir::Op::Div: {
+      if (!real)
+        break;
+      al.ops[0] = own(0);
+      al.ops[1] = own(1);
+      const int ea = al.ops[0].exp, eb = al.ops[1].exp;
+      const bool div = e->op == ir::Op::Div;
+      al.form = div ? Form::Quotient : Form::Product;
+      al.shift = div ? ea - eb - E : E - ea - eb;
+      const double pa = plan.exprs[e->args[0]->id].price, pb = plan.exprs[e->args[1]->id].price;
+      al.wide_bits = div ? shift_bits(p.price * pb, pa) : shift_bits(pa * pb, p.price);
+      int k = 0;
+      if (!div && ir::same_loaded_value(e->args[0], e->args[1])) {
+        al.form = Form::Square;
+        al.shift = E - 2 * ea;
+        break;
+      }
+      for (int side = div ? 1 : 0; side < 2; ++side)
+        if (pow2_const(plan, e->args[side], k)) {
+          // fx_mul(a, 2^j, s) rounds a 2^j / 2^s, which is the other operand's raw word read
+          // at 2^(e_other + k) and moved to the result's price (same value, same rounding,
+          // same saturation), without the 64-bit product
+          al.form = Form::Scaled;
+          al.scaled_side = side;
+          al.shift = div ? ea - k : al.ops[1 - side].exp + k;
+          break;
+        }
+      break;
+    }
+    case ir::Op::Sin:
+    case ir::Op::Cos:
+    case ir::Op::Sqrt:
+    case ir::Op::Asin:
+    case ir::Op::Acos:
+    case ir::Op::Exp:
+    case ir::Op::Log:
+    case ir::Op::ToInt:
+      al.form = Form::OwnPrices;
+      al.ops[0] = own(0);
+      break;
+    case ir::Op::Atan2:
+    case ir::Op::Min:
+    case ir::Op::Max:
+      al.form = Form::OwnPrices;
+      al.ops[0] = own(0);
+      al.ops[1] = own(1);
+      break;
+    case ir::Op::Lt:
+    case ir::Op::Le:
+    case ir::Op::Gt:
+    case ir::Op::Ge:
+    case ir::Op::Eq:
+    case ir::Op::Ne:
+      if (e->args[0]->type == ir::Scalar::Real && e->args[1]->type == ir::Scalar::Real) {
+        al.ops[0] = own(0);
+        al.ops[1] = own(1);
+        // the coarser one scaled to the finer price may not fit 64 bits
+        al.form = std::abs(al.ops[0].exp - al.ops[1].exp) > 31 ? Form::CompareWide : Form::Compare;
+        al.shift = std::min(al.ops[0].exp, al.ops[1].exp); // compare exactly at the finer price
+      }
+      break;
+    case ir::Op::Assume: {
+      // checked at the operand's own price, before it is brought to the assumed range's price
+      const ir::Expr *x = e->args[0];
+      al.check_exp = own_exp(plan, x, E);
+      std::tie(al.lo_raw, al.hi_raw) = raw_enclosing(e->lo, e->hi, std::ldexp(1.0, al.check_exp));
+      const Price &px = plan.exprs[x->id];
+      if ((x->op == ir::Op::Div || x->op == ir::Op::Mul) && x->type == ir::Scalar::Real && (px.pow2 || px.price == 0) &&
+          !ir::same_loaded_value(x->args[0], x->args[1])) {
+        // a product or quotient computed at the assumed range's price: assumed on the wide
+        // value, then narrowed
+        const int xa = own_exp(plan, x->args[0], E), xb = own_exp(plan, x->args[1], E);
+        al.form = Form::AssumeWide;
+        al.ops[0].exp = xa;
+        al.ops[1].exp = xb;
+        al.shift = x->op == ir::Op::Div ? xa - xb - px.exp : px.exp - xa - xb;
+      } else {
+        al.form = Form::Assume;
+        al.ops[0] = own(0);
+      }
+      break;
+    }
+    default: break;
+    }
+  }
 }
 } // namespace
 
@@ -111,6 +299,32 @@ std::string q_format(const Price &p, int bits) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "Q%d.%d", bits - 1 + p.exp, -p.exp);
   return buf;
+}
+
+Ratio ratio(double from_price, double to_price) {
+  const double x = from_price / to_price;
+  int e = 0;
+  std::frexp(x, &e);
+  Ratio q;
+  q.s = 30 - e; // m = x 2^s in [2^29, 2^30)
+  q.m = std::llround(std::ldexp(x, q.s));
+  return q;
+}
+
+double shift_bits(double from_price, double to_price) {
+  return from_price > 0 && to_price > 0 ? std::log2(to_price / from_price) : 0.0;
+}
+
+long long quantise(double value, double price) { return std::llround(value / price); }
+
+std::pair<long long, long long> raw_inside(double lo, double hi, double price) {
+  return {static_cast<long long>(std::max(std::ceil(lo / price), -2147483648.0)),
+          static_cast<long long>(std::min(std::floor(hi / price), 2147483647.0))};
+}
+
+std::pair<long long, long long> raw_enclosing(double lo, double hi, double price) {
+  return {std::llround(std::max(std::floor(lo / price), -2147483648.0)),
+          std::llround(std::min(std::ceil(hi / price), 2147483647.0))};
 }
 
 Plan choose(const ir::Module &m, const ranges::Result &r, DiagList &diags, int bits, const Locks *locks) {
@@ -231,20 +445,7 @@ Plan choose(const ir::Module &m, const ranges::Result &r, DiagList &diags, int b
                       ": no price is safe");
     }
   }
-  // Alignment of sums: each operand is brought to the result's price in the result's word,
-  // unless one of them cannot be held there; then the sum is formed in 64 bits.
-  for (int i = 0; i < m.expr_count(); ++i) {
-    const ir::Expr *e = m.expr(i);
-    if ((e->op != ir::Op::Add && e->op != ir::Op::Sub) || e->type != ir::Scalar::Real || !r.exprs[i].seen ||
-        !plan.exprs[i].pow2 || plan.exprs[i].price <= 0)
-      continue;
-    for (const ir::Expr *a : e->args) {
-      const ranges::ExprRange &ar = r.exprs[a->id];
-      const double mag = held_mag(ar.range, ar.has_fixed, ar.fixed);
-      if (!(mag / std::ldexp(1.0, plan.exprs[i].exp) + 0.5 <= word_max(bits)))
-        plan.exprs[i].wide = true;
-    }
-  }
+  align(m, r, plan);
   return plan;
 }
 

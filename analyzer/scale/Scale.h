@@ -1,6 +1,7 @@
 // Scale.h: price selection.
 //
-// In: the ranges of the range stage. Out: a price per value (key) and per IR expression.
+// In: the ranges of the range stage. Out: a price per value (key) and per IR expression,
+// and the alignment plan of every operation (Align): the one place scaling is decided.
 // One convention inside the tool: a power-of-two price is its exponent Exp (value =
 // raw × 2^Exp); a dictated price (FX_PRICE) is kept as given, power of two or not.
 // The chosen price is the finest that cannot overflow the word: the smallest Exp with
@@ -17,6 +18,7 @@
 
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace fx::scale {
@@ -32,9 +34,54 @@ struct Price {
   double raw_max = 0;     // max |raw integer|
   int headroom_bits = 0;  // free high bits of the word at max|range|
   int word_bits = 32;     // 64 for a product/quotient intermediate
-  // a + b, a - b: an operand does not fit the result's word at the result's price (x - x,
-  // a cancelling difference), so both are aligned in 64 bits (fx_add_at / fx_sub_at)
-  bool wide = false;
+};
+
+// The alignment plan of one operation: how its operands are brought to it and to its
+// result's price. It is the one place scaling is decided (architecture.md, scale): emit
+// writes it as C, check reads its lost bits, report prints its shifts. Every expression's
+// price is a power of two (a dictated price that is not is converted at its load), so each
+// operand is read at an exponent.
+enum class Form {
+  None,        // not a real operation of the plan, or never evaluated
+  Word,        // each operand brought to the result's price, the operation in the word
+  Wide,        // a ± b: an operand does not fit the result's word at the result's price (x - x,
+               // a cancelling difference): both aligned in 64 bits (fx_add_at / fx_sub_at)
+  Product,     // the 64-bit product of the operands, shifted right by `shift` (fx_mul)
+  Square,      // a · a of one value: non-negative; fx_sqr shifted right by `shift`
+  Quotient,    // the dividend shifted left by `shift`, then divided (fx_div)
+  Scaled,      // a product or quotient by a positive power of two whose raw word is one: the
+               // other operand's raw word read at 2^`shift`, then moved to the result's price
+  OwnPrices,   // each operand at its own price (the runtime aligns them exactly: atan2, min,
+               // max, the math functions, a real's truncation to an integer)
+  Compare,     // both operands at the finer exponent `shift`, compared exactly in 64 bits
+  CompareWide, // the exponents differ by more than 31: compared by fx_cmp_at
+  Assume,      // fx::range checked on the operand's raw word, between `lo_raw` and `hi_raw`
+  AssumeWide,  // fx::range on a product or quotient checked on its 64-bit value (formed with
+               // `shift` as Product or Quotient), then narrowed
+  Constant,    // a real constant: `raw` at the result's price
+};
+
+struct Operand {
+  int exp = 0;         // the exponent 2^exp the operand's raw word is read at
+  double bits = 0;     // the right shift that brings it to the result's price (log2 of the
+                       // price ratio; negative: a left shift; 0 when either is not priced)
+  double lost = 0;       // (a ± b) the low bits the alignment drops (0 where it drops nothing
+                         // that can be nonzero: a finer result, an exact 0, a constant the
+                         // result's price holds, a zero or unbounded result)
+  bool vanishes = false; // (a ± b) its whole range is below the result's LSB: it aligns to 0
+};
+
+struct Align {
+  Form form = Form::None;
+  Operand ops[2];
+  int shift = 0;        // see Form
+  double wide_bits = 0; // a · b, a / b: the right shift of the 64-bit product (at pa·pb) to the
+                        // result's price; the left pre-shift of a quotient's dividend (as for
+                        // Operand::bits, in bits of the price ratio, 0 where one is not priced)
+  int scaled_side = -1; // Form::Scaled: the power-of-two constant's side
+  long long raw = 0;    // Form::Constant: the constant's raw word
+  long long lo_raw = 0, hi_raw = 0; // Form::Assume(Wide): the grid points enclosing [lo, hi]
+  int check_exp = 0;    // Form::Assume(Wide): the exponent the assumption is checked at
 };
 
 // analyze --lock: accepted prices by value name (powers of two). A value keeps its locked
@@ -46,7 +93,26 @@ struct Plan {
   int word_bits = 32;
   std::vector<Price> keys;  // by key
   std::vector<Price> exprs; // by expr id
+  std::vector<Align> align; // by expr id
 };
+
+// A change of price by a constant factor (a value moved between a power of two and a
+// dictated price that is not one): raw_to = raw_from · m · 2^-s, m in [2^29, 2^30).
+struct Ratio {
+  long long m = 0;
+  int s = 0;
+};
+Ratio ratio(double from_price, double to_price);
+// The right shift in bits that moves a value from one price to another (log2 of their
+// ratio; negative: a left shift; 0 when either is not priced).
+double shift_bits(double from_price, double to_price);
+// A real number's raw word at a price (rounded to nearest).
+long long quantise(double value, double price);
+// The raw words at a price inside [lo, hi] (the grid points of the range, clamped to a 32-bit
+// word), and the ones enclosing it (a value rounded to the point just past a bound off the
+// grid still keeps the range).
+std::pair<long long, long long> raw_inside(double lo, double hi, double price);
+std::pair<long long, long long> raw_enclosing(double lo, double hi, double price);
 
 // The exponents fxscale's prices keep to: a product of two prices (a 64-bit intermediate)
 // stays a normal double, and every shift between them is one the runtime defines. A value
