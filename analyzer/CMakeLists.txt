@@ -2,11 +2,13 @@
 # Link graph: ir <- frontend (Clang); ir <- range (Z3) <- scale <- roundoff, check; report (Clang's
 # diagnostics rendering, llvm::json) <- driver; verify (exec, emit, dlopen) <- driver; cost
 # (Clang: it parses the emitted C) <- driver. Only frontend, report, cost and driver include
-# Clang or LLVM headers. The shared clang-cpp and LLVM libraries are linked, not the
+# Clang headers; ir's parser uses LLVM's (llvm::Expected, the analyzer's error style). The shared clang-cpp and LLVM libraries are linked, not the
 # static component libraries, to keep the build lean.
 
-add_library(fx_ir STATIC ir/IR.cpp ir/Values.cpp ir/Printer.cpp ir/Diag.cpp)
+add_library(fx_ir STATIC ir/IR.cpp ir/Values.cpp ir/Printer.cpp ir/Parser.cpp ir/Diag.cpp)
 target_include_directories(fx_ir PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(fx_ir SYSTEM PUBLIC ${LLVM_INCLUDE_DIRS})
+target_link_libraries(fx_ir PUBLIC LLVM)
 
 add_library(fx_frontend STATIC frontend/LowerDecl.cpp frontend/LowerExpr.cpp frontend/LowerStmt.cpp)
 target_include_directories(fx_frontend SYSTEM PUBLIC ${LLVM_INCLUDE_DIRS} ${CLANG_INCLUDE_DIRS})

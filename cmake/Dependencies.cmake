@@ -31,6 +31,8 @@ fx_require(FX_CLANGXX "clang++-14" "clang-14")
 # lit and FileCheck (llvm-14-tools).
 find_program(FX_FILECHECK FileCheck HINTS ${LLVM_TOOLS_BINARY_DIR} NO_DEFAULT_PATH)
 fx_require(FX_FILECHECK "FileCheck" "llvm-14-tools")
+find_program(FX_SPLIT_FILE split-file HINTS ${LLVM_TOOLS_BINARY_DIR} NO_DEFAULT_PATH)
+fx_require(FX_SPLIT_FILE "split-file" "llvm-14-tools")
 find_file(FX_LIT lit.py HINTS /usr/lib/llvm-14/build/utils/lit NO_DEFAULT_PATH)
 fx_require(FX_LIT "lit" "llvm-14-tools")
 

@@ -4,7 +4,7 @@ import lit.formats
 
 config.name = "fxscale"
 config.test_format = lit.formats.ShTest(execute_external=False)
-config.suffixes = [".cpp", ".c"]
+config.suffixes = [".cpp", ".c", ".fxir"]
 config.test_source_root = os.path.dirname(__file__)
 config.test_exec_root = os.path.join(config.fx_obj_root, "tests", "lit")
 config.excludes = ["algorithm", "unit", "tools", "inputs", "runtime", "corpus", "emit_main.c", "CMakeLists.txt"]
@@ -12,6 +12,7 @@ config.excludes = ["algorithm", "unit", "tools", "inputs", "runtime", "corpus", 
 config.substitutions.append(("%clangxx", config.fx_clangxx))
 config.substitutions.append(("%fx_include", os.path.join(config.fx_src_root, "annotations")))
 config.substitutions.append(("FileCheck", config.fx_filecheck))
+config.substitutions.append(("split-file", config.fx_split_file))
 config.substitutions.append(("%fxscale", config.fx_fxscale))
 config.substitutions.append(("%exitcode", os.path.join(config.test_source_root, "tools", "exitcode.sh")))
 config.substitutions.append(("%inputs", os.path.join(config.test_source_root, "inputs")))

@@ -1,5 +1,6 @@
 // Pipeline.cpp: see Pipeline.h.
 #include "driver/Pipeline.h"
+#include "ir/Parser.h"
 #include "ir/Values.h"
 #include "roundoff/Roundoff.h"
 #include "driver/Paths.h"
@@ -17,6 +18,7 @@
 #include <clang/Tooling/ArgumentsAdjusters.h>
 #include <clang/Tooling/CompilationDatabase.h>
 #include <clang/Tooling/Tooling.h>
+#include <llvm/Support/MemoryBuffer.h>
 #include <llvm/Support/Regex.h>
 
 namespace fx::driver {
@@ -127,6 +129,10 @@ void refute_unproven(Analysis &a) {
 
 } // namespace
 
+namespace {
+void run_stages(Analysis &a, const Config &cfg, bool stop_after_frontend);
+} // namespace
+
 std::unique_ptr<Analysis> analyse(const ct::CompilationDatabase &db, const std::vector<std::string> &files,
                                   const Config &cfg, bool stop_after_frontend) {
   auto a = std::make_unique<Analysis>();
@@ -161,13 +167,45 @@ std::unique_ptr<Analysis> analyse(const ct::CompilationDatabase &db, const std::
     a->error = "no FX_KERNEL function in the input; nothing to analyse";
     return a;
   }
+  run_stages(*a, cfg, stop_after_frontend);
+  return a;
+}
+
+std::unique_ptr<Analysis> analyse_ir(const std::string &path, const Config &cfg, bool stop_after_frontend) {
+  auto a = std::make_unique<Analysis>();
+  auto buf = llvm::MemoryBuffer::getFile(path);
+  if (!buf) {
+    a->status = Status::ParseError;
+    a->error = "cannot read '" + path + "': " + buf.getError().message();
+    return a;
+  }
+  llvm::Expected<std::unique_ptr<ir::Module>> m = ir::parse((*buf)->getBuffer(), path);
+  if (!m) {
+    // as Clang's own diagnostics of a source that does not parse: on stderr
+    llvm::handleAllErrors(m.takeError(), [](const llvm::ErrorInfoBase &e) {
+      e.log(llvm::errs());
+      llvm::errs() << "\n";
+    });
+    a->status = Status::ParseError;
+    a->error = "the IR file does not parse; nothing was analysed";
+    return a;
+  }
+  a->m = std::move(*m);
+  run_stages(*a, cfg, stop_after_frontend);
+  return a;
+}
+
+namespace {
+// The stages after the frontend (or the IR parser), on a module with at least one kernel.
+void run_stages(Analysis &an, const Config &cfg, bool stop_after_frontend) {
+  Analysis *a = &an;
   if (!cfg.kernels.empty()) {
     llvm::Regex re(cfg.kernels);
     std::string why;
     if (!re.isValid(why)) {
       a->status = Status::NoKernel;
       a->error = "--kernels: " + why;
-      return a;
+      return;
     }
     int kept = 0;
     for (auto &f : a->m->functions)
@@ -178,11 +216,11 @@ std::unique_ptr<Analysis> analyse(const ct::CompilationDatabase &db, const std::
     if (kept == 0) {
       a->status = Status::NoKernel;
       a->error = "--kernels matches no FX_KERNEL function";
-      return a;
+      return;
     }
   }
   if (stop_after_frontend)
-    return a;
+    return;
   auto stage = [&](const char *what) {
     if (cfg.progress)
       cfg.progress(what);
@@ -192,7 +230,7 @@ std::unique_ptr<Analysis> analyse(const ct::CompilationDatabase &db, const std::
   if (input_error(a->diags)) {
     keep_input_errors(a->diags);
     a->status = Status::InputError;
-    return a;
+    return;
   }
   stage("prices and error bounds");
   roundoff::Config rc;
@@ -211,11 +249,11 @@ std::unique_ptr<Analysis> analyse(const ct::CompilationDatabase &db, const std::
   if (malformed) { // a malformed fx-allow is a malformed annotation: the input's error
     keep_input_errors(a->diags);
     a->status = Status::InputError;
-    return a;
+    return;
   }
   a->diags.sort();
-  return a;
 }
+} // namespace
 
 std::unique_ptr<Analysis> analyse(const std::vector<std::string> &files, const std::vector<std::string> &flags,
                                   const Config &cfg) {

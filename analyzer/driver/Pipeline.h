@@ -1,7 +1,8 @@
 // Pipeline.h: the whole analysis as one call, for the driver and for programs that build
 // on its results (the VS benchmarks, the verification harness).
 //
-// parse (Clang, through a compilation database) -> frontend -> range -> roundoff (scale's
+// parse (Clang, through a compilation database) -> frontend (or an IR file through
+// ir/Parser) -> range -> roundoff (scale's
 // prices and the error bounds, to their fixpoint) -> check. Status: Ok; InputError (the
 // input does not parse, uses constructs outside the subset, has malformed annotations, or
 // no kernel): diags say why and later stages did not run.
@@ -52,6 +53,10 @@ struct Analysis {
 std::unique_ptr<Analysis> analyse(const clang::tooling::CompilationDatabase &db,
                                   const std::vector<std::string> &files, const Config &cfg,
                                   bool stop_after_frontend = false);
+// Analyse an IR file (the located form of `--dump-ir=located`, or one written by hand:
+// ir/Parser.h) instead of C++ sources: the parser in place of Clang and the frontend, then
+// the same stages. A file that does not parse: its error on stderr, Status::ParseError.
+std::unique_ptr<Analysis> analyse_ir(const std::string &path, const Config &cfg, bool stop_after_frontend = false);
 // Convenience: the same with fixed compile flags (e.g. {"-std=c++17", "-Ialgorithm/vs"}).
 std::unique_ptr<Analysis> analyse(const std::vector<std::string> &files,
                                   const std::vector<std::string> &flags, const Config &cfg);

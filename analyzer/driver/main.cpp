@@ -66,7 +66,10 @@ static cl::opt<std::string> RoundingOpt("rounding",
                                         cl::init("nearest"), cl::cat(Cat));
 static cl::opt<bool> Werror("werror", cl::desc("exit 1 on any finding (default: errors only)"),
                             cl::cat(Cat));
-static cl::opt<bool> DumpIR("dump-ir", cl::desc("print the IR and stop"), cl::cat(Cat));
+static cl::opt<std::string> DumpIR("dump-ir", cl::ValueOptional,
+                                   cl::desc("print the IR and stop (--dump-ir=located: with every node's location, "
+                                            "the form an IR file has: fxscale analyze FILE.fxir)"),
+                                   cl::value_desc("located"), cl::cat(Cat));
 static cl::opt<bool> NoZ3("no-z3", cl::desc("do not ask Z3 (intervals and affine forms only)"),
                           cl::cat(Cat));
 static cl::opt<unsigned long long> Z3Rlimit("z3-rlimit",
@@ -470,6 +473,186 @@ int compare_baseline(const std::string &now_json, const std::vector<std::string>
 
 } // namespace
 
+// The options of analyze, emit and verify, checked (a usage error: the exit status 2, else
+// -1): the rounding, and for emit and verify the target whose rounding it is.
+int check_options(const std::string &cmd, bool verifying, bool emitting, ranges::Rounding &rounding,
+                  driver::Target &target) {
+  if (Format != "text" && Format != "json" && Format != "sarif" && Format != "table")
+    return usage(("unknown --format '" + Format + "' (text, json, sarif, table)").c_str());
+  if (RoundingOpt != "nearest" && RoundingOpt != "truncate")
+    return usage(("unknown --rounding '" + RoundingOpt + "' (nearest, truncate)").c_str());
+  if (WordBits < 8 || WordBits > 32)
+    return usage("--word-bits must be in 8..32");
+  rounding = RoundingOpt == "nearest" ? ranges::Rounding::Nearest : ranges::Rounding::Truncate;
+  if (verifying && Format != "text" && Format != "json")
+    return usage("verify reports as text or json");
+  if (verifying && Trials < 1)
+    return usage("--trials must be at least 1");
+  if (const char *o = misplaced_option(cmd))
+    return usage((std::string(o) + " does not apply to " + cmd).c_str());
+  if (verifying && Trials.getNumOccurrences() > 0 && !InputsCsv.empty())
+    return usage("--trials and --inputs: with --inputs the calls are the file's rows");
+  if (Unroll < 0 || Unroll > 64)
+    return usage(("--unroll takes 0 to 64 iterations, not " + std::to_string(Unroll)).c_str());
+  if (emitting) {
+    if (Out.empty() && !verifying)
+      return usage("emit needs -o DIR");
+    std::string terr;
+    if (!driver::read_target(Target, driver::runtime_dir(), target, terr)) {
+      errs() << "fxscale: error: --target: " << terr << "\n";
+      return 2;
+    }
+    if (WordBits.getNumOccurrences() > 0 && WordBits != 32)
+      return usage(("--word-bits=" + std::to_string(WordBits) + ": " + cmd +
+                    " writes code for the target's words (32 bits); --word-bits applies to analyze only")
+                       .c_str());
+    if (target.word_bits != 32 || target.product_bits != 64)
+      return usage(("target '" + target.name + "' (" + target.path + "): " + std::to_string(target.word_bits) + "-bit words, " +
+                    std::to_string(target.product_bits) + "-bit products; fxscale emits for 32-bit words with 64-bit products")
+                       .c_str());
+    rounding = target.truncate ? ranges::Rounding::Truncate : ranges::Rounding::Nearest;
+  }
+
+  if ((!Baseline.empty() || Accept) && cmd != "analyze")
+    return usage("--baseline and --accept apply to analyze");
+  if (Accept && Baseline.empty())
+    return usage("--accept needs --baseline FILE");
+  return -1;
+}
+
+// The analysis' settings from the command line.
+driver::Config analysis_config(ranges::Rounding rounding) {
+  driver::Config cfg;
+  cfg.rounding = rounding;
+  cfg.word_bits = static_cast<int>(WordBits);
+  cfg.kernels = Kernels;
+  cfg.progress = progress;
+  cfg.range.use_z3 = !NoZ3;
+  cfg.range.z3.rlimit = Z3Rlimit;
+  cfg.range.z3.budget_rlimit = Z3Budget;
+  cfg.range.refine_state = !NoRefine;
+  cfg.check.min_lost_bits = MinLostBits;
+  cfg.check.min_significant_bits = MinSigBits;
+  cfg.check.rounding = rounding;
+  return cfg;
+}
+
+// emit and verify: the code written into -o DIR, or built and run against the original.
+int emit_code(driver::Analysis &a, ct::CommonOptionsParser &parsed, const driver::Target &target,
+              ranges::Rounding rounding, bool verifying, bool from_ir) {
+  const fx::DiagList &diags = a.diags;
+  int errors = 0;
+  for (const fx::Diag &d : diags.items)
+    errors += d.severity == fx::Severity::Error;
+  // verify --inputs replays the inputs that refute an annotation (fx-refuted-range names
+  // them): those errors do not stop a verification that only builds code in a scratch dir.
+  int refuted = 0;
+  for (const fx::Diag &d : diags.items)
+    refuted += d.id == fx::FindingId::RefutedRange;
+  if (verifying && !InputsCsv.empty() && errors == refuted)
+    errors = 0;
+  if (errors > 0) {
+    report::Input in{*a.m, a.r, a.plan, diags, rounding, parsed.getSourcePathList()};
+    report::text(in, errs(), sys::Process::StandardErrHasColors());
+    errs() << "fxscale: " << g_cmd << " refuses to write code: the analysis has " << errors
+           << " error-level finding(s), listed above\n";
+    return 1;
+  }
+  emit::Options eo;
+  eo.target = target.name;
+  eo.rounding = rounding;
+  // the translation units: the sources, or the files an IR file's nodes are located in
+  eo.sources = from_ir ? a.m->files : parsed.getSourcePathList();
+  eo.reuse = !NoReuse;
+  eo.unroll = Unroll;
+  fx::DiagList ed;
+  progress("emit");
+  std::vector<emit::File> files = emit::emit(*a.m, a.r, a.plan, eo, ed);
+  if (files.empty()) {
+    report::Input in{*a.m, a.r, a.plan, ed, rounding, parsed.getSourcePathList()};
+    report::text(in, errs(), false);
+    return 2;
+  }
+  if (verifying) {
+    verify::Options vo;
+    vo.trials = Trials;
+    vo.seed = Seed;
+    vo.cc = CC;
+    vo.inputs_csv = InputsCsv;
+    vo.runtime_dir = driver::runtime_dir();
+    vo.cxx = CXX;
+    vo.ubsan = !NoUbsan;
+    vo.annotations_dir = driver::annotations_dir();
+    vo.sources = parsed.getSourcePathList();
+    for (const std::string &f : vo.sources)
+      vo.source_flags.push_back(reference_flags(parsed.getCompilations(), f));
+    vo.progress = progress;
+    const verify::Report vr = verify::run({a.m.get(), a.r, a.plan, a.pricing}, files, vo);
+    if (!vr.ok) {
+      errs() << verify::text(vr);
+      return 2;
+    }
+    const std::string body = Format == "json" ? verify::json(vr) : verify::text(vr);
+    if (Out.empty())
+      outs() << body;
+    else if (!driver::write_report(Out, body, parsed.getSourcePathList()))
+      return 2;
+    return vr.clean() ? 0 : 1;
+  }
+  std::vector<driver::OutFile> out;
+  for (const emit::File &f : files)
+    out.push_back({f.name, f.text});
+  if (!driver::write_dir(Out, out))
+    return 2;
+  outs() << "fxscale: wrote " << files.size() << " files to " << Out << "\n";
+  return 0;
+}
+
+// analyze: the report in its format, the baseline's comparison, the exit status.
+int write_analysis(driver::Analysis &a, ct::CommonOptionsParser &parsed, ranges::Rounding rounding) {
+  const fx::DiagList &diags = a.diags;
+  report::Input in{*a.m, a.r, a.plan, diags, rounding, parsed.getSourcePathList()};
+  std::string body;
+  if (Format == "json")
+    body = report::json(in);
+  else if (Format == "sarif")
+    body = report::sarif(in);
+  else if (Format == "table")
+    body = report::table(in);
+  // The baseline first: a bad one is exit 2 before any output file is written.
+  int baseline_status = -1;
+  if (!Baseline.empty()) {
+    baseline_status = compare_baseline(Format == "json" ? body : report::json(in), parsed.getSourcePathList(),
+                                       Out.empty() && Format != "text");
+    if (baseline_status == 2)
+      return 2;
+  }
+  if (Format == "text") {
+    if (Out.empty()) {
+      report::text(in, errs(), sys::Process::StandardErrHasColors());
+    } else {
+      std::string s;
+      raw_string_ostream os(s);
+      report::text(in, os, false);
+      os.flush();
+      if (!driver::write_report(Out, s, parsed.getSourcePathList()))
+        return 2;
+    }
+  } else if (Out.empty()) {
+    outs() << body;
+  } else if (!driver::write_report(Out, body, parsed.getSourcePathList())) {
+    return 2;
+  }
+  int errors = 0, findings = 0;
+  for (const fx::Diag &d : diags.items) {
+    if (d.suppressed)
+      continue;
+    errors += d.severity == fx::Severity::Error;
+    findings += d.severity != fx::Severity::Note;
+  }
+  return errors > 0 || (Werror && findings > 0) || baseline_status == 1 ? 1 : 0;
+}
+
 int main(int argc, const char **argv) {
   if (argc < 2)
     return usage("no command");
@@ -518,62 +701,27 @@ int main(int argc, const char **argv) {
     errs() << toString(parsed.takeError()) << "\n";
     return 2;
   }
-  if (Format != "text" && Format != "json" && Format != "sarif" && Format != "table")
-    return usage(("unknown --format '" + Format + "' (text, json, sarif, table)").c_str());
-  if (RoundingOpt != "nearest" && RoundingOpt != "truncate")
-    return usage(("unknown --rounding '" + RoundingOpt + "' (nearest, truncate)").c_str());
-  if (WordBits < 8 || WordBits > 32)
-    return usage("--word-bits must be in 8..32");
-  ranges::Rounding rounding = RoundingOpt == "nearest" ? ranges::Rounding::Nearest : ranges::Rounding::Truncate;
+  ranges::Rounding rounding = ranges::Rounding::Nearest;
   driver::Target target;
-  if (verifying && Format != "text" && Format != "json")
-    return usage("verify reports as text or json");
-  if (verifying && Trials < 1)
-    return usage("--trials must be at least 1");
-  if (const char *o = misplaced_option(cmd))
-    return usage((std::string(o) + " does not apply to " + cmd).c_str());
-  if (verifying && Trials.getNumOccurrences() > 0 && !InputsCsv.empty())
-    return usage("--trials and --inputs: with --inputs the calls are the file's rows");
-  if (Unroll < 0 || Unroll > 64)
-    return usage(("--unroll takes 0 to 64 iterations, not " + std::to_string(Unroll)).c_str());
-  if (emitting) {
-    if (Out.empty() && !verifying)
-      return usage("emit needs -o DIR");
-    std::string terr;
-    if (!driver::read_target(Target, driver::runtime_dir(), target, terr)) {
-      errs() << "fxscale: error: --target: " << terr << "\n";
-      return 2;
-    }
-    if (WordBits.getNumOccurrences() > 0 && WordBits != 32)
-      return usage(("--word-bits=" + std::to_string(WordBits) + ": " + cmd +
-                    " writes code for the target's words (32 bits); --word-bits applies to analyze only")
-                       .c_str());
-    if (target.word_bits != 32 || target.product_bits != 64)
-      return usage(("target '" + target.name + "' (" + target.path + "): " + std::to_string(target.word_bits) + "-bit words, " +
-                    std::to_string(target.product_bits) + "-bit products; fxscale emits for 32-bit words with 64-bit products")
-                       .c_str());
-    rounding = target.truncate ? ranges::Rounding::Truncate : ranges::Rounding::Nearest;
-  }
-
-  if ((!Baseline.empty() || Accept) && cmd != "analyze")
-    return usage("--baseline and --accept apply to analyze");
-  if (Accept && Baseline.empty())
-    return usage("--accept needs --baseline FILE");
-  driver::Config cfg;
+  if (const int status = check_options(cmd, verifying, emitting, rounding, target); status >= 0)
+    return status;
+  driver::Config cfg = analysis_config(rounding);
   if (!Lock.empty() && !read_lock(Lock, parsed->getSourcePathList(), cfg.locks))
     return 2;
-  cfg.rounding = rounding;
-  cfg.word_bits = static_cast<int>(WordBits);
-  cfg.kernels = Kernels;
-  cfg.progress = progress;
-  cfg.range.use_z3 = !NoZ3;
-  cfg.range.z3.rlimit = Z3Rlimit;
-  cfg.range.z3.budget_rlimit = Z3Budget;
-  cfg.range.refine_state = !NoRefine;
-  cfg.check.min_lost_bits = MinLostBits;
-  cfg.check.min_significant_bits = MinSigBits;
-  cfg.check.rounding = rounding;
-  auto a = driver::analyse(parsed->getCompilations(), parsed->getSourcePathList(), cfg, DumpIR);
+  const bool dump_ir = DumpIR.getNumOccurrences() > 0;
+  if (dump_ir && !DumpIR.empty() && DumpIR != "located")
+    return usage(("--dump-ir=" + DumpIR + ": the only form is 'located'").c_str());
+  // An IR file (ir/Parser.h) in place of the C++ sources: one, alone.
+  const std::vector<std::string> &srcs = parsed->getSourcePathList();
+  int ir_files = 0;
+  for (const std::string &f : srcs)
+    ir_files += llvm::StringRef(f).endswith(".fxir");
+  if (ir_files > 0 && srcs.size() > 1)
+    return usage("an IR file (.fxir) is analysed alone, not with other files");
+  if (ir_files > 0 && verifying)
+    return usage("verify runs the compiled C++ original beside the emitted code: give the sources, not an IR file");
+  auto a = ir_files > 0 ? driver::analyse_ir(srcs[0], cfg, dump_ir)
+                        : driver::analyse(parsed->getCompilations(), srcs, cfg, dump_ir);
   switch (a->status) {
   case driver::Status::ParseError:
   case driver::Status::NoKernel:
@@ -595,115 +743,13 @@ int main(int argc, const char **argv) {
   }
   case driver::Status::Ok: break;
   }
-  if (DumpIR) {
-    outs() << ir::print(*a->m);
+  if (dump_ir) {
+    ir::PrintOptions po;
+    po.locations = DumpIR == "located";
+    outs() << ir::print(*a->m, po);
     return 0;
   }
-  const fx::DiagList &diags = a->diags;
-  if (emitting) {
-    int errors = 0;
-    for (const fx::Diag &d : diags.items)
-      errors += d.severity == fx::Severity::Error;
-    // verify --inputs replays the inputs that refute an annotation (fx-refuted-range names
-    // them): those errors do not stop a verification that only builds code in a scratch dir.
-    int refuted = 0;
-    for (const fx::Diag &d : diags.items)
-      refuted += d.id == fx::FindingId::RefutedRange;
-    if (verifying && !InputsCsv.empty() && errors == refuted)
-      errors = 0;
-    if (errors > 0) {
-      report::Input in{*a->m, a->r, a->plan, diags, rounding, parsed->getSourcePathList()};
-      report::text(in, errs(), sys::Process::StandardErrHasColors());
-      errs() << "fxscale: " << cmd << " refuses to write code: the analysis has " << errors
-             << " error-level finding(s), listed above\n";
-      return 1;
-    }
-    emit::Options eo;
-    eo.target = target.name;
-    eo.rounding = rounding;
-    eo.sources = parsed->getSourcePathList();
-    eo.reuse = !NoReuse;
-    eo.unroll = Unroll;
-    fx::DiagList ed;
-    progress("emit");
-    std::vector<emit::File> files = emit::emit(*a->m, a->r, a->plan, eo, ed);
-    if (files.empty()) {
-      report::Input in{*a->m, a->r, a->plan, ed, rounding, parsed->getSourcePathList()};
-      report::text(in, errs(), false);
-      return 2;
-    }
-    if (verifying) {
-      verify::Options vo;
-      vo.trials = Trials;
-      vo.seed = Seed;
-      vo.cc = CC;
-      vo.inputs_csv = InputsCsv;
-      vo.runtime_dir = driver::runtime_dir();
-      vo.cxx = CXX;
-      vo.ubsan = !NoUbsan;
-      vo.annotations_dir = driver::annotations_dir();
-      vo.sources = parsed->getSourcePathList();
-      for (const std::string &f : vo.sources)
-        vo.source_flags.push_back(reference_flags(parsed->getCompilations(), f));
-      vo.progress = progress;
-      const verify::Report vr = verify::run({a->m.get(), a->r, a->plan, a->pricing}, files, vo);
-      if (!vr.ok) {
-        errs() << verify::text(vr);
-        return 2;
-      }
-      const std::string body = Format == "json" ? verify::json(vr) : verify::text(vr);
-      if (Out.empty())
-        outs() << body;
-      else if (!driver::write_report(Out, body, parsed->getSourcePathList()))
-        return 2;
-      return vr.clean() ? 0 : 1;
-    }
-    std::vector<driver::OutFile> out;
-    for (const emit::File &f : files)
-      out.push_back({f.name, f.text});
-    if (!driver::write_dir(Out, out))
-      return 2;
-    outs() << "fxscale: wrote " << files.size() << " files to " << Out << "\n";
-    return 0;
-  }
-  report::Input in{*a->m, a->r, a->plan, diags, rounding, parsed->getSourcePathList()};
-  std::string body;
-  if (Format == "json")
-    body = report::json(in);
-  else if (Format == "sarif")
-    body = report::sarif(in);
-  else if (Format == "table")
-    body = report::table(in);
-  // The baseline first: a bad one is exit 2 before any output file is written.
-  int baseline_status = -1;
-  if (!Baseline.empty()) {
-    baseline_status = compare_baseline(Format == "json" ? body : report::json(in), parsed->getSourcePathList(),
-                                       Out.empty() && Format != "text");
-    if (baseline_status == 2)
-      return 2;
-  }
-  if (Format == "text") {
-    if (Out.empty()) {
-      report::text(in, errs(), sys::Process::StandardErrHasColors());
-    } else {
-      std::string s;
-      raw_string_ostream os(s);
-      report::text(in, os, false);
-      os.flush();
-      if (!driver::write_report(Out, s, parsed->getSourcePathList()))
-        return 2;
-    }
-  } else if (Out.empty()) {
-    outs() << body;
-  } else if (!driver::write_report(Out, body, parsed->getSourcePathList())) {
-    return 2;
-  }
-  int errors = 0, findings = 0;
-  for (const fx::Diag &d : diags.items) {
-    if (d.suppressed)
-      continue;
-    errors += d.severity == fx::Severity::Error;
-    findings += d.severity != fx::Severity::Note;
-  }
-  return errors > 0 || (Werror && findings > 0) || baseline_status == 1 ? 1 : 0;
+  if (emitting)
+    return emit_code(*a, *parsed, target, rounding, verifying, ir_files > 0);
+  return write_analysis(*a, *parsed, rounding);
 }

@@ -197,9 +197,13 @@ private:
   std::vector<std::unique_ptr<Stmt>> stmts_;
 };
 
-// The textual form (Printer.cpp): deterministic, one statement per line, locations as
-// trailing comments. Used by tests and `fxscale analyze --dump-ir`.
-std::string print(const Module &m);
+// The textual form (Printer.cpp): deterministic, one statement per line. Plain: statement
+// lines in trailing comments (`fxscale analyze --dump-ir`); located: every node's location
+// after it (`--dump-ir=located`), which ir/Parser.h reads back into the same module.
+struct PrintOptions {
+  bool locations = false;
+};
+std::string print(const Module &m, const PrintOptions &opt = {});
 
 // What one scalar cell of a variable is, for reports and for the price table: its name in
 // the contract's forms (`function::var[i]` for locals and parameters, `Struct::field[i][j]`
