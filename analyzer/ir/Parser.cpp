@@ -308,8 +308,13 @@ private:
         fail(d, "an array length must be 1 to 2^24, not " + d.text);
       expect("]");
     }
-    for (auto d = dims.rbegin(); d != dims.rend(); ++d)
+    long long cells = 1;
+    for (auto d = dims.rbegin(); d != dims.rend(); ++d) {
       t = m_.array_of(t, *d);
+      cells *= *d;
+      if (cells > (1LL << 24))
+        fail(at, "a type of more than 2^24 cells");
+    }
     return t;
   }
 
