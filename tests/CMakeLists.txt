@@ -45,7 +45,7 @@ add_test(NAME lit COMMAND ${Python3_EXECUTABLE} ${FX_LIT} -sv ${CMAKE_CURRENT_BI
 # The analyzer's units: domains, prices, error bounds against the reference interpreter.
 add_executable(analyzer_tests unit/support.cpp unit/prover_test.cpp unit/natural_order_test.cpp unit/interval_test.cpp unit/affine_test.cpp
                               unit/scale_test.cpp unit/roundoff_test.cpp unit/verify_test.cpp unit/values_test.cpp unit/ops_test.cpp
-                              unit/align_test.cpp)
+                              unit/align_test.cpp unit/transfer_test.cpp)
 target_link_libraries(analyzer_tests PRIVATE fx_pipeline fx_frontend fx_check fx_exec fx_verify GTest::gtest_main)
 target_compile_definitions(analyzer_tests PRIVATE
   FX_CLANG_RESOURCE_DIR="${FX_CLANG_RESOURCE_DIR}"

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <set>
 
 namespace fx::check {
 namespace {
@@ -214,8 +215,53 @@ void fixed_divisors(const ir::Module &m, const ranges::Result &r, const scale::P
 }
 } // namespace
 
+namespace {
+// An array index made from a rounded real (a truncation that rounding can move): the
+// emitted code may read or write another cell than the exact program, which no error bound
+// of a value describes.
+void moving_indices(const ir::Module &m, const ranges::Result &r, DiagList &diags) {
+  std::set<int> seen;
+  auto place = [&](const ir::Place &p) {
+    for (const ir::PathStep &st : p.path) {
+      if (st.field >= 0 || !seen.insert(st.index->id).second)
+        continue;
+      const ranges::ExprRange &ir_ = r.exprs[st.index->id];
+      if (!ir_.seen || !(ir_.err > 0))
+        continue;
+      Diag &d = diags.add(FindingId::Domain, st.index->loc,
+                          "the array index's fixed-point value can differ from the exact one by up to " +
+                              num(ir_.err) + " (it is truncated from a rounded real): the emitted code may " +
+                              "use another element");
+      d.fix = "index with an integer that does not come from a real (a loop counter, an input), or round the "
+              "real away from the integer boundaries before truncating";
+    }
+  };
+  for (int i = 0; i < m.expr_count(); ++i) {
+    const ir::Expr *e = m.expr(i);
+    if (e->op == ir::Op::Load)
+      place(e->place);
+    for (const ir::Place &p : e->ref_args)
+      place(p);
+  }
+  std::vector<const ir::Stmt *> todo;
+  for (auto &f : m.functions)
+    todo.insert(todo.end(), f->body.begin(), f->body.end());
+  while (!todo.empty()) {
+    const ir::Stmt *s = todo.back();
+    todo.pop_back();
+    if (s->kind == ir::Stmt::Assign || s->kind == ir::Stmt::Copy)
+      place(s->lhs);
+    if (s->kind == ir::Stmt::Copy)
+      place(s->src);
+    todo.insert(todo.end(), s->body.begin(), s->body.end());
+    todo.insert(todo.end(), s->other.begin(), s->other.end());
+  }
+}
+} // namespace
+
 void run(const ir::Module &m, const ranges::Result &r, const scale::Plan &plan, const Options &opt,
          DiagList &diags) {
+  moving_indices(m, r, diags);
   additions(m, r, plan, opt, diags);
   stores(m, r, plan, opt, diags);
   dynamic_range(m, r, plan, opt, diags);

@@ -141,7 +141,10 @@ std::vector<int64_t> Interp::resolve(const ir::Place &p, Frame &f, ir::SrcLoc lo
       t = fd.type;
       continue;
     }
-    const Interval ix = eval(st.index, f).range();
+    const AVal iv = eval(st.index, f);
+    Interval ix = iv.range();
+    if (pricing_ && iv.err > 0) // the cells the fixed-point index can select (check reports it)
+      ix = widen(ix, iv.err);
     const int64_t per = t->elem->cells();
     int64_t lo = static_cast<int64_t>(std::ceil(std::max(ix.lo, -1e15)));
     int64_t hi = static_cast<int64_t>(std::floor(std::min(ix.hi, 1e15)));

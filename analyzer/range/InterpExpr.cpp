@@ -237,7 +237,7 @@ AVal Interp::eval_op(const ir::Expr *e, Frame &f) {
     const Interval a = av.range(), b = bv.range();
     // A branch flip: the fixed operands' errors reach across the boundary somewhere.
     bool flip = false;
-    if (pricing_ && e->args[0]->type == ir::Scalar::Real && (av.err > 0 || bv.err > 0)) {
+    if (pricing_ && e->args[0]->type != ir::Scalar::Bool && (av.err > 0 || bv.err > 0)) {
       Interval d = a - b;
       if (av.has_af && bv.has_af && av.af.bounded() && bv.af.bounded())
         d = meet(d, (av.af - bv.af).range());
@@ -287,9 +287,10 @@ AVal Interp::eval_op(const ir::Expr *e, Frame &f) {
     r.has_fx = false;
     r.price = 0;
     if (pricing_) {
-      r.err = requant(1.0, price_of(e));
+      // the integer's own error (a truncation that rounding moved), then its conversion
+      r.err = a.err + requant(1.0, price_of(e));
       r.price = price_of(e);
-      settle(r, convert(a.range(), 1.0, r.price));
+      settle(r, convert(widen(a.range(), a.err), 1.0, r.price));
     }
     return r;
   }
@@ -300,16 +301,27 @@ AVal Interp::eval_op(const ir::Expr *e, Frame &f) {
     r.assumed_lo = a.assumed_lo;
     r.assumed_hi = a.assumed_hi;
     r.vid = next_vid_++;
+    if (pricing_ && a.err > 0) {
+      // |trunc(x̃) − trunc(x)| <= floor(|x̃ − x|) + 1, and 0 where every value the fixed and
+      // the exact operand can take truncates to one integer
+      const Interval w = widen(hull(a.range(), fixed_of(a)), a.err);
+      if (!w.bounded())
+        r.err = INFINITY;
+      else if (std::trunc(w.lo) != std::trunc(w.hi))
+        r.err = std::floor(a.err) + 1;
+    }
     return r;
   }
   case ir::Op::Select: {
     const AVal cv = eval(e->args[0], f);
     const Interval c = cv.range();
-    if (pricing_ && cv.flip && e->type == ir::Scalar::Real) {
+    if (pricing_ && cv.flip && e->type != ir::Scalar::Bool) {
       // the fixed code may take the other arm: both arms, and the error covers the jump
       AVal a = eval(e->args[1], f), b = eval(e->args[2], f);
-      to_price(a, price_of(e));
-      to_price(b, price_of(e));
+      if (e->type == ir::Scalar::Real) {
+        to_price(a, price_of(e));
+        to_price(b, price_of(e));
+      }
       AVal r = join(a, b);
       r.err = std::max(r.err, flip_spread(a, b));
       return r;
@@ -415,6 +427,17 @@ AVal Interp::arith(const ir::Expr *e, const AVal &a, const AVal *b) {
   r.has_af = af && r.af.bounded();
   if (e->type == ir::Scalar::Real)
     r.sym = syms_.op(e->op, a.sym, b ? b->sym : -1, r.range());
+  if (pricing_ && e->type == ir::Scalar::Int && (a.err > 0 || (b && b->err > 0))) {
+    // integers are exact in the word, but one made from a rounded real carries its error
+    const double eb = b ? b->err : 0;
+    switch (e->op) {
+    case ir::Op::Neg: r.err = a.err; break;
+    case ir::Op::Add:
+    case ir::Op::Sub: r.err = up(a.err + eb); break;
+    case ir::Op::Mul: r.err = up(ra.mag() * eb + rb.mag() * a.err + a.err * eb); break;
+    default: r.err = INFINITY; break; // a truncating quotient of inexact integers
+    }
+  }
   if (pricing_ && e->type == ir::Scalar::Real) {
     const double p = price_of(e), pa = price_of(e->args[0]), pb = b ? price_of(e->args[1]) : 0;
     const double eb = b ? b->err : 0;

@@ -6,7 +6,8 @@ Each program is a random kernel in fxscale's subset: scalar inputs and struct in
 ranges span many magnitudes, dictated prices (powers of two and not), one struct type used
 both as an input and as state, arrays walked by constant-trip loops, branches, a helper
 call, sqrt/sin/cos/asin/acos/atan2/exp/log/fabs/fmin/fmax, divisions by values kept away from zero, constants from
-1e-8 to 1e6, and state saturated to its annotation. Every program goes through
+1e-8 to 1e6, truncations to integers ((int) of a rounded value, which rounding can move by
+one), and state saturated to its annotation. Every program goes through
 `fxscale verify` (analysis, emission, the checked build, the UBSan build, the float original
 compiled by a real compiler, the exact reference), from inputs drawn inside the
 annotations. The outcome of a program is one of:
@@ -116,6 +117,9 @@ class Gen:
             return f"{fn}({a}, {self.expr(vars_, depth - 1)})"
         if k < 0.93:
             return f"(-({a}))"
+        if k < 0.955:  # a truncation to an integer, which rounding can move by one
+            c = fmt(10.0 ** r.uniform(-1, 2))
+            return f"((double)(int)(fmin(fmax({a} * {c}, -1000.0), 1000.0)))"
         return f"({self.cond(vars_)} ? {a} : {self.expr(vars_, depth - 1)})"
 
     def cond(self, vars_):

@@ -13,19 +13,15 @@
 
 namespace fxtest {
 
-std::unique_ptr<Analysed> analyse(const std::string &code, fx::ranges::Rounding rounding, bool use_z3) {
+namespace {
+std::string snippet_path(const char *ext) {
   static std::atomic<int> counter{0};
-  auto a = std::make_unique<Analysed>();
   ::mkdir("unit-src", 0755);
-  const std::string path =
-      "unit-src/snippet" + std::to_string(::getpid()) + "_" + std::to_string(counter++) + ".cpp";
-  std::ofstream(path) << "#include \"fx/annotate.h\"\n#include <cmath>\n" << code;
-  fx::driver::Config cfg;
-  cfg.rounding = rounding;
-  cfg.check.rounding = rounding;
-  cfg.range.use_z3 = use_z3;
-  auto r = fx::driver::analyse({path}, {"-std=c++17"}, cfg);
-  ::unlink(path.c_str());
+  return "unit-src/snippet" + std::to_string(::getpid()) + "_" + std::to_string(counter++) + ext;
+}
+
+std::unique_ptr<Analysed> take(std::unique_ptr<fx::driver::Analysis> r) {
+  auto a = std::make_unique<Analysed>();
   a->m = std::move(r->m);
   a->diags = std::move(r->diags);
   a->r = std::move(r->r);
@@ -35,6 +31,30 @@ std::unique_ptr<Analysed> analyse(const std::string &code, fx::ranges::Rounding 
   // findings of a failing analysis reads diags).
   a->ok = r->status == fx::driver::Status::Ok && !a->diags.has_errors();
   return a;
+}
+} // namespace
+
+std::unique_ptr<Analysed> analyse_ir(const std::string &ir_text, fx::ranges::Rounding rounding) {
+  const std::string path = snippet_path(".fxir");
+  std::ofstream(path) << ir_text;
+  fx::driver::Config cfg;
+  cfg.rounding = rounding;
+  cfg.check.rounding = rounding;
+  auto r = fx::driver::analyse_ir(path, cfg);
+  ::unlink(path.c_str());
+  return take(std::move(r));
+}
+
+std::unique_ptr<Analysed> analyse(const std::string &code, fx::ranges::Rounding rounding, bool use_z3) {
+  const std::string path = snippet_path(".cpp");
+  std::ofstream(path) << "#include \"fx/annotate.h\"\n#include <cmath>\n" << code;
+  fx::driver::Config cfg;
+  cfg.rounding = rounding;
+  cfg.check.rounding = rounding;
+  cfg.range.use_z3 = use_z3;
+  auto r = fx::driver::analyse({path}, {"-std=c++17"}, cfg);
+  ::unlink(path.c_str());
+  return take(std::move(r));
 }
 
 } // namespace fxtest

@@ -34,6 +34,11 @@ std::unique_ptr<Analysed> analyse(const std::string &code,
                                   fx::ranges::Rounding rounding = fx::ranges::Rounding::Nearest,
                                   bool use_z3 = true);
 
+// The same for a module written as textual IR (ir/Parser.h): no Clang, the stages after
+// the frontend (driver::analyse_ir).
+std::unique_ptr<Analysed> analyse_ir(const std::string &ir_text,
+                                     fx::ranges::Rounding rounding = fx::ranges::Rounding::Nearest);
+
 } // namespace fxtest
 
 #endif
