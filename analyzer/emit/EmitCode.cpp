@@ -242,185 +242,225 @@ std::string Emitter::expr(const ir::Expr *e) {
   return s;
 }
 
+// The C text of each operation: a function per operation of ir/Ops.def (an operation
+// without one does not compile), through a table built from it. Node carries what they share.
 std::string Emitter::expr_node(const ir::Expr *e) {
-  const ranges::ExprRange &er = r_.exprs[e->id];
-  if (!er.seen)
+  if (!r_.exprs[e->id].seen)
     return "0 /* never evaluated */";
   const bool real = e->type == ir::Scalar::Real;
-  const std::string E = real ? std::to_string(expr_exp(e)) : "0";
-  // The plan says how each operand is brought to the operation (scale::Align): operand
-  // `side` of the plan, the C text of expression `a`, at the exponent the plan reads it at.
-  const scale::Align &al = plan_.align[e->id];
-  auto operand = [&](const ir::Expr *a, int side) { return rescale(expr(a), a, std::to_string(al.ops[side].exp)); };
-  auto exp_of = [&](int side) { return std::to_string(al.ops[side].exp); };
-  // A product or quotient by a power of two: the other operand's raw word read at the
-  // plan's exponent, brought to the result's price (nothing to do when the two are equal).
-  auto by_pow2 = [&](const std::string &a, const std::string &note) {
-    const std::string moved = shift(a, std::to_string(al.shift), E);
-    return moved == a ? "(" + a + note + ")" : moved + note;
+  const Node n{e, plan_.align[e->id], real, real ? std::to_string(expr_exp(e)) : "0"};
+  using Text = std::string (Emitter::*)(const Node &);
+  static const Text table[] = {
+#define FX_OP(E, name, arity, kind, source, runtime) &Emitter::op_##E,
+#include "ir/Ops.def"
   };
-  switch (e->op) {
-  case ir::Op::Const:
-    if (!real)
-      return std::to_string(static_cast<long long>(e->value));
-    return "INT32_C(" + std::to_string(al.raw) + ") /* " + short_num(e->value) + " */";
-  case ir::Op::Load: {
-    if (long long v = 0; !real && !bound_.empty() && int_value(e, v))
-      return std::to_string(v); // the induction variable of a loop being unrolled
-    const std::string lv = lvalue(e->place);
-    if (!real)
-      return lv;
-    if (!er.keys.empty() && !pow2_key(er.keys[0]))
-      return from_key(lv, er.keys[0], expr_exp(e)); // a dictated price, converted once at the load
-    const std::string ke = place_exp(e->place, er.keys);
-    return shift(lv, ke, E);
+  return (this->*table[static_cast<int>(e->op)])(n);
+}
+
+// The plan says how each operand is brought to the operation (scale::Align): operand `side`
+// of the plan, the C text of expression `a`, at the exponent the plan reads it at.
+std::string Emitter::operand(const Node &n, const ir::Expr *a, int side) {
+  return rescale(expr(a), a, std::to_string(n.al.ops[side].exp));
+}
+std::string Emitter::exp_of(const Node &n, int side) const { return std::to_string(n.al.ops[side].exp); }
+
+// A product or quotient by a power of two: the other operand's raw word read at the plan's
+// exponent, brought to the result's price (nothing to do when the two are equal).
+std::string Emitter::by_pow2(const Node &n, const std::string &a, const std::string &note) {
+  const std::string moved = shift(a, std::to_string(n.al.shift), n.E);
+  return moved == a ? "(" + a + note + ")" : moved + note;
+}
+
+std::string Emitter::op_Const(const Node &n) {
+  if (!n.real)
+    return std::to_string(static_cast<long long>(n.e->value));
+  return "INT32_C(" + std::to_string(n.al.raw) + ") /* " + short_num(n.e->value) + " */";
+}
+
+std::string Emitter::op_Load(const Node &n) {
+  const ir::Expr *e = n.e;
+  const ranges::ExprRange &er = r_.exprs[e->id];
+  if (long long v = 0; !n.real && !bound_.empty() && int_value(e, v))
+    return std::to_string(v); // the induction variable of a loop being unrolled
+  const std::string lv = lvalue(e->place);
+  if (!n.real)
+    return lv;
+  if (!er.keys.empty() && !pow2_key(er.keys[0]))
+    return from_key(lv, er.keys[0], expr_exp(e)); // a dictated price, converted once at the load
+  const std::string ke = place_exp(e->place, er.keys);
+  return shift(lv, ke, n.E);
+}
+
+std::string Emitter::op_Neg(const Node &n) {
+  return n.real ? "fx_neg(" + operand(n, n.e->args[0], 0) + ")" : "(-" + expr(n.e->args[0]) + ")";
+}
+
+std::string Emitter::add_sub(const Node &n, bool add) {
+  const ir::Expr *e = n.e;
+  if (!n.real) {
+    if (long long v = 0; !bound_.empty() && int_value(e, v))
+      return std::to_string(v);
+    return "(" + expr(e->args[0]) + (add ? " + " : " - ") + expr(e->args[1]) + ")";
   }
-  case ir::Op::Neg:
-    return real ? "fx_neg(" + operand(e->args[0], 0) + ")" : "(-" + expr(e->args[0]) + ")";
-  case ir::Op::Add:
-  case ir::Op::Sub:
-    if (!real) {
-      if (long long v = 0; !bound_.empty() && int_value(e, v))
-        return std::to_string(v);
-      return "(" + expr(e->args[0]) + (e->op == ir::Op::Add ? " + " : " - ") + expr(e->args[1]) + ")";
+  if (n.al.form == scale::Form::Word) {
+    // (the right operand's text first: common subexpressions keep the numbers they had)
+    const std::string b = operand(n, e->args[1], 1), a = operand(n, e->args[0], 0);
+    return std::string(add ? "fx_add(" : "fx_sub(") + a + ", " + b + ")";
+  }
+  const std::string a = operand(n, e->args[0], 0), b = operand(n, e->args[1], 1);
+  return std::string(add ? "fx_add_at(" : "fx_sub_at(") + a + ", " + exp_of(n, 0) + ", " + b + ", " + exp_of(n, 1) +
+         ", " + n.E + ")";
+}
+std::string Emitter::op_Add(const Node &n) { return add_sub(n, true); }
+std::string Emitter::op_Sub(const Node &n) { return add_sub(n, false); }
+
+std::string Emitter::op_Mul(const Node &n) {
+  const ir::Expr *e = n.e;
+  if (!n.real) {
+    if (long long v = 0; !bound_.empty() && int_value(e, v))
+      return std::to_string(v);
+    return "(" + expr(e->args[0]) + " * " + expr(e->args[1]) + ")";
+  }
+  if (n.al.form == scale::Form::Square) // non-negative, and seen to be
+    return "fx_sqr(" + operand(n, e->args[0], 0) + ", " + std::to_string(n.al.shift) + ")";
+  if (n.al.form == scale::Form::Scaled) { // by a positive power of two: a shift, or a free change of price
+    const int other = 1 - n.al.scaled_side;
+    return by_pow2(n, operand(n, e->args[other], other), " /* x " + short_num(e->args[n.al.scaled_side]->value) + " */");
+  }
+  const std::string a = operand(n, e->args[0], 0), b = operand(n, e->args[1], 1);
+  return "fx_mul(" + a + ", " + b + ", " + std::to_string(n.al.shift) + ")";
+}
+
+std::string Emitter::op_Div(const Node &n) {
+  const ir::Expr *e = n.e;
+  if (!n.real)
+    return "(" + expr(e->args[0]) + " / " + expr(e->args[1]) + ")";
+  if (n.al.form == scale::Form::Scaled) // by a positive power of two: a shift (as for a product)
+    return by_pow2(n, operand(n, e->args[0], 0), " /* / " + short_num(e->args[1]->value) + " */");
+  const std::string a = operand(n, e->args[0], 0), b = operand(n, e->args[1], 1);
+  return "fx_div(" + a + ", " + b + ", " + std::to_string(n.al.shift) + ")";
+}
+
+// The runtime function of Ops.def: the argument and both exponents.
+std::string Emitter::runtime_call(const Node &n) {
+  return std::string(ir::op_info(n.e->op).runtime) + "(" + operand(n, n.e->args[0], 0) + ", " + exp_of(n, 0) + ", " +
+         n.E + ")";
+}
+std::string Emitter::op_Sin(const Node &n) { return runtime_call(n); }
+std::string Emitter::op_Cos(const Node &n) { return runtime_call(n); }
+std::string Emitter::op_Sqrt(const Node &n) { return runtime_call(n); }
+std::string Emitter::op_Asin(const Node &n) { return runtime_call(n); }
+std::string Emitter::op_Acos(const Node &n) { return runtime_call(n); }
+std::string Emitter::op_Exp(const Node &n) { return runtime_call(n); }
+std::string Emitter::op_Log(const Node &n) { return runtime_call(n); }
+
+std::string Emitter::op_Atan2(const Node &n) { // each operand at its own price: the runtime aligns them exactly
+  const std::string y = operand(n, n.e->args[0], 0), x = operand(n, n.e->args[1], 1);
+  return "fx_atan2(" + y + ", " + exp_of(n, 0) + ", " + x + ", " + exp_of(n, 1) + ", " + n.E + ")";
+}
+
+std::string Emitter::op_Fabs(const Node &n) { return "fx_abs(" + operand(n, n.e->args[0], 0) + ")"; }
+
+// Compared exactly at the operands' own prices: the loser may not fit the result's price.
+std::string Emitter::min_max(const Node &n, bool min) {
+  const std::string a = operand(n, n.e->args[0], 0), b = operand(n, n.e->args[1], 1);
+  return std::string(min ? "fx_min_at(" : "fx_max_at(") + a + ", " + exp_of(n, 0) + ", " + b + ", " + exp_of(n, 1) +
+         ", " + n.E + ")";
+}
+std::string Emitter::op_Min(const Node &n) { return min_max(n, true); }
+std::string Emitter::op_Max(const Node &n) { return min_max(n, false); }
+
+std::string Emitter::compare(const Node &n, const char *op) {
+  const ir::Expr *a = n.e->args[0], *b = n.e->args[1];
+  if (a->type != ir::Scalar::Real || b->type != ir::Scalar::Real)
+    return "(" + expr(a) + op + expr(b) + ")";
+  const std::string x = operand(n, a, 0), y = operand(n, b, 1);
+  if (n.al.form == scale::Form::CompareWide)
+    return "(fx_cmp_at(" + x + ", " + exp_of(n, 0) + ", " + y + ", " + exp_of(n, 1) + ")" + op + "0)";
+  return "(fx_scale64(" + x + ", " + std::to_string(n.al.shift - n.al.ops[0].exp) + ")" + op + "fx_scale64(" + y +
+         ", " + std::to_string(n.al.shift - n.al.ops[1].exp) + "))";
+}
+std::string Emitter::op_Lt(const Node &n) { return compare(n, " < "); }
+std::string Emitter::op_Le(const Node &n) { return compare(n, " <= "); }
+std::string Emitter::op_Gt(const Node &n) { return compare(n, " > "); }
+std::string Emitter::op_Ge(const Node &n) { return compare(n, " >= "); }
+std::string Emitter::op_Eq(const Node &n) { return compare(n, " == "); }
+std::string Emitter::op_Ne(const Node &n) { return compare(n, " != "); }
+
+std::string Emitter::and_or(const Node &n, bool is_and) {
+  const std::string a = expr(n.e->args[0]);
+  ++cond_depth_; // the right operand is evaluated only on one outcome of the left
+  const std::string b = expr(n.e->args[1]);
+  --cond_depth_;
+  return "(" + a + (is_and ? " && " : " || ") + b + ")";
+}
+std::string Emitter::op_And(const Node &n) { return and_or(n, true); }
+std::string Emitter::op_Or(const Node &n) { return and_or(n, false); }
+std::string Emitter::op_Not(const Node &n) { return "(!" + expr(n.e->args[0]) + ")"; }
+
+std::string Emitter::op_ToReal(const Node &n) { // an int, not a word: no fold
+  return "fx_rescale(" + expr(n.e->args[0]) + ", 0, " + n.E + ")";
+}
+std::string Emitter::op_ToInt(const Node &n) {
+  return "fx_trunc_int(" + operand(n, n.e->args[0], 0) + ", " + exp_of(n, 0) + ")";
+}
+
+std::string Emitter::op_Select(const Node &n) {
+  const ir::Expr *e = n.e;
+  const std::string c = expr(e->args[0]);
+  ++cond_depth_; // each arm is evaluated only on its outcome
+  const std::string a = n.real ? operand(n, e->args[1], 0) : expr(e->args[1]);
+  const std::string b = n.real ? operand(n, e->args[2], 1) : expr(e->args[2]);
+  --cond_depth_;
+  return "(" + c + " ? " + a + " : " + b + ")";
+}
+
+std::string Emitter::op_Assume(const Node &n) {
+  // checked at the operand's own price, before it is brought to the assumed range's price
+  // (the operand's text is made where it is used: a text made and dropped would count as an
+  // evaluation for reuse), between the grid points that enclose [lo, hi] (a fixed value
+  // rounded to the point just past a bound off the grid keeps the assumption, as the exact
+  // value may be at the bound)
+  const scale::Align &al = n.al;
+  const std::string lo = std::to_string(al.lo_raw), hi = std::to_string(al.hi_raw);
+  const ir::Expr *x = n.e->args[0];
+  if (al.form == scale::Form::AssumeWide) {
+    // a product or quotient computed at the assumed range's price: assumed on the wide
+    // value, then narrowed
+    const std::string num = operand(n, x->args[0], 0), den = operand(n, x->args[1], 1);
+    const std::string q = std::string("fx_narrow(fx_assume64(") + (x->op == ir::Op::Div ? "fx_div_wide(" : "fx_mul_wide(") +
+                          num + ", " + den + ", " + std::to_string(al.shift) + "), " + lo + ", " + hi + "))";
+    return shift(q, std::to_string(al.check_exp), n.E);
+  }
+  const std::string chk = "fx_assume(" + operand(n, x, 0) + ", INT32_C(" + lo + "), INT32_C(" + hi + "))";
+  return shift(chk, std::to_string(al.check_exp), n.E);
+}
+
+std::string Emitter::op_Call(const Node &n) {
+  const ir::Expr *e = n.e;
+  std::string s = e->callee->name + "(";
+  size_t ai = 0, ri = 0;
+  for (size_t i = 0; i < e->callee->params.size(); ++i) {
+    const ir::Var *p = e->callee->params[i];
+    s += i ? ", " : "";
+    if (p->is_ref) {
+      const std::string lv = lvalue(e->ref_args[ri++]);
+      // a whole pointer parameter passes on as it is
+      s += lv.size() > 3 && lv.rfind("(*", 0) == 0 && lv.back() == ')' && lv.find('[') == std::string::npos
+               ? lv.substr(2, lv.size() - 3)
+               : "&" + lv;
+    } else {
+      const ir::Expr *a = e->args[ai++];
+      if (a->type == ir::Scalar::Real)
+        s += to_key(rescale(expr(a), a, std::to_string(expr_exp(a))), expr_exp(a), key_of_cell(p, 0));
+      else
+        s += expr(a);
     }
-  {
-    if (al.form == scale::Form::Word) {
-      // (the right operand's text first: common subexpressions keep the numbers they had)
-      const std::string b = operand(e->args[1], 1), a = operand(e->args[0], 0);
-      return std::string(e->op == ir::Op::Add ? "fx_add(" : "fx_sub(") + a + ", " + b + ")";
-    }
-    const std::string a = operand(e->args[0], 0), b = operand(e->args[1], 1);
-    return std::string(e->op == ir::Op::Add ? "fx_add_at(" : "fx_sub_at(") + a + ", " + exp_of(0) + ", " + b + ", " +
-           exp_of(1) + ", " + E + ")";
   }
-  case ir::Op::Mul: {
-    if (!real) {
-      if (long long v = 0; !bound_.empty() && int_value(e, v))
-        return std::to_string(v);
-      return "(" + expr(e->args[0]) + " * " + expr(e->args[1]) + ")";
-    }
-    if (al.form == scale::Form::Square) // non-negative, and seen to be
-      return "fx_sqr(" + operand(e->args[0], 0) + ", " + std::to_string(al.shift) + ")";
-    if (al.form == scale::Form::Scaled) // by a positive power of two: a shift, or a free change of price
-      return by_pow2(operand(e->args[1 - al.scaled_side], 1 - al.scaled_side),
-                     " /* x " + short_num(e->args[al.scaled_side]->value) + " */");
-    const std::string a = operand(e->args[0], 0), b = operand(e->args[1], 1);
-    return "fx_mul(" + a + ", " + b + ", " + std::to_string(al.shift) + ")";
-  }
-  case ir::Op::Div: {
-    if (!real)
-      return "(" + expr(e->args[0]) + " / " + expr(e->args[1]) + ")";
-    if (al.form == scale::Form::Scaled) // by a positive power of two: a shift (as for a product)
-      return by_pow2(operand(e->args[0], 0), " /* / " + short_num(e->args[1]->value) + " */");
-    const std::string a = operand(e->args[0], 0), b = operand(e->args[1], 1);
-    return "fx_div(" + a + ", " + b + ", " + std::to_string(al.shift) + ")";
-  }
-  case ir::Op::Sin:
-  case ir::Op::Cos:
-  case ir::Op::Sqrt:
-  case ir::Op::Asin:
-  case ir::Op::Acos:
-  case ir::Op::Exp:
-  case ir::Op::Log: { // the runtime function of Ops.def: the argument and both exponents
-    return std::string(ir::op_info(e->op).runtime) + "(" + operand(e->args[0], 0) + ", " + exp_of(0) + ", " + E + ")";
-  }
-  case ir::Op::Atan2: { // each operand at its own price: the runtime aligns them exactly
-    const std::string y = operand(e->args[0], 0), x = operand(e->args[1], 1);
-    return "fx_atan2(" + y + ", " + exp_of(0) + ", " + x + ", " + exp_of(1) + ", " + E + ")";
-  }
-  case ir::Op::Fabs: return "fx_abs(" + operand(e->args[0], 0) + ")";
-  case ir::Op::Min:
-  case ir::Op::Max: {
-    // compared exactly at the operands' own prices: the loser may not fit the result's price
-    const std::string a = operand(e->args[0], 0), b = operand(e->args[1], 1);
-    return std::string(e->op == ir::Op::Min ? "fx_min_at(" : "fx_max_at(") + a + ", " + exp_of(0) + ", " + b + ", " +
-           exp_of(1) + ", " + E + ")";
-  }
-  case ir::Op::Lt:
-  case ir::Op::Le:
-  case ir::Op::Gt:
-  case ir::Op::Ge:
-  case ir::Op::Eq:
-  case ir::Op::Ne: {
-    const char *op = e->op == ir::Op::Lt ? " < " : e->op == ir::Op::Le ? " <= " : e->op == ir::Op::Gt ? " > "
-                     : e->op == ir::Op::Ge ? " >= " : e->op == ir::Op::Eq ? " == " : " != ";
-    const ir::Expr *a = e->args[0], *b = e->args[1];
-    if (a->type != ir::Scalar::Real || b->type != ir::Scalar::Real)
-      return "(" + expr(a) + op + expr(b) + ")";
-    const std::string x = operand(a, 0), y = operand(b, 1);
-    if (al.form == scale::Form::CompareWide)
-      return "(fx_cmp_at(" + x + ", " + exp_of(0) + ", " + y + ", " + exp_of(1) + ")" + op + "0)";
-    return "(fx_scale64(" + x + ", " + std::to_string(al.shift - al.ops[0].exp) + ")" + op + "fx_scale64(" + y + ", " +
-           std::to_string(al.shift - al.ops[1].exp) + "))";
-  }
-  case ir::Op::And:
-  case ir::Op::Or: {
-    const std::string a = expr(e->args[0]);
-    ++cond_depth_; // the right operand is evaluated only on one outcome of the left
-    const std::string b = expr(e->args[1]);
-    --cond_depth_;
-    return "(" + a + (e->op == ir::Op::And ? " && " : " || ") + b + ")";
-  }
-  case ir::Op::Not: return "(!" + expr(e->args[0]) + ")";
-  case ir::Op::ToReal: return "fx_rescale(" + expr(e->args[0]) + ", 0, " + E + ")"; // an int, not a word: no fold
-  case ir::Op::ToInt: return "fx_trunc_int(" + operand(e->args[0], 0) + ", " + exp_of(0) + ")";
-  case ir::Op::Select: {
-    const std::string c = expr(e->args[0]);
-    ++cond_depth_; // each arm is evaluated only on its outcome
-    const std::string a = real ? operand(e->args[1], 0) : expr(e->args[1]);
-    const std::string b = real ? operand(e->args[2], 1) : expr(e->args[2]);
-    --cond_depth_;
-    return "(" + c + " ? " + a + " : " + b + ")";
-  }
-  case ir::Op::Assume: {
-    // checked at the operand's own price, before it is brought to the assumed range's price
-    // (the operand's text is made where it is used: a text made and dropped would count as
-    // an evaluation for reuse)
-    // (the grid points that enclose [lo, hi]: a fixed value rounded to the point just past a
-    // bound off the grid keeps the assumption, as the exact value may be at the bound)
-    const std::string lo = std::to_string(al.lo_raw), hi = std::to_string(al.hi_raw);
-    const ir::Expr *x = e->args[0];
-    if (al.form == scale::Form::AssumeWide) {
-      // a product or quotient computed at the assumed range's price: assumed on the wide
-      // value, then narrowed
-      const std::string n = operand(x->args[0], 0), d = operand(x->args[1], 1);
-      const std::string q = std::string("fx_narrow(fx_assume64(") + (x->op == ir::Op::Div ? "fx_div_wide(" : "fx_mul_wide(") +
-                            n + ", " + d + ", " + std::to_string(al.shift) + "), " + lo + ", " + hi + "))";
-      return shift(q, std::to_string(al.check_exp), E);
-    }
-    const std::string chk = "fx_assume(" + operand(x, 0) + ", INT32_C(" + lo + "), INT32_C(" + hi + "))";
-    return shift(chk, std::to_string(al.check_exp), E);
-  }
-  case ir::Op::Call: {
-    std::string s = e->callee->name + "(";
-    size_t ai = 0, ri = 0;
-    for (size_t i = 0; i < e->callee->params.size(); ++i) {
-      const ir::Var *p = e->callee->params[i];
-      s += i ? ", " : "";
-      if (p->is_ref) {
-        {
-          const std::string lv = lvalue(e->ref_args[ri++]);
-          // a whole pointer parameter passes on as it is
-          s += lv.size() > 3 && lv.rfind("(*", 0) == 0 && lv.back() == ')' && lv.find('[') == std::string::npos
-                   ? lv.substr(2, lv.size() - 3)
-                   : "&" + lv;
-        }
-      } else {
-        const ir::Expr *a = e->args[ai++];
-        if (a->type == ir::Scalar::Real)
-          s += to_key(rescale(expr(a), a, std::to_string(expr_exp(a))), expr_exp(a), key_of_cell(p, 0));
-        else
-          s += expr(a);
-      }
-    }
-    s += ")";
-    if (!real)
-      return s;
-    return from_key(s, key_of_result(e->callee), expr_exp(e));
-  }
-  }
-  return "0";
+  s += ")";
+  if (!n.real)
+    return s;
+  return from_key(s, key_of_result(e->callee), expr_exp(e));
 }
 
 void Emitter::stmt(const ir::Stmt *s, int depth, std::ostringstream &o) {

@@ -48,6 +48,24 @@ public:
   std::string place_text(const ir::Place &p); // the place's own text
   std::string expr(const ir::Expr *e);          // int32_t at the node's price (a reused temp where one holds it)
   std::string expr_node(const ir::Expr *e);     // the node's own text
+  // The text of each operation (EmitCode.cpp), dispatched through a table built from
+  // ir/Ops.def: the node, its alignment plan, whether it is real, and its exponent as text.
+  struct Node {
+    const ir::Expr *e;
+    const scale::Align &al;
+    bool real;
+    std::string E;
+  };
+#define FX_OP(E, name, arity, kind, source, runtime) std::string op_##E(const Node &n);
+#include "ir/Ops.def"
+  std::string operand(const Node &n, const ir::Expr *a, int side);
+  std::string exp_of(const Node &n, int side) const;
+  std::string by_pow2(const Node &n, const std::string &a, const std::string &note);
+  std::string add_sub(const Node &n, bool add);
+  std::string runtime_call(const Node &n);
+  std::string min_max(const Node &n, bool min);
+  std::string compare(const Node &n, const char *op);
+  std::string and_or(const Node &n, bool is_and);
   // v at 2^from brought to 2^to (exponents as C text: literals, or table lookups), folded
   // where that is exact: a constant word moved without losing a bit, a move into a finer
   // price and straight out again.

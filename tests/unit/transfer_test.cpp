@@ -92,7 +92,6 @@ void check(const Case &c, Rounding rounding) {
     worst = std::max(worst, std::fabs(q - e));
   }
   EXPECT_LE(worst, v.err) << c.op << mode;
-  if (getenv("FX_TRANSFER_DEBUG")) printf("%s%s: range [%g, %g] err %g worst %g\n", c.op, mode, v.range.lo, v.range.hi, v.err, worst);
   EXPECT_EQ(fixed.overflows(), 0) << c.op << mode;
   EXPECT_EQ(fixed.assumption_violations(), 0) << c.op << mode;
 }
