@@ -126,7 +126,22 @@ private:
   AVal eval_op(const ir::Expr *e, Frame &f);
   AVal make(const Interval &iv, bool assumed);               // a fresh leaf
   AVal arith(const ir::Expr *e, const AVal &a, const AVal *b); // + - * / neg
-  AVal math(const ir::Expr *e, const AVal &a, const AVal *b);  // sin cos sqrt fabs min max
+  // the transfer function of each operation (InterpExpr.cpp), and what they share
+#define FX_OP(E, name, arity, kind, source, runtime) AVal op_##E(const ir::Expr *e, Frame &f);
+#include "ir/Ops.def"
+  AVal arith_op(const ir::Expr *e, Frame &f);   // neg + - * /: the operands, then arith
+  AVal comparison(const ir::Expr *e, Frame &f); // < <= > >= == !=
+  AVal logic(const ir::Expr *e, Frame &f);      // and, or
+  AVal sin_cos(const ir::Expr *e, const AVal &a, const AVal *b);
+  AVal asin_acos(const ir::Expr *e, const AVal &a, const AVal *b);
+  AVal exp_of_arg(const ir::Expr *e, const AVal &a, const AVal *b);
+  AVal log_of_arg(const ir::Expr *e, const AVal &a, const AVal *b);
+  AVal atan2_of(const ir::Expr *e, const AVal &a, const AVal *b);
+  AVal sqrt_of(const ir::Expr *e, const AVal &a, const AVal *b);
+  AVal fabs_of(const ir::Expr *e, const AVal &a, const AVal *b);
+  AVal min_max(const ir::Expr *e, const AVal &a, const AVal *b);
+  AVal fresh_math(const ir::Expr *e, const AVal &a, const AVal *b, const Interval &iv);
+  double runtime_err(const ir::Expr *e, double p) const;
   double price_of(const ir::Expr *e) const;
   double requant(double from, double to) const;
   double const_err(double from, double to, double mag) const;
