@@ -222,9 +222,8 @@ private:
     m_.reset_observed();
     const long long before = m_.assumption_violations();
     ++ks_.calls;
-    try {
-      m_.call(fn_->name, objs_, scal);
-    } catch (const std::exception &) {
+    if (llvm::Expected<double> r = m_.call(fn_->name, objs_, scal); !r) {
+      llvm::consumeError(r.takeError());
       ++ks_.errors;
       return false;
     }

@@ -9,6 +9,7 @@
 //     on polynomial kernels).
 //
 //   fx-bench [--out FILE] [--samples N]
+#include "exec_run.h"
 #include "driver/Pipeline.h"
 #include "ir/Values.h"
 #include "exec/Exec.h"
@@ -174,7 +175,7 @@ int main(int argc, char **argv) {
           std::uniform_real_distribution<double> u(p->annot.lo, p->annot.hi);
           args.push_back(u(g));
         }
-        worst = std::max(worst, std::fabs(fixed.call("k", {}, args) - exact.call("k", {}, args)));
+        worst = std::max(worst, std::fabs(fxbench::must(fixed.call("k", {}, args), "k") - fxbench::must(exact.call("k", {}, args), "k")));
       }
       const bool sound = worst <= bound;
       all_sound = all_sound && sound;

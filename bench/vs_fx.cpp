@@ -1,4 +1,5 @@
 // vs_fx.cpp: see vs_fx.h.
+#include "exec_run.h"
 #include "vs_fx.h"
 
 #include <cmath>
@@ -62,7 +63,7 @@ void IrImpl::start(const vs::VsConfig &cfg) {
   m_.set(config_, "sig_scale", cfg.sig_scale);
   m_.set(config_, "sig_bias", cfg.sig_bias);
   m_.set(config_, "meas_sigma", cfg.meas_sigma);
-  m_.call(start_fn_, {state_, filter_, config_});
+  fxbench::must(m_.call(start_fn_, {state_, filter_, config_}), start_fn_);
 }
 
 void IrImpl::step(const vs::VsInput &in) {
@@ -74,7 +75,7 @@ void IrImpl::step(const vs::VsInput &in) {
   m_.set(input_, "gamma", in.gamma);
   if (before_step)
     before_step(m_, state_, filter_, input_);
-  m_.call(step_fn_, {state_, filter_, input_});
+  fxbench::must(m_.call(step_fn_, {state_, filter_, input_}), step_fn_);
 }
 
 vs::VsParams IrImpl::estimate() const {

@@ -17,6 +17,7 @@
 // the emitted code (`fxscale cost`'s reading of the C the build emitted, loops multiplied
 // out), checked against the runtime calls an instrumented build of that code makes in a
 // flight (FX_COUNT_OPS), and the frames: T0 = 0.06 s for block 4.1, T = 0.96 s per cycle.
+#include "exec_run.h"
 #include "vs_fixed.h"
 #include "vs_fx.h"
 
@@ -117,14 +118,14 @@ std::map<std::string, Counts> count_blocks(const fx::driver::Analysis &a, bool d
   std::map<std::string, Counts> out;
   auto run = [&](const PaperBlock &b, std::vector<int> objs) {
     m.reset_op_counts();
-    m.call(dense ? b.dense_fn : b.split_fn, objs);
+    fxbench::must(m.call(dense ? b.dense_fn : b.split_fn, objs), dense ? b.dense_fn : b.split_fn);
     out[b.id] = ir_counts(m);
   };
   run(kBlocks[0], {st});
   run(kBlocks[1], {st, cf});
   run(kBlocks[2], dense ? std::vector<int>{f, st} : std::vector<int>{f});
   for (int i = 0; i < vs::kT0PerCycle; ++i)
-    m.call("block41_influence", {st, in});
+    fxbench::must(m.call("block41_influence", {st, in}), "block41_influence");
   run(kBlocks[3], {st, in});
   run(kBlocks[4], {st, f, dx});
   run(kBlocks[5], {st, dx});
@@ -287,13 +288,14 @@ std::string target_text(const Fit &fit, bool truncate) {
 // written) and costed as the shipped emitted code is.
 llvm::Expected<fx::cost::Result> emit_and_cost(const fx::driver::Analysis &a, bool reuse, int unroll,
                                                const std::string &dir, const Counts &table) {
-  fx::DiagList d;
   fx::emit::Options eo;
   eo.reuse = reuse;
   eo.unroll = unroll;
-  const std::vector<fx::emit::File> files = fx::emit::emit(*a.m, a.r, a.plan, eo, d);
-  if (files.empty())
-    return llvm::createStringError(llvm::inconvertibleErrorCode(), "the split analysis does not emit");
+  llvm::Expected<std::vector<fx::emit::File>> emitted = fx::emit::emit(*a.m, a.r, a.plan, eo);
+  if (!emitted)
+    return llvm::createStringError(llvm::inconvertibleErrorCode(), "the split analysis does not emit: %s",
+                                   llvm::toString(emitted.takeError()).c_str());
+  const std::vector<fx::emit::File> &files = *emitted;
   if (std::error_code ec = llvm::sys::fs::create_directories(dir))
     return llvm::createStringError(ec, "cannot create %s", dir.c_str());
   for (const fx::emit::File &f : files) {

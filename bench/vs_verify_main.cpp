@@ -10,6 +10,7 @@
 //  3. Machine cost: operations per block from the IR, in the form of the paper's Table 3.
 //
 //   vs-verify [--runs N] [--out FILE]
+#include "exec_run.h"
 #include "vs_blocks_fx.h"
 #include "ir/Values.h"
 #include "vs_fixed.h"
@@ -126,7 +127,7 @@ int main(int argc, char **argv) {
       fl.set(oin, "psi", ci.psi * fxp_VsInput_psi);
       fl.set(oin, "theta", ci.theta * fxp_VsInput_theta);
       fl.set(oin, "gamma", ci.gamma * fxp_VsInput_gamma);
-      fl.call("vs_step_split", {ost, ofl, oin});
+      fxbench::must(fl.call("vs_step_split", {ost, ofl, oin}), "vs_step_split");
       (void)vs_step_split(&cs, &cf, &ci);
       compare(sm, reinterpret_cast<const int32_t *>(&cs), ost);
       compare(fm, reinterpret_cast<const int32_t *>(&cf), ofl);
@@ -269,14 +270,23 @@ int main(int argc, char **argv) {
 
   // ---- 2c. fxscale verify: every kernel from arbitrary inputs and state in the annotated box ----
   {
-    fx::DiagList ed;
     fx::emit::Options eo;
     eo.unroll = FX_VS_UNROLL; // as the build emits it
-    const std::vector<fx::emit::File> files = fx::emit::emit(*a->m, a->r, a->plan, eo, ed);
+    llvm::Expected<std::vector<fx::emit::File>> emitted = fx::emit::emit(*a->m, a->r, a->plan, eo);
+    if (!emitted) {
+      std::fprintf(stderr, "vs-verify: the split analysis does not emit: %s\n", llvm::toString(emitted.takeError()).c_str());
+      return 1;
+    }
+    const std::vector<fx::emit::File> &files = *emitted;
     fx::verify::Options vo;
     vo.trials = 300;
     vo.runtime_dir = FX_RUNTIME_DIR;
-    const fx::verify::Report vr = fx::verify::run(vsfx::analysed(*a), files, vo);
+    llvm::Expected<fx::verify::Report> ran = fx::verify::run(vsfx::analysed(*a), files, vo);
+    if (!ran) {
+      std::fprintf(stderr, "vs-verify: fxscale verify cannot run: %s\n", llvm::toString(ran.takeError()).c_str());
+      return 1;
+    }
+    const fx::verify::Report &vr = *ran;
     md << "## fxscale verify: each kernel from arbitrary inputs and state inside the ranges\n\n"
           "`fxscale verify` (the same emitted code, built in checked mode) runs every kernel "
        << vo.trials
@@ -309,7 +319,7 @@ int main(int argc, char **argv) {
           "| block | multiplications | additions | divisions | sqrt, sin, cos | comparisons |\n|---|---|---|---|---|---|\n";
     auto row = [&](const char *name, const std::string &fn, std::vector<int> objs) {
       m.reset_op_counts();
-      m.call(fn, objs);
+      fxbench::must(m.call(fn, objs), fn);
       const auto &c = m.op_counts();
       auto n = [&](fx::ir::Op o) { return c[static_cast<size_t>(o)]; };
       md << "| " << name << " | " << n(fx::ir::Op::Mul) << " | " << n(fx::ir::Op::Add) + n(fx::ir::Op::Sub) << " | "
@@ -322,7 +332,7 @@ int main(int argc, char **argv) {
     row("0.3 initial values", "block03_initial", {st, cf});
     row("4.0 prior", "block40_prior_split", {f});
     for (int i = 0; i < 8; ++i)
-      m.call("block41_influence", {st, in}); // warm the stencil up
+      fxbench::must(m.call("block41_influence", {st, in}), "block41_influence"); // warm the stencil up
     row("4.1 influence functions (per T0)", "block41_influence", {st, in});
     row("4.2 estimation (per cycle T)", "block42_estimate_split", {st, f, dx});
     row("4.3 correction (per cycle T)", "block43_correct", {st, dx});

@@ -565,14 +565,20 @@ int emit_code(driver::Analysis &a, ct::CommonOptionsParser &parsed, const driver
   eo.sources = from_ir ? a.m->files : parsed.getSourcePathList();
   eo.reuse = !NoReuse;
   eo.unroll = Unroll;
-  fx::DiagList ed;
   progress("emit");
-  std::vector<emit::File> files = emit::emit(*a.m, a.r, a.plan, eo, ed);
-  if (files.empty()) {
-    report::Input in{*a.m, a.r, a.plan, ed, rounding, parsed.getSourcePathList()};
-    report::text(in, errs(), false);
-    return 2;
+  llvm::Expected<std::vector<emit::File>> emitted = emit::emit(*a.m, a.r, a.plan, eo);
+  if (!emitted) {
+    int status = 2;
+    llvm::handleAllErrors(
+        emitted.takeError(),
+        [&](const fx::FindingsError &fe) {
+          report::Input in{*a.m, a.r, a.plan, fe.diags, rounding, parsed.getSourcePathList()};
+          report::text(in, errs(), false);
+        },
+        [&](const llvm::ErrorInfoBase &e) { errs() << "fxscale: " << g_cmd << ": " << e.message() << "\n"; });
+    return status;
   }
+  const std::vector<emit::File> &files = *emitted;
   if (verifying) {
     verify::Options vo;
     vo.trials = Trials;
@@ -587,11 +593,12 @@ int emit_code(driver::Analysis &a, ct::CommonOptionsParser &parsed, const driver
     for (const std::string &f : vo.sources)
       vo.source_flags.push_back(reference_flags(parsed.getCompilations(), f));
     vo.progress = progress;
-    const verify::Report vr = verify::run({a.m.get(), a.r, a.plan, a.pricing}, files, vo);
-    if (!vr.ok) {
-      errs() << verify::text(vr);
+    llvm::Expected<verify::Report> ran = verify::run({a.m.get(), a.r, a.plan, a.pricing}, files, vo);
+    if (!ran) {
+      errs() << "fxscale verify: " << toString(ran.takeError()) << "\n";
       return 2;
     }
+    const verify::Report &vr = *ran;
     const std::string body = Format == "json" ? verify::json(vr) : verify::text(vr);
     if (Out.empty())
       outs() << body;

@@ -482,10 +482,14 @@ std::string Emitter::eva_driver(const std::string &unit, const std::vector<const
   return o.str();
 }
 
-std::vector<File> emit(const ir::Module &m, const ranges::Result &r, const scale::Plan &plan, const Options &opt,
-                       DiagList &diags) {
+llvm::Expected<std::vector<File>> emit(const ir::Module &m, const ranges::Result &r, const scale::Plan &plan,
+                                       const Options &opt) {
+  DiagList diags;
   Emitter e(m, r, plan, opt, diags);
-  return e.run();
+  std::vector<File> files = e.run();
+  if (files.empty())
+    return llvm::make_error<FindingsError>(std::move(diags));
+  return files;
 }
 
 } // namespace fx::emit

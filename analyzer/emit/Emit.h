@@ -43,10 +43,10 @@ struct Options {
   int unroll = 0;
 };
 
-// Returns the files; an emission problem (a construct the emitter cannot express) is a
-// diagnostic and no files.
-std::vector<File> emit(const ir::Module &m, const ranges::Result &r, const scale::Plan &plan,
-                       const Options &opt, DiagList &diags);
+// Returns the files, or the findings that prevent them (a construct the emitter cannot
+// express: fx::FindingsError, rendered by the driver).
+llvm::Expected<std::vector<File>> emit(const ir::Module &m, const ranges::Result &r, const scale::Plan &plan,
+                                       const Options &opt);
 
 } // namespace fx::emit
 

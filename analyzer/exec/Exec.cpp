@@ -280,8 +280,18 @@ Machine::V Machine::run(const ir::Function *fn, std::vector<int64_t> ref_bases, 
   return r;
 }
 
-double Machine::call(const std::string &function, const std::vector<int> &objects,
-                     const std::vector<double> &scalars) {
+llvm::Expected<double> Machine::call(const std::string &function, const std::vector<int> &objects,
+                                     const std::vector<double> &scalars) {
+  // the interpreter unwinds from deep inside a run by exceptions; they end here
+  try {
+    return call_or_throw(function, objects, scalars);
+  } catch (const std::exception &e) {
+    return llvm::createStringError(llvm::inconvertibleErrorCode(), "%s", e.what());
+  }
+}
+
+double Machine::call_or_throw(const std::string &function, const std::vector<int> &objects,
+                              const std::vector<double> &scalars) {
   const ir::Function *fn = nullptr;
   for (auto &g : m_.functions)
     if (g->name == function && g->defined)

@@ -16,6 +16,8 @@
 #include "ir/IR.h"
 #include "range/Analysis.h"
 
+#include "llvm/Support/Error.h"
+
 #include <algorithm>
 #include <map>
 #include <memory>
@@ -57,8 +59,10 @@ public:
   void set(int obj, const std::string &path, double value);
   double get(int obj, const std::string &path) const;
   // Call a function: reference parameters take objects in order, value parameters the
-  // scalars in order. Returns the result (0 for void).
-  double call(const std::string &function, const std::vector<int> &objects,
+  // scalars in order. Returns the result (0 for void), or an error where the program cannot
+  // be run (a division by zero, an index out of bounds, calls nested too deep, no such
+  // function): the analyzer's error style, llvm::Expected.
+  llvm::Expected<double> call(const std::string &function, const std::vector<int> &objects,
               const std::vector<double> &scalars = {});
 
   // Observations (float and fixed): per key, and the counts of run-time checks.
@@ -101,6 +105,8 @@ private:
     double ret_price = 1.0;
     bool returned = false;
   };
+  double call_or_throw(const std::string &function, const std::vector<int> &objects,
+                       const std::vector<double> &scalars);
   V eval(const ir::Expr *e, Frame &f);
   V eval_op(const ir::Expr *e, Frame &f);
   // the transfer function of each operation (ExecEval.cpp), and what they share

@@ -140,9 +140,8 @@ std::map<int, Witness> refute(const ir::Module &m, const ranges::Result &r, cons
           sv[in[i].scalar] = x[i];
       }
       mc.reset_observed();
-      try {
-        mc.call(k->name, objects, sv);
-      } catch (const std::exception &) {
+      if (llvm::Expected<double> r = mc.call(k->name, objects, sv); !r) {
+        llvm::consumeError(r.takeError());
         break; // the kernel cannot be run here (a limit of the interpreter): no witness from it
       }
       for (int key : keys) {

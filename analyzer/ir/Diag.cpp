@@ -1,6 +1,8 @@
 // Diag.cpp: the finding table's accessors and the stable output order.
 #include "ir/Diag.h"
 
+#include "llvm/Support/raw_ostream.h"
+
 #include <algorithm>
 #include <tuple>
 
@@ -43,6 +45,13 @@ void DiagList::sort() {
                                    a.message == b.message;
                           }),
               items.end());
+}
+
+char FindingsError::ID = 0;
+
+void FindingsError::log(llvm::raw_ostream &os) const {
+  for (size_t i = 0; i < diags.items.size(); ++i)
+    os << (i ? "\n" : "") << finding_name(diags.items[i].id) << ": " << diags.items[i].message;
 }
 
 } // namespace fx

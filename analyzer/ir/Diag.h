@@ -6,6 +6,8 @@
 
 #include "ir/IR.h"
 
+#include "llvm/Support/Error.h"
+
 #include <string>
 #include <vector>
 
@@ -59,6 +61,18 @@ public:
   // Stable order for output: by file, line, column, then id and message.
   void sort();
   std::vector<Diag> items;
+};
+
+// Findings as an llvm::Error: a stage that cannot produce its output for reasons it states
+// at source locations (emit: a construct it cannot express) returns them; the driver renders
+// them (report/) and sets the exit status.
+class FindingsError : public llvm::ErrorInfo<FindingsError> {
+public:
+  static char ID;
+  explicit FindingsError(DiagList diags) : diags(std::move(diags)) {}
+  void log(llvm::raw_ostream &os) const override; // the messages, one per line
+  std::error_code convertToErrorCode() const override { return llvm::inconvertibleErrorCode(); }
+  DiagList diags;
 };
 
 } // namespace fx

@@ -12,10 +12,6 @@ namespace fx::verify {
 
 std::string text(const Report &r) {
   std::ostringstream o;
-  if (!r.ok) {
-    o << "fxscale verify: " << r.error << "\n";
-    return o.str();
-  }
   o << "| kernel | trials | values compared | above bound | largest diff / bound | largest diff (LSB) | "
        "largest fixed − float | outside static range | overflows | fx::range violated (fixed / float) | "
        "trials rejected (inputs break an fx::range) | original vs IR | UBSan |\n"
@@ -117,11 +113,10 @@ std::string json(const Report &r) {
     }
     ks.push_back(std::move(o));
   }
-  js::Object top{{"tool", "fxscale verify"}, {"ok", r.ok}, {"clean", r.clean()}, {"kernels", std::move(ks)}};
+  // "ok": the verification ran (a report exists only then; kept for readers of earlier reports)
+  js::Object top{{"tool", "fxscale verify"}, {"ok", true}, {"clean", r.clean()}, {"kernels", std::move(ks)}};
   if (!r.ops_unchecked.empty())
     top["op_counts_unchecked"] = r.ops_unchecked;
-  if (!r.ok)
-    top["error"] = r.error;
   std::string s;
   llvm::raw_string_ostream os(s);
   os << llvm::formatv("{0:2}", js::Value(std::move(top))) << "\n";

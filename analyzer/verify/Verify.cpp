@@ -77,8 +77,6 @@ std::string unsupported_params(const ir::Function &fn) {
 }
 
 bool Report::clean() const {
-  if (!ok)
-    return false;
   for (const KernelReport &k : kernels)
     // Trials whose inputs break an fx::range are rejected (the assumption rules them out); a
     // kernel all of whose trials were rejected was not tested at all.
@@ -555,13 +553,16 @@ bool KernelRun::call(std::string &error) {
   }
   const long trial_overflows = *built_.overflow_count, trial_assume = *built_.assume_count;
   double fret = 0, eret = 0, cret = 0;
-  try {
-    fret = fl_.call(fn_->name, fobj_, fscal_);
-    eret = ex_.call(fn_->name, eobj_, fscal_);
-  } catch (const std::exception &e) {
-    error = "the reference interpreter cannot run '" + fn_->name + "': " + e.what();
+  llvm::Expected<double> fr = fl_.call(fn_->name, fobj_, fscal_);
+  llvm::Expected<double> er = fr ? ex_.call(fn_->name, eobj_, fscal_) : llvm::Expected<double>(0.0);
+  if (!fr || !er) {
+    error = "the reference interpreter cannot run '" + fn_->name + "': " + llvm::toString(fr ? er.takeError() : fr.takeError());
+    if (!er)
+      llvm::consumeError(er.takeError());
     return false;
   }
+  fret = *fr;
+  eret = *er;
   cret = ref_ ? ref_(rrefs.data(), fscal_.data()) : fret;
   ++kr_.trials;
   if (ex_.assumption_violations() > assumed_before) {
@@ -613,11 +614,13 @@ bool KernelRun::trials(const std::vector<std::map<int, double>> *rows, std::stri
 
 } // namespace
 
-Report run(const Analysed &a, const std::vector<emit::File> &files, const Options &opt) {
+llvm::Expected<Report> run(const Analysed &a, const std::vector<emit::File> &files, const Options &opt) {
   Report rep;
+  std::string error; // why the verification cannot be made (the work directory, a build, the inputs)
+  auto fail = [&] { return llvm::createStringError(llvm::inconvertibleErrorCode(), "%s", error.c_str()); };
   WorkDir work;
-  if (!work.make(opt.work_dir, rep.error))
-    return rep;
+  if (!work.make(opt.work_dir, error))
+    return fail();
   const std::string &dir = work.path;
 
   // The emitted units, and the wrapper that gives each kernel one signature.
@@ -626,8 +629,8 @@ Report run(const Analysed &a, const std::vector<emit::File> &files, const Option
     std::ofstream os(dir + "/" + f.name, std::ios::binary);
     os << f.text;
     if (!os) {
-      rep.error = "cannot write " + dir + "/" + f.name;
-      return rep;
+      error = "cannot write " + dir + "/" + f.name;
+      return fail();
     }
     if (ends_with(f.name, "_fx.h"))
       headers.push_back(f.name);
@@ -655,16 +658,16 @@ Report run(const Analysed &a, const std::vector<emit::File> &files, const Option
   const std::string fixed_so = dir + "/fxv.so", ubsan_so = dir + "/fxv_ubsan.so";
   if (opt.progress)
     opt.progress("verify: building the emitted code and the float original");
-  if (!build_emitted(opt, dir, sources, truncate, false, fixed_so, rep.error))
-    return rep;
-  if (opt.ubsan && !build_emitted(opt, dir, sources, truncate, true, ubsan_so, rep.error))
-    return rep;
+  if (!build_emitted(opt, dir, sources, truncate, false, fixed_so, error))
+    return fail();
+  if (opt.ubsan && !build_emitted(opt, dir, sources, truncate, true, ubsan_so, error))
+    return fail();
   std::string ref_so;
-  if (!opt.sources.empty() && !build_reference(a, opt, dir, ref_so, rep.error))
-    return rep;
+  if (!opt.sources.empty() && !build_reference(a, opt, dir, ref_so, error))
+    return fail();
   Loaded built;
-  if (!load(fixed_so, ref_so, built, rep.error))
-    return rep;
+  if (!load(fixed_so, ref_so, built, error))
+    return fail();
   // What each call must do by the emitted code's text (fxscale cost), to hold the
   // instrumented build's counts against. Emitted code that cost does not model (a return
   // inside a loop) is run all the same, its counts unchecked and said so.
@@ -675,8 +678,8 @@ Report run(const Analysed &a, const std::vector<emit::File> &files, const Option
     rep.ops_unchecked = llvm::toString(c.takeError());
 
   std::map<std::string, std::vector<std::map<int, double>>> given; // kernel -> rows (key -> value)
-  if (!opt.inputs_csv.empty() && !read_inputs(a, kernels, opt.inputs_csv, given, rep.error))
-    return rep;
+  if (!opt.inputs_csv.empty() && !read_inputs(a, kernels, opt.inputs_csv, given, error))
+    return fail();
   size_t nth = 0;
   for (const ir::Function *fn : kernels) {
     ++nth;
@@ -691,9 +694,9 @@ Report run(const Analysed &a, const std::vector<emit::File> &files, const Option
       continue;
     }
     KernelRun run(a, fn, built, costs, opt, kr);
-    if (!run.setup(rep.error)) {
-      if (!rep.error.empty())
-        return rep;
+    if (!run.setup(error)) {
+      if (!error.empty())
+        return fail();
       rep.kernels.push_back(kr);
       continue;
     }
@@ -707,13 +710,12 @@ Report run(const Analysed &a, const std::vector<emit::File> &files, const Option
       }
       rows = &it->second;
     }
-    if (!run.trials(rows, rep.error))
-      return rep;
+    if (!run.trials(rows, error))
+      return fail();
     if (opt.ubsan)
       kr.ub = replay_ubsan(ubsan_so, fn->name, run.replay(), kr.ub_note);
     rep.kernels.push_back(kr);
   }
-  rep.ok = true;
   return rep;
 }
 

@@ -28,6 +28,8 @@
 #include "range/Analysis.h"
 #include "scale/Scale.h"
 
+#include "llvm/Support/Error.h"
+
 #include <functional>
 #include <string>
 #include <vector>
@@ -114,11 +116,9 @@ struct KernelReport {
 };
 
 struct Report {
-  bool ok = false;     // built and ran
-  std::string error;   // why not
   std::string ops_unchecked; // why the operation counts were not checked (fxscale cost's error)
   std::vector<KernelReport> kernels;
-  bool clean() const;  // ran, and nothing above its bound, outside its range, overflowed or violated
+  bool clean() const;  // nothing above its bound, outside its range, overflowed or violated
 };
 
 // One compared value of one call: fixed (the emitted code from the quantised inputs),
@@ -132,7 +132,9 @@ struct Sample {
 void judge(KernelReport &kr, const ranges::ValueRange &v, double price, const Sample &s);
 
 // Emit, build and run. `files` is what emit::emit returned for `a`.
-Report run(const Analysed &a, const std::vector<emit::File> &files, const Options &opt);
+// The verification, or the error that prevents it (a work directory, a build or an inputs
+// file that fails): the analyzer's error style, llvm::Expected.
+llvm::Expected<Report> run(const Analysed &a, const std::vector<emit::File> &files, const Options &opt);
 std::string text(const Report &r);
 std::string json(const Report &r);
 

@@ -62,7 +62,7 @@ void check_sound(const Case &c, fx::ranges::Rounding rounding) {
       std::uniform_real_distribution<double> u(p->annot.lo, p->annot.hi);
       args.push_back(t == 0 ? p->annot.lo : t == 1 ? p->annot.hi : u(g));
     }
-    const double e = exact.call("k", {}, args), q = fixed.call("k", {}, args);
+    const double e = fxtest::value(exact.call("k", {}, args)), q = fxtest::value(fixed.call("k", {}, args));
     worst = std::max(worst, std::fabs(q - e));
   }
   EXPECT_LE(worst, bound) << c.name << (rounding == fx::ranges::Rounding::Nearest ? " nearest" : " truncate");
@@ -93,7 +93,7 @@ TEST(Exec, FloatModeMatchesCompiledDouble) {
       double acc = 0.0;
       for (int i = 0; i < 5; ++i)
         acc += std::sin(x * i) / y - std::sqrt(y) * 0.1;
-      EXPECT_NEAR(fl.call("k", {}, {x, y}), acc, 1e-15);
+      EXPECT_NEAR(fxtest::value(fl.call("k", {}, {x, y})), acc, 1e-15);
     }
 }
 
@@ -109,7 +109,7 @@ TEST(Exec, ObservedValuesStayInsideProvenRanges) {
   std::mt19937_64 g(5);
   std::uniform_real_distribution<double> u(-1, 1);
   for (int t = 0; t < 1000; ++t)
-    fl.call("k", {s}, {u(g)});
+    fxtest::value(fl.call("k", {s}, {u(g)}));
   for (size_t key = 0; key < a->r.values.size(); ++key) {
     const auto &o = fl.observed()[key];
     if (!o.seen) continue;
@@ -132,10 +132,12 @@ TEST(Exec, CallsNestedBeyondTheLimitAreRefusedNotZero) {
     auto a = fxtest::analyse(code);
     fx::exec::Machine fl(*a->m, a->r, fx::exec::Mode::Float);
     if (a->diags.has_errors()) {
-      EXPECT_THROW(fl.call("k", {}, {0.5}), std::runtime_error) << n << " levels";
+      llvm::Expected<double> r = fl.call("k", {}, {0.5});
+      ASSERT_FALSE(static_cast<bool>(r)) << n << " levels";
+      EXPECT_NE(llvm::toString(r.takeError()).find("depth"), std::string::npos) << n << " levels";
     } else {
       ++accepted;
-      EXPECT_DOUBLE_EQ(fl.call("k", {}, {0.5}), n + 0.5) << n << " levels";
+      EXPECT_DOUBLE_EQ(fxtest::value(fl.call("k", {}, {0.5})), n + 0.5) << n << " levels";
     }
   }
   EXPECT_GT(accepted, 0);

@@ -5,6 +5,10 @@
 
 #include "driver/Pipeline.h"
 
+#include <gtest/gtest.h>
+
+#include <cmath>
+
 #include <atomic>
 #include <fstream>
 #include <string>
@@ -55,6 +59,14 @@ std::unique_ptr<Analysed> analyse(const std::string &code, fx::ranges::Rounding 
   auto r = fx::driver::analyse({path}, {"-std=c++17"}, cfg);
   ::unlink(path.c_str());
   return take(std::move(r));
+}
+
+double value(llvm::Expected<double> r) {
+  if (!r) {
+    ADD_FAILURE() << "the reference interpreter cannot run the call: " << llvm::toString(r.takeError());
+    return NAN;
+  }
+  return *r;
 }
 
 } // namespace fxtest

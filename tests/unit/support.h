@@ -10,6 +10,8 @@
 #include "range/Analysis.h"
 #include "scale/Scale.h"
 
+#include "llvm/Support/Error.h"
+
 #include <memory>
 #include <string>
 
@@ -38,6 +40,9 @@ std::unique_ptr<Analysed> analyse(const std::string &code,
 // the frontend (driver::analyse_ir).
 std::unique_ptr<Analysed> analyse_ir(const std::string &ir_text,
                                      fx::ranges::Rounding rounding = fx::ranges::Rounding::Nearest);
+
+// A reference-interpreter call's value; a call that cannot run fails the test with its error.
+double value(llvm::Expected<double> r);
 
 } // namespace fxtest
 

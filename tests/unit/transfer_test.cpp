@@ -86,7 +86,7 @@ void check(const Case &c, Rounding rounding) {
     // the corners first, then inside
     const double x = t < 8 ? (t & 1 ? 2.0 : -2.0) : ux(g), y = t < 8 ? (t & 2 ? 4.0 : 0.5) : uy(g);
     const double n = t < 8 ? (t & 4 ? 5 : -5) : un(g);
-    const double e = exact.call("k", {}, {x, y, n}), q = fixed.call("k", {}, {x, y, n});
+    const double e = fxtest::value(exact.call("k", {}, {x, y, n})), q = fxtest::value(fixed.call("k", {}, {x, y, n}));
     EXPECT_GE(e, v.range.lo - slack) << c.op << mode << " at x=" << x << " y=" << y << " n=" << n;
     EXPECT_LE(e, v.range.hi + slack) << c.op << mode << " at x=" << x << " y=" << y << " n=" << n;
     worst = std::max(worst, std::fabs(q - e));
@@ -135,7 +135,7 @@ TEST(Transfer, ATruncationThatRoundingMovesIsBounded) {
   ASSERT_TRUE(a->ok);
   fx::exec::Machine exact(*a->m, a->r, fx::exec::Mode::Exact);
   fx::exec::Machine fixed(*a->m, a->r, fx::exec::Mode::Fixed, &a->pricing);
-  const double e = exact.call("k", {}, {0.7}), q = fixed.call("k", {}, {0.7});
+  const double e = fxtest::value(exact.call("k", {}, {0.7})), q = fxtest::value(fixed.call("k", {}, {0.7}));
   EXPECT_EQ(e, 3.0);
   EXPECT_EQ(q, 3.5); // the jump is real
   EXPECT_GE(a->r.values[a->key("k::i")].err, 1.0);
