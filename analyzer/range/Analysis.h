@@ -65,6 +65,10 @@ struct ExprRange {
 struct Pricing {
   std::vector<double> key_price;  // by key
   std::vector<double> expr_price; // by expr id (0 = not priced: int/bool)
+  // by expr id: the price the plan forms a product or quotient by a power of two at before it
+  // is brought to expr_price (scale::Form::Scaled: the other operand's word read at 2^shift);
+  // 0: formed as the general product (at pa·pb) or quotient
+  std::vector<double> formed_price;
   Rounding rounding = Rounding::Nearest;
   double trig_err_lsb = 3.0; // runtime sin/cos/sqrt error bound, in LSBs of the result (fx_runtime.h)
 };

@@ -146,6 +146,7 @@ private:
   double requant(double from, double to) const;
   double const_err(double from, double to, double mag) const;
   // Roundoff pass, fixed-point values (InterpExpr.cpp).
+  double formed_price(const ir::Expr *e) const; // Pricing::formed_price (0: none)
   Interval fixed_of(const AVal &a) const;                       // fx, or range ± err
   // |one arm's fixed value − the other's exact value| at most: the error when a branch flips.
   double flip_spread(const AVal &a, const AVal &b) const;

@@ -28,6 +28,10 @@ double Interp::price_of(const ir::Expr *e) const {
   return pricing_ && e->id < static_cast<int>(pricing_->expr_price.size()) ? pricing_->expr_price[e->id] : 0.0;
 }
 
+double Interp::formed_price(const ir::Expr *e) const {
+  return pricing_ && e->id < static_cast<int>(pricing_->formed_price.size()) ? pricing_->formed_price[e->id] : 0.0;
+}
+
 double Interp::requant(double from, double to) const {
   if (!pricing_ || to <= 0)
     return 0;
@@ -502,15 +506,19 @@ AVal Interp::arith(const ir::Expr *e, const AVal &a, const AVal *b) {
       computed = e->op == ir::Op::Add ? ca + cb : ca - cb;
       break;
     }
-    case ir::Op::Mul:
-      r.err = ra.mag() * eb + rb.mag() * a.err + a.err * eb + requant(pa * pb, p);
-      computed = convert(a.vid == b->vid ? sqr(fa) : fa * fb, pa * pb, p);
+    case ir::Op::Mul: {
+      // formed at pa·pb, or where the plan shifts by a power of two, at its exponent (exact
+      // when that is no finer than the result's price)
+      const double formed = formed_price(e) > 0 ? formed_price(e) : pa * pb;
+      r.err = ra.mag() * eb + rb.mag() * a.err + a.err * eb + requant(formed, p);
+      computed = convert(a.vid == b->vid ? sqr(fa) : fa * fb, formed, p);
       break;
+    }
     default: {
       // ã/b̃ − a/b = (ã − a)/b̃ + (a/b)(b − b̃)/b̃, and |b̃| is at least the fixed divisor's mig.
-      const double den = fb.mig();
-      r.err = den > 0 ? (a.err + r.range().mag() * eb) / den + requant(0, p) : INFINITY;
-      computed = fb.contains_zero() ? Interval::top() : convert(fa / fb, 0, p);
+      const double den = fb.mig(), formed = formed_price(e);
+      r.err = den > 0 ? (a.err + r.range().mag() * eb) / den + requant(formed, p) : INFINITY;
+      computed = fb.contains_zero() ? Interval::top() : convert(fa / fb, formed, p);
     }
     }
     r.price = p;

@@ -456,6 +456,8 @@ ranges::Pricing to_pricing(const Plan &plan, ranges::Rounding rounding) {
     p.key_price.push_back(k.price);
   for (const Price &e : plan.exprs)
     p.expr_price.push_back(e.price);
+  for (const Align &a : plan.align)
+    p.formed_price.push_back(a.form == Form::Scaled ? std::ldexp(1.0, a.shift) : 0.0);
   return p;
 }
 
