@@ -197,25 +197,24 @@ std::unique_ptr<Analysis> analyse_ir(const std::string &path, const Config &cfg,
 
 namespace {
 // The stages after the frontend (or the IR parser), on a module with at least one kernel.
-void run_stages(Analysis &an, const Config &cfg, bool stop_after_frontend) {
-  Analysis *a = &an;
+void run_stages(Analysis &a, const Config &cfg, bool stop_after_frontend) {
   if (!cfg.kernels.empty()) {
     llvm::Regex re(cfg.kernels);
     std::string why;
     if (!re.isValid(why)) {
-      a->status = Status::NoKernel;
-      a->error = "--kernels: " + why;
+      a.status = Status::NoKernel;
+      a.error = "--kernels: " + why;
       return;
     }
     int kept = 0;
-    for (auto &f : a->m->functions)
+    for (auto &f : a.m->functions)
       if (f->is_kernel) {
         f->is_kernel = re.match(f->name);
         kept += f->is_kernel;
       }
     if (kept == 0) {
-      a->status = Status::NoKernel;
-      a->error = "--kernels matches no FX_KERNEL function";
+      a.status = Status::NoKernel;
+      a.error = "--kernels matches no FX_KERNEL function";
       return;
     }
   }
@@ -226,10 +225,10 @@ void run_stages(Analysis &an, const Config &cfg, bool stop_after_frontend) {
       cfg.progress(what);
   };
   stage("ranges (interval, affine and Z3 analysis of every value)");
-  a->r = ranges::analyze(*a->m, cfg.range, a->diags);
-  if (input_error(a->diags)) {
-    keep_input_errors(a->diags);
-    a->status = Status::InputError;
+  a.r = ranges::analyze(*a.m, cfg.range, a.diags);
+  if (input_error(a.diags)) {
+    keep_input_errors(a.diags);
+    a.status = Status::InputError;
     return;
   }
   stage("prices and error bounds");
@@ -238,20 +237,20 @@ void run_stages(Analysis &an, const Config &cfg, bool stop_after_frontend) {
   rc.rounding = cfg.rounding;
   rc.word_bits = cfg.word_bits;
   rc.locks = cfg.locks.empty() ? nullptr : &cfg.locks;
-  roundoff::Priced priced = roundoff::settle(*a->m, a->r, rc, a->diags);
-  a->plan = std::move(priced.plan);
-  a->pricing = std::move(priced.pricing);
+  roundoff::Priced priced = roundoff::settle(*a.m, a.r, rc, a.diags);
+  a.plan = std::move(priced.plan);
+  a.pricing = std::move(priced.pricing);
   stage("checks and counterexample search");
-  check::run(*a->m, a->r, a->plan, cfg.check, a->diags);
-  refute_unproven(*a);
+  check::run(*a.m, a.r, a.plan, cfg.check, a.diags);
+  refute_unproven(a);
   bool malformed = false;
-  apply_suppressions(*a->m, a->diags, malformed);
+  apply_suppressions(*a.m, a.diags, malformed);
   if (malformed) { // a malformed fx-allow is a malformed annotation: the input's error
-    keep_input_errors(a->diags);
-    a->status = Status::InputError;
+    keep_input_errors(a.diags);
+    a.status = Status::InputError;
     return;
   }
-  a->diags.sort();
+  a.diags.sort();
 }
 } // namespace
 

@@ -568,7 +568,6 @@ int emit_code(driver::Analysis &a, ct::CommonOptionsParser &parsed, const driver
   progress("emit");
   llvm::Expected<std::vector<emit::File>> emitted = emit::emit(*a.m, a.r, a.plan, eo);
   if (!emitted) {
-    int status = 2;
     llvm::handleAllErrors(
         emitted.takeError(),
         [&](const fx::FindingsError &fe) {
@@ -576,7 +575,7 @@ int emit_code(driver::Analysis &a, ct::CommonOptionsParser &parsed, const driver
           report::text(in, errs(), false);
         },
         [&](const llvm::ErrorInfoBase &e) { errs() << "fxscale: " << g_cmd << ": " << e.message() << "\n"; });
-    return status;
+    return 2;
   }
   const std::vector<emit::File> &files = *emitted;
   if (verifying) {

@@ -181,15 +181,12 @@ void align(const ir::Module &m, const ranges::Result &r, Plan &plan) {
     case ir::Op::Exp:
     case ir::Op::Log:
     case ir::Op::ToInt:
-      al.form = Form::OwnPrices;
-      al.ops[0] = own(0);
-      break;
     case ir::Op::Atan2:
     case ir::Op::Min:
     case ir::Op::Max:
       al.form = Form::OwnPrices;
-      al.ops[0] = own(0);
-      al.ops[1] = own(1);
+      for (size_t side = 0; side < e->args.size(); ++side)
+        al.ops[side] = own(static_cast<int>(side));
       break;
     case ir::Op::Lt:
     case ir::Op::Le:
