@@ -1,5 +1,5 @@
 # analyzer: the fxscale tool, one static library per pipeline stage and the driver.
-# Link graph: ir <- frontend (Clang); ir <- range (Z3) <- scale <- roundoff, check; report (Clang's
+# Link graph: ir <- frontend (Clang); ir <- range (Z3) <- scale <- roundoff, check, exec, emit; report (Clang's
 # diagnostics rendering, llvm::json) <- driver; verify (exec, emit, dlopen) <- driver; cost
 # (Clang: it parses the emitted C) <- driver. Only frontend, report, cost and driver include
 # Clang headers; ir's parser uses LLVM's (llvm::Expected, the analyzer's error style). The shared clang-cpp and LLVM libraries are linked, not the
@@ -22,14 +22,14 @@ target_link_libraries(fx_range PUBLIC fx_ir PkgConfig::Z3)
 add_library(fx_scale STATIC scale/Scale.cpp)
 target_link_libraries(fx_scale PUBLIC fx_range)
 
-add_library(fx_roundoff STATIC roundoff/Roundoff.cpp)
+add_library(fx_roundoff STATIC roundoff/Roundoff.cpp roundoff/Transfer.cpp)
 target_link_libraries(fx_roundoff PUBLIC fx_scale)
 
 add_library(fx_check STATIC check/Check.cpp)
 target_link_libraries(fx_check PUBLIC fx_scale)
 
 add_library(fx_exec STATIC exec/Exec.cpp exec/ExecEval.cpp exec/Refute.cpp)
-target_link_libraries(fx_exec PUBLIC fx_range)
+target_link_libraries(fx_exec PUBLIC fx_scale)
 
 add_library(fx_emit STATIC emit/Emit.cpp emit/EmitCode.cpp emit/Reuse.cpp)
 target_link_libraries(fx_emit PUBLIC fx_scale)

@@ -78,7 +78,7 @@ const RoundoffCase kRoundoff[] = {
      "FX_KERNEL double k(double a FX_RANGE(-0.5, 0.5), double b FX_RANGE(-0.5, 0.5)) { return cos(a) * sin(b) - sin(a) * cos(b); }"},
 };
 
-std::unique_ptr<fx::driver::Analysis> analyse_code(const std::string &code, fx::ranges::Rounding rounding,
+std::unique_ptr<fx::driver::Analysis> analyse_code(const std::string &code, fx::scale::Rounding rounding,
                                                    const std::string &path) {
   std::ofstream(path) << "#include \"fx/annotate.h\"\n#include <cmath>\n" << code << "\n";
   fx::driver::Config cfg;
@@ -154,7 +154,7 @@ int main(int argc, char **argv) {
   bool all_sound = true;
   int idx = 0;
   for (const RoundoffCase &c : kRoundoff)
-    for (auto rounding : {fx::ranges::Rounding::Nearest, fx::ranges::Rounding::Truncate}) {
+    for (auto rounding : {fx::scale::Rounding::Nearest, fx::scale::Rounding::Truncate}) {
       auto a = analyse_code(c.code, rounding, tmp + "/roundoff" + std::to_string(idx++) + ".cpp");
       if (a->status != fx::driver::Status::Ok) {
         std::fprintf(stderr, "fx-bench: %s does not analyse\n", c.name);
@@ -181,7 +181,7 @@ int main(int argc, char **argv) {
       all_sound = all_sound && sound;
       if (c.polynomial)
         worst_poly = std::max(worst_poly, bound / worst);
-      md << "| " << c.name << " | " << (rounding == fx::ranges::Rounding::Nearest ? "nearest" : "truncate") << " | "
+      md << "| " << c.name << " | " << (rounding == fx::scale::Rounding::Nearest ? "nearest" : "truncate") << " | "
          << bound << " | " << worst << " | " << bound / worst << " | " << (sound ? "yes" : "**no**") << " |\n";
     }
   md << "\nAll bounds sound: " << (all_sound ? "yes" : "**no**") << ". Worst bound / observed on polynomial "

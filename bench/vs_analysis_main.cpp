@@ -128,7 +128,7 @@ int main(int argc, char **argv) {
     body << "\n\n" << sec << "\n";
     std::vector<std::string> inputs = {"algorithm/vs/vs_blocks.cpp", "algorithm/vs/vs_dense.cpp",
                                        "algorithm/vs/vs_split.cpp"};
-    fx::report::Input in{*a->m, a->r, a->plan, a->diags, fx::ranges::Rounding::Nearest, inputs};
+    fx::report::Input in{*a->m, a->r, a->plan, a->diags, fx::scale::Rounding::Nearest, inputs};
     std::ofstream(out_dir + "/" + run.json) << fx::report::json(in);
   }
   md << "\n## What the findings say about the dense covariance\n\n"

@@ -44,7 +44,7 @@ void additions(const ir::Module &m, const ranges::Result &r, const scale::Plan &
       const ranges::ExprRange &xr = r.exprs[x->id];
       const scale::Price &px = plan.exprs[x->id];
       const double lost = op.lost;
-      const double err = opt.rounding == ranges::Rounding::Nearest ? 0.5 * pr.price : pr.price;
+      const double err = opt.rounding == scale::Rounding::Nearest ? 0.5 * pr.price : pr.price;
       const std::string side_s = side == 0 ? "left" : "right";
       if (op.vanishes) {
         Diag &d = diags.add(FindingId::OperandLost, x->loc,

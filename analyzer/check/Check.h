@@ -29,7 +29,7 @@ namespace fx::check {
 struct Options {
   int min_lost_bits = 4;
   int min_significant_bits = 8;
-  ranges::Rounding rounding = ranges::Rounding::Nearest;
+  scale::Rounding rounding = scale::Rounding::Nearest;
 };
 
 void run(const ir::Module &m, const ranges::Result &r, const scale::Plan &plan, const Options &opt,

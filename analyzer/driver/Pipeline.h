@@ -29,7 +29,7 @@ namespace fx::driver {
 struct Config {
   ranges::Options range;
   check::Options check;
-  ranges::Rounding rounding = ranges::Rounding::Nearest;
+  scale::Rounding rounding = scale::Rounding::Nearest;
   int word_bits = 32;
   std::string kernels; // regex of entry points ("" = all)
   scale::Locks locks;  // analyze --lock: accepted prices kept where they still fit
@@ -44,7 +44,7 @@ struct Analysis {
   DiagList diags;
   ranges::Result r;
   scale::Plan plan;
-  ranges::Pricing pricing;
+  scale::Pricing pricing;
   Status status = Status::Ok;
   std::string error; // for ParseError / NoKernel / a bad --kernels
 };

@@ -475,7 +475,7 @@ int compare_baseline(const std::string &now_json, const std::vector<std::string>
 
 // The options of analyze, emit and verify, checked (a usage error: the exit status 2, else
 // -1): the rounding, and for emit and verify the target whose rounding it is.
-int check_options(const std::string &cmd, bool verifying, bool emitting, ranges::Rounding &rounding,
+int check_options(const std::string &cmd, bool verifying, bool emitting, scale::Rounding &rounding,
                   driver::Target &target) {
   if (Format != "text" && Format != "json" && Format != "sarif" && Format != "table")
     return usage(("unknown --format '" + Format + "' (text, json, sarif, table)").c_str());
@@ -483,7 +483,7 @@ int check_options(const std::string &cmd, bool verifying, bool emitting, ranges:
     return usage(("unknown --rounding '" + RoundingOpt + "' (nearest, truncate)").c_str());
   if (WordBits < 8 || WordBits > 32)
     return usage("--word-bits must be in 8..32");
-  rounding = RoundingOpt == "nearest" ? ranges::Rounding::Nearest : ranges::Rounding::Truncate;
+  rounding = RoundingOpt == "nearest" ? scale::Rounding::Nearest : scale::Rounding::Truncate;
   if (verifying && Format != "text" && Format != "json")
     return usage("verify reports as text or json");
   if (verifying && Trials < 1)
@@ -510,7 +510,7 @@ int check_options(const std::string &cmd, bool verifying, bool emitting, ranges:
       return usage(("target '" + target.name + "' (" + target.path + "): " + std::to_string(target.word_bits) + "-bit words, " +
                     std::to_string(target.product_bits) + "-bit products; fxscale emits for 32-bit words with 64-bit products")
                        .c_str());
-    rounding = target.truncate ? ranges::Rounding::Truncate : ranges::Rounding::Nearest;
+    rounding = target.truncate ? scale::Rounding::Truncate : scale::Rounding::Nearest;
   }
 
   if ((!Baseline.empty() || Accept) && cmd != "analyze")
@@ -521,7 +521,7 @@ int check_options(const std::string &cmd, bool verifying, bool emitting, ranges:
 }
 
 // The analysis' settings from the command line.
-driver::Config analysis_config(ranges::Rounding rounding) {
+driver::Config analysis_config(scale::Rounding rounding) {
   driver::Config cfg;
   cfg.rounding = rounding;
   cfg.word_bits = static_cast<int>(WordBits);
@@ -539,7 +539,7 @@ driver::Config analysis_config(ranges::Rounding rounding) {
 
 // emit and verify: the code written into -o DIR, or built and run against the original.
 int emit_code(driver::Analysis &a, ct::CommonOptionsParser &parsed, const driver::Target &target,
-              ranges::Rounding rounding, bool verifying, bool from_ir) {
+              scale::Rounding rounding, bool verifying, bool from_ir) {
   const fx::DiagList &diags = a.diags;
   int errors = 0;
   for (const fx::Diag &d : diags.items)
@@ -615,7 +615,7 @@ int emit_code(driver::Analysis &a, ct::CommonOptionsParser &parsed, const driver
 }
 
 // analyze: the report in its format, the baseline's comparison, the exit status.
-int write_analysis(driver::Analysis &a, ct::CommonOptionsParser &parsed, ranges::Rounding rounding) {
+int write_analysis(driver::Analysis &a, ct::CommonOptionsParser &parsed, scale::Rounding rounding) {
   const fx::DiagList &diags = a.diags;
   report::Input in{*a.m, a.r, a.plan, diags, rounding, parsed.getSourcePathList()};
   std::string body;
@@ -707,7 +707,7 @@ int main(int argc, const char **argv) {
     errs() << toString(parsed.takeError()) << "\n";
     return 2;
   }
-  ranges::Rounding rounding = ranges::Rounding::Nearest;
+  scale::Rounding rounding = scale::Rounding::Nearest;
   driver::Target target;
   if (const int status = check_options(cmd, verifying, emitting, rounding, target); status >= 0)
     return status;

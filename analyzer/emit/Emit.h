@@ -30,7 +30,7 @@ struct File {
 
 struct Options {
   std::string target = "malachite3";
-  ranges::Rounding rounding = ranges::Rounding::Nearest;
+  scale::Rounding rounding = scale::Rounding::Nearest;
   // The input sources: each gets its unit (<stem>_fx.c, <stem>_fx.h) even when none of its
   // functions is emitted, so that a build system knows the outputs from the inputs alone.
   std::vector<std::string> sources;

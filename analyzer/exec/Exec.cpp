@@ -45,7 +45,7 @@ std::string cell_path(const ir::Type *t, int64_t cell) {
 }
 
 Machine::Machine(const ir::Module &m, const ranges::Result &keys, Mode mode,
-                 const ranges::Pricing *pricing, int word_bits)
+                 const scale::Pricing *pricing, int word_bits)
     : m_(m), keys_(keys), mode_(mode), pricing_(pricing), word_bits_(word_bits) {
   if (mode == Mode::Fixed && !pricing)
     throw std::invalid_argument("fixed mode needs prices");
@@ -137,7 +137,7 @@ long long Machine::div_round(__int128 num, __int128 den) const {
   __int128 q = num / den, r = num % den; // C: q truncated toward zero
   if (r != 0 && num < 0)
     q -= 1, r += den; // floor
-  if (pricing_ && pricing_->rounding == ranges::Rounding::Nearest && (2 * r > den || (2 * r == den && q >= 0)))
+  if (pricing_ && pricing_->rounding == scale::Rounding::Nearest && (2 * r > den || (2 * r == den && q >= 0)))
     q += 1; // ties away from zero, as fx_runtime.h
   return static_cast<long long>(q);
 }
@@ -153,7 +153,7 @@ long long Machine::rescale(long long raw, double from, double to) const {
   }
   // A non-power-of-two ratio: multiply by the constant from / to, rounded once.
   const long double x = static_cast<long double>(raw) * from / to;
-  if (pricing_->rounding == ranges::Rounding::Nearest)
+  if (pricing_->rounding == scale::Rounding::Nearest)
     return static_cast<long long>(std::llround(x));
   return static_cast<long long>(std::floor(x));
 }

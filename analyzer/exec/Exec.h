@@ -15,6 +15,7 @@
 
 #include "ir/IR.h"
 #include "range/Analysis.h"
+#include "scale/Scale.h"
 
 #include "llvm/Support/Error.h"
 
@@ -50,7 +51,7 @@ public:
   // keys: the analysis result whose key numbering prices and observations use (the names
   // are matched, so the same IR gives the same keys). pricing: required in Fixed mode.
   Machine(const ir::Module &m, const ranges::Result &keys, Mode mode,
-          const ranges::Pricing *pricing = nullptr, int word_bits = 32);
+          const scale::Pricing *pricing = nullptr, int word_bits = 32);
 
   // An object of a struct type, to pass by reference; returns its handle.
   int object(const std::string &struct_name);
@@ -142,7 +143,7 @@ private:
   const ir::Module &m_;
   const ranges::Result &keys_;
   Mode mode_;
-  const ranges::Pricing *pricing_;
+  const scale::Pricing *pricing_;
   int word_bits_;
   std::vector<V> mem_;
   std::vector<int> cell_key_;

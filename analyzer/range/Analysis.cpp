@@ -13,7 +13,7 @@ namespace fx::ranges {
 namespace {
 
 void run_pass(const ir::Module &m, const Options &opt, DiagList &diags, Result &res, Prover *prover,
-              PassState &ps, const Pricing *pricing, unsigned long long &ops) {
+              PassState &ps, const ErrorTransfer *tr, unsigned long long &ops) {
   res.values.clear();
   res.key_of_value.clear();
   res.stores.clear();
@@ -21,13 +21,13 @@ void run_pass(const ir::Module &m, const Options &opt, DiagList &diags, Result &
   res.exprs.assign(m.expr_count(), ExprRange{});
   ops = 0;
   for (const ir::Function *k : m.kernels()) {
-    Interp in(m, opt, diags, res, prover, ps, pricing);
+    Interp in(m, opt, diags, res, prover, ps, tr);
     in.run_kernel(k);
     ops += in.ops;
     if (ps.fatal)
       return;
   }
-  hull_exit_values(ps, res, pricing != nullptr);
+  hull_exit_values(ps, res, tr != nullptr);
 }
 
 // The name of a cell without its indices: "VsSplit::S[1][2][3]" -> "VsSplit::S".
@@ -110,7 +110,7 @@ Result analyze(const ir::Module &m, const Options &opt, DiagList &diags) {
   return res;
 }
 
-void roundoff(const ir::Module &m, const Options &opt, const Pricing &p, Result &r) {
+void with_errors(const ir::Module &m, const Options &opt, const ErrorTransfer &t, Result &r) {
   Result res;
   DiagList scratch;
   PassState ps;
@@ -120,7 +120,7 @@ void roundoff(const ir::Module &m, const Options &opt, const Pricing &p, Result 
   o.use_z3 = false; // ranges are the same as pass 2; clamps reproduce them
   unsigned long long ops = 0;
   Prover prover(opt.z3);
-  run_pass(m, o, scratch, res, &prover, ps, &p, ops);
+  run_pass(m, o, scratch, res, &prover, ps, &t, ops);
   for (size_t fk = 0; fk < res.values.size(); ++fk) {
     const int key = r.key(res.values[fk].value);
     if (key < 0)

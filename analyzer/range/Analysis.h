@@ -1,5 +1,5 @@
-// Analysis.h: the range stage's interface: sound ranges (and, given prices, error bounds)
-// for every value of every kernel.
+// Analysis.h: the range stage's interface: sound ranges for every value of every kernel (and,
+// given the roundoff stage's error transfer, the walk that bounds their errors).
 //
 // The analysis is an abstract interpretation of the IR that unrolls every constant-trip
 // loop and inlines every call, so array indices are concrete and each array element has
@@ -33,7 +33,6 @@
 
 namespace fx::ranges {
 
-enum class Rounding { Nearest, Truncate };
 
 struct ValueRange {
   int value = -1;          // its identity (ir::Values)
@@ -60,17 +59,6 @@ struct ExprRange {
   Interval fixed;        // roundoff pass: hull of its fixed-point values
   bool has_fixed = false;
   std::vector<int> keys; // Load: the keys it reads
-};
-
-struct Pricing {
-  std::vector<double> key_price;  // by key
-  std::vector<double> expr_price; // by expr id (0 = not priced: int/bool)
-  // by expr id: the price the plan forms a product or quotient by a power of two at before it
-  // is brought to expr_price (scale::Form::Scaled: the other operand's word read at 2^shift);
-  // 0: formed as the general product (at pa·pb) or quotient
-  std::vector<double> formed_price;
-  Rounding rounding = Rounding::Nearest;
-  double trig_err_lsb = 3.0; // runtime sin/cos/sqrt error bound, in LSBs of the result (fx_runtime.h)
 };
 
 struct Options {
@@ -102,8 +90,10 @@ struct Result {
 
 // Ranges (pass 1, and pass 2 from refined state). Findings go to diags.
 Result analyze(const ir::Module &m, const Options &opt, DiagList &diags);
-// Error bounds under prices: re-runs the final pass with errors; fills err fields.
-void roundoff(const ir::Module &m, const Options &opt, const Pricing &p, Result &r);
+class ErrorTransfer;
+// The final pass again, with the roundoff stage's error transfer (range/ErrorTransfer.h):
+// fills r's error bounds and fixed-point hulls (err, fixed).
+void with_errors(const ir::Module &m, const Options &opt, const ErrorTransfer &t, Result &r);
 
 } // namespace fx::ranges
 

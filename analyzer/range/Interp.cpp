@@ -9,8 +9,8 @@
 namespace fx::ranges {
 
 Interp::Interp(const ir::Module &m, const Options &opt, DiagList &diags, Result &res,
-               Prover *prover, PassState &ps, const Pricing *pricing)
-    : m_(m), opt_(opt), diags_(diags), res_(res), prover_(prover), ps_(ps), pricing_(pricing) {}
+               Prover *prover, PassState &ps, const ErrorTransfer *tr)
+    : m_(m), opt_(opt), diags_(diags), res_(res), prover_(prover), ps_(ps), tr_(tr) {}
 
 int Interp::key_for(const ir::Var *root, int64_t cell) {
   auto ck = std::make_pair(root->id, cell);
@@ -85,12 +85,8 @@ void Interp::init_entry(const ir::Var *v, int64_t base, bool input) {
     if (e != ps_.entry.end())
       iv = e->second;
     AVal a = make(iv, ps_.entry_assumed.count(key) > 0);
-    if (pricing_ && vr.scalar == ir::Scalar::Real) { // quantised to its price on entry
-      a.err = requant(0, pricing_->key_price[key]);
-      a.price = pricing_->key_price[key];
-      a.fx = convert(iv, 0, a.price);
-      a.has_fx = true;
-    }
+    if (tr_ && vr.scalar == ir::Scalar::Real) // quantised to its price on entry
+      tr_->entry(a, key, iv);
     mem_[base + i] = a;
   }
 }
@@ -109,14 +105,8 @@ std::vector<int64_t> Interp::resolve(const ir::Place &p, Frame &f, ir::SrcLoc lo
         a.vid = next_vid_++;
         a.sym = syms_.constant(p.root->init[i]);
         const int key = cell_key_[base + i];
-        if (pricing_ && res_.values[key].scalar == ir::Scalar::Real) { // the table as emitted
-          const double kp = pricing_->key_price[key];
-          const double q = kp > 0 ? std::nearbyint(p.root->init[i] / kp) * kp : p.root->init[i];
-          a.err = std::fabs(p.root->init[i] - q);
-          a.price = kp;
-          a.fx = Interval::point(q);
-          a.has_fx = true;
-        }
+        if (tr_ && res_.values[key].scalar == ir::Scalar::Real) // the table as emitted
+          tr_->table(a, key, p.root->init[i]);
         mem_[base + i] = a;
       }
       global_base_[p.root->id] = base;
@@ -142,9 +132,8 @@ std::vector<int64_t> Interp::resolve(const ir::Place &p, Frame &f, ir::SrcLoc lo
       continue;
     }
     const AVal iv = eval(st.index, f);
-    Interval ix = iv.range();
-    if (pricing_ && iv.err > 0) // the cells the fixed-point index can select (check reports it)
-      ix = widen(ix, iv.err);
+    // the cells the fixed-point index can select (check reports it)
+    const Interval ix = tr_ ? tr_->index_cells(iv) : iv.range();
     const int64_t per = t->elem->cells();
     int64_t lo = static_cast<int64_t>(std::ceil(std::max(ix.lo, -1e15)));
     int64_t hi = static_cast<int64_t>(std::floor(std::min(ix.hi, 1e15)));
@@ -187,11 +176,8 @@ AVal Interp::load(int64_t cell, const ir::Expr * /*at*/) {
     vr.assumed = true;
     vr.origin_reason = "its entry range is an annotation the kernels could not be shown to keep";
   }
-  if (pricing_) {
-    vr.err = std::max(vr.err, v.err);
-    if (vr.scalar == ir::Scalar::Real)
-      note_fixed(vr.fixed, vr.has_fixed, v);
-  }
+  if (tr_)
+    tr_->note(vr, v);
   return v;
 }
 
@@ -199,8 +185,8 @@ void Interp::store(int64_t cell, AVal v, const ir::Stmt *at, bool weak) {
   const int key = cell_key_[cell];
   ValueRange &vr = res_.values[key];
   const ir::SrcLoc loc = at ? at->loc : vr.decl_loc;
-  if (pricing_ && vr.scalar == ir::Scalar::Real) // rescaled to the cell's price on the store
-    to_price(v, pricing_->key_price[key]);
+  if (tr_ && vr.scalar == ir::Scalar::Real) // rescaled to the cell's price on the store
+    tr_->store(v, key);
   if (vr.annot && vr.annot->has_range) {
     const Interval ann(vr.annot->lo, vr.annot->hi);
     Interval r = v.range();
@@ -218,12 +204,8 @@ void Interp::store(int64_t cell, AVal v, const ir::Stmt *at, bool weak) {
         viol.set = true;
         const Interval clamped = meet(r, ann);
         AVal c = make(clamped, true);
-        c.err = v.err;
-        if (pricing_) {
-          c.price = v.price;
-          c.fx = meet(fixed_of(v), widen(clamped, v.err));
-          c.has_fx = true;
-        }
+        if (tr_)
+          tr_->clamped(c, v, clamped);
         v = c;
         if (!vr.assumed) {
           vr.assumed = true;
@@ -247,11 +229,8 @@ void Interp::store(int64_t cell, AVal v, const ir::Stmt *at, bool weak) {
     vr.origin_reason = v.why >= 0 ? "rests on the fx::range assumption at " + m_.loc_str(m_.expr(v.why)->loc)
                                   : "computed from assumed ranges";
   }
-  if (pricing_) {
-    vr.err = std::max(vr.err, v.err);
-    if (vr.scalar == ir::Scalar::Real)
-      note_fixed(vr.fixed, vr.has_fixed, v);
-  }
+  if (tr_)
+    tr_->note(vr, v);
   auto sh = ps_.store_hull.find(key);
   if (sh == ps_.store_hull.end())
     ps_.store_hull[key] = r;
@@ -279,12 +258,8 @@ AVal Interp::join(const AVal &a, const AVal &b) {
   j.why = a.why >= 0 ? a.why : b.why;
   j.assumed_lo = a.assumed_lo || b.assumed_lo;
   j.assumed_hi = a.assumed_hi || b.assumed_hi;
-  j.err = std::max(a.err, b.err);
-  if (pricing_) {
-    j.price = a.price == b.price ? a.price : 0;
-    j.fx = hull(fixed_of(a), fixed_of(b));
-    j.has_fx = true;
-  }
+  if (tr_)
+    tr_->join(j, a, b);
   return j;
 }
 
@@ -379,7 +354,7 @@ void Interp::exec(const ir::Stmt *s, Frame &f) {
 void Interp::exec_if(const ir::Stmt *s, Frame &f) {
   const AVal cv = eval(s->cond, f);
   const Interval c = cv.range();
-  if (pricing_ && cv.flip) {
+  if (tr_ && cv.flip) {
     // The fixed-point code may take the other arm (roundoff pass): both arms from the same
     // state, unrefined, and every cell they leave different carries the jump between them.
     std::vector<AVal> before = mem_;
@@ -407,7 +382,7 @@ void Interp::exec_if(const ir::Stmt *s, Frame &f) {
     std::vector<double> spread(mem_.size(), 0.0);
     for (size_t i = 0; i < mem_.size() && i < after_then.size(); ++i)
       if (mem_[i].vid != after_then[i].vid && mem_[i].init && after_then[i].init)
-        spread[i] = flip_spread(mem_[i], after_then[i]);
+        spread[i] = tr_->flip_spread(mem_[i], after_then[i]);
     join_into(mem_, after_then);
     for (size_t i = 0; i < mem_.size(); ++i)
       if (spread[i] > mem_[i].err)
@@ -612,7 +587,7 @@ void Interp::run_kernel(const ir::Function *k) {
       for (int64_t i = 0; i < p->type->cells(); ++i) {
         const AVal &v = exit[b + i];
         if (v.init)
-          ps_.exit_vals[cell_key_[b + i]].push_back({v.range(), fixed_of(v), v.err, v.assumed()});
+          ps_.exit_vals[cell_key_[b + i]].push_back({v.range(), v.fixed(), v.err, v.assumed()});
       }
     }
   }

@@ -10,6 +10,7 @@
 
 #include "range/Affine.h"
 #include "range/Analysis.h"
+#include "range/ErrorTransfer.h"
 #include "range/Sym.h"
 
 #include <map>
@@ -17,32 +18,6 @@
 #include <set>
 
 namespace fx::ranges {
-
-struct AVal {
-  Interval iv;
-  Affine af;
-  bool has_af = false;
-  // The range's bounds rest on an assumption (each bound separately, so that a saturation
-  // to proven constants makes its bound proven again).
-  bool assumed_lo = false, assumed_hi = false;
-  bool assumed() const { return assumed_lo || assumed_hi; }
-  void set_assumed(bool b) { assumed_lo = assumed_hi = b; }
-  int why = -1; // the fx::range (expr id) an assumed range rests on, if one (for reports)
-  bool init = true;
-  int sym = -1;          // node in the SymGraph (-1: none)
-  long long vid = 0;     // identity: equal vids are the same abstract value
-  // Roundoff pass: err bounds |fixed − exact|; fx (when has_fx) bounds the fixed-point value
-  // itself (on the grid of `price`, the price it is held at), which can leave the exact
-  // range by up to err and which the word must hold.
-  double err = 0;
-  Interval fx;
-  bool has_fx = false;
-  double price = 0;
-  // Roundoff pass, a condition: the fixed-point code may decide it otherwise than exact
-  // arithmetic (its operands' errors reach across the comparison's boundary).
-  bool flip = false;
-  Interval range() const { return has_af && af.bounded() ? meet(iv, af.range()) : iv; }
-};
 
 // Per-pass configuration and what survives between passes.
 struct PassState {
@@ -88,7 +63,7 @@ constexpr size_t kMaxCallDepth = 64;
 class Interp {
 public:
   Interp(const ir::Module &m, const Options &opt, DiagList &diags, Result &res, Prover *prover,
-         PassState &ps, const Pricing *pricing);
+         PassState &ps, const ErrorTransfer *tr);
   void run_kernel(const ir::Function *k);
   void fatal(ir::SrcLoc loc, const std::string &msg);
   unsigned long long ops = 0;
@@ -141,19 +116,7 @@ private:
   AVal fabs_of(const ir::Expr *e, const AVal &a, const AVal *b);
   AVal min_max(const ir::Expr *e, const AVal &a, const AVal *b);
   AVal fresh_math(const ir::Expr *e, const AVal &a, const AVal *b, const Interval &iv);
-  double runtime_err(const ir::Expr *e, double p) const;
-  double price_of(const ir::Expr *e) const;
-  double requant(double from, double to) const;
-  double const_err(double from, double to, double mag) const;
-  // Roundoff pass, fixed-point values (InterpExpr.cpp).
-  double formed_price(const ir::Expr *e) const; // Pricing::formed_price (0: none)
-  Interval fixed_of(const AVal &a) const;                       // fx, or range ± err
-  // |one arm's fixed value − the other's exact value| at most: the error when a branch flips.
-  double flip_spread(const AVal &a, const AVal &b) const;
-  Interval convert(const Interval &x, double from, double to) const; // requantised to `to`
-  void settle(AVal &r, const Interval &computed) const;         // fx = computed ∩ (range ± err)
-  void to_price(AVal &v, double p) const;                       // held at price p from now on
-  void note_fixed(Interval &hull_of, bool &has, const AVal &v) const; // hull the fixed values in
+  AVal with_error(const ir::Expr *e, const AVal &a, const AVal *b, AVal r); // roundoff pass: tr_->op
   void record(const ir::Expr *e, const AVal &v);
   void domain(const ir::Expr *e, const std::string &msg);
 
@@ -163,7 +126,7 @@ private:
   Result &res_;
   Prover *prover_;
   PassState &ps_;
-  const Pricing *pricing_;
+  const ErrorTransfer *tr_; // the roundoff pass: the error transfer (null: ranges only)
   SymGraph syms_;
   std::vector<AVal> mem_;
   std::vector<int> cell_key_;

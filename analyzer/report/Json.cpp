@@ -211,7 +211,7 @@ std::string json(const Input &in) {
       {"tool", "fxscale"},
       {"version", FX_VERSION},
       {"word_bits", in.plan.word_bits},
-      {"rounding", in.rounding == ranges::Rounding::Nearest ? "nearest" : "truncate"},
+      {"rounding", in.rounding == scale::Rounding::Nearest ? "nearest" : "truncate"},
       {"inputs", std::move(inputs)},
       {"values", std::move(values)},
       {"operations", std::move(ops)},

@@ -8,6 +8,7 @@
 #include "ir/Diag.h"
 #include "range/Analysis.h"
 #include "scale/Scale.h"
+#include "scale/Scale.h"
 
 #include <string>
 
@@ -22,7 +23,7 @@ struct Input {
   const ranges::Result &r;
   const scale::Plan &plan;
   const DiagList &diags;
-  ranges::Rounding rounding = ranges::Rounding::Nearest;
+  scale::Rounding rounding = scale::Rounding::Nearest;
   std::vector<std::string> inputs; // the analysed files, as given
 };
 

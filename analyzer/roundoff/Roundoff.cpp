@@ -1,5 +1,6 @@
 // Roundoff.cpp: the price fixpoint (see Roundoff.h).
 #include "roundoff/Roundoff.h"
+#include "roundoff/Transfer.h"
 
 #include <string>
 #include <utility>
@@ -12,7 +13,7 @@ Priced settle(const ir::Module &m, ranges::Result &r, const Config &cfg, DiagLis
   out.plan = scale::choose(m, r, scratch, cfg.word_bits, cfg.locks);
   for (int round = 1;; ++round) {
     out.pricing = scale::to_pricing(out.plan, cfg.rounding);
-    ranges::roundoff(m, cfg.range, out.pricing, r);
+    ranges::with_errors(m, cfg.range, Transfer(out.pricing), r);
     found = DiagList();
     scale::Plan next = scale::choose(m, r, found, cfg.word_bits, cfg.locks);
     if (scale::same_prices(next, out.plan))

@@ -13,9 +13,10 @@
 // the first value whose price still moved (sound or say so). The driver and the tests call
 // this one function.
 //
-// The error transfer of each operation is evaluated by the range stage's interpreter in
-// its priced mode (ranges::roundoff, range/InterpExpr.cpp): the same walk that computes
-// ranges, so that each value's error is bounded on the range it has there.
+// The error transfer of each operation is this stage's (roundoff/Transfer.h); the walk that
+// applies it is the range stage's (ranges::with_errors, range/ErrorTransfer.h), so that each
+// value's error is bounded on the range it has at its program point (loops unrolled, calls
+// inlined, branch arms refined).
 #ifndef FX_ROUNDOFF_ROUNDOFF_H
 #define FX_ROUNDOFF_ROUNDOFF_H
 
@@ -30,14 +31,14 @@ constexpr int kMaxRounds = 4;
 
 struct Config {
   ranges::Options range;
-  ranges::Rounding rounding = ranges::Rounding::Nearest;
+  scale::Rounding rounding = scale::Rounding::Nearest;
   int word_bits = 32;
   const scale::Locks *locks = nullptr; // analyze --lock
 };
 
 struct Priced {
   scale::Plan plan;
-  ranges::Pricing pricing;
+  scale::Pricing pricing;
 };
 
 // Prices and error bounds (see above). r gets its error bounds; the findings of the plan the

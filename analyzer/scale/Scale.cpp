@@ -446,8 +446,8 @@ Plan choose(const ir::Module &m, const ranges::Result &r, DiagList &diags, int b
   return plan;
 }
 
-ranges::Pricing to_pricing(const Plan &plan, ranges::Rounding rounding) {
-  ranges::Pricing p;
+Pricing to_pricing(const Plan &plan, Rounding rounding) {
+  Pricing p;
   p.rounding = rounding;
   for (const Price &k : plan.keys)
     p.key_price.push_back(k.price);

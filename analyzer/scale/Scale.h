@@ -23,6 +23,23 @@
 
 namespace fx::scale {
 
+// The target's rounding of every rescale and operation result.
+enum class Rounding { Nearest, Truncate };
+
+// The plan's prices by key and by expression, flattened for the stages that compute with
+// fixed-point values (roundoff's error transfer, exec's fixed-point interpreter).
+struct Pricing {
+  std::vector<double> key_price;  // by key
+  std::vector<double> expr_price; // by expr id (0 = not priced: int/bool)
+  // by expr id: the price the plan forms a product or quotient by a power of two at before it
+  // is brought to expr_price (scale::Form::Scaled: the other operand's word read at 2^shift);
+  // 0: formed as the general product (at pa·pb) or quotient
+  std::vector<double> formed_price;
+  Rounding rounding = Rounding::Nearest;
+  double trig_err_lsb = 3.0; // runtime sin/cos/sqrt error bound, in LSBs of the result (fx_runtime.h)
+};
+
+
 struct Price {
   double price = 0;   // value of one LSB (0: not priced: bool, unused)
   int exp = 0;        // price = 2^exp when pow2
@@ -129,7 +146,7 @@ std::string q_format(const Price &p, int bits);
 
 Plan choose(const ir::Module &m, const ranges::Result &r, DiagList &diags, int word_bits = 32,
             const Locks *locks = nullptr);
-ranges::Pricing to_pricing(const Plan &plan, ranges::Rounding rounding);
+Pricing to_pricing(const Plan &plan, Rounding rounding);
 // The same price for every value and expression.
 bool same_prices(const Plan &a, const Plan &b);
 

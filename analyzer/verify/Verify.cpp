@@ -356,7 +356,7 @@ public:
   KernelRun(const Analysed &a, const ir::Function *fn, const Loaded &built, const cost::Result &costs,
             const Options &opt, KernelReport &kr)
       : a_(a), fn_(fn), built_(built), costs_(costs), opt_(opt), kr_(kr),
-        truncate_(a.pricing.rounding == ranges::Rounding::Truncate), fl_(*a.m, a.r, exec::Mode::Float),
+        truncate_(a.pricing.rounding == scale::Rounding::Truncate), fl_(*a.m, a.r, exec::Mode::Float),
         ex_(*a.m, a.r, exec::Mode::Exact), g_(opt.seed) {}
 
   // The entry points and the parameters' cells; false with kr.skipped or error set.
@@ -654,7 +654,7 @@ llvm::Expected<Report> run(const Analysed &a, const std::vector<emit::File> &fil
   sources.push_back(opt.runtime_dir + "/fx_runtime.c");
 
   // Built and loaded: the emitted code (checked, and with UBSan), the float original.
-  const bool truncate = a.pricing.rounding == ranges::Rounding::Truncate;
+  const bool truncate = a.pricing.rounding == scale::Rounding::Truncate;
   const std::string fixed_so = dir + "/fxv.so", ubsan_so = dir + "/fxv_ubsan.so";
   if (opt.progress)
     opt.progress("verify: building the emitted code and the float original");

@@ -42,7 +42,7 @@ struct Analysed {
   ir::Module *m; // non-const: struct_type() interns the type of a struct it is asked for
   const ranges::Result &r;
   const scale::Plan &plan;
-  const ranges::Pricing &pricing;
+  const scale::Pricing &pricing;
 };
 
 // The cells of a struct, in the IR's cell order (which the emitted int32_t structs keep),

@@ -41,7 +41,7 @@ const Case kCases[] = {
         return cos(a) * sin(b) - sin(a) * cos(b); })", 2},
 };
 
-void check_sound(const Case &c, fx::ranges::Rounding rounding) {
+void check_sound(const Case &c, fx::scale::Rounding rounding) {
   auto a = fxtest::analyse(c.code, rounding);
   ASSERT_TRUE(a->ok) << c.name;
   const int ret = a->key("k::return");
@@ -65,19 +65,19 @@ void check_sound(const Case &c, fx::ranges::Rounding rounding) {
     const double e = fxtest::value(exact.call("k", {}, args)), q = fxtest::value(fixed.call("k", {}, args));
     worst = std::max(worst, std::fabs(q - e));
   }
-  EXPECT_LE(worst, bound) << c.name << (rounding == fx::ranges::Rounding::Nearest ? " nearest" : " truncate");
+  EXPECT_LE(worst, bound) << c.name << (rounding == fx::scale::Rounding::Nearest ? " nearest" : " truncate");
   EXPECT_GT(worst, 0.0) << c.name; // the fixed execution really rounds
   EXPECT_EQ(fixed.overflows(), 0) << c.name;
 }
 
 TEST(Roundoff, BoundIsSoundUnderRoundToNearest) {
   for (const Case &c : kCases)
-    check_sound(c, fx::ranges::Rounding::Nearest);
+    check_sound(c, fx::scale::Rounding::Nearest);
 }
 
 TEST(Roundoff, BoundIsSoundUnderTruncation) {
   for (const Case &c : kCases)
-    check_sound(c, fx::ranges::Rounding::Truncate);
+    check_sound(c, fx::scale::Rounding::Truncate);
 }
 
 TEST(Exec, FloatModeMatchesCompiledDouble) {

@@ -38,7 +38,7 @@ std::unique_ptr<Analysed> take(std::unique_ptr<fx::driver::Analysis> r) {
 }
 } // namespace
 
-std::unique_ptr<Analysed> analyse_ir(const std::string &ir_text, fx::ranges::Rounding rounding) {
+std::unique_ptr<Analysed> analyse_ir(const std::string &ir_text, fx::scale::Rounding rounding) {
   const std::string path = snippet_path(".fxir");
   std::ofstream(path) << ir_text;
   fx::driver::Config cfg;
@@ -49,7 +49,7 @@ std::unique_ptr<Analysed> analyse_ir(const std::string &ir_text, fx::ranges::Rou
   return take(std::move(r));
 }
 
-std::unique_ptr<Analysed> analyse(const std::string &code, fx::ranges::Rounding rounding, bool use_z3) {
+std::unique_ptr<Analysed> analyse(const std::string &code, fx::scale::Rounding rounding, bool use_z3) {
   const std::string path = snippet_path(".cpp");
   std::ofstream(path) << "#include \"fx/annotate.h\"\n#include <cmath>\n" << code;
   fx::driver::Config cfg;

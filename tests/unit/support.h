@@ -22,7 +22,7 @@ struct Analysed {
   fx::DiagList diags;
   fx::ranges::Result r;
   fx::scale::Plan plan;
-  fx::ranges::Pricing pricing;
+  fx::scale::Pricing pricing;
   bool ok = false;
   // the analysis key of a value by name (-1 if absent)
   int key(const std::string &name) const {
@@ -33,13 +33,13 @@ struct Analysed {
 // Parse `code` (annotate.h and <cmath> are included first) and analyse it as fxscale analyze
 // does; ok when the pipeline ran and found nothing at error level.
 std::unique_ptr<Analysed> analyse(const std::string &code,
-                                  fx::ranges::Rounding rounding = fx::ranges::Rounding::Nearest,
+                                  fx::scale::Rounding rounding = fx::scale::Rounding::Nearest,
                                   bool use_z3 = true);
 
 // The same for a module written as textual IR (ir/Parser.h): no Clang, the stages after
 // the frontend (driver::analyse_ir).
 std::unique_ptr<Analysed> analyse_ir(const std::string &ir_text,
-                                     fx::ranges::Rounding rounding = fx::ranges::Rounding::Nearest);
+                                     fx::scale::Rounding rounding = fx::scale::Rounding::Nearest);
 
 // A reference-interpreter call's value; a call that cannot run fails the test with its error.
 double value(llvm::Expected<double> r);

@@ -17,7 +17,7 @@
 
 namespace {
 
-using fx::ranges::Rounding;
+using fx::scale::Rounding;
 
 struct Case {
   const char *op;   // the operation under test (Ops.def name)

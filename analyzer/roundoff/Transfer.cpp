@@ -1,0 +1,436 @@
+// Transfer.cpp: the error transfer of every operation (see Transfer.h).
+#include "roundoff/Transfer.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace fx::roundoff {
+
+using ranges::AVal;
+using ranges::down;
+using ranges::up;
+
+namespace {
+bool pow2(double x) {
+  int ex = 0;
+  return x > 0 && std::frexp(x, &ex) == 0.5;
+}
+// Every value in x rounded (monotonically, either way) to a multiple of p: between the
+// multiples just outside x.
+Interval rounded(const Interval &x, double p) {
+  if (p <= 0 || !x.bounded())
+    return x;
+  if (pow2(p))
+    return Interval(std::floor(x.lo / p) * p, std::ceil(x.hi / p) * p);
+  return Interval(down(std::floor(down(x.lo / p)) * p), up(std::ceil(up(x.hi / p)) * p));
+}
+// The multiples of p inside x (a fixed-point value held at price p is one of them).
+Interval on_grid(const Interval &x, double p) {
+  if (p <= 0 || !x.bounded() || !pow2(p))
+    return x;
+  const Interval g(std::ceil(x.lo / p) * p, std::floor(x.hi / p) * p);
+  return g.lo <= g.hi ? g : x;
+}
+// The grid points of price p that enclose x (x itself off a power-of-two grid).
+Interval grid_hull(const Interval &x, double p) {
+  if (p <= 0 || !x.bounded() || !pow2(p))
+    return x;
+  return Interval(std::floor(x.lo / p) * p, std::ceil(x.hi / p) * p);
+}
+} // namespace
+
+// ---- prices, roundings and rescales ----
+
+double Transfer::price_of(const ir::Expr *e) const {
+  return e->id < static_cast<int>(p_.expr_price.size()) ? p_.expr_price[e->id] : 0.0;
+}
+
+double Transfer::formed_price(const ir::Expr *e) const {
+  return e->id < static_cast<int>(p_.formed_price.size()) ? p_.formed_price[e->id] : 0.0;
+}
+
+double Transfer::requant(double from, double to) const {
+  if (to <= 0)
+    return 0;
+  int ex = 0;
+  const bool pow2_ratio = from > 0 && std::frexp(from / to, &ex) == 0.5;
+  if (pow2_ratio && from >= to)
+    return 0; // exact: from = to * 2^k, a left shift
+  // (a ratio that is not a power of two also goes through a constant: const_err below)
+  return p_.rounding == scale::Rounding::Nearest ? 0.5 * to : to;
+}
+
+// A conversion by a ratio that is not a power of two multiplies by a 32-bit constant
+// m 2^-s with m in [2^29, 2^30] rounded to an integer: its relative error is at most
+// 0.5 / 2^29 = 2^-30, so a value of magnitude `mag` moves by up to mag 2^-30 (up to two LSB
+// of the target price near the top of its word, not half an LSB).
+double Transfer::const_err(double from, double to, double mag) const {
+  if (to <= 0 || from <= 0 || pow2(from / to))
+    return 0;
+  return std::isfinite(mag) ? up(mag * std::ldexp(1.0, -30) * (1 + 1e-9)) : INFINITY;
+}
+
+// The runtime's stated error: trig_err_lsb LSBs of the result, and for sin/cos at least that
+// many LSBs of 2^-30 (their core works at 2^-31, fx_runtime.h).
+double Transfer::runtime_err(const ir::Expr *e, double p) const {
+  const bool trig = e->op == ir::Op::Sin || e->op == ir::Op::Cos;
+  return p_.trig_err_lsb * (trig ? std::max(p, std::ldexp(1.0, -30)) : p);
+}
+
+Interval Transfer::convert(const Interval &x, double from, double to) const {
+  if (to <= 0)
+    return x;
+  if (from > 0 && pow2(from / to) && from >= to)
+    return x; // an exact left shift
+  // Through a 32-bit constant multiplier when the ratio is not a power of two: the
+  // constant's own error (const_err).
+  return rounded(widen(x, const_err(from, to, x.mag())), to);
+}
+
+void Transfer::settle(AVal &r, const Interval &computed) const {
+  const Interval R = r.range();
+  Interval F = meet(widen(R, r.err), computed);
+  F = on_grid(F, r.price);
+  if (F.bounded() && R.bounded()) // both the fixed and the exact value are known to lie in ranges
+    r.err = std::min(r.err, up(std::max(F.hi - R.lo, R.hi - F.lo)));
+  r.fx = F;
+  r.has_fx = true;
+}
+
+void Transfer::to_price(AVal &v, double p) const {
+  if (p <= 0)
+    return;
+  if (v.price <= 0) { // a value just computed at p
+    v.price = p;
+    if (!v.has_fx)
+      settle(v, Interval::top());
+    return;
+  }
+  if (v.price == p)
+    return;
+  const Interval F = convert(v.fixed(), v.price, p);
+  v.err += requant(v.price, p) + const_err(v.price, p, v.fixed().mag());
+  v.price = p;
+  settle(v, F);
+}
+
+// ---- memory ----
+
+void Transfer::entry(AVal &a, int key, const Interval &iv) const {
+  a.err = requant(0, p_.key_price[key]);
+  a.price = p_.key_price[key];
+  a.fx = convert(iv, 0, a.price);
+  a.has_fx = true;
+}
+
+void Transfer::table(AVal &a, int key, double value) const {
+  const double kp = p_.key_price[key];
+  const double q = kp > 0 ? std::nearbyint(value / kp) * kp : value;
+  a.err = std::fabs(value - q);
+  a.price = kp;
+  a.fx = Interval::point(q);
+  a.has_fx = true;
+}
+
+Interval Transfer::index_cells(const AVal &index) const {
+  return index.err > 0 ? widen(index.range(), index.err) : index.range();
+}
+
+void Transfer::store(AVal &v, int key) const { to_price(v, p_.key_price[key]); }
+
+void Transfer::clamped(AVal &c, const AVal &v, const Interval &clamped) const {
+  c.err = v.err;
+  c.price = v.price;
+  c.fx = meet(v.fixed(), widen(clamped, v.err));
+  c.has_fx = true;
+}
+
+void Transfer::join(AVal &j, const AVal &a, const AVal &b) const {
+  j.err = std::max(a.err, b.err);
+  j.price = a.price == b.price ? a.price : 0;
+  j.fx = hull(a.fixed(), b.fixed());
+  j.has_fx = true;
+}
+
+double Transfer::flip_spread(const AVal &a, const AVal &b) const {
+  const Interval h = hull(hull(a.fixed(), b.fixed()), hull(a.range(), b.range()));
+  return h.bounded() ? up(h.hi - h.lo) : INFINITY;
+}
+
+void Transfer::note(ranges::ValueRange &vr, const AVal &v) const {
+  vr.err = std::max(vr.err, v.err);
+  if (vr.scalar == ir::Scalar::Real) {
+    vr.fixed = vr.has_fixed ? hull(vr.fixed, v.fixed()) : v.fixed();
+    vr.has_fixed = true;
+  }
+}
+
+void Transfer::note(ranges::ExprRange &r, const ir::Expr *e, const AVal &v) const {
+  if (e->type == ir::Scalar::Real) {
+    r.fixed = r.has_fixed ? hull(r.fixed, v.fixed()) : v.fixed();
+    r.has_fixed = true;
+  }
+}
+
+// ---- expressions ----
+
+void Transfer::at_price(const ir::Expr *e, AVal &v) const {
+  if (e->type == ir::Scalar::Real)
+    to_price(v, price_of(e));
+}
+
+void Transfer::constant(const ir::Expr *e, AVal &a) const {
+  const double p = price_of(e);
+  if (p > 0) {
+    const double q = std::nearbyint(e->value / p) * p;
+    a.err = std::fabs(e->value - q);
+    a.price = p;
+    a.fx = Interval::point(q);
+    a.has_fx = true;
+  }
+}
+
+bool Transfer::flips(const ir::Expr *cmp, const AVal &a, const AVal &b) const {
+  if (cmp->args[0]->type == ir::Scalar::Bool || !(a.err > 0 || b.err > 0))
+    return false;
+  Interval d = a.range() - b.range();
+  if (a.has_af && b.has_af && a.af.bounded() && b.af.bounded())
+    d = meet(d, (a.af - b.af).range());
+  const double tol = up(a.err + b.err);
+  return !(d.lo > tol || d.hi < -tol);
+}
+
+void Transfer::assume(const ir::Expr *e, const AVal &a, AVal &c) const {
+  // The checked build tests the fixed value against the grid points of its price that
+  // enclose [lo, hi]: a bound off the grid lets the fixed value round to the point beyond
+  // it, where the exact value never goes (emit/EmitCode.cpp, Op::Assume).
+  c.err = a.err;
+  c.price = a.price;
+  settle(c, meet(a.fixed(), grid_hull(Interval(e->lo, e->hi), a.price)));
+}
+
+std::string Transfer::op(const ir::Expr *e, const AVal &a, const AVal *b, AVal &r) const {
+  using Fn = std::string (Transfer::*)(const ir::Expr *, const AVal &, const AVal *, AVal &) const;
+  static const Fn table[] = {
+#define FX_OP(E, name, arity, kind, source, runtime) &Transfer::op_##E,
+#include "ir/Ops.def"
+  };
+  return (this->*table[static_cast<int>(e->op)])(e, a, b, r);
+}
+
+std::string Transfer::none(const ir::Expr *, const AVal &, const AVal *, AVal &) const { return {}; }
+
+// Operations whose error part the walk asks for through their own hooks (constant, at_price,
+// flips, join, assume) or that carry none of their own (logic, calls: their parts are the
+// values they pass on).
+std::string Transfer::op_Const(const ir::Expr *e, const AVal &a, const AVal *b, AVal &r) const { return none(e, a, b, r); }
+std::string Transfer::op_Load(const ir::Expr *e, const AVal &a, const AVal *b, AVal &r) const { return none(e, a, b, r); }
+std::string Transfer::op_Lt(const ir::Expr *e, const AVal &a, const AVal *b, AVal &r) const { return none(e, a, b, r); }
+std::string Transfer::op_Le(const ir::Expr *e, const AVal &a, const AVal *b, AVal &r) const { return none(e, a, b, r); }
+std::string Transfer::op_Gt(const ir::Expr *e, const AVal &a, const AVal *b, AVal &r) const { return none(e, a, b, r); }
+std::string Transfer::op_Ge(const ir::Expr *e, const AVal &a, const AVal *b, AVal &r) const { return none(e, a, b, r); }
+std::string Transfer::op_Eq(const ir::Expr *e, const AVal &a, const AVal *b, AVal &r) const { return none(e, a, b, r); }
+std::string Transfer::op_Ne(const ir::Expr *e, const AVal &a, const AVal *b, AVal &r) const { return none(e, a, b, r); }
+std::string Transfer::op_And(const ir::Expr *e, const AVal &a, const AVal *b, AVal &r) const { return none(e, a, b, r); }
+std::string Transfer::op_Or(const ir::Expr *e, const AVal &a, const AVal *b, AVal &r) const { return none(e, a, b, r); }
+std::string Transfer::op_Not(const ir::Expr *e, const AVal &a, const AVal *b, AVal &r) const { return none(e, a, b, r); }
+std::string Transfer::op_Call(const ir::Expr *e, const AVal &a, const AVal *b, AVal &r) const { return none(e, a, b, r); }
+std::string Transfer::op_Assume(const ir::Expr *e, const AVal &a, const AVal *b, AVal &r) const { return none(e, a, b, r); }
+std::string Transfer::op_Select(const ir::Expr *e, const AVal &a, const AVal *b, AVal &r) const { return none(e, a, b, r); }
+
+std::string Transfer::op_Neg(const ir::Expr *e, const AVal &a, const AVal *b, AVal &r) const { return arith(e, a, b, r); }
+std::string Transfer::op_Add(const ir::Expr *e, const AVal &a, const AVal *b, AVal &r) const { return arith(e, a, b, r); }
+std::string Transfer::op_Sub(const ir::Expr *e, const AVal &a, const AVal *b, AVal &r) const { return arith(e, a, b, r); }
+std::string Transfer::op_Mul(const ir::Expr *e, const AVal &a, const AVal *b, AVal &r) const { return arith(e, a, b, r); }
+std::string Transfer::op_Div(const ir::Expr *e, const AVal &a, const AVal *b, AVal &r) const { return arith(e, a, b, r); }
+
+std::string Transfer::arith(const ir::Expr *e, const AVal &a, const AVal *b, AVal &r) const {
+  const Interval ra = a.range(), rb = b ? b->range() : Interval();
+  const double eb = b ? b->err : 0;
+  if (e->type == ir::Scalar::Int && (a.err > 0 || eb > 0)) {
+    // integers are exact in the word, but one made from a rounded real carries its error
+    switch (e->op) {
+    case ir::Op::Neg: r.err = a.err; break;
+    case ir::Op::Add:
+    case ir::Op::Sub: r.err = up(a.err + eb); break;
+    case ir::Op::Mul: r.err = up(ra.mag() * eb + rb.mag() * a.err + a.err * eb); break;
+    default: r.err = INFINITY; break; // a truncating quotient of inexact integers
+    }
+  }
+  if (e->type != ir::Scalar::Real)
+    return {};
+  const double p = price_of(e), pa = price_of(e->args[0]), pb = b ? price_of(e->args[1]) : 0;
+  const Interval fa = a.fixed(), fb = b ? b->fixed() : Interval();
+  Interval computed; // the fixed-point result from the fixed-point operands
+  switch (e->op) {
+  case ir::Op::Neg:
+    r.err = a.err;
+    computed = -fa;
+    break;
+  case ir::Op::Add:
+  case ir::Op::Sub: {
+    r.err = a.err + eb + requant(pa, p) + requant(pb, p);
+    const Interval ca = convert(fa, pa, p), cb = convert(fb, pb, p);
+    computed = e->op == ir::Op::Add ? ca + cb : ca - cb;
+    break;
+  }
+  case ir::Op::Mul: {
+    // formed at pa·pb, or where the plan shifts by a power of two, at its exponent (exact
+    // when that is no finer than the result's price)
+    const double formed = formed_price(e) > 0 ? formed_price(e) : pa * pb;
+    r.err = ra.mag() * eb + rb.mag() * a.err + a.err * eb + requant(formed, p);
+    computed = convert(a.vid == b->vid ? sqr(fa) : fa * fb, formed, p);
+    break;
+  }
+  default: {
+    // ã/b̃ − a/b = (ã − a)/b̃ + (a/b)(b − b̃)/b̃, and |b̃| is at least the fixed divisor's mig.
+    const double den = fb.mig(), formed = formed_price(e);
+    r.err = den > 0 ? (a.err + r.range().mag() * eb) / den + requant(formed, p) : INFINITY;
+    computed = fb.contains_zero() ? Interval::top() : convert(fa / fb, formed, p);
+  }
+  }
+  r.price = p;
+  settle(r, computed);
+  return {};
+}
+
+std::string Transfer::op_ToReal(const ir::Expr *e, const AVal &a, const AVal *, AVal &r) const {
+  // the integer's own error (a truncation that rounding moved), then its conversion
+  r.err = a.err + requant(1.0, price_of(e));
+  r.price = price_of(e);
+  settle(r, convert(widen(a.range(), a.err), 1.0, r.price));
+  return {};
+}
+
+std::string Transfer::op_ToInt(const ir::Expr *, const AVal &a, const AVal *, AVal &r) const {
+  if (a.err > 0) {
+    // |trunc(x̃) − trunc(x)| <= floor(|x̃ − x|) + 1, and 0 where every value the fixed and
+    // the exact operand can take truncates to one integer
+    const Interval w = widen(hull(a.range(), a.fixed()), a.err);
+    if (!w.bounded())
+      r.err = INFINITY;
+    else if (std::trunc(w.lo) != std::trunc(w.hi))
+      r.err = std::floor(a.err) + 1;
+  }
+  return {};
+}
+
+std::string Transfer::op_Sin(const ir::Expr *e, const AVal &a, const AVal *, AVal &r) const {
+  const double p = price_of(e), rt = runtime_err(e, p);
+  r.err = a.err + rt; // Lipschitz 1
+  r.price = p;
+  settle(r, rounded(widen(e->op == ir::Op::Sin ? sin(a.fixed()) : cos(a.fixed()), rt), p));
+  return {};
+}
+
+std::string Transfer::op_Cos(const ir::Expr *e, const AVal &a, const AVal *b, AVal &r) const {
+  return op_Sin(e, a, b, r); // the same slope, shifted
+}
+
+std::string Transfer::op_Asin(const ir::Expr *e, const AVal &a, const AVal *, AVal &r) const {
+  // The runtime: within 2^-28 rad before its one rounding (fx_runtime.h), counted here as
+  // trig_err_lsb LSBs of the result plus 2^-28. Propagated: |f(x~) - f(x)| <= L |x~ - x|
+  // with L = 1 / sqrt(1 - m^2) (m the largest |x| either can take), and never more than
+  // the modulus of continuity acos(1 - d) (the steepest place is at +-1).
+  const double p = price_of(e);
+  const double rt_inv = p_.trig_err_lsb * p + std::ldexp(1.0, -28);
+  const Interval fa = a.fixed();
+  const double m = std::min(1.0, widen(a.range(), a.err).mag());
+  const double lip = m < 1 ? a.err / std::sqrt((1 - m) * (1 + m)) : INFINITY;
+  const double cont = std::acos(std::max(-1.0, 1.0 - a.err));
+  r.err = up(std::min(lip, cont) * (1 + 1e-12) + rt_inv);
+  r.price = p;
+  settle(r, rounded(widen(e->op == ir::Op::Asin ? asin(fa) : acos(fa), rt_inv), p));
+  return {};
+}
+
+std::string Transfer::op_Acos(const ir::Expr *e, const AVal &a, const AVal *b, AVal &r) const {
+  return op_Asin(e, a, b, r); // the same slope, mirrored
+}
+
+std::string Transfer::op_Exp(const ir::Expr *e, const AVal &a, const AVal *, AVal &r) const {
+  // The runtime: within 2^-46 relative before its one rounding. Propagated: the slope
+  // e^x at the largest argument either can take.
+  const double p = price_of(e);
+  const Interval fa = a.fixed();
+  const double top = std::exp(std::max(widen(a.range(), a.err).hi, fa.hi)) * (1 + 1e-15);
+  const double rt_e = p_.trig_err_lsb * p + top * std::ldexp(1.0, -46);
+  r.err = up(top * a.err * (1 + 1e-12) + rt_e);
+  r.price = p;
+  settle(r, meet(rounded(widen(exp(fa), rt_e), p), Interval(0, INFINITY)));
+  return {};
+}
+
+std::string Transfer::op_Log(const ir::Expr *e, const AVal &a, const AVal *, AVal &r) const {
+  // The runtime: within 2^-50 before its one rounding. Propagated: the slope 1/x at the
+  // smallest argument either can take; a fixed argument that can reach 0 is a domain error.
+  const Interval ra = a.range();
+  const double p = price_of(e);
+  const Interval fa = a.fixed();
+  const double bottom = std::min(widen(ra, a.err).lo, fa.lo);
+  std::string domain;
+  if (ra.lo > 0 && !(bottom > 0))
+    domain = "log of an argument whose fixed-point value can reach zero (range " + ra.str() +
+             ", its error bound " + std::to_string(a.err) + "): bound it further from 0";
+  const double rt_l = p_.trig_err_lsb * p + std::ldexp(1.0, -50);
+  r.err = bottom > 0 ? up(a.err / bottom * (1 + 1e-12) + rt_l) : INFINITY;
+  r.price = p;
+  settle(r, rounded(widen(log(meet(fa, Interval(std::max(bottom, 1e-300), INFINITY))), rt_l), p));
+  return domain;
+}
+
+std::string Transfer::op_Atan2(const ir::Expr *e, const AVal &a, const AVal *b, AVal &r) const {
+  // atan2(y = a, x = b). The runtime: within 2^-52 rad before its one rounding. Propagated:
+  // the gradient of atan2 has length 1 / r, so |d angle| <= (e_y + e_x) / r_min over the box
+  // the exact and fixed operands span; a box touching the origin or the cut along the
+  // negative x axis can flip the angle by 2 pi.
+  const double p = price_of(e);
+  const double rt_a = p_.trig_err_lsb * p + std::ldexp(1.0, -52);
+  const Interval wy = hull(widen(a.range(), a.err), a.fixed()), wx = hull(widen(b->range(), b->err), b->fixed());
+  const bool cut = wx.lo < 0 && wy.lo <= 0 && wy.hi >= 0;
+  const double dy = wy.lo > 0 ? wy.lo : wy.hi < 0 ? -wy.hi : 0, dx = wx.lo > 0 ? wx.lo : wx.hi < 0 ? -wx.hi : 0;
+  const double rmin = std::sqrt(dx * dx + dy * dy) * (1 - 1e-12);
+  const double prop = cut || rmin == 0 ? 2 * M_PI : std::min(2 * M_PI, (a.err + b->err) / rmin);
+  r.err = up(prop * (1 + 1e-12) + rt_a);
+  r.price = p;
+  settle(r, rounded(widen(atan2(a.fixed(), b->fixed()), rt_a), p));
+  return {};
+}
+
+std::string Transfer::op_Sqrt(const ir::Expr *e, const AVal &a, const AVal *, AVal &r) const {
+  // |√x̃ − √x| = |x̃ − x| / (√x̃ + √x) ≤ min(√|x̃ − x|, |x̃ − x| / (√min x̃ + √min x)).
+  const double p = price_of(e), rt = runtime_err(e, p);
+  const Interval fa = a.fixed();
+  const double den = std::sqrt(std::max(0.0, a.range().lo)) + std::sqrt(std::max(0.0, fa.lo));
+  r.err = std::min(std::sqrt(a.err), den > 0 ? a.err / den : INFINITY) + rt;
+  r.price = p;
+  // The runtime's integer square root is never negative.
+  settle(r, meet(rounded(widen(sqrt(fa), rt), p), Interval(0, INFINITY)));
+  return {};
+}
+
+std::string Transfer::op_Fabs(const ir::Expr *, const AVal &a, const AVal *, AVal &r) const {
+  // exact: the fixed value's magnitude (a negative range: its negation)
+  r.fx = a.range().hi <= 0 ? -a.fixed() : fabs(a.fixed());
+  r.err = a.err;
+  r.price = a.price;
+  r.has_fx = true;
+  return {};
+}
+
+std::string Transfer::op_Min(const ir::Expr *e, const AVal &a, const AVal *b, AVal &r) const {
+  // the winner is brought from its own price to the result's (fx_min_at): one rounding
+  const double p = price_of(e);
+  r.err = std::max(up(a.err + requant(a.price, p)), up(b->err + requant(b->price, p)));
+  // each operand at the result's price, then the smaller (larger)
+  const Interval ca = convert(a.fixed(), a.price, p), cb = convert(b->fixed(), b->price, p);
+  r.price = p;
+  settle(r, e->op == ir::Op::Min ? min(ca, cb) : max(ca, cb));
+  return {};
+}
+
+std::string Transfer::op_Max(const ir::Expr *e, const AVal &a, const AVal *b, AVal &r) const {
+  return op_Min(e, a, b, r);
+}
+
+} // namespace fx::roundoff
