@@ -302,6 +302,8 @@ AVal Interp::arith(const ir::Expr *e, const AVal &a, const AVal *b) {
       }
       const Interval q = ra / rb;
       r.iv = Interval(std::trunc(q.lo), std::trunc(q.hi));
+      if (tr_) // a dividend made from a rounded real carries its error
+        tr_->op(e, a, b, r);
       return r;
     }
     if (rb.contains_zero()) {

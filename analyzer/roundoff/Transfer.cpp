@@ -254,7 +254,19 @@ std::string Transfer::arith(const ir::Expr *e, const AVal &a, const AVal *b, AVa
     case ir::Op::Add:
     case ir::Op::Sub: r.err = up(a.err + eb); break;
     case ir::Op::Mul: r.err = up(ra.mag() * eb + rb.mag() * a.err + a.err * eb); break;
-    default: r.err = INFINITY; break; // a truncating quotient of inexact integers
+    default: {
+      // a truncating quotient: with an exact divisor b, |ã/b − a/b| <= ea / min|b|, and
+      // |trunc(x̃) − trunc(x)| <= floor(|x̃ − x|) + 1; 0 where every dividend the fixed and the
+      // exact code can see gives one quotient. An inexact divisor: no bound.
+      const Interval w = widen(ra, a.err) / rb;
+      if (eb > 0 || !w.bounded() || rb.contains_zero())
+        r.err = INFINITY;
+      else if (std::trunc(w.lo) != std::trunc(w.hi))
+        r.err = std::floor(up(a.err / rb.mig())) + 1;
+      else
+        r.err = 0;
+      break;
+    }
     }
   }
   if (e->type != ir::Scalar::Real)

@@ -119,7 +119,10 @@ class Gen:
             return f"(-({a}))"
         if k < 0.955:  # a truncation to an integer, which rounding can move by one
             c = fmt(10.0 ** r.uniform(-1, 2))
-            return f"((double)(int)(fmin(fmax({a} * {c}, -1000.0), 1000.0)))"
+            t = f"(int)(fmin(fmax({a} * {c}, -1000.0), 1000.0))"
+            if r.random() < 0.5:  # and a truncating integer quotient of it
+                t = f"({t} / {r.randint(2, 9)})"
+            return f"((double){t})"
         return f"({self.cond(vars_)} ? {a} : {self.expr(vars_, depth - 1)})"
 
     def cond(self, vars_):

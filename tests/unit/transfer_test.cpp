@@ -142,6 +142,24 @@ TEST(Transfer, ATruncationThatRoundingMovesIsBounded) {
   EXPECT_GE(a->r.values[a->key("k::return")].err, std::fabs(q - e));
 }
 
+// A truncating integer quotient of such an integer: (int)(10 x) is 7 in fixed point where the
+// exact value truncates to 6 (above), and 7 / 7 is 1 where 6 / 7 is 0. The quotient's bound must cover the jump (it was 0: the integer
+// division's transfer skipped the operand's error).
+TEST(Transfer, AQuotientOfAMovedTruncationIsBounded) {
+  auto a = fxtest::analyse_ir("kernel k(x: real range(0, 0.99)) -> real {\n"
+                              "  var i: int = toint(mul(x, 10.0))\n"
+                              "  var j: int = div(i, 7)\n"
+                              "  return toreal(j)\n}\n");
+  ASSERT_TRUE(a->ok);
+  fx::exec::Machine exact(*a->m, a->r, fx::exec::Mode::Exact);
+  fx::exec::Machine fixed(*a->m, a->r, fx::exec::Mode::Fixed, &a->pricing);
+  const double e = fxtest::value(exact.call("k", {}, {0.7})), q = fxtest::value(fixed.call("k", {}, {0.7}));
+  EXPECT_EQ(e, 0.0);
+  EXPECT_EQ(q, 1.0); // the jump is real
+  EXPECT_GE(a->r.values[a->key("k::j")].err, 1.0);
+  EXPECT_GE(a->r.values[a->key("k::return")].err, std::fabs(q - e));
+}
+
 // An index that rounding can move makes the emitted code read another cell: refused.
 TEST(Transfer, AnIndexThatRoundingCanMoveIsAFinding) {
   auto a = fxtest::analyse_ir("global t: real[10] = {0.0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9}\n"
