@@ -110,7 +110,7 @@ Result analyze(const ir::Module &m, const Options &opt, DiagList &diags) {
   return res;
 }
 
-void with_errors(const ir::Module &m, const Options &opt, const ErrorTransfer &t, Result &r) {
+void with_errors(const ir::Module &m, const Options &opt, const ErrorTransfer &t, Result &r, DiagList &diags) {
   Result res;
   DiagList scratch;
   PassState ps;
@@ -121,6 +121,8 @@ void with_errors(const ir::Module &m, const Options &opt, const ErrorTransfer &t
   unsigned long long ops = 0;
   Prover prover(opt.z3);
   run_pass(m, o, scratch, res, &prover, ps, &t, ops);
+  for (const auto &[id, found] : ps.fixed_domain)
+    diags.add(FindingId::Domain, found.first, found.second);
   for (size_t fk = 0; fk < res.values.size(); ++fk) {
     const int key = r.key(res.values[fk].value);
     if (key < 0)

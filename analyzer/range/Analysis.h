@@ -92,8 +92,10 @@ struct Result {
 Result analyze(const ir::Module &m, const Options &opt, DiagList &diags);
 class ErrorTransfer;
 // The final pass again, with the roundoff stage's error transfer (range/ErrorTransfer.h):
-// fills r's error bounds and fixed-point hulls (err, fixed).
-void with_errors(const ir::Module &m, const Options &opt, const ErrorTransfer &t, Result &r);
+// fills r's error bounds and fixed-point hulls (err, fixed). The fx-domain findings of
+// fixed-point operands that leave an operation's domain where the exact ones do not (a log
+// whose fixed argument can be 0) go to diags.
+void with_errors(const ir::Module &m, const Options &opt, const ErrorTransfer &t, Result &r, DiagList &diags);
 
 } // namespace fx::ranges
 

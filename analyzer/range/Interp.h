@@ -47,6 +47,9 @@ struct PassState {
   };
   std::map<std::pair<int, int>, Violation> violations; // (node id, key) -> what failed
   bool emit = false;               // report findings in this pass
+  // The roundoff pass: operations whose fixed-point operands leave their domain where the
+  // exact ones do not (ErrorTransfer::op's message), by expr id; reported by with_errors.
+  std::map<int, std::pair<ir::SrcLoc, std::string>> fixed_domain;
   // A kernel the analysis cannot finish (it unrolls beyond kMaxOps operations, or nests
   // calls deeper than kMaxCallDepth): where and why; the pass stops there.
   bool fatal = false;

@@ -340,9 +340,9 @@ AVal Interp::fresh_math(const ir::Expr *e, const AVal &a, const AVal *b, const I
 // fixed-point operands that leave the domain the exact ones keep).
 AVal Interp::with_error(const ir::Expr *e, const AVal &a, const AVal *b, AVal r) {
   if (tr_) {
-    const std::string msg = tr_->op(e, a, b, r);
+    std::string msg = tr_->op(e, a, b, r);
     if (!msg.empty())
-      domain(e, msg);
+      ps_.fixed_domain.emplace(e->id, std::make_pair(e->loc, std::move(msg)));
   }
   return r;
 }

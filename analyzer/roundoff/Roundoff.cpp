@@ -9,11 +9,12 @@ namespace fx::roundoff {
 
 Priced settle(const ir::Module &m, ranges::Result &r, const Config &cfg, DiagList &diags) {
   Priced out;
-  DiagList scratch, found;
+  DiagList scratch, found, fixed_domain;
   out.plan = scale::choose(m, r, scratch, cfg.word_bits, cfg.locks);
   for (int round = 1;; ++round) {
     out.pricing = scale::to_pricing(out.plan, cfg.rounding);
-    ranges::with_errors(m, cfg.range, Transfer(out.pricing), r);
+    fixed_domain = DiagList();
+    ranges::with_errors(m, cfg.range, Transfer(out.pricing), r, fixed_domain);
     found = DiagList();
     scale::Plan next = scale::choose(m, r, found, cfg.word_bits, cfg.locks);
     if (scale::same_prices(next, out.plan))
@@ -37,6 +38,8 @@ Priced settle(const ir::Module &m, ranges::Result &r, const Config &cfg, DiagLis
     out.plan = std::move(next);
   }
   for (Diag &d : found.items)
+    diags.items.push_back(std::move(d));
+  for (Diag &d : fixed_domain.items) // those of the plan whose bounds r holds
     diags.items.push_back(std::move(d));
   return out;
 }

@@ -383,7 +383,7 @@ std::string Transfer::op_Log(const ir::Expr *e, const AVal &a, const AVal *, AVa
   std::string domain;
   if (ra.lo > 0 && !(bottom > 0))
     domain = "log of an argument whose fixed-point value can reach zero (range " + ra.str() +
-             ", its error bound " + std::to_string(a.err) + "): bound it further from 0";
+             ", its fixed-point values " + fa.str() + "): bound it further from 0";
   const double rt_l = p_.trig_err_lsb * p + std::ldexp(1.0, -50);
   r.err = bottom > 0 ? up(a.err / bottom * (1 + 1e-12) + rt_l) : INFINITY;
   r.price = p;
