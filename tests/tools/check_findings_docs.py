@@ -3,11 +3,23 @@
 analyzer/ir/Findings.def has a page listed in docs/findings/README.md; each page's example
 program (its ```cpp block) run through `fxscale analyze` prints each message of its output
 block (compared after the file:line:col prefix); a page without a program shows a message
-that one of the tests it names holds. Usage: check_findings_docs.py FXSCALE ROOT WORKDIR"""
+that one of the tests it names holds. Each page's tests begin with the finding's own golden,
+tests/analyzer/findings/<id>.cpp, and name every test file that checks a message with the ID:
+from the ID a reader finds the definition, the raising code, the page and all its goldens.
+Usage: check_findings_docs.py FXSCALE ROOT WORKDIR"""
 import os
 import re
 import subprocess
 import sys
+
+
+def test_files(root):
+    out = []
+    for d, _, files in os.walk(os.path.join(root, "tests")):
+        for f in files:
+            if f.endswith((".cpp", ".fxir", ".c")):
+                out.append(os.path.relpath(os.path.join(d, f), root))
+    return sorted(out)
 
 
 def main():
@@ -25,6 +37,15 @@ def main():
         if f"({fid}.md)" not in index:
             bad.append(f"{fid}: not listed in docs/findings/README.md")
         text = open(page).read()
+        named = re.findall(r"`(tests/[\w/.-]+)`", text.split("**Tests:**", 1)[1]) if "**Tests:**" in text else []
+        own = f"tests/analyzer/findings/{fid}.cpp"
+        if not named or named[0] != own:
+            bad.append(f"{fid}: the page's tests do not begin with {own}")
+        if not os.path.exists(os.path.join(root, own)) or f"[{fid}]" not in open(os.path.join(root, own)).read():
+            bad.append(f"{fid}: {own} is missing or checks no [{fid}] message")
+        for t in test_files(root):
+            if t not in named and f"[{fid}]" in open(os.path.join(root, t), errors="replace").read():
+                bad.append(f"{fid}: {t} checks [{fid}] but the page does not name it")
         blocks = re.findall(r"```(\w*)\n(.*?)```", text, re.S)
         prog = next((b for lang, b in blocks if lang == "cpp"), None)
         shown = [b for lang, b in blocks if lang == ""]
