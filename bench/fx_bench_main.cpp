@@ -74,14 +74,19 @@ const RoundoffCase kRoundoff[] = {
      "FX_KERNEL double k(double x FX_RANGE(-1.0, 1.0), double y FX_RANGE(-1.0, 1.0)) { double acc = 0.0; for (int i = 0; i < 8; ++i) acc += (x - 0.1 * i) * (y + 0.05 * i); return acc; }"},
     {"quotient and sqrt", false,
      "FX_KERNEL double k(double x FX_RANGE(-1.0, 1.0), double r FX_RANGE(0.5, 2.0)) { return x / r + sqrt(r); }"},
+    {"correlated quotient z / (z + 1)", false,
+     "FX_KERNEL double k(double z FX_RANGE(0.0, 999.0)) { return z / (z + 1.0); }"},
+    {"Verhulst r x / (1 + x / K)", false,
+     "FX_KERNEL double k(double x FX_RANGE(0.1, 0.3)) { return (4.0 * x) / (1.0 + x / 1.11); }"},
     {"rotation (sin, cos)", false,
      "FX_KERNEL double k(double a FX_RANGE(-0.5, 0.5), double b FX_RANGE(-0.5, 0.5)) { return cos(a) * sin(b) - sin(a) * cos(b); }"},
 };
 
 std::unique_ptr<fx::driver::Analysis> analyse_code(const std::string &code, fx::scale::Rounding rounding,
-                                                   const std::string &path) {
+                                                   const std::string &path, bool linear_fractional = true) {
   std::ofstream(path) << "#include \"fx/annotate.h\"\n#include <cmath>\n" << code << "\n";
   fx::driver::Config cfg;
+  cfg.range.linear_fractional = linear_fractional;
   cfg.rounding = rounding;
   cfg.check.rounding = rounding;
   return fx::driver::analyse({path}, {"-std=c++17"}, cfg);
@@ -149,7 +154,11 @@ int main(int argc, char **argv) {
   // 3. Roundoff.
   md << "## Error bounds against observed error (" << samples
      << " random inputs, fixed point against long double)\n\n"
-        "| kernel | rounding | static bound | observed max | bound / observed | sound |\n|---|---|---|---|---|---|\n";
+        "The last column is the same kernel's bound with quotients bounded by the quotient of their "
+        "operands' ranges (range::Options::linear_fractional off), the method before the linear-fractional "
+        "quotient range, measured in the same run.\n\n"
+        "| kernel | rounding | static bound | observed max | bound / observed | sound | bound / observed, quotient of ranges |\n"
+        "|---|---|---|---|---|---|---|\n";
   double worst_poly = 0;
   bool all_sound = true;
   int idx = 0;
@@ -160,29 +169,41 @@ int main(int argc, char **argv) {
         std::fprintf(stderr, "fx-bench: %s does not analyse\n", c.name);
         return 1;
       }
-      const double bound = a->r.values.at(a->r.key(a->m->values().find("k::return"))).err;
-      fx::exec::Machine exact(*a->m, a->r, fx::exec::Mode::Exact);
-      fx::exec::Machine fixed(*a->m, a->r, fx::exec::Mode::Fixed, &a->pricing);
-      const fx::ir::Function *k = nullptr;
-      for (auto &f : a->m->functions)
-        if (f->name == "k")
-          k = f.get();
-      std::mt19937_64 g(2);
-      double worst = 0;
-      for (int t = 0; t < samples; ++t) {
-        std::vector<double> args;
-        for (const fx::ir::Var *p : k->params) {
-          std::uniform_real_distribution<double> u(p->annot.lo, p->annot.hi);
-          args.push_back(u(g));
+      // the largest |fixed − exact| of an analysis' fixed-point code on the same random inputs
+      auto observed = [&](const fx::driver::Analysis &an) {
+        fx::exec::Machine exact(*an.m, an.r, fx::exec::Mode::Exact);
+        fx::exec::Machine fixed(*an.m, an.r, fx::exec::Mode::Fixed, &an.pricing);
+        const fx::ir::Function *k = nullptr;
+        for (auto &f : an.m->functions)
+          if (f->name == "k")
+            k = f.get();
+        std::mt19937_64 g(2);
+        double w = 0;
+        for (int t = 0; t < samples; ++t) {
+          std::vector<double> args;
+          for (const fx::ir::Var *p : k->params) {
+            std::uniform_real_distribution<double> u(p->annot.lo, p->annot.hi);
+            args.push_back(u(g));
+          }
+          w = std::max(w, std::fabs(fxbench::must(fixed.call("k", {}, args), "k") - fxbench::must(exact.call("k", {}, args), "k")));
         }
-        worst = std::max(worst, std::fabs(fxbench::must(fixed.call("k", {}, args), "k") - fxbench::must(exact.call("k", {}, args), "k")));
-      }
+        return w;
+      };
+      auto bound_of = [](const fx::driver::Analysis &an) {
+        return an.r.values.at(an.r.key(an.m->values().find("k::return"))).err;
+      };
+      const double bound = bound_of(*a), worst = observed(*a);
+      // the method before, in the same run: its own prices, its own fixed-point code
+      auto before = analyse_code(c.code, rounding, tmp + "/roundoff" + std::to_string(idx++) + ".cpp", false);
+      const double ratio_before =
+          before->status == fx::driver::Status::Ok ? bound_of(*before) / observed(*before) : INFINITY;
       const bool sound = worst <= bound;
       all_sound = all_sound && sound;
       if (c.polynomial)
         worst_poly = std::max(worst_poly, bound / worst);
       md << "| " << c.name << " | " << (rounding == fx::scale::Rounding::Nearest ? "nearest" : "truncate") << " | "
-         << bound << " | " << worst << " | " << bound / worst << " | " << (sound ? "yes" : "**no**") << " |\n";
+         << bound << " | " << worst << " | " << bound / worst << " | " << (sound ? "yes" : "**no**") << " | "
+         << ratio_before << " |\n";
     }
   md << "\nAll bounds sound: " << (all_sound ? "yes" : "**no**") << ". Worst bound / observed on polynomial "
         "kernels: " << worst_poly << " (target ≤ 4).\n";

@@ -150,4 +150,103 @@ Affine Affine::reciprocal(const Affine &b, const Interval &iv, int new_symbol) {
   return neg ? -r : r;
 }
 
+namespace {
+// a / b over the box, both as rows of coefficients over the same symbols (index 0 the
+// constant): the largest value, certified, or +inf.
+double lf_max(const std::vector<double> &a, const std::vector<double> &b) {
+  const size_t n = a.size();
+  std::vector<double> eps(n, 0.0);
+  eps[0] = 1.0;
+  auto value = [&](double &num, double &den) {
+    num = 0;
+    den = 0;
+    for (size_t i = 0; i < n; ++i) {
+      num += a[i] * eps[i];
+      den += b[i] * eps[i];
+    }
+  };
+  double num = 0, den = 0;
+  value(num, den);
+  double lambda = num / den;
+  for (int it = 0; it < 32; ++it) { // Dinkelbach: the vertex maximising a − λ b
+    for (size_t i = 1; i < n; ++i)
+      eps[i] = a[i] - lambda * b[i] >= 0 ? 1.0 : -1.0;
+    value(num, den);
+    const double next = num / den;
+    if (!(next > lambda))
+      break;
+    lambda = next;
+  }
+  // Certificate: max over the box of a − M b is (a_0 − M b_0) + Σ|a_i − M b_i|; with b > 0 on
+  // the box it is <= 0 iff a / b <= M everywhere. Each term is bounded above with the
+  // rounding of its two operations.
+  // M is λ raised past the rounding of the check itself: that changes the sum by about
+  // δ · min b, which must exceed the terms' rounding.
+  double mag = 0, minb = b[0];
+  for (size_t i = 0; i < n; ++i) {
+    mag += std::fabs(a[i]) + std::fabs(lambda * b[i]);
+    if (i > 0)
+      minb -= std::fabs(b[i]);
+  }
+  if (!(minb > 0) || !std::isfinite(mag))
+    return INFINITY;
+  for (double grow : {8.0, 1e3, 1e6}) {
+    const double M = up(lambda + grow * (mag * 2 * kRel) / minb + 1e-15 * std::fabs(lambda));
+    double f = 0;
+    for (size_t i = 0; i < n; ++i) {
+      const double t = a[i] - M * b[i];
+      const double err = (std::fabs(a[i]) + std::fabs(M * b[i])) * (2 * kRel);
+      f = up(f + up((i == 0 ? t : std::fabs(t)) + err));
+    }
+    if (f <= 0)
+      return M;
+  }
+  return INFINITY;
+}
+} // namespace
+
+Interval Affine::quotient_range(const Affine &a, const Affine &b) {
+  if (!a.bounded() || !b.bounded() || a.t_.empty() || b.t_.empty())
+    return Interval::top();
+  // rows over the union of the shared symbols, then a's and b's own error radii (independent)
+  std::vector<double> ra{a.c_}, rb{b.c_};
+  size_t i = 0, j = 0;
+  bool shared = false;
+  while (i < a.t_.size() || j < b.t_.size()) {
+    if (j == b.t_.size() || (i < a.t_.size() && a.t_[i].first < b.t_[j].first)) {
+      ra.push_back(a.t_[i++].second);
+      rb.push_back(0);
+    } else if (i == a.t_.size() || b.t_[j].first < a.t_[i].first) {
+      ra.push_back(0);
+      rb.push_back(b.t_[j++].second);
+    } else {
+      ra.push_back(a.t_[i++].second);
+      rb.push_back(b.t_[j++].second);
+      shared = true;
+    }
+  }
+  if (!shared) // independent: the quotient of the ranges is already exact
+    return Interval::top();
+  ra.push_back(a.e_);
+  rb.push_back(0);
+  ra.push_back(0);
+  rb.push_back(b.e_);
+  // b must keep one sign on the box: make it positive
+  const Interval br = b.range();
+  if (br.lo <= 0 && br.hi >= 0)
+    return Interval::top();
+  if (br.hi < 0)
+    for (size_t k = 0; k < ra.size(); ++k) {
+      ra[k] = -ra[k];
+      rb[k] = -rb[k];
+    }
+  const double hi = lf_max(ra, rb);
+  for (double &v : ra)
+    v = -v;
+  const double lo = -lf_max(ra, rb);
+  if (!std::isfinite(hi) || !std::isfinite(lo) || lo > hi)
+    return Interval::top();
+  return Interval(lo, hi);
+}
+
 } // namespace fx::ranges

@@ -41,6 +41,13 @@ public:
   // zero, and may be tighter than b.range()); new_symbol carries the approximation error
   // so that later uses stay correlated.
   static Affine reciprocal(const Affine &b, const Interval &range, int new_symbol);
+  // The range of a / b over the noise symbols' box, where b keeps one sign on it: a linear-
+  // fractional function, so its extremes lie at vertices; each is found by Dinkelbach's
+  // iteration and certified (max: (c_a − M c_b) + Σ|a_i − M b_i| ≤ 0 with outward rounding,
+  // so a / b ≤ M everywhere). Where a and b share symbols (z / (z + 1)) this is far tighter
+  // than the quotient of their ranges. Interval::top() where it does not apply or a
+  // certificate fails.
+  static Interval quotient_range(const Affine &a, const Affine &b);
 
 private:
   void round_and_cap();

@@ -65,6 +65,9 @@ struct Options {
   ProverLimits z3; // per query and per run; resource counts, so results do not depend on time
   bool use_z3 = true;
   bool refine_state = true;
+  // a / b of correlated affine forms by its linear-fractional range (Affine::quotient_range);
+  // off: the quotient of the ranges, as before (fx-bench measures the two side by side)
+  bool linear_fractional = true;
 };
 
 struct Stats {

@@ -314,7 +314,11 @@ AVal Interp::arith(const ir::Expr *e, const AVal &a, const AVal *b) {
       return r;
     }
     r.iv = ra / rb;
-    if (af) r.af = a.af * Affine::reciprocal(b->af, rb, next_symbol_++);
+    if (af) { // a quotient of correlated forms (z / (z + 1)): its linear-fractional range
+      if (opt_.linear_fractional)
+        r.iv = meet(r.iv, Affine::quotient_range(a.af, b->af));
+      r.af = a.af * Affine::reciprocal(b->af, rb, next_symbol_++);
+    }
     break;
   }
   if (e->type == ir::Scalar::Int && r.iv.bounded()) // integer results are integers
