@@ -208,6 +208,13 @@ double lf_max(const std::vector<double> &a, const std::vector<double> &b) {
 Interval Affine::quotient_range(const Affine &a, const Affine &b) {
   if (!a.bounded() || !b.bounded() || a.t_.empty() || b.t_.empty())
     return Interval::top();
+  { // independent forms (no shared symbol): the quotient of the ranges is already exact
+    size_t i = 0, j = 0;
+    while (i < a.t_.size() && j < b.t_.size() && a.t_[i].first != b.t_[j].first)
+      a.t_[i].first < b.t_[j].first ? ++i : ++j;
+    if (i == a.t_.size() || j == b.t_.size())
+      return Interval::top();
+  }
   // rows over the union of the shared symbols, then a's and b's own error radii (independent)
   std::vector<double> ra{a.c_}, rb{b.c_};
   size_t i = 0, j = 0;
