@@ -7,6 +7,7 @@
 #include "range/Analysis.h"
 #include "range/Interp.h"
 
+#include <cstdio>
 #include <map>
 
 namespace fx::ranges {
@@ -54,9 +55,22 @@ void report_violations(const PassState &ps, const Result &res, DiagList &diags) 
     const std::string ann = "[" + Interval(vr.annot->lo, vr.annot->hi).str().substr(1);
     std::string what = list.size() == 1 ? "'" + vr.name + "' stays"
                                         : std::to_string(list.size()) + " cells of '" + base_name(vr.name) + "' stay";
+    // A bound the values reach exactly (0.9 * 2 + 0.2 = 2) is lost to the analysis' own
+    // outward rounding: the hull then prints as the annotation itself, so say by how much.
+    const Interval a(vr.annot->lo, vr.annot->hi);
+    const double over = std::max(a.lo - all.lo, all.hi - a.hi);
+    std::string why;
+    if (over > 0 && over <= 1e-9 * std::max(1.0, a.mag())) {
+      char buf[240];
+      std::snprintf(buf, sizeof buf,
+                    " (above it by %.2g: the values reach the bound exactly, which the analysis' outward "
+                    "rounding cannot prove; a bound with a margin may be)",
+                    over);
+      why = buf;
+    }
     Diag &d = diags.add(FindingId::UnprovenRange, v0.loc,
                         "cannot prove " + what + " inside the annotation " + ann +
-                            ": the stored values' range is " + all.str() + "; the range is assumed");
+                            ": the stored values' range is " + all.str() + why + "; the range is assumed");
     d.notes.push_back({vr.annot->range_loc, "annotation of '" + base_name(vr.name) + "' here"});
     d.fix = "annotate the inputs it is computed from more tightly, saturate it where a physical "
             "bound holds, or restate the bound with fx::range";

@@ -5,7 +5,7 @@
 // contracting filter, an assumption the range already keeps) is quiet.
 // RUN: rm -rf %t && split-file %s %t
 // RUN: %exitcode %fxscale analyze %t/fires.cpp -- 2>&1 | FileCheck %s --check-prefix=FIRES
-// FIRES: fires.cpp:6:7: warning: cannot prove 'Filter::y' stays inside the annotation [-2, 2]{{.*}}the range is assumed [fx-unproven-range]
+// FIRES: fires.cpp:6:7: warning: cannot prove 'Filter::y' stays inside the annotation [-2, 2]: the stored values' range is [-2, 2] (above it by 4.4e-16: the values reach the bound exactly, which the analysis' outward rounding cannot prove; a bound with a margin may be); the range is assumed [fx-unproven-range]
 // FIRES: fires.cpp:8:60: warning: fx::range assumption not proven: the value's range is [-5, 5]; the analysis assumes it (checked at run time by the verification build) [fx-unproven-range]
 // FIRES: exit: 0
 // RUN: %exitcode %fxscale analyze --werror %t/fires.cpp -- 2>&1 | FileCheck %s --check-prefix=WERROR
@@ -16,14 +16,17 @@
 // JSON: "origin": "assumed"
 // RUN: %exitcode %fxscale analyze --werror %t/quiet.cpp -- 2>&1 | FileCheck %s --check-prefix=QUIET -implicit-check-not='{{warning|error}}:'
 // QUIET: exit: 0
+// The same filter with a margin on its bound: proven.
+// RUN: %exitcode %fxscale analyze %t/margin.cpp -- 2>&1 | FileCheck %s --check-prefix=MARGIN -implicit-check-not='[fx-unproven-range]'
+// MARGIN: exit: 0
 // RUN: %exitcode %fxscale analyze --werror %t/allowed.cpp -- 2>&1 | FileCheck %s --check-prefix=ALLOWED -implicit-check-not='warning:'
 // ALLOWED: 1 finding suppressed in the source
 // ALLOWED: exit: 0
 //--- fires.cpp
 #include "fx/annotate.h"
 struct Filter { double y FX_RANGE(-2, 2); };
-// y' = 0.9 y + 0.2 u stays in [-2, 2] for |u| <= 1 (0.9 * 2 + 0.2 = 2), but intervals and Z3
-// see only one call: the annotation is assumed, not proven
+// y' = 0.9 y + 0.2 u stays in [-2, 2] for |u| <= 1 (0.9 * 2 + 0.2 = 2), but it reaches the
+// bound exactly, which the analysis' outward rounding cannot prove: assumed, not proven
 FX_KERNEL void step(Filter &f, double u FX_RANGE(-1, 1), double gain FX_RANGE(0.8, 0.9)) {
   f.y = gain * f.y + 0.2 * u;
 }
@@ -33,6 +36,12 @@ FX_KERNEL double clip(double x FX_RANGE(-10, 10)) { return fx::range(x * 0.5, -1
 struct Filter { double y FX_RANGE(-2, 2); };
 FX_KERNEL void step(Filter &f, double u FX_RANGE(-1, 1)) { f.y = 0.5 * f.y + 0.2 * u; }
 FX_KERNEL double clip(double x FX_RANGE(-10, 10)) { return fx::range(x * 0.05, -1.0, 1.0); }
+//--- margin.cpp
+#include "fx/annotate.h"
+struct Filter { double y FX_RANGE(-2.001, 2.001); };
+FX_KERNEL void step(Filter &f, double u FX_RANGE(-1, 1), double gain FX_RANGE(0.8, 0.9)) {
+  f.y = gain * f.y + 0.2 * u;
+}
 //--- allowed.cpp
 #include "fx/annotate.h"
 FX_KERNEL double clip(double x FX_RANGE(-10, 10)) {
