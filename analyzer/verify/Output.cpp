@@ -67,6 +67,14 @@ std::string text(const Report &r) {
   long rejected = 0;
   for (const KernelReport &k : r.kernels)
     rejected += k.assume_trials;
+  std::string unrun;
+  int n_unrun = 0;
+  for (const KernelReport &k : r.kernels)
+    if (k.unverifiable) {
+      unrun += std::string(n_unrun++ ? ", " : "") + k.name + " (" + k.skipped + ")";
+    }
+  if (n_unrun)
+    o << n_unrun << " kernel(s) not run, so their emitted code is not checked: " << unrun << "\n";
   o << (r.clean() ? "verify: clean" : "verify: FAILED")
     << (rejected ? " (" + std::to_string(rejected) + " trials rejected: their inputs break an fx::range)" : std::string())
     << "\n";
@@ -80,6 +88,7 @@ std::string json(const Report &r) {
     js::Object o{{"name", k.name}};
     if (!k.skipped.empty()) {
       o["skipped"] = k.skipped;
+      o["unverifiable"] = k.unverifiable;
     } else {
       o["trials"] = static_cast<int64_t>(k.trials);
       o["compared"] = static_cast<int64_t>(k.compared);

@@ -81,7 +81,7 @@ bool Report::clean() const {
     // Trials whose inputs break an fx::range are rejected (the assumption rules them out); a
     // kernel all of whose trials were rejected was not tested at all.
     if (k.above_bound || k.outside_range || k.overflows || k.assume_fixed || k.lowering_mismatch || k.ub ||
-        k.ops_outside ||
+        k.ops_outside || k.unverifiable ||
         (k.trials > 0 && k.assume_trials + k.draw_rejected == k.trials))
       return false;
   return true;
@@ -690,6 +690,7 @@ llvm::Expected<Report> run(const Analysed &a, const std::vector<emit::File> &fil
     kr.name = fn->name;
     if (skipped.count(fn)) {
       kr.skipped = skipped[fn];
+      kr.unverifiable = true;
       rep.kernels.push_back(kr);
       continue;
     }
@@ -697,6 +698,7 @@ llvm::Expected<Report> run(const Analysed &a, const std::vector<emit::File> &fil
     if (!run.setup(error)) {
       if (!error.empty())
         return fail();
+      kr.unverifiable = !kr.skipped.empty();
       rep.kernels.push_back(kr);
       continue;
     }

@@ -84,6 +84,10 @@ struct Options {
 struct KernelReport {
   std::string name;
   std::string skipped; // non-empty: why the kernel was not run
+  // Not run because verify cannot drive it (a parameter form its wrapper does not support, no
+  // entry in the built code): its emitted code is unchecked, so the report is not clean. A
+  // kernel the user's inputs file gives no rows is skipped by request and does not count.
+  bool unverifiable = false;
   long trials = 0, compared = 0;
   long above_bound = 0;      // |fixed − exact| above the static error bound
   double worst_ratio = 0;    // largest |fixed − exact| / bound

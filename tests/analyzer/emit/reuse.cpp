@@ -1,7 +1,10 @@
 // emit computes a common subexpression once, a loop-invariant value before its loop, and
 // holds a loop's accumulator cell in a local across it;
 // --no-reuse computes every expression where the source does. Neither changes a result:
-// verify holds both forms against the float original. What blocks reuse: a write between
+// verify holds both forms against the float original, on the kernels it can drive
+// (rewritten, shadowed); the others take an array or a scalar by reference, which verify
+// does not drive yet: it names them as not run and fails, instead of calling the run clean.
+// What blocks reuse: a write between
 // the two uses, a loop that writes what the value reads (or a reference of a type that may
 // name it), a use under an if, and a local of an inner scope with the same name.
 // RUN: rm -rf %t && mkdir -p %t
@@ -10,10 +13,15 @@
 // Every temp is read: the emitted units build with -Wall -Wextra -Werror, in both forms.
 // RUN: cc -std=c99 -Wall -Wextra -Werror -pedantic -I%runtime -I%t/on -c %t/on/reuse_fx.c -o %t/on.o
 // RUN: %fxscale emit %s --unroll=8 -o %t/unrolled -- && cc -std=c99 -Wall -Wextra -Werror -pedantic -I%runtime -I%t/unrolled -c %t/unrolled/reuse_fx.c -o %t/unrolled.o
-// RUN: %exitcode %fxscale verify %s --trials 200 -- 2>&1 | FileCheck %s --check-prefix=VERIFY
-// RUN: %exitcode %fxscale verify %s --trials 200 --no-reuse -- 2>&1 | FileCheck %s --check-prefix=VERIFY
+// RUN: %exitcode %fxscale verify %s --kernels='rewritten|shadowed' --trials 200 -- 2>&1 | FileCheck %s --check-prefix=VERIFY
+// RUN: %exitcode %fxscale verify %s --kernels='rewritten|shadowed' --trials 200 --no-reuse -- 2>&1 | FileCheck %s --check-prefix=VERIFY
 // VERIFY: verify: clean
 // VERIFY: exit: 0
+// RUN: %exitcode %fxscale verify %s --trials 20 -- 2>&1 | FileCheck %s --check-prefix=SKIPPED
+// SKIPPED: | `twice` | not run: a reference parameter that is not a struct ('out')
+// SKIPPED: 8 kernel(s) not run, so their emitted code is not checked: twice
+// SKIPPED: verify: FAILED
+// SKIPPED: exit: 1
 // Fewer multiplications with reuse, per call, as fxscale cost reads the emitted text.
 // RUN: %fxscale cost %t/on/reuse_fx.c --format json | python3 -c "import json,sys; [print(f['name'], f['calls'].get('fx_mul', 0)) for f in json.load(sys.stdin)['functions']]" | FileCheck %s --check-prefix=COST-ON
 // RUN: %fxscale cost %t/off/reuse_fx.c --format json | python3 -c "import json,sys; [print(f['name'], f['calls'].get('fx_mul', 0)) for f in json.load(sys.stdin)['functions']]" | FileCheck %s --check-prefix=COST-OFF
