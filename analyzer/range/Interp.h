@@ -110,6 +110,7 @@ private:
   AVal arith_op(const ir::Expr *e, Frame &f);   // neg + - * /: the operands, then arith
   AVal comparison(const ir::Expr *e, Frame &f); // < <= > >= == !=
   AVal logic(const ir::Expr *e, Frame &f);      // and, or
+  static bool has_call(const ir::Expr *e);      // a call anywhere in e (it may store)
   AVal sin_cos(const ir::Expr *e, const AVal &a, const AVal *b);
   AVal asin_acos(const ir::Expr *e, const AVal &a, const AVal *b);
   AVal exp_of_arg(const ir::Expr *e, const AVal &a, const AVal *b);

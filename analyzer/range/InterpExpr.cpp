@@ -230,12 +230,39 @@ AVal Interp::op_Select(const ir::Expr *e, Frame &f) {
     return eval(e->args[1], f);
   if (c.hi <= 0 && c.lo >= 0)
     return eval(e->args[2], f);
-  AVal a = eval(e->args[1], f), b = eval(e->args[2], f);
+  AVal a, b;
+  if (!has_call(e->args[1]) && !has_call(e->args[2])) {
+    // each arm refined by the condition, as an if's arms are (hits < 10 ? hits + 1 : 10 is at
+    // most 10); the arms store nothing, so memory is restored exactly after each: the cells
+    // keep their values (and correlations) outside the arms
+    std::vector<AVal> before = mem_;
+    refine(e->args[0], true, f);
+    a = eval(e->args[1], f);
+    mem_ = before;
+    refine(e->args[0], false, f);
+    b = eval(e->args[2], f);
+    mem_ = std::move(before);
+  } else {
+    a = eval(e->args[1], f);
+    b = eval(e->args[2], f);
+  }
   if (tr_) { // both arms at the select's price, then joined
     tr_->at_price(e, a);
     tr_->at_price(e, b);
   }
   return join(a, b);
+}
+
+bool Interp::has_call(const ir::Expr *e) {
+  if (e->op == ir::Op::Call)
+    return true;
+  for (const ir::Expr *a : e->args)
+    if (has_call(a))
+      return true;
+  for (const ir::PathStep &st : e->place.path) // the index of a load
+    if (st.index && has_call(st.index))
+      return true;
+  return false;
 }
 
 AVal Interp::op_Call(const ir::Expr *e, Frame &f) {

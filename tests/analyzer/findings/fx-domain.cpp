@@ -1,7 +1,8 @@
 // fx-domain, its whole life in one place (docs/findings/fx-domain.md): every operation the
 // Findings.def line names, out of its domain in exact arithmetic (range/InterpExpr.cpp,
 // range/Interp.cpp) or only in fixed point (the roundoff stage's transfer and check: a log
-// whose quantised argument can be 0, an index that rounding can move). An error: exit 1,
+// whose quantised argument can be 0, an index that rounding can move, a divisor whose
+// quantised value can be 0). An error: exit 1,
 // emit refuses and writes nothing, and fx-allow cannot suppress it. Its twin, every
 // operation bounded inside its domain, is quiet.
 // RUN: rm -rf %t && split-file %s %t
@@ -16,6 +17,7 @@
 // FIRES: fires.cpp:13:19: error: array index may be out of bounds: its range [-8, 12] exceeds [0, 3] [fx-domain]
 // FIRES: fires.cpp:14:33: error: the array index's fixed-point value can differ from the exact one by up to 1 (it is truncated from a rounded real): the emitted code may use another element [fx-domain]
 // FIRES: fires.cpp:15:15: error: log of an argument whose fixed-point value can reach zero (range [1e-12, 1], its fixed-point values [0, 1]): bound it further from 0 [fx-domain]
+// FIRES: fires.cpp:16:21: error: the divisor's range [1e-12, 1] excludes zero, but at its price 2^-30 its fixed-point value can be zero [0, 1] [fx-domain]
 // FIRES: exit: 1
 // RUN: %exitcode %fxscale emit -o %t/gen %t/fires.cpp -- 2>&1 | FileCheck %s --check-prefix=EMIT
 // EMIT: emit refuses to write code
@@ -43,7 +45,8 @@ FX_KERNEL double f(double x FX_RANGE(-1, 1), double big FX_RANGE(-10, 10), const
   double ti = t[i + 2];
   double tm = t[(int)(y * 10.0) / 3];
   double lw = std::log(w);
-  return 0.0 * (q + s + c + a + g + l + e + ti + tm + lw);
+  double dw = 1.0 / w;
+  return 0.0 * (q + s + c + a + g + l + e + ti + tm + lw + dw);
 }
 //--- quiet.cpp
 #include "fx/annotate.h"
