@@ -218,7 +218,6 @@ Interval Affine::quotient_range(const Affine &a, const Affine &b) {
   // rows over the union of the shared symbols, then a's and b's own error radii (independent)
   std::vector<double> ra{a.c_}, rb{b.c_};
   size_t i = 0, j = 0;
-  bool shared = false;
   while (i < a.t_.size() || j < b.t_.size()) {
     if (j == b.t_.size() || (i < a.t_.size() && a.t_[i].first < b.t_[j].first)) {
       ra.push_back(a.t_[i++].second);
@@ -229,11 +228,8 @@ Interval Affine::quotient_range(const Affine &a, const Affine &b) {
     } else {
       ra.push_back(a.t_[i++].second);
       rb.push_back(b.t_[j++].second);
-      shared = true;
     }
   }
-  if (!shared) // independent: the quotient of the ranges is already exact
-    return Interval::top();
   ra.push_back(a.e_);
   rb.push_back(0);
   ra.push_back(0);

@@ -31,6 +31,19 @@ Interval on_grid(const Interval &x, double p) {
   const Interval g(std::ceil(x.lo / p) * p, std::floor(x.hi / p) * p);
   return g.lo <= g.hi ? g : x;
 }
+// A constant held at price p (0: unpriced): its nearest grid point, the error of that.
+void at_point(AVal &a, double value, double p) {
+  const double q = p > 0 ? std::nearbyint(value / p) * p : value;
+  a.err = std::fabs(value - q);
+  a.price = p;
+  a.fx = Interval::point(q);
+  a.has_fx = true;
+}
+// The hull of the fixed-point values a cell or an expression holds, v's taken in.
+void hull_in(Interval &fixed, bool &has, const AVal &v) {
+  fixed = has ? hull(fixed, v.fixed()) : v.fixed();
+  has = true;
+}
 // The grid points of price p that enclose x (x itself off a power-of-two grid).
 Interval grid_hull(const Interval &x, double p) {
   if (p <= 0 || !x.bounded() || !pow2(p))
@@ -123,14 +136,7 @@ void Transfer::entry(AVal &a, int key, const Interval &iv) const {
   a.has_fx = true;
 }
 
-void Transfer::table(AVal &a, int key, double value) const {
-  const double kp = p_.key_price[key];
-  const double q = kp > 0 ? std::nearbyint(value / kp) * kp : value;
-  a.err = std::fabs(value - q);
-  a.price = kp;
-  a.fx = Interval::point(q);
-  a.has_fx = true;
-}
+void Transfer::table(AVal &a, int key, double value) const { at_point(a, value, p_.key_price[key]); }
 
 Interval Transfer::index_cells(const AVal &index) const {
   return index.err > 0 ? widen(index.range(), index.err) : index.range();
@@ -159,17 +165,13 @@ double Transfer::flip_spread(const AVal &a, const AVal &b) const {
 
 void Transfer::note(ranges::ValueRange &vr, const AVal &v) const {
   vr.err = std::max(vr.err, v.err);
-  if (vr.scalar == ir::Scalar::Real) {
-    vr.fixed = vr.has_fixed ? hull(vr.fixed, v.fixed()) : v.fixed();
-    vr.has_fixed = true;
-  }
+  if (vr.scalar == ir::Scalar::Real)
+    hull_in(vr.fixed, vr.has_fixed, v);
 }
 
 void Transfer::note(ranges::ExprRange &r, const ir::Expr *e, const AVal &v) const {
-  if (e->type == ir::Scalar::Real) {
-    r.fixed = r.has_fixed ? hull(r.fixed, v.fixed()) : v.fixed();
-    r.has_fixed = true;
-  }
+  if (e->type == ir::Scalar::Real)
+    hull_in(r.fixed, r.has_fixed, v);
 }
 
 // ---- expressions ----
@@ -180,14 +182,8 @@ void Transfer::at_price(const ir::Expr *e, AVal &v) const {
 }
 
 void Transfer::constant(const ir::Expr *e, AVal &a) const {
-  const double p = price_of(e);
-  if (p > 0) {
-    const double q = std::nearbyint(e->value / p) * p;
-    a.err = std::fabs(e->value - q);
-    a.price = p;
-    a.fx = Interval::point(q);
-    a.has_fx = true;
-  }
+  if (price_of(e) > 0)
+    at_point(a, e->value, price_of(e));
 }
 
 bool Transfer::flips(const ir::Expr *cmp, const AVal &a, const AVal &b) const {

@@ -125,6 +125,13 @@ TEST(Transfer, RangesAndErrorBoundsHoldUnderTruncation) {
 } // namespace
 
 namespace {
+// k(x) by the reference interpreter, exact and in fixed point under the analysis' prices.
+std::pair<double, double> exact_and_fixed(const fxtest::Analysed &a, double x) {
+  fx::exec::Machine exact(*a.m, a.r, fx::exec::Mode::Exact);
+  fx::exec::Machine fixed(*a.m, a.r, fx::exec::Mode::Fixed, &a.pricing);
+  return {fxtest::value(exact.call("k", {}, {x})), fxtest::value(fixed.call("k", {}, {x}))};
+}
+
 // A truncation to an integer of a rounded real: 0.7 is held as 0.70000000018626 at 2^-31, so
 // (int)(10 x) is 7 in fixed point where the exact value 6.9999999999999996 truncates to 6. The
 // error bound of the integer, and of the real made from it, must cover that jump.
@@ -133,9 +140,7 @@ TEST(Transfer, ATruncationThatRoundingMovesIsBounded) {
                               "  var i: int = toint(mul(x, 10.0))\n"
                               "  return mul(toreal(i), 0.5)\n}\n");
   ASSERT_TRUE(a->ok);
-  fx::exec::Machine exact(*a->m, a->r, fx::exec::Mode::Exact);
-  fx::exec::Machine fixed(*a->m, a->r, fx::exec::Mode::Fixed, &a->pricing);
-  const double e = fxtest::value(exact.call("k", {}, {0.7})), q = fxtest::value(fixed.call("k", {}, {0.7}));
+  const auto [e, q] = exact_and_fixed(*a, 0.7);
   EXPECT_EQ(e, 3.0);
   EXPECT_EQ(q, 3.5); // the jump is real
   EXPECT_GE(a->r.values[a->key("k::i")].err, 1.0);
@@ -143,17 +148,15 @@ TEST(Transfer, ATruncationThatRoundingMovesIsBounded) {
 }
 
 // A truncating integer quotient of such an integer: (int)(10 x) is 7 in fixed point where the
-// exact value truncates to 6 (above), and 7 / 7 is 1 where 6 / 7 is 0. The quotient's bound must cover the jump (it was 0: the integer
-// division's transfer skipped the operand's error).
+// exact value truncates to 6 (above), and 7 / 7 is 1 where 6 / 7 is 0. The quotient's bound
+// must cover the jump (it was 0: the integer division's transfer skipped the operand's error).
 TEST(Transfer, AQuotientOfAMovedTruncationIsBounded) {
   auto a = fxtest::analyse_ir("kernel k(x: real range(0, 0.99)) -> real {\n"
                               "  var i: int = toint(mul(x, 10.0))\n"
                               "  var j: int = div(i, 7)\n"
                               "  return toreal(j)\n}\n");
   ASSERT_TRUE(a->ok);
-  fx::exec::Machine exact(*a->m, a->r, fx::exec::Mode::Exact);
-  fx::exec::Machine fixed(*a->m, a->r, fx::exec::Mode::Fixed, &a->pricing);
-  const double e = fxtest::value(exact.call("k", {}, {0.7})), q = fxtest::value(fixed.call("k", {}, {0.7}));
+  const auto [e, q] = exact_and_fixed(*a, 0.7);
   EXPECT_EQ(e, 0.0);
   EXPECT_EQ(q, 1.0); // the jump is real
   EXPECT_GE(a->r.values[a->key("k::j")].err, 1.0);
