@@ -57,6 +57,8 @@ struct Truth {
 Truth make_truth(const Trajectory &traj);
 
 // Prior sigmas and measurement sigma of a case and noise mode (block 4.0 input).
+// Sigma of one cycle's residual with the default sensors (sim_truth.cpp: the model).
+double noisy_meas_sigma();
 vs::VsConfig config_for(Case c, bool noise);
 
 // Draw the 16 errors of one run: zero-mean normal, 3 sigma as in the paper, truncated at

@@ -41,6 +41,26 @@ Truth make_truth(const Trajectory &traj) {
   return t;
 }
 
+double noisy_meas_sigma() {
+  // The residual of one cycle is taken over its tapered window (vs_config.h kRamp): interval
+  // p counts with weight w_p into its cycle and 1 - w_p into the next. Its noise:
+  // - ARW: white per tick, so Σ_p (w_p² + (1 - w_p)²) T0 · ARW² over the window's intervals;
+  // - GSP angle quantisation (uniform, LSB²/12 per angle, independent from sample to sample):
+  //   a sample enters the window's path integral with the difference of the weights of the
+  //   intervals on its two sides, 1/kRamp on each ramp, so 2 kRamp (1/kRamp)² LSB²/12 |G|²,
+  //   G = A(q)ᵀ e_k the gyro's sensitivity to the three angles. The four axes form a tight
+  //   frame (Σ_k (e_k·a)² = 4/3 |a|² for every a) and A's columns are unit vectors, so |G|²
+  //   is 1 on average over the gyros; that average is what is used.
+  // Gyro pulse quantisation (0.05", the residual carried) enters the same way, 1/400 of the
+  // GSP's: left out.
+  double w2 = 0.0;
+  for (int p = 0; p < vs::kT0PerCycle; ++p)
+    w2 += vs::kCycleWeight[p] * vs::kCycleWeight[p] + vs::kNextWeight[p] * vs::kNextWeight[p];
+  const double arw = w2 * vs::kT0 * kArwRadPerSqrtS * kArwRadPerSqrtS;
+  const double quant = (vs::kRamp > 0 ? 2.0 / vs::kRamp : 2.0) * vs::kGspLsb * vs::kGspLsb / 12.0;
+  return std::sqrt(arw + quant);
+}
+
 vs::VsConfig config_for(Case c, bool noise) {
   vs::VsConfig cfg;
   // The zero case keeps the 20' prior: the filter runs, the truth is zero (method error).
@@ -48,9 +68,9 @@ vs::VsConfig config_for(Case c, bool noise) {
   cfg.sig_scale = 0.01e-2 / 3.0;
   cfg.sig_bias = 0.01 * vs::kArcsec / 3.0;
   // Residual sigma per cycle. Noise-free: a small value for conditioning, above the
-  // method error of the path rule (algorithm/README.md). With noise: ARW over T plus the
-  // GSP angle quantisation at both ends of the cycle (see README for the budget).
-  cfg.meas_sigma = noise ? 2.5e-6 : 1e-9;
+  // method error of the path rule (algorithm/README.md). With noise: the model of
+  // noisy_meas_sigma() (1.36e-6 rad with kRamp = 12).
+  cfg.meas_sigma = noise ? noisy_meas_sigma() : 1e-9;
   return cfg;
 }
 

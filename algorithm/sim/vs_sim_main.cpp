@@ -41,7 +41,7 @@ const char kUsage[] =
     "  --impl I        float: the compiled float code (default); fixed: the fixed-point C\n"
     "                  that fxscale emitted from it (split estimator, one thread)\n"
     "  --meas-sigma R  sigma of one cycle's residual (rad), 1e-12..1e-4 (default:\n"
-    "                  1e-9 noise-free, 2.5e-6 with noise)\n"
+    "                  1e-9 noise-free, 1.36e-6 with noise)\n"
     "  --json FILE     also write the result as JSON\n"
     "  --quiet         no progress line\n";
 
@@ -165,7 +165,7 @@ int main(int argc, char **argv) {
                    "vs-sim: --impl fixed: the measurement sigma %g is outside the fixed-point envelope "
                    "[%g, %g] (VsConfig::meas_sigma in algorithm/vs/vs.h)%s\n",
                    ms, vs::kMinMeasSigma, vs::kMaxMeasSigma,
-                   opt.noise ? "" : "; the noise-free run's 1e-9 is for the float filter: add --meas-sigma 2.5e-6");
+                   opt.noise ? "" : "; the noise-free run's 1e-9 is for the float filter: add --meas-sigma 1.36e-6");
       return 2;
     }
     opt.threads = 1; // the checked build's counters are global

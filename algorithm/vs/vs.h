@@ -50,7 +50,7 @@ struct VsConfig {
   double sig_scale FX_RANGE(1e-6, 0.01e-2 / 3.0);
   // Prior sigma of eps_k: at most 0.01 arcsec/s / 3 (paper).
   double sig_bias FX_RANGE(1e-9, 0.01 * kArcsec / 3.0);
-  // Sigma of one cycle's residual z_k (rad): ARW and quantisation (2.5e-6 with the
+  // Sigma of one cycle's residual z_k (rad): ARW and quantisation (1.36e-6 with the
   // default sensors; algorithm/README.md).
   double meas_sigma FX_RANGE(kMinMeasSigma, kMaxMeasSigma);
 };
@@ -98,9 +98,17 @@ struct VsState {
   double q_hist[kStencil][3] FX_RANGE(-kPi, kPi);
   // Gyro sums of the last kDelay T0 intervals, waiting for their path integral.
   double sig_delay[kDelay][kGyros] FX_RANGE(-kMaxT0Angle, kMaxT0Angle);
-  // Over the current cycle: W = ∫ω dt in case axes (GSP), Sig_k = ΣΔΓ_k (gyros).
+  // Over the current cycle's window: W = ∫ω dt in case axes (GSP), Sig_k = ΣΔΓ_k (gyros),
+  // each GSP interval weighted by kCycleWeight; Wn, Sign: the next cycle's, which its
+  // window's rising ramp (the current cycle's last kRamp intervals) has collected so far.
+  // Weights are in [0, 1], so a window integrates at most what a cycle can.
   double W[3] FX_RANGE(-kMaxCycleAngle, kMaxCycleAngle);
   double Sig[kGyros] FX_RANGE(-kMaxCycleAngle, kMaxCycleAngle);
+  double Wn[3] FX_RANGE(-kMaxCycleAngle, kMaxCycleAngle);
+  double Sign[kGyros] FX_RANGE(-kMaxCycleAngle, kMaxCycleAngle);
+  // The window's length in time (the sum of its weights times T0), the bias' influence
+  // function: T, except for the first cycle, which has no rising ramp.
+  double Tw FX_RANGE(kTcycle - 0.5 * kRamp * kT0, kTcycle);
   int n_samples FX_RANGE(0, kStencil);     // GSP samples seen, saturating (warm-up)
   int n_intervals FX_RANGE(0, kT0PerCycle); // GSP intervals integrated this cycle
   int n_cycles FX_RANGE(0, kMaxCycles);     // estimation cycles done, saturating
@@ -160,6 +168,8 @@ extern const double kGeometry[kGyros][3][3];            // nominal unit: [gyro][
 extern const double kPathGaussW[kGauss];                // Gauss-Legendre weights on [0, 1]
 extern const double kPathLag[kGauss][kStencil];         // L_m(tau_g), nodes tau = -2..3
 extern const double kPathDer[kGauss][kStencil];         // L_m'(tau_g)
+extern const double kCycleWeight[kT0PerCycle];          // weight of interval p in its cycle
+extern const double kNextWeight[kT0PerCycle];           // 1 - kCycleWeight: the next cycle's
 
 // ---- Helpers shared by the blocks (also used by the tests) ----
 // Saturation to a physical bound, written fmin(fmax(v, lo), hi) in place (a shared helper
@@ -170,8 +180,9 @@ extern const double kPathDer[kGauss][kStencil];         // L_m'(tau_g)
 void actual_axes(const VsAxes &nominal, double a, double b, VsAxes &out);
 
 // Residual and influence row of gyro k at the parameters (a, b, dl, ep) with axes ax
-// (which must be actual_axes(nominal[k], a, b)): z = e·W - ((1+dl) Sig_k + ep T),
-// h = (cos b · ez·W, -ey·W, Sig_k, T)  (spec section 6, eq. 3, 4).
+// (which must be actual_axes(nominal[k], a, b)): z = e·W - ((1+dl) Sig_k + ep Tw),
+// h = (cos b · ez·W, -ey·W, Sig_k, Tw)  (spec section 6, eq. 3, 4; over the cycle's
+// tapered window, which is the same linear model with every interval weighted).
 struct VsGyroMeas {
   double z;
   double h[4];

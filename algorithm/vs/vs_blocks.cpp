@@ -47,6 +47,23 @@ const double kPathDer[kGauss][kStencil] = {
      0.59784613800915987, 0.35223954266440821, -0.03925234734023466},
 };
 
+// The tapered cycle window (block 4.1, vs_config.h kRamp): interval p of a cycle (p = 0..15)
+// counts with weight 1 into its cycle, except the last kRamp, whose weights fall as
+// 1 - (p - (16 - kRamp) + 1/2) / kRamp (23/24 .. 1/24 for kRamp = 12); the next cycle takes
+// the complement. The test suite recomputes both tables from this definition.
+const double kCycleWeight[kT0PerCycle] = {
+    1.0, 1.0, 1.0, 1.0,
+    23.0 / 24.0, 21.0 / 24.0, 19.0 / 24.0, 17.0 / 24.0,
+    15.0 / 24.0, 13.0 / 24.0, 11.0 / 24.0, 9.0 / 24.0,
+    7.0 / 24.0, 5.0 / 24.0, 3.0 / 24.0, 1.0 / 24.0,
+};
+const double kNextWeight[kT0PerCycle] = {
+    0.0, 0.0, 0.0, 0.0,
+    1.0 / 24.0, 3.0 / 24.0, 5.0 / 24.0, 7.0 / 24.0,
+    9.0 / 24.0, 11.0 / 24.0, 13.0 / 24.0, 15.0 / 24.0,
+    17.0 / 24.0, 19.0 / 24.0, 21.0 / 24.0, 23.0 / 24.0,
+};
+
 void actual_axes(const VsAxes &nominal, double a, double b, VsAxes &out) {
   const double ca = cos(a), sa = sin(a), cb = cos(b), sb = sin(b);
   for (int i = 0; i < 3; ++i) {
@@ -70,13 +87,13 @@ void measure_gyro(const VsState &s, int k, const VsAxes &ax, double b, double dl
   // eq. 2 with the parameters, then eq. 3: z = I^X - S.
   // Written Sig + dl Sig rather than (1 + dl) Sig: fxscale found that 1 + dl keeps only 19
   // of dl's bits at the price 1 needs (fx-precision-loss); the product dl Sig keeps them.
-  const double corrected = s.Sig[k] + dl * s.Sig[k] + ep * kTcycle;
+  const double corrected = s.Sig[k] + dl * s.Sig[k] + ep * s.Tw;
   m.z = ix - corrected;
   // eq. 4: dz/d(x - x̂) for alpha, beta, delta, eps.
   m.h[0] = cos(b) * iz;
   m.h[1] = -iy;
   m.h[2] = s.Sig[k];
-  m.h[3] = kTcycle;
+  m.h[3] = s.Tw;
 }
 
 FX_KERNEL void block01_orientation(VsState &s) {
@@ -95,6 +112,7 @@ FX_KERNEL void block03_initial(VsState &s, const VsConfig &cfg) {
     s.xhat.delta[k] = 0.0;
     s.xhat.eps[k] = 0.0;
     s.Sig[k] = 0.0;
+    s.Sign[k] = 0.0;
     for (int d = 0; d < kDelay; ++d)
       s.sig_delay[d][k] = 0.0;
   }
@@ -107,8 +125,12 @@ FX_KERNEL void block03_initial(VsState &s, const VsConfig &cfg) {
   for (int m = 0; m < kStencil; ++m)
     for (int c = 0; c < 3; ++c)
       s.q_hist[m][c] = 0.0;
-  for (int i = 0; i < 3; ++i)
+  for (int i = 0; i < 3; ++i) {
     s.W[i] = 0.0;
+    s.Wn[i] = 0.0;
+  }
+  // The first cycle has no rising ramp: its window is 16 - kRamp/2 intervals long.
+  s.Tw = kTcycle - 0.5 * kRamp * kT0;
   s.n_samples = 0;
   s.n_intervals = 0;
   s.n_cycles = 0;
@@ -140,6 +162,13 @@ FX_KERNEL void block41_influence(VsState &s, const VsInput &in) {
   if (s.n_samples < kStencil)
     return;
 
+  // This interval's place in its cycle (n_intervals < 16 whenever block 4.3 follows the
+  // 16th interval, as the dispatcher does) and its weights in this cycle and the next.
+  const int p = s.n_intervals < kT0PerCycle ? s.n_intervals : kT0PerCycle - 1;
+  const double wc = kCycleWeight[p], wn = kNextWeight[p];
+  double dw[3];
+  for (int i = 0; i < 3; ++i)
+    dw[i] = 0.0;
   for (int g = 0; g < kGauss; ++g) {
     double q[3], dq[3];
     for (int c = 0; c < 3; ++c) {
@@ -155,18 +184,24 @@ FX_KERNEL void block41_influence(VsState &s, const VsInput &in) {
     }
     // ω = A(q) q' (spec section 4): rotation sequence X (psi), Y (theta), Z (gamma).
     const double st = sin(q[1]), ct = cos(q[1]), sg = sin(q[2]), cg = cos(q[2]);
-    // Accumulators of one cycle, saturated at what a cycle can integrate (vs_config.h).
-    s.W[0] = fmin(fmax(s.W[0] + kPathGaussW[g] * (dq[1] * sg + dq[0] * ct * cg), -kMaxCycleAngle), kMaxCycleAngle);
-    s.W[1] = fmin(fmax(s.W[1] + kPathGaussW[g] * (dq[1] * cg - dq[0] * ct * sg), -kMaxCycleAngle), kMaxCycleAngle);
-    s.W[2] = fmin(fmax(s.W[2] + kPathGaussW[g] * (dq[2] + dq[0] * st), -kMaxCycleAngle), kMaxCycleAngle);
+    dw[0] += kPathGaussW[g] * (dq[1] * sg + dq[0] * ct * cg);
+    dw[1] += kPathGaussW[g] * (dq[1] * cg - dq[0] * ct * sg);
+    dw[2] += kPathGaussW[g] * (dq[2] + dq[0] * st);
   }
-  for (int k = 0; k < kGyros; ++k)
-    s.Sig[k] = fmin(fmax(s.Sig[k] + ready[k], -kMaxCycleAngle), kMaxCycleAngle);
+  // Accumulators of the two windows, saturated at what a cycle can integrate (vs_config.h).
+  for (int i = 0; i < 3; ++i) {
+    s.W[i] = fmin(fmax(s.W[i] + wc * dw[i], -kMaxCycleAngle), kMaxCycleAngle);
+    s.Wn[i] = fmin(fmax(s.Wn[i] + wn * dw[i], -kMaxCycleAngle), kMaxCycleAngle);
+  }
+  for (int k = 0; k < kGyros; ++k) {
+    s.Sig[k] = fmin(fmax(s.Sig[k] + wc * ready[k], -kMaxCycleAngle), kMaxCycleAngle);
+    s.Sign[k] = fmin(fmax(s.Sign[k] + wn * ready[k], -kMaxCycleAngle), kMaxCycleAngle);
+  }
   if (s.n_intervals < kT0PerCycle)
     s.n_intervals = s.n_intervals + 1;
 }
 
-// Block 4.3: feedback correction x̂ <- x̂ + dx, new actual axes, and a fresh cycle.
+// Block 4.3: feedback correction x̂ <- x̂ + dx, new actual axes, and the next cycle's window.
 FX_KERNEL void block43_correct(VsState &s, const VsParams &dx) {
   for (int k = 0; k < kGyros; ++k) {
     // Estimates saturate at their bounds (vs.h VsParams): inactive unless the filter diverges.
@@ -175,10 +210,15 @@ FX_KERNEL void block43_correct(VsState &s, const VsParams &dx) {
     s.xhat.delta[k] = fmin(fmax(s.xhat.delta[k] + dx.delta[k], -kMaxScale), kMaxScale);
     s.xhat.eps[k] = fmin(fmax(s.xhat.eps[k] + dx.eps[k], -kMaxBias), kMaxBias);
     actual_axes(s.nominal[k], s.xhat.alpha[k], s.xhat.beta[k], s.actual[k]);
-    s.Sig[k] = 0.0;
+    s.Sig[k] = s.Sign[k];
+    s.Sign[k] = 0.0;
   }
-  for (int i = 0; i < 3; ++i)
-    s.W[i] = 0.0;
+  // The next window starts with what its rising ramp collected.
+  for (int i = 0; i < 3; ++i) {
+    s.W[i] = s.Wn[i];
+    s.Wn[i] = 0.0;
+  }
+  s.Tw = kTcycle;
   s.n_intervals = 0;
   if (s.n_cycles < kMaxCycles)
     s.n_cycles = s.n_cycles + 1;

@@ -32,6 +32,13 @@ constexpr int kParams = 16; // (alpha_1..4, beta_1..4, delta_1..4, eps_1..4)
 constexpr int kStencil = 6;
 constexpr int kDelay = kStencil / 2 - 1; // samples the integrated interval lags behind
 constexpr int kGauss = 3;
+// Tapered cycle window (block 4.1): the last kRamp GSP intervals of a cycle count into it with
+// weights falling linearly from 1 to 0, and into the next cycle with the complement, so the
+// windows overlap and sum to 1 on every interval. A rectangular window puts the full 1"
+// quantisation error of one GSP sample at each cycle boundary; the taper spreads it over
+// kRamp samples, whose independent errors average (variance 1/kRamp of it). Chosen by
+// measurement (algorithm/README.md, "With noise: the measurement window").
+constexpr int kRamp = 12;
 
 // ---- Device prices (dictated, FX_PRICE) ----
 // Gyro: one output pulse of the FOG = 0.05 arcsec of angle about its sensitive axis

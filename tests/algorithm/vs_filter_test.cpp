@@ -122,12 +122,12 @@ TEST(Table2, ShortSeededRunHoldsItsFigures) {
     vssim::GroupStat want;
   };
   const Row rows[] = {
-      {Case::Zero, false, {0.001392, 0.0006672, 2.955e-07, 1.68e-06}},
-      {Case::Zero, true, {8.751, 10.82, 0.004446, 0.0009145}},
-      {Case::Arcmin20, false, {0.005524, 0.002954, 3.345e-06, 2.622e-05}},
-      {Case::Arcmin20, true, {8.964, 11.17, 0.004957, 0.008768}},
-      {Case::Arcmin60, false, {0.0399, 0.03, 2.905e-05, 0.0002271}},
-      {Case::Arcmin60, true, {8.965, 10.96, 0.004954, 0.008762}},
+      {Case::Zero, false, {0.0005261, 0.0004375, 2.791e-07, 1.089e-06}},
+      {Case::Zero, true, {6.26, 6.467, 0.002929, 0.00272}},
+      {Case::Arcmin20, false, {0.002577, 0.003208, 1.804e-06, 2.414e-05}},
+      {Case::Arcmin20, true, {6.289, 6.447, 0.002977, 0.008826}},
+      {Case::Arcmin60, false, {0.0207, 0.02925, 1.428e-05, 0.0002132}},
+      {Case::Arcmin60, true, {6.326, 6.5, 0.002984, 0.008821}},
   };
   for (const Row &row : rows) {
     vssim::SimOptions o = options(row.c, Estimator::Split, row.noise);
@@ -151,19 +151,24 @@ TEST(Table2, ShortSeededRunHoldsItsFigures) {
 }
 
 // With one quantiser phase for every run, the GSP quantisation is one realisation shared by
-// all runs: the β error of the gyro that sets the statistic is mostly a mean (m > σ). With
-// the phase drawn per run (the default) that mean is gone, and the filter's own σ matches
-// its actual error to within a factor of two in every group (NEES near 1).
+// all runs: a mean error of the gyro that sets the statistic, here more than half its σ in α
+// or β (30 runs: α m = -1.39", σ = 1.82"; the tapered window has made it smaller than it
+// was, 5.8" against 1.7"). With the phase drawn per run (the default) that mean is gone
+// (below a quarter of σ), and the filter's own σ matches its actual error to within a factor
+// of two in every group (NEES near 1).
 TEST(MonteCarlo, RandomQuantiserPhaseRemovesTheSharedMeanError) {
   vssim::SimOptions o = options(Case::Arcmin20, Estimator::Split, true);
   o.seed = 1;
   o.runs = 30;
+  auto mean_share = [](const vssim::GroupDetail &d) {
+    return std::max(std::fabs(d.m[0]) / d.s[0], std::fabs(d.m[1]) / d.s[1]);
+  };
   o.random_phase = false;
   const vssim::GroupDetail one = vssim::monte_carlo(truth(), o).detail;
-  EXPECT_GT(std::fabs(one.m[1]), one.s[1]);
+  EXPECT_GT(mean_share(one), 0.5);
   o.random_phase = true;
   const vssim::GroupDetail drawn = vssim::monte_carlo(truth(), o).detail;
-  EXPECT_LT(std::fabs(drawn.m[1]), 0.5 * drawn.s[1]);
+  EXPECT_LT(mean_share(drawn), 0.25);
   for (int g = 0; g < 4; ++g) {
     EXPECT_GT(drawn.nees[g], 0.5) << g;
     EXPECT_LT(drawn.nees[g], 2.0) << g;

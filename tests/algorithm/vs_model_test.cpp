@@ -82,6 +82,7 @@ vs::VsState cycle_state(const vs::VsParams &truth, std::mt19937_64 &rng) {
   std::normal_distribution<double> n(0.0, 2e-4); // per-tick rotation, rad
   for (int i = 0; i < 3; ++i)
     s.W[i] = 0.0;
+  s.Tw = vs::kTcycle; // the accumulators below are one cycle's, unweighted
   for (int t = 0; t < vs::kT0PerCycle * vs::kTicksPerT0; ++t) {
     const Eigen::Vector3d w(n(rng), n(rng), n(rng));
     for (int i = 0; i < 3; ++i)
@@ -204,6 +205,59 @@ TEST(PathRule, TablesMatchTheirDefinition) {
     }
   }
   EXPECT_NEAR(wsum, 1.0, 1e-16);
+}
+
+// The tapered window (vs_config.h kRamp): weight 1 but for the last kRamp intervals, which
+// fall as 1 - (i + 1/2) / kRamp; the next cycle takes the complement, so the two sum to 1.
+TEST(CycleWindow, TablesMatchTheirDefinition) {
+  double sum = 0.0;
+  for (int p = 0; p < vs::kT0PerCycle; ++p) {
+    const int i = p - (vs::kT0PerCycle - vs::kRamp);
+    const double w = i < 0 ? 1.0 : 1.0 - (i + 0.5) / vs::kRamp;
+    EXPECT_NEAR(vs::kCycleWeight[p], w, 2.3e-16) << p; // both are the quotient, rounded
+    EXPECT_NEAR(vs::kNextWeight[p], 1.0 - w, 2.3e-16) << p;
+    EXPECT_EQ(vs::kCycleWeight[p] + vs::kNextWeight[p], 1.0) << p;
+    sum += vs::kCycleWeight[p] + vs::kNextWeight[p];
+  }
+  EXPECT_EQ(sum, vs::kT0PerCycle);
+}
+
+// Through the blocks themselves: the windows of consecutive cycles partition the flight, so
+// the cycles' W (and Sig) add up to the whole integral, less what the next window's rising
+// ramp holds; and the bias' influence function Tw is the window's length.
+TEST(CycleWindow, WindowsOfConsecutiveCyclesPartitionTheFlight) {
+  vs::VsState s;
+  vs::block01_orientation(s);
+  vs::block03_initial(s, vssim::config_for(vssim::Case::Arcmin20, true));
+  const double rate = 0.01;       // rad/s about X: psi grows linearly, theta = gamma = 0
+  const double inc = 2.5e-5;      // gyro 1's increment per tick
+  vs::VsInput in{};
+  for (int t = 0; t < vs::kTicksPerT0; ++t)
+    in.dgamma[t][0] = inc;
+  double w_sum = 0.0, sig_sum = 0.0;
+  int integrated = 0, cycles = 0;
+  for (int j = 0; j < 5 * vs::kT0PerCycle + vs::kStencil - 1; ++j) {
+    in.psi = rate * vs::kT0 * j;
+    const int before = s.n_intervals;
+    vs::block41_influence(s, in);
+    integrated += s.n_intervals - before;
+    if (s.n_intervals == vs::kT0PerCycle) {
+      const double tw_expected =
+          cycles == 0 ? vs::kTcycle - 0.5 * vs::kRamp * vs::kT0 : vs::kTcycle;
+      EXPECT_NEAR(s.Tw, tw_expected, 1e-15) << cycles;
+      w_sum += s.W[0];
+      sig_sum += s.Sig[0];
+      vs::VsParams dx{};
+      vs::block43_correct(s, dx);
+      ++cycles;
+    }
+  }
+  ASSERT_EQ(cycles, 5);
+  ASSERT_EQ(integrated, 5 * vs::kT0PerCycle);
+  // After block 4.3, W holds the next window's rising ramp.
+  EXPECT_NEAR(w_sum + s.W[0], rate * vs::kT0 * integrated, 1e-12);
+  EXPECT_NEAR(sig_sum + s.Sig[0], inc * vs::kTicksPerT0 * integrated, 1e-12);
+  EXPECT_GT(s.W[0], 0.0); // the ramp is not empty
 }
 
 // The simulation's ω = A(q) q' against the rotation matrix C = Rx(psi) Ry(theta) Rz(gamma):
