@@ -284,13 +284,17 @@ int main(int argc, char **argv) {
        << fmt(c->res.stat.beta_arcsec) << " | " << fmt(c->res.stat.delta_percent) << " | "
        << fmt(c->res.stat.eps_arcsec_per_s) << " |\n";
   md << "\nThe difference between the last two rows is the GSP angle quantisation (1″ LSB). Its "
-        "error enters each cycle's residual as the difference of the quantisation errors at "
-        "the cycle's two ends, so consecutive residuals are negatively correlated and shared "
-        "by all four gyros; the filter's white, per-gyro R does not model that.";
+        "error enters a cycle's residual where the cycle's window begins and ends: with a "
+        "rectangular window, the full error of one sample at each end (consecutive residuals "
+        "negatively correlated, shared by all four gyros, which a white per-gyro R does not "
+        "model); with the tapered window (vs_config.h kRamp = "
+     << vs::kRamp << " intervals) each of the ramps' samples with weight 1/" << vs::kRamp
+     << ", so their independent errors average. The window and R's model are in "
+        "algorithm/README.md (\"With noise: the measurement window\"), with the alternatives "
+        "measured.";
   if (!noisy_met)
     md << " Where a noisy cell above misses its target, this is the reason: without the GSP "
-          "quantisation the same runs give the last row. Modelling the quantisation as a "
-          "state (the error at the last cycle boundary) is the open improvement.";
+          "quantisation the same runs give the last row.";
   md << "\n\n## Observability (final σ / prior σ, mean over runs, 20arcmin, split)\n\n"
      << "| parameter | gyro 1 | gyro 2 | gyro 3 | gyro 4 | gyro 1 | gyro 2 | gyro 3 | gyro 4 |\n"
      << "|---|---|---|---|---|---|---|---|---|\n"
