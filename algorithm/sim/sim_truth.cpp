@@ -57,7 +57,8 @@ double noisy_meas_sigma() {
   for (int p = 0; p < vs::kT0PerCycle; ++p)
     w2 += vs::kCycleWeight[p] * vs::kCycleWeight[p] + vs::kNextWeight[p] * vs::kNextWeight[p];
   const double arw = w2 * vs::kT0 * kArwRadPerSqrtS * kArwRadPerSqrtS;
-  const double quant = (vs::kRamp > 0 ? 2.0 / vs::kRamp : 2.0) * vs::kGspLsb * vs::kGspLsb / 12.0;
+  static_assert(vs::kRamp > 0, "the model is of a tapered window");
+  const double quant = 2.0 / vs::kRamp * vs::kGspLsb * vs::kGspLsb / 12.0;
   return std::sqrt(arw + quant);
 }
 
