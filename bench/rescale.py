@@ -27,9 +27,10 @@ FLAGS = ["--", "-std=c++17", "-Ivs"]
 
 # (title, file, the line as it is, the line after the change, the kernel to verify)
 CASES = [
-    ("a range: the scale-factor estimates' bound, 4 times wider", "vs/vs.h",
-     "  double delta[kGyros] FX_RANGE(-kMaxScale, kMaxScale);",
-     "  double delta[kGyros] FX_RANGE(-4 * kMaxScale, 4 * kMaxScale);", "block43_correct"),
+    ("a range: the scale-factor bound, 4 times wider (the estimates, their saturation, the corrected output)",
+     "vs/vs_config.h",
+     "constexpr double kMaxScale = 2.0 * 5.0 * (0.01e-2 / 3.0);",
+     "constexpr double kMaxScale = 4 * 2.0 * 5.0 * (0.01e-2 / 3.0);", "block43_correct"),
     ("one line of block 4.3: the scale-factor estimate saturated at half its bound", "vs/vs_blocks.cpp",
      "    s.xhat.delta[k] = fmin(fmax(s.xhat.delta[k] + dx.delta[k], -kMaxScale), kMaxScale);",
      "    s.xhat.delta[k] = fmin(fmax(s.xhat.delta[k] + dx.delta[k], -0.5 * kMaxScale), 0.5 * kMaxScale);",

@@ -46,6 +46,7 @@ IrImpl::IrImpl(const fx::driver::Analysis &a, vssim::Estimator e, fx::exec::Mode
   filter_ = m_.object(split ? "VsSplit" : "VsDense");
   config_ = m_.object("VsConfig");
   input_ = m_.object("VsInput");
+  output_ = m_.object("VsOutput");
   start_fn_ = split ? "vs_start_split" : "vs_start_dense";
   step_fn_ = split ? "vs_step_split" : "vs_step_dense";
   for (int t = 0; t < vs::kTicksPerT0; ++t)
@@ -58,15 +59,34 @@ IrImpl::~IrImpl() {
     obs_->merge(m_);
 }
 
-void IrImpl::start(const vs::VsConfig &cfg) {
-  m_.set(config_, "sig_misalign", cfg.sig_misalign);
-  m_.set(config_, "sig_scale", cfg.sig_scale);
-  m_.set(config_, "sig_bias", cfg.sig_bias);
-  m_.set(config_, "meas_sigma", cfg.meas_sigma);
-  fxbench::must(m_.call(start_fn_, {state_, filter_, config_}), start_fn_);
+void set_config(fx::exec::Machine &m, int obj, const vs::VsConfig &cfg) {
+  m.set(obj, "sig_misalign", cfg.sig_misalign);
+  m.set(obj, "sig_scale", cfg.sig_scale);
+  m.set(obj, "sig_bias", cfg.sig_bias);
+  m.set(obj, "meas_sigma", cfg.meas_sigma);
+  m.set(obj, "unit.cone", cfg.unit.cone);
+  for (int k = 0; k < vs::kGyros; ++k) {
+    const std::string i = "[" + std::to_string(k) + "]";
+    m.set(obj, "unit.azimuth" + i, cfg.unit.azimuth[k]);
+    m.set(obj, "prior.alpha" + i, cfg.prior.alpha[k]);
+    m.set(obj, "prior.beta" + i, cfg.prior.beta[k]);
+    m.set(obj, "prior.delta" + i, cfg.prior.delta[k]);
+    m.set(obj, "prior.eps" + i, cfg.prior.eps[k]);
+  }
+  m.set(obj, "schedule.count", cfg.schedule.count);
+  for (int i = 0; i < vs::kMaxEstIntervals; ++i) {
+    const std::string n = "[" + std::to_string(i) + "]";
+    m.set(obj, "schedule.start" + n, cfg.schedule.start[i]);
+    m.set(obj, "schedule.end" + n, cfg.schedule.end[i]);
+  }
 }
 
-void IrImpl::step(const vs::VsInput &in) {
+void IrImpl::start(const vs::VsConfig &cfg) {
+  set_config(m_, config_, cfg);
+  fxbench::must(m_.call(start_fn_, {state_, config_}), start_fn_);
+}
+
+int IrImpl::step(const vs::VsInput &in) {
   for (int t = 0; t < vs::kTicksPerT0; ++t)
     for (int k = 0; k < vs::kGyros; ++k)
       m_.set(input_, dgamma_paths_[t * vs::kGyros + k], in.dgamma[t][k]);
@@ -75,20 +95,29 @@ void IrImpl::step(const vs::VsInput &in) {
   m_.set(input_, "gamma", in.gamma);
   if (before_step)
     before_step(m_, state_, filter_, input_);
-  fxbench::must(m_.call(step_fn_, {state_, filter_, input_}), step_fn_);
+  return static_cast<int>(fxbench::must(m_.call(step_fn_, {state_, filter_, input_, output_}), step_fn_));
 }
 
-vs::VsParams IrImpl::estimate() const {
+void IrImpl::output(vs::VsOutput &out) const {
+  for (int t = 0; t < vs::kTicksPerT0; ++t)
+    for (int k = 0; k < vs::kGyros; ++k)
+      out.dgamma[t][k] = m_.get(output_, dgamma_paths_[t * vs::kGyros + k]);
+}
+
+vs::VsParams IrImpl::params(const char *prefix) const {
   vs::VsParams p;
   for (int k = 0; k < vs::kGyros; ++k) {
-    const std::string i = "[" + std::to_string(k) + "]";
-    p.alpha[k] = m_.get(state_, "xhat.alpha" + i);
-    p.beta[k] = m_.get(state_, "xhat.beta" + i);
-    p.delta[k] = m_.get(state_, "xhat.delta" + i);
-    p.eps[k] = m_.get(state_, "xhat.eps" + i);
+    const std::string i = "[" + std::to_string(k) + "]", pre = prefix;
+    p.alpha[k] = m_.get(state_, pre + ".alpha" + i);
+    p.beta[k] = m_.get(state_, pre + ".beta" + i);
+    p.delta[k] = m_.get(state_, pre + ".delta" + i);
+    p.eps[k] = m_.get(state_, pre + ".eps" + i);
   }
   return p;
 }
+
+vs::VsParams IrImpl::estimate() const { return params("xhat"); }
+vs::VsParams IrImpl::calibration() const { return params("calib"); }
 
 double IrImpl::sigma_ratio(int i) const {
   const int group = i / vs::kGyros, k = i % vs::kGyros;

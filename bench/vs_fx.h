@@ -22,6 +22,9 @@ inline fx::verify::Analysed analysed(const fx::driver::Analysis &a) { return {a.
 // estimator are left out so that its values do not widen the shared helpers' ranges).
 std::unique_ptr<fx::driver::Analysis> analyse_vs(vssim::Estimator e, const std::vector<std::string> &extra_flags = {});
 
+// Set a VsConfig object of the interpreter from the simulation's configuration.
+void set_config(fx::exec::Machine &m, int obj, const vs::VsConfig &cfg);
+
 // Observations merged over the runs of a Monte Carlo.
 struct Observations {
   std::mutex mu;
@@ -37,8 +40,10 @@ public:
   IrImpl(const fx::driver::Analysis &a, vssim::Estimator e, fx::exec::Mode mode, Observations *obs);
   ~IrImpl() override;
   void start(const vs::VsConfig &cfg) override;
-  void step(const vs::VsInput &in) override;
+  int step(const vs::VsInput &in) override;
   vs::VsParams estimate() const override;
+  vs::VsParams calibration() const override;
+  void output(vs::VsOutput &out) const override;
   double sigma_ratio(int i) const override;
   int cycles() const override;
 
@@ -47,11 +52,12 @@ public:
   std::function<void(const fx::exec::Machine &, int state, int filter, int input)> before_step;
 
 private:
+  vs::VsParams params(const char *prefix) const;
   const fx::driver::Analysis &a_;
   vssim::Estimator e_;
   fx::exec::Machine m_;
   Observations *obs_;
-  int state_, filter_, config_, input_;
+  int state_, filter_, config_, input_, output_;
   std::string step_fn_, start_fn_;
   std::vector<std::string> dgamma_paths_;
 };

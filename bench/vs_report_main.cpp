@@ -29,11 +29,11 @@ public:
     flt_->start(cfg);
     fix_->start(cfg);
   }
-  void step(const vs::VsInput &in) override {
-    flt_->step(in);
+  int step(const vs::VsInput &in) override {
+    const int done = flt_->step(in);
     fix_->step(in);
     if (flt_->cycles() == seen_)
-      return;
+      return done;
     seen_ = flt_->cycles();
     const vs::VsParams a = flt_->estimate(), b = fix_->estimate();
     double g[4] = {0, 0, 0, 0};
@@ -46,8 +46,11 @@ public:
     char line[160];
     std::snprintf(line, sizeof line, "%.6g,%.6g,%.6g,%.6g,%.6g\n", seen_ * vs::kTcycle, g[0], g[1], g[2], g[3]);
     out_ << line;
+    return done;
   }
   vs::VsParams estimate() const override { return flt_->estimate(); }
+  vs::VsParams calibration() const override { return flt_->calibration(); }
+  void output(vs::VsOutput &out) const override { flt_->output(out); }
   double sigma_ratio(int i) const override { return flt_->sigma_ratio(i); }
   int cycles() const override { return flt_->cycles(); }
 

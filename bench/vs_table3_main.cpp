@@ -50,11 +50,12 @@ struct PaperBlock {
 };
 const PaperBlock kBlocks[] = {
     {"0.1", "orientation matrices of the measuring axes", 3986, "block01_orientation", "block01_orientation", false,
-     "the project's block copies the nominal orientation table; the paper computes the matrices from the cone "
-     "geometry (not in the fit)"},
+     "the project's block computes the matrices from the cone geometry (5 sines and 5 cosines, 16 products); the "
+     "paper's 3986 cycles are about twice that, for work the text does not describe (not in the fit)"},
     {"0.3", "output of the initial values of the model's parameters", 155, "block03_initial", "block03_initial", false,
-     "the project's block sets the estimates to zero and the prior sigmas from the configuration (a loop over 16 "
-     "cells); the paper's 155 cycles output prior calibration values, less work than that (not in the fit)"},
+     "the project's block also computes the axes of the prior calibration values (actual_axes per gyro), takes "
+     "the schedule of estimation intervals and clears the state; the paper's 155 cycles are less work than that "
+     "(not in the fit)"},
     {"4.0", "preparation of the estimation (prior covariance)", 3827, "block40_prior_dense", "block40_prior_split", true,
      ""},
     {"4.1", "influence functions (per T0)", 7401, "block41_influence", "block41_influence", true, ""},
@@ -64,6 +65,17 @@ const PaperBlock kBlocks[] = {
     {"4.3", "correction of the parameters (per cycle T)", 9555, "block43_correct", "block43_correct", true, ""},
 };
 constexpr double kPaperTotal = 173222;
+// The program's blocks the paper's Table 3 has no row for (its dispatcher's final correction and
+// the corrected gyro output): reported, not fitted.
+struct ProgramBlock {
+  const char *id, *name, *split_fn;
+  double frame; // s; 0: once per estimation interval
+};
+const ProgramBlock kProgramBlocks[] = {
+    {"4.0s", "restart of the estimation's state (per estimation interval)", "start_interval", 0.0},
+    {"4.3f", "final correction of the parameters (per estimation interval)", "block43_final", 0.0},
+    {"4.3o", "corrected gyro output (per T0)", "block43_output", 0.06},
+};
 
 // Prior relative costs (ASSUMPTIONS: a simple 32-bit fixed-point CPU with a multi-cycle
 // multiplier and divider, sqrt/sin/cos as subroutines); the fit scales and adjusts them.
@@ -110,18 +122,14 @@ std::map<std::string, Counts> count_blocks(const fx::driver::Analysis &a, bool d
   fx::exec::Machine m(*a.m, a.r, fx::exec::Mode::Float);
   const int st = m.object("VsState"), f = m.object(dense ? "VsDense" : "VsSplit"), cf = m.object("VsConfig"),
             in = m.object("VsInput"), dx = m.object("VsParams");
-  const vs::VsConfig cfg = vssim::config_for(vssim::Case::Arcmin20, true);
-  m.set(cf, "sig_misalign", cfg.sig_misalign);
-  m.set(cf, "sig_scale", cfg.sig_scale);
-  m.set(cf, "sig_bias", cfg.sig_bias);
-  m.set(cf, "meas_sigma", cfg.meas_sigma);
+  vsfx::set_config(m, cf, vssim::config_for(vssim::Case::Arcmin20, true));
   std::map<std::string, Counts> out;
   auto run = [&](const PaperBlock &b, std::vector<int> objs) {
     m.reset_op_counts();
     fxbench::must(m.call(dense ? b.dense_fn : b.split_fn, objs), dense ? b.dense_fn : b.split_fn);
     out[b.id] = ir_counts(m);
   };
-  run(kBlocks[0], {st});
+  run(kBlocks[0], {st, cf});
   run(kBlocks[1], {st, cf});
   run(kBlocks[2], dense ? std::vector<int>{f, st} : std::vector<int>{f});
   for (int i = 0; i < vs::kT0PerCycle; ++i)
@@ -407,6 +415,8 @@ int main(int argc, char **argv) {
   std::map<std::string, std::string> fn_of;
   for (const PaperBlock &b : kBlocks)
     fn_of[b.id] = b.split_fn;
+  for (const ProgramBlock &b : kProgramBlocks)
+    fn_of[b.id] = b.split_fn;
   const auto &kinds = fx::cost::runtime_kinds();
   auto rt_cycles = [&](const Counts &calls) {
     double c = 0;
@@ -468,15 +478,27 @@ int main(int argc, char **argv) {
       per_cycle += cyc;
     md << "| " << b.id << " " << b.paper_name << " | " << num(b.cycles) << " | " << num(1e3 * b.cycles / 2e6, 3)
        << " | " << num(cyc) << " | " << num(1e3 * cyc / hz, 3) << " | "
-       << (frame > 0 ? (id == "4.1" ? "T0 = 0.06 s" : "T = 0.96 s") : "once, at start") << " | "
-       << (frame > 0 ? num(100.0 * cyc / hz / frame, 2) + " %" : "") << " | "
+       << (frame > 0 ? (id == "4.1" ? "T0 = 0.06 s" : "T = 0.96 s") : id == "4.0" ? "once per interval" : "once, at start")
+       << " | " << (frame > 0 ? num(100.0 * cyc / hz / frame, 2) + " %" : "") << " | "
        << (frame > 0 ? (cyc / hz <= frame ? "yes" : "**no**") : "") << " |\n";
+  }
+  for (const ProgramBlock &b : kProgramBlocks) {
+    const fx::cost::FunctionCost *fc = emitted->find(b.split_fn);
+    const double cyc = fc ? fc->cycles : 0;
+    total += cyc;
+    if (b.frame > 0)
+      per_t0 += cyc;
+    md << "| " << b.id << " " << b.name << " (not in the paper's table) | | | " << num(cyc) << " | "
+       << num(1e3 * cyc / hz, 3) << " | " << (b.frame > 0 ? "T0 = 0.06 s" : "once per interval") << " | "
+       << (b.frame > 0 ? num(100.0 * cyc / hz / b.frame, 2) + " %" : "") << " | "
+       << (b.frame > 0 ? (cyc / hz <= b.frame ? "yes" : "**no**") : "") << " |\n";
   }
   md << "| total | " << num(kPaperTotal) << " | " << num(1e3 * kPaperTotal / 2e6, 3) << " | " << num(total) << " | "
      << num(1e3 * total / hz, 3) << " | | | |\n\n";
   const double t0_worst = per_t0 + per_cycle, t0_mean = per_t0 + per_cycle / vs::kT0PerCycle;
-  md << "Load per T0 (0.06 s = " << num(0.06 * hz) << " cycles): block 4.1 every T0 plus blocks 4.2 and 4.3 at each "
-     << vs::kT0PerCycle << "th: the worst T0 (all three in one T0) takes " << num(t0_worst) << " cycles, "
+  md << "The total adds every row once. Load per T0 (0.06 s = " << num(0.06 * hz) << " cycles): blocks 4.1 and the "
+        "corrected output every T0 plus blocks 4.2 and 4.3 at each "
+     << vs::kT0PerCycle << "th: the worst T0 (all of them in one T0) takes " << num(t0_worst) << " cycles, "
      << num(100.0 * t0_worst / hz / 0.06, 1) << " % of the frame; spread over the cycle's " << vs::kT0PerCycle
      << " T0 (the estimation as a background task) " << num(t0_mean) << " cycles, "
      << num(100.0 * t0_mean / hz / 0.06, 1) << " %. The estimation block (4.2, split, per cycle T) takes "
@@ -492,11 +514,16 @@ int main(int argc, char **argv) {
         "| block | emitted function | calls | calls with counts outside the static bounds | static: exact | "
         "runtime-call cycles, largest call (instrumented) | static cycles (worst path) |\n|---|---|---|---|---|---|---|\n";
   bool all_within = true;
-  for (const PaperBlock &b : kBlocks) {
-    const Seen &s = seen[b.id];
-    const fx::cost::FunctionCost *fc = emitted->find(b.split_fn);
+  std::vector<std::pair<std::string, std::string>> checked;
+  for (const PaperBlock &b : kBlocks)
+    checked.emplace_back(b.id, b.split_fn);
+  for (const ProgramBlock &b : kProgramBlocks)
+    checked.emplace_back(b.id, b.split_fn);
+  for (const auto &[id, fn] : checked) {
+    const Seen &s = seen[id];
+    const fx::cost::FunctionCost *fc = emitted->find(fn);
     all_within = all_within && s.outside == 0 && s.calls > 0;
-    md << "| " << b.id << " | `" << b.split_fn << "` | " << s.calls << " | " << s.outside
+    md << "| " << id << " | `" << fn << "` | " << s.calls << " | " << s.outside
        << (s.note.empty() ? "" : " (first: " + s.note + ")") << " | " << (fc && fc->exact ? "yes" : "no") << " | "
        << num(s.rt_cycles_max) << " | " << num(fc ? fc->cycles : 0) << " |\n";
   }

@@ -23,6 +23,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -56,26 +57,33 @@ int main(int argc, char **argv) {
 
   // ---- 1. per call ----
   {
-    const CellMap sm = cells_of(vsfx::analysed(*a), "VsState"), fm = cells_of(vsfx::analysed(*a), "VsSplit");
+    const CellMap sm = cells_of(vsfx::analysed(*a), "VsState"), fm = cells_of(vsfx::analysed(*a), "VsSplit"),
+                  om = cells_of(vsfx::analysed(*a), "VsOutput");
     fx::exec::Machine fl(*a->m, a->r, fx::exec::Mode::Float);
-    const int ost = fl.object("VsState"), ofl = fl.object("VsSplit"), oin = fl.object("VsInput");
+    const int ost = fl.object("VsState"), ofl = fl.object("VsSplit"), oin = fl.object("VsInput"),
+              oout = fl.object("VsOutput");
     struct VsState cs;
     struct VsSplit cf;
     struct VsInput ci;
+    struct VsOutput co;
     struct VsConfig cc;
+    std::memset(&cs, 0, sizeof cs);
+    std::memset(&cf, 0, sizeof cf);
     const vs::VsConfig cfg = vssim::config_for(vssim::Case::Arcmin20, true);
-    cc.sig_misalign = fx_from_double(cfg.sig_misalign, fxp_VsConfig_sig_misalign);
-    cc.sig_scale = fx_from_double(cfg.sig_scale, fxp_VsConfig_sig_scale);
-    cc.sig_bias = fx_from_double(cfg.sig_bias, fxp_VsConfig_sig_bias);
-    cc.meas_sigma = fx_from_double(cfg.meas_sigma, fxp_VsConfig_meas_sigma);
-    vs_start_split(&cs, &cf, &cc);
+    vsfixed::to_fixed(cfg, &cc);
+    vs_start_split(&cs, &cc);
     // A simulated flight provides the inputs: record them from a compiled float run.
     struct Recorder : vssim::Impl {
       std::vector<vs::VsInput> inputs;
       std::unique_ptr<vssim::Impl> inner = vssim::make_compiled(vssim::Estimator::Split);
       void start(const vs::VsConfig &c) override { inner->start(c); }
-      void step(const vs::VsInput &in) override { inputs.push_back(in); inner->step(in); }
+      int step(const vs::VsInput &in) override {
+        inputs.push_back(in);
+        return inner->step(in);
+      }
       vs::VsParams estimate() const override { return inner->estimate(); }
+      vs::VsParams calibration() const override { return inner->calibration(); }
+      void output(vs::VsOutput &out) const override { inner->output(out); }
       double sigma_ratio(int i) const override { return inner->sigma_ratio(i); }
       int cycles() const override { return inner->cycles(); }
     } rec;
@@ -127,10 +135,11 @@ int main(int argc, char **argv) {
       fl.set(oin, "psi", ci.psi * fxp_VsInput_psi);
       fl.set(oin, "theta", ci.theta * fxp_VsInput_theta);
       fl.set(oin, "gamma", ci.gamma * fxp_VsInput_gamma);
-      fxbench::must(fl.call("vs_step_split", {ost, ofl, oin}), "vs_step_split");
-      (void)vs_step_split(&cs, &cf, &ci);
+      fxbench::must(fl.call("vs_step_split", {ost, ofl, oin, oout}), "vs_step_split");
+      (void)vs_step_split(&cs, &cf, &ci, &co);
       compare(sm, reinterpret_cast<const int32_t *>(&cs), ost);
       compare(fm, reinterpret_cast<const int32_t *>(&cf), ofl);
+      compare(om, reinterpret_cast<const int32_t *>(&co), oout);
     }
     md << "## Per call: every state value against its static error bound\n\n"
           "One 600 s flight (20′, with noise), " << rec.inputs.size() << " calls of `vs_step_split`; before each "
@@ -238,8 +247,9 @@ int main(int argc, char **argv) {
       }
       int total = 0, seen = 0;
       for (const char *fn : {"block01_orientation", "block03_initial", "block40_prior_split", "block41_influence",
-                             "block42_estimate_split", "block43_correct", "vs_start_split", "vs_step_split",
-                             "actual_axes", "measure_gyro"}) {
+                             "block42_estimate_split", "block43_correct", "block43_final", "block43_output",
+                             "vs_start_split", "vs_step_split", "actual_axes", "measure_gyro", "form_interval",
+                             "start_interval", "cycle_weight"}) {
         ++total;
         seen += analysed.count(fn) > 0;
       }
@@ -309,12 +319,8 @@ int main(int argc, char **argv) {
   {
     fx::exec::Machine m(*a->m, a->r, fx::exec::Mode::Float);
     const int st = m.object("VsState"), f = m.object("VsSplit"), cf = m.object("VsConfig"), in = m.object("VsInput"),
-              dx = m.object("VsParams");
-    const vs::VsConfig cfg = vssim::config_for(vssim::Case::Arcmin20, true);
-    m.set(cf, "sig_misalign", cfg.sig_misalign);
-    m.set(cf, "sig_scale", cfg.sig_scale);
-    m.set(cf, "sig_bias", cfg.sig_bias);
-    m.set(cf, "meas_sigma", cfg.meas_sigma);
+              dx = m.object("VsParams"), out = m.object("VsOutput");
+    vsfx::set_config(m, cf, vssim::config_for(vssim::Case::Arcmin20, true));
     md << "## Machine cost per block (operations per call, from the IR; the form of the paper's Table 3)\n\n"
           "| block | multiplications | additions | divisions | sqrt, sin, cos | comparisons |\n|---|---|---|---|---|---|\n";
     auto row = [&](const char *name, const std::string &fn, std::vector<int> objs) {
@@ -328,14 +334,16 @@ int main(int argc, char **argv) {
                 n(fx::ir::Op::Max)
          << " |\n";
     };
-    row("0.1 orientation matrices", "block01_orientation", {st});
+    row("0.1 orientation matrices", "block01_orientation", {st, cf});
     row("0.3 initial values", "block03_initial", {st, cf});
-    row("4.0 prior", "block40_prior_split", {f});
+    row("4.0 prior (per estimation interval)", "block40_prior_split", {f});
     for (int i = 0; i < 8; ++i)
       fxbench::must(m.call("block41_influence", {st, in}), "block41_influence"); // warm the stencil up
     row("4.1 influence functions (per T0)", "block41_influence", {st, in});
     row("4.2 estimation (per cycle T)", "block42_estimate_split", {st, f, dx});
     row("4.3 correction (per cycle T)", "block43_correct", {st, dx});
+    row("4.3 final correction (per estimation interval)", "block43_final", {st});
+    row("4.3 corrected gyro output (per T0)", "block43_output", {st, in, out});
     md << "\nAdditions count additions and subtractions; loop indices and counters are not counted. "
           "Per second of flight: 4.1 runs 16.7 times, 4.2 and 4.3 once per 0.96 s.\n";
   }

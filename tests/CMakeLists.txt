@@ -4,6 +4,10 @@ include(GoogleTest)
 add_executable(vs_tests algorithm/vs_model_test.cpp algorithm/vs_filter_test.cpp)
 target_link_libraries(vs_tests PRIVATE vs_sim GTest::gtest_main)
 gtest_discover_tests(vs_tests DISCOVERY_TIMEOUT 60)
+# The program of the paper's Fig. 3, in float and in the emitted fixed-point code.
+add_executable(vs_program_tests algorithm/vs_program_test.cpp)
+target_link_libraries(vs_program_tests PRIVATE vs_fixed GTest::gtest_main)
+gtest_discover_tests(vs_program_tests DISCOVERY_TIMEOUT 60)
 
 # The algorithm sources (the input fxscale reads) compile warning-free under both compilers.
 foreach(cxx g++ ${FX_CLANGXX})

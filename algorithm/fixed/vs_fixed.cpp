@@ -19,51 +19,62 @@ public:
     std::memset(&s_, 0, sizeof s_);
     std::memset(&f_, 0, sizeof f_);
     std::memset(&in_, 0, sizeof in_);
+    std::memset(&out_, 0, sizeof out_);
     std::memset(&cfg_, 0, sizeof cfg_);
   }
   void start(const vs::VsConfig &c) override {
-    cfg_.sig_misalign = fx_from_double(c.sig_misalign, fxp_VsConfig_sig_misalign);
-    cfg_.sig_scale = fx_from_double(c.sig_scale, fxp_VsConfig_sig_scale);
-    cfg_.sig_bias = fx_from_double(c.sig_bias, fxp_VsConfig_sig_bias);
-    cfg_.meas_sigma = fx_from_double(c.meas_sigma, fxp_VsConfig_meas_sigma);
+    to_fixed(c, &cfg_);
     if (!around_) {
-      vs_start_split(&s_, &f_, &cfg_);
+      vs_start_split(&s_, &cfg_);
       return;
     }
-    block("0.1", [&] { block01_orientation(&s_); });
+    block("0.1", [&] { block01_orientation(&s_, &cfg_); });
     block("0.3", [&] { block03_initial(&s_, &cfg_); });
-    block("4.0", [&] { block40_prior_split(&f_); });
   }
-  void step(const vs::VsInput &in) override {
+  int step(const vs::VsInput &in) override {
     for (int t = 0; t < vs::kTicksPerT0; ++t)
       for (int k = 0; k < vs::kGyros; ++k)
         in_.dgamma[t][k] = fx_from_double(in.dgamma[t][k], fxp_VsInput_dgamma[t][k]);
     in_.psi = fx_from_double(in.psi, fxp_VsInput_psi);
     in_.theta = fx_from_double(in.theta, fxp_VsInput_theta);
     in_.gamma = fx_from_double(in.gamma, fxp_VsInput_gamma);
-    if (!around_) {
-      (void)vs_step_split(&s_, &f_, &in_);
-      return;
+    if (!around_)
+      return vs_step_split(&s_, &f_, &in_, &out_);
+    // vs_step_split, block by block: its helpers interval_begins and step_end written out
+    // (algorithm/vs/vs_blocks.cpp), so that each block is measured on its own
+    if (s_.estimating == 0 && s_.intervals_left > 0 && s_.t0 >= s_.t_start) {
+      block("4.0s", [&] { start_interval(&s_); });
+      s_.estimating = 1;
+      block("4.0", [&] { block40_prior_split(&f_); });
     }
-    // vs_step_split, block by block (algorithm/vs/vs_blocks.cpp)
-    block("4.1", [&] { block41_influence(&s_, &in_); });
-    if (s_.n_intervals < vs::kT0PerCycle)
-      return;
-    struct VsParams dx;
-    std::memset(&dx, 0, sizeof dx);
-    block("4.2", [&] { block42_estimate_split(&s_, &f_, &dx); });
-    block("4.3", [&] { block43_correct(&s_, &dx); });
-  }
-  vs::VsParams estimate() const override {
-    vs::VsParams p;
-    for (int k = 0; k < vs::kGyros; ++k) {
-      p.alpha[k] = fx_to_double(s_.xhat.alpha[k], fxp_VsParams_alpha[k]);
-      p.beta[k] = fx_to_double(s_.xhat.beta[k], fxp_VsParams_beta[k]);
-      p.delta[k] = fx_to_double(s_.xhat.delta[k], fxp_VsParams_delta[k]);
-      p.eps[k] = fx_to_double(s_.xhat.eps[k], fxp_VsParams_eps[k]);
+    int done = vs::kStepIdle;
+    if (s_.estimating == 1) {
+      block("4.1", [&] { block41_influence(&s_, &in_); });
+      done = vs::kStepIntegrated;
+      if (s_.n_intervals >= vs::kT0PerCycle) {
+        struct VsParams dx;
+        std::memset(&dx, 0, sizeof dx);
+        block("4.2", [&] { block42_estimate_split(&s_, &f_, &dx); });
+        block("4.3", [&] { block43_correct(&s_, &dx); });
+        done = vs::kStepEstimated;
+      }
+      if (s_.t0 + 1 >= s_.t_end) {
+        block("4.3f", [&] { block43_final(&s_); });
+        done = vs::kStepFinal;
+      }
     }
-    return p;
+    block("4.3o", [&] { block43_output(&s_, &in_, &out_); });
+    if (s_.t0 < vs::kMaxT0Count)
+      s_.t0 = s_.t0 + 1;
+    return done;
   }
+  void output(vs::VsOutput &out) const override {
+    for (int t = 0; t < vs::kTicksPerT0; ++t)
+      for (int k = 0; k < vs::kGyros; ++k)
+        out.dgamma[t][k] = fx_to_double(out_.dgamma[t][k], fxp_VsOutput_dgamma[t][k]);
+  }
+  vs::VsParams estimate() const override { return params(s_.xhat); }
+  vs::VsParams calibration() const override { return params(s_.calib); }
   double sigma_ratio(int i) const override {
     const int group = i / vs::kGyros, k = i % vs::kGyros;
     double r2 = 0;
@@ -76,6 +87,16 @@ public:
   int cycles() const override { return s_.n_cycles; }
 
 private:
+  static vs::VsParams params(const struct VsParams &x) {
+    vs::VsParams p;
+    for (int k = 0; k < vs::kGyros; ++k) {
+      p.alpha[k] = fx_to_double(x.alpha[k], fxp_VsParams_alpha[k]);
+      p.beta[k] = fx_to_double(x.beta[k], fxp_VsParams_beta[k]);
+      p.delta[k] = fx_to_double(x.delta[k], fxp_VsParams_delta[k]);
+      p.eps[k] = fx_to_double(x.eps[k], fxp_VsParams_eps[k]);
+    }
+    return p;
+  }
   template <class F> void block(const char *name, F &&run) {
     around_(name, false);
     run();
@@ -85,10 +106,32 @@ private:
   struct VsState s_;
   struct VsSplit f_;
   struct VsInput in_;
+  struct VsOutput out_;
   struct VsConfig cfg_;
 };
 
 } // namespace
+
+void to_fixed(const vs::VsConfig &c, struct ::VsConfig *out) {
+  std::memset(out, 0, sizeof *out);
+  out->sig_misalign = fx_from_double(c.sig_misalign, fxp_VsConfig_sig_misalign);
+  out->sig_scale = fx_from_double(c.sig_scale, fxp_VsConfig_sig_scale);
+  out->sig_bias = fx_from_double(c.sig_bias, fxp_VsConfig_sig_bias);
+  out->meas_sigma = fx_from_double(c.meas_sigma, fxp_VsConfig_meas_sigma);
+  out->unit.cone = fx_from_double(c.unit.cone, fxp_VsUnit_cone);
+  for (int k = 0; k < vs::kGyros; ++k) {
+    out->unit.azimuth[k] = fx_from_double(c.unit.azimuth[k], fxp_VsUnit_azimuth[k]);
+    out->prior.alpha[k] = fx_from_double(c.prior.alpha[k], fxp_VsParams_alpha[k]);
+    out->prior.beta[k] = fx_from_double(c.prior.beta[k], fxp_VsParams_beta[k]);
+    out->prior.delta[k] = fx_from_double(c.prior.delta[k], fxp_VsParams_delta[k]);
+    out->prior.eps[k] = fx_from_double(c.prior.eps[k], fxp_VsParams_eps[k]);
+  }
+  out->schedule.count = c.schedule.count;
+  for (int i = 0; i < vs::kMaxEstIntervals; ++i) {
+    out->schedule.start[i] = c.schedule.start[i];
+    out->schedule.end[i] = c.schedule.end[i];
+  }
+}
 
 std::unique_ptr<vssim::Impl> make_fixed() { return std::make_unique<Fixed>(); }
 std::unique_ptr<vssim::Impl> make_fixed_by_block(BlockHook around) { return std::make_unique<Fixed>(std::move(around)); }

@@ -11,12 +11,20 @@
 #include <memory>
 #include <string>
 
+struct VsConfig; // the emitted C struct (vs_emitted/fx_types.h)
+
 namespace vsfixed {
 
+// The configuration in the emitted code's representation: every real at its price.
+void to_fixed(const vs::VsConfig &c, struct ::VsConfig *out);
+
 std::unique_ptr<vssim::Impl> make_fixed();
-// The same, stepping block by block (4.1, then 4.2 and 4.3 when a cycle is complete, as
-// vs_step_split does) and calling `around(block, false)` before and `around(block, true)`
-// after each block's emitted function: a measurement hook (bench/vs_table3_main.cpp).
+// The same, stepping block by block (the dispatcher vs_step_split, written out here with the
+// emitted blocks: the state's restart "4.0s" and 4.0 when an interval begins, 4.1, 4.2 and 4.3
+// when a cycle is complete, the
+// final correction "4.3f" and the output "4.3o") and calling `around(block, false)` before and
+// `around(block, true)` after each block's emitted function: a measurement hook
+// (bench/vs_table3_main.cpp). A test holds it to vs_step_split's results.
 using BlockHook = std::function<void(const char *block, bool after)>;
 std::unique_ptr<vssim::Impl> make_fixed_by_block(BlockHook around);
 // Counters of the checked build (fx_runtime.h): overflows and fx::range violations since

@@ -42,6 +42,12 @@ struct SimOptions {
   int threads = 0; // 0: all hardware threads
   bool progress = true;
   double meas_sigma = 0.0; // 0: the default of config_for()
+  // The dispatcher's estimation intervals [start, end), in seconds of flight, in order; empty:
+  // one interval, the whole flight (the final correction at its last step).
+  std::vector<std::pair<double, double>> intervals;
+  // The calibration values known before the flight (block 0.3's input). A run's truth is
+  // these plus its drawn in-run change; the estimation starts from them.
+  vs::VsParams prior{};
 };
 
 // Sensor noise of the realistic mode (vs-algorithm.md section 8).
@@ -59,7 +65,16 @@ Truth make_truth(const Trajectory &traj);
 // Prior sigmas and measurement sigma of a case and noise mode (block 4.0 input).
 // Sigma of one cycle's residual with the default sensors (sim_truth.cpp: the model).
 double noisy_meas_sigma();
+// The unit is the nominal one (vs-algorithm.md section 2), the prior calibration values 0, and
+// the schedule one interval from switch-on to the end of the clock.
 vs::VsConfig config_for(Case c, bool noise);
+// The unit's geometry of spec section 2: half angle arccos(1/sqrt 3), azimuths 45 + 90 (k - 1) deg.
+vs::VsUnit nominal_unit();
+// The schedule of SimOptions::intervals for a flight of `steps` dispatcher steps (one per T0,
+// the first at t = 0): an interval [a, b) s runs the steps n with a <= n T0 < b. Throws
+// std::invalid_argument, saying which, for intervals out of order, empty, beyond the flight or
+// more than vs::kMaxEstIntervals.
+vs::VsSchedule schedule_for(const std::vector<std::pair<double, double>> &intervals, int steps);
 
 // Draw the 16 errors of one run: zero-mean normal, 3 sigma as in the paper, truncated at
 // 5 sigma (so that the annotated bounds of vs.h hold).
@@ -79,8 +94,14 @@ class Impl {
 public:
   virtual ~Impl() = default;
   virtual void start(const vs::VsConfig &cfg) = 0;
-  virtual void step(const vs::VsInput &in) = 0;
+  // One dispatcher step; returns what it did (vs::kStepIdle .. vs::kStepFinal).
+  virtual int step(const vs::VsInput &in) = 0;
+  // The current estimates (VsState::xhat), and the calibration values the output is
+  // corrected with (VsState::calib: the prior, then each interval's final estimates).
   virtual vs::VsParams estimate() const = 0;
+  virtual vs::VsParams calibration() const = 0;
+  // The last step's corrected gyro increments (block 4.3's output).
+  virtual void output(vs::VsOutput &out) const = 0;
   virtual double sigma_ratio(int i) const = 0; // final sigma / prior sigma, paper order
   virtual int cycles() const = 0;
 };

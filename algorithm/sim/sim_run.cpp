@@ -18,17 +18,18 @@ public:
   explicit Compiled(Estimator kind) : kind_(kind) {}
   void start(const vs::VsConfig &cfg) override {
     if (kind_ == Estimator::Dense)
-      vs::vs_start_dense(s_, dense_, cfg);
+      vs::vs_start_dense(s_, cfg);
     else
-      vs::vs_start_split(s_, split_, cfg);
+      vs::vs_start_split(s_, cfg);
   }
-  void step(const vs::VsInput &in) override {
+  int step(const vs::VsInput &in) override {
     if (kind_ == Estimator::Dense)
-      vs::vs_step_dense(s_, dense_, in);
-    else
-      vs::vs_step_split(s_, split_, in);
+      return vs::vs_step_dense(s_, dense_, in, out_);
+    return vs::vs_step_split(s_, split_, in, out_);
   }
   vs::VsParams estimate() const override { return s_.xhat; }
+  vs::VsParams calibration() const override { return s_.calib; }
+  void output(vs::VsOutput &out) const override { out = out_; }
   int cycles() const override { return s_.n_cycles; }
   double sigma_ratio(int i) const override {
     const int group = i / vs::kGyros, k = i % vs::kGyros;
@@ -45,6 +46,7 @@ private:
   vs::VsState s_{};
   vs::VsDense dense_{};
   vs::VsSplit split_{};
+  vs::VsOutput out_{};
 };
 
 } // namespace
@@ -73,7 +75,14 @@ RunResult run_one(const Truth &truth, const SimOptions &opt, int run_index) {
 RunResult run_one(const Truth &truth, const SimOptions &opt, int run_index, Impl &f) {
   std::mt19937_64 rng(run_seed(opt.seed, run_index));
   RunResult res;
-  res.truth = draw_errors(opt.error_case, rng);
+  // the truth: the calibration values known before the flight plus the in-run change drawn
+  const vs::VsParams change = draw_errors(opt.error_case, rng);
+  for (int k = 0; k < vs::kGyros; ++k) {
+    res.truth.alpha[k] = opt.prior.alpha[k] + change.alpha[k];
+    res.truth.beta[k] = opt.prior.beta[k] + change.beta[k];
+    res.truth.delta[k] = opt.prior.delta[k] + change.delta[k];
+    res.truth.eps[k] = opt.prior.eps[k] + change.eps[k];
+  }
   std::normal_distribution<double> n01(0.0, 1.0);
 
   // The actual sensitive axes of this run's unit.
@@ -84,6 +93,8 @@ RunResult run_one(const Truth &truth, const SimOptions &opt, int run_index, Impl
   vs::VsConfig cfg = config_for(opt.error_case, opt.noise);
   if (opt.meas_sigma > 0.0)
     cfg.meas_sigma = opt.meas_sigma;
+  cfg.prior = opt.prior;
+  cfg.schedule = schedule_for(opt.intervals, truth.intervals() + 1);
   f.start(cfg);
 
   // The quantisers' zero phase (SimOptions::random_phase), drawn after the errors so that a
@@ -135,7 +146,7 @@ RunResult run_one(const Truth &truth, const SimOptions &opt, int run_index, Impl
     in.gamma = quantise_gsp ? quantise(q[2] + gsp_phase[2], vs::kGspLsb) - gsp_phase[2] : q[2];
     f.step(in);
   }
-  res.estimate = f.estimate();
+  res.estimate = f.calibration(); // what the program delivers: the last final correction's
   res.cycles = f.cycles();
   const double prior[4] = {cfg.sig_misalign, cfg.sig_misalign, cfg.sig_scale, cfg.sig_bias};
   for (int i = 0; i < vs::kParams; ++i) {

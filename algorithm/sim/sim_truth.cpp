@@ -2,6 +2,8 @@
 #include "sim.h"
 
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 namespace vssim {
 
@@ -55,7 +57,7 @@ double noisy_meas_sigma() {
   // GSP's: left out.
   double w2 = 0.0;
   for (int p = 0; p < vs::kT0PerCycle; ++p)
-    w2 += vs::kCycleWeight[p] * vs::kCycleWeight[p] + vs::kNextWeight[p] * vs::kNextWeight[p];
+    w2 += vs::cycle_weight(p) * vs::cycle_weight(p) + (1.0 - vs::cycle_weight(p)) * (1.0 - vs::cycle_weight(p));
   const double arw = w2 * vs::kT0 * kArwRadPerSqrtS * kArwRadPerSqrtS;
   static_assert(vs::kRamp > 0, "the model is of a tapered window");
   const double quant = 2.0 / vs::kRamp * vs::kGspLsb * vs::kGspLsb / 12.0;
@@ -72,7 +74,50 @@ vs::VsConfig config_for(Case c, bool noise) {
   // method error of the path rule (algorithm/README.md). With noise: the model of
   // noisy_meas_sigma() (1.36e-6 rad with kRamp = 12).
   cfg.meas_sigma = noise ? noisy_meas_sigma() : 1e-9;
+  cfg.unit = nominal_unit();
+  cfg.prior = vs::VsParams{};
+  cfg.schedule = vs::VsSchedule{};
+  cfg.schedule.count = 1;
+  cfg.schedule.start[0] = 0;
+  cfg.schedule.end[0] = vs::kMaxT0Count;
   return cfg;
+}
+
+vs::VsUnit nominal_unit() {
+  vs::VsUnit u;
+  u.cone = std::acos(1.0 / std::sqrt(3.0));
+  for (int k = 0; k < vs::kGyros; ++k)
+    u.azimuth[k] = (45.0 + 90.0 * k) * vs::kDeg;
+  return u;
+}
+
+vs::VsSchedule schedule_for(const std::vector<std::pair<double, double>> &intervals, int steps) {
+  vs::VsSchedule s{};
+  if (intervals.empty()) {
+    s.count = 1;
+    s.end[0] = steps;
+    return s;
+  }
+  if (intervals.size() > static_cast<size_t>(vs::kMaxEstIntervals))
+    throw std::invalid_argument("at most " + std::to_string(vs::kMaxEstIntervals) + " estimation intervals");
+  const double flight = (steps - 1) * vs::kT0;
+  double prev_end = 0.0;
+  for (size_t i = 0; i < intervals.size(); ++i) {
+    const auto [a, b] = intervals[i];
+    const std::string name = "estimation interval " + std::to_string(i + 1);
+    if (!(a >= prev_end))
+      throw std::invalid_argument(name + " starts before the previous one ends, or before 0");
+    if (!(b > a))
+      throw std::invalid_argument(name + " is empty");
+    if (b > flight + vs::kT0 + 1e-9)
+      throw std::invalid_argument(name + " ends after the flight");
+    prev_end = b;
+    // the steps n with a <= n T0 < b (a step's GSP sample is taken at n T0)
+    s.start[i] = static_cast<int>(std::ceil(a / vs::kT0 - 1e-9));
+    s.end[i] = static_cast<int>(std::ceil(b / vs::kT0 - 1e-9));
+  }
+  s.count = static_cast<int>(intervals.size());
+  return s;
 }
 
 vs::VsParams draw_errors(Case c, std::mt19937_64 &rng) {

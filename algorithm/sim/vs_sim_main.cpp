@@ -1,7 +1,8 @@
 // vs_sim_main.cpp: the `vs-sim` command: one Monte Carlo condition of the VS algorithm.
 //
 //   vs-sim [--runs N] [--seed S] [--case zero|20arcmin|60arcmin] [--noise off|on]
-//          [--estimator dense|split] [--duration SEC] [--threads N] [--json FILE] [--quiet]
+//          [--estimator dense|split] [--duration SEC] [--intervals A-B,...] [--threads N]
+//          [--json FILE] [--quiet]
 //
 // Prints the paper's statistic per group beside the paper's Table 2 (and Table 1 for the
 // noisy mode) and the observability of each parameter (final sigma over prior sigma).
@@ -13,6 +14,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <stdexcept>
+#include <algorithm>
 #include <fstream>
 #include <string>
 
@@ -26,7 +29,8 @@ namespace {
 const char kUsage[] =
     "usage: vs-sim [--runs N] [--seed S] [--case zero|20arcmin|60arcmin] [--noise off|on|gyro-only]\n"
     "              [--estimator dense|split] [--duration SEC] [--threads N] [--meas-sigma R]\n"
-    "              [--phase random|fixed] [--impl float|fixed] [--json FILE] [--quiet]\n"
+    "              [--phase random|fixed] [--impl float|fixed] [--intervals A-B,...]\n"
+    "              [--json FILE] [--quiet]\n"
     "  --runs N        Monte Carlo runs, 1..100000 (default 100)\n"
     "  --seed S        seed, a non-negative integer (default 1)\n"
     "  --case C        error case (default 20arcmin)\n"
@@ -37,6 +41,9 @@ const char kUsage[] =
     "  --estimator E   dense: the paper's 16-state filter; split: four 4-state filters\n"
     "                  (default split)\n"
     "  --duration SEC  flight segment, 60..3600 s (default 600)\n"
+    "  --intervals L   the dispatcher's estimation intervals, seconds of flight, in order and\n"
+    "                  inside it: e.g. 0-300,300-600 (default: one, the whole flight); the\n"
+    "                  figures are of the calibration values after the last one\n"
     "  --threads N     worker threads, 0 = all cores (default 0)\n"
     "  --impl I        float: the compiled float code (default); fixed: the fixed-point C\n"
     "                  that fxscale emitted from it (split estimator, one thread)\n"
@@ -71,7 +78,7 @@ void print_row(const char *label, const GroupStat &g) {
 int main(int argc, char **argv) {
   SimOptions opt;
   bool fixed = false;
-  std::string json;
+  std::string json, intervals_text;
   bool json_given = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -108,6 +115,23 @@ int main(int argc, char **argv) {
       else usage_error("invalid value '" + v + "' for --estimator");
     } else if (a == "--duration") {
       opt.duration_s = static_cast<double>(parse_int("--duration", value(), 60, 3600));
+    } else if (a == "--intervals") {
+      const std::string v = value();
+      opt.intervals.clear();
+      size_t pos = 0;
+      while (pos <= v.size()) {
+        const size_t comma = std::min(v.find(',', pos), v.size());
+        const std::string item = v.substr(pos, comma - pos);
+        const size_t dash = item.find('-');
+        char *e1 = nullptr, *e2 = nullptr;
+        const double a0 = dash == std::string::npos ? 0 : std::strtod(item.c_str(), &e1);
+        const double b0 = dash == std::string::npos ? 0 : std::strtod(item.c_str() + dash + 1, &e2);
+        if (dash == std::string::npos || e1 != item.c_str() + dash || e2 == item.c_str() + dash + 1 || *e2)
+          usage_error("invalid value '" + v + "' for --intervals (A-B,C-D,... in seconds)");
+        opt.intervals.emplace_back(a0, b0);
+        pos = comma + 1;
+      }
+      intervals_text = v;
     } else if (a == "--threads") {
       opt.threads = static_cast<int>(parse_int("--threads", value(), 0, 256));
     } else if (a == "--meas-sigma") {
@@ -151,6 +175,11 @@ int main(int argc, char **argv) {
     }
   }
   const Truth truth = make_truth(Trajectory(opt.duration_s));
+  try {
+    (void)schedule_for(opt.intervals, truth.intervals() + 1);
+  } catch (const std::invalid_argument &e) {
+    usage_error(std::string("--intervals ") + intervals_text + ": " + e.what());
+  }
   if (fixed && opt.estimator != Estimator::Split) {
     std::fprintf(stderr, "vs-sim: the dense estimator has no fixed-point code: fxscale's analysis "
                          "of it has error-level findings (reports/analysis.md); use --estimator split\n");
@@ -178,12 +207,12 @@ int main(int argc, char **argv) {
     std::printf("fixed point (fxscale emit, checked build): %ld overflows, %ld fx::range violations\n",
                 vsfixed::overflows(), vsfixed::assumption_violations());
   std::printf("VS Monte Carlo: case %s, noise %s%s, estimator %s, %d runs, seed %llu, %.0f s "
-              "(%d cycles), %.2f s wall\n",
+              "(%d cycles%s%s), %.2f s wall\n",
               case_name(opt.error_case), opt.noise ? (opt.gsp_exact ? "gyro-only" : "on") : "off",
               opt.noise ? (opt.random_phase ? " (random quantiser phase)" : " (one quantiser phase)") : "",
               estimator_name(opt.estimator), opt.runs,
               static_cast<unsigned long long>(opt.seed), opt.duration_s, r.runs[0].cycles,
-              r.wall_s);
+              intervals_text.empty() ? "" : " in the last interval; intervals ", intervals_text.c_str(), r.wall_s);
   std::printf("  %-22s %12s %12s %12s %12s\n", "statistic", "alpha (\")", "beta (\")",
               "delta (%)", "eps (\"/s)");
   print_row("measured", r.stat);

@@ -35,6 +35,36 @@ namespace vs {
 constexpr double kMaxSigMisalign = 60.0 * kArcmin / 3.0;
 constexpr double kMaxVar = kMaxSigMisalign * kMaxSigMisalign * kMargin;
 
+// The 16 error parameters (or a correction of them), by group. Bounds: 2x the 5-sigma
+// truncation of the draws of the widest case (vs_config.h); a correction is the
+// difference of two estimates that each stay inside half of it in any non-diverged run.
+struct VsParams {
+  double alpha[kGyros] FX_RANGE(-kMaxMisalign, kMaxMisalign);
+  double beta[kGyros] FX_RANGE(-kMaxMisalign, kMaxMisalign);
+  double delta[kGyros] FX_RANGE(-kMaxScale, kMaxScale);
+  double eps[kGyros] FX_RANGE(-kMaxBias, kMaxBias);
+};
+
+// The gyro unit's geometry (block 0.1's input, spec section 2): the four sensitive axes lie on a
+// cone about the case's X axis; gyro k's axis has the cone's half angle and azimuth phi_k.
+// Another unit is other numbers here, not other code.
+struct VsUnit {
+  double cone FX_RANGE(0.0, 0.5 * kPi);                // half angle (arccos(1/sqrt 3) nominal)
+  double azimuth[kGyros] FX_RANGE(-2.0 * kPi, 2.0 * kPi); // phi_k (45 + 90 (k - 1) deg nominal)
+};
+
+// When to estimate (the dispatcher, paper Fig. 3): up to kMaxEstIntervals intervals
+// [start, end) in T0 steps since switch-on (step n takes the GSP sample of time n T0). Each
+// interval restarts the estimation (block 4.0) from the calibration values and ends with the
+// final correction, which makes its estimates the calibration values the gyro output is
+// corrected with (block 4.3). Intervals are taken in order; one that starts before the
+// previous one ended starts at the step after it.
+struct VsSchedule {
+  int count FX_RANGE(0, kMaxEstIntervals); // maxAn: how many intervals
+  int start[kMaxEstIntervals] FX_RANGE(0, kMaxT0Count);
+  int end[kMaxEstIntervals] FX_RANGE(0, kMaxT0Count);
+};
+
 // Tuning of one run: prior sigmas (block 4.0) and the measurement noise sigma (R = ms^2).
 // The ranges are the envelope the fixed-point build supports: the paper's values with
 // room either way. The noise-free simulation's meas_sigma (1e-9, conditioning only) is
@@ -53,6 +83,9 @@ struct VsConfig {
   // Sigma of one cycle's residual z_k (rad): ARW and quantisation (1.36e-6 with the
   // default sensors; algorithm/README.md).
   double meas_sigma FX_RANGE(kMinMeasSigma, kMaxMeasSigma);
+  VsUnit unit;         // block 0.1
+  VsParams prior;      // block 0.3: the calibration values known before the flight
+  VsSchedule schedule; // the dispatcher's estimation intervals
 };
 
 // What arrives every T0 = 0.06 s: 15 gyro increments per gyro, then the GSP angles
@@ -68,16 +101,6 @@ struct VsInput {
   double gamma FX_PRICE(kGspLsb) FX_RANGE(-kMaxInner, kMaxInner);
 };
 
-// The 16 error parameters (or a correction of them), by group. Bounds: 2x the 5-sigma
-// truncation of the draws of the widest case (vs_config.h); a correction is the
-// difference of two estimates that each stay inside half of it in any non-diverged run.
-struct VsParams {
-  double alpha[kGyros] FX_RANGE(-kMaxMisalign, kMaxMisalign);
-  double beta[kGyros] FX_RANGE(-kMaxMisalign, kMaxMisalign);
-  double delta[kGyros] FX_RANGE(-kMaxScale, kMaxScale);
-  double eps[kGyros] FX_RANGE(-kMaxBias, kMaxBias);
-};
-
 // Three unit vectors: the columns of an orientation matrix, v[0] = OX (sensitive axis),
 // v[1] = OY, v[2] = OZ, each in case (K) axes. Unit vectors: every component in [-1, 1].
 struct VsAxes {
@@ -88,6 +111,19 @@ struct VsState {
   VsAxes nominal[kGyros]; // O_k (block 0.1)
   VsAxes actual[kGyros];  // O'_k(x̂): e, ey, ez with the current estimates (block 4.3)
   VsParams xhat;          // current estimates of the 16 parameters
+  // The calibration values the gyro output is corrected with: the prior (block 0.3), then
+  // each estimation interval's final estimates (its final correction); and their axes O'_k.
+  VsParams calib;
+  VsAxes calib_axes[kGyros];
+  // The dispatcher (paper Fig. 3): the schedule, the estimation intervals left (the counter
+  // maxAn), the next interval's index and bounds, whether one is running, and the clock.
+  VsSchedule schedule;
+  int intervals_left FX_RANGE(0, kMaxEstIntervals);
+  int next_interval FX_RANGE(0, kMaxEstIntervals);
+  int t_start FX_RANGE(0, kMaxT0Count);
+  int t_end FX_RANGE(0, kMaxT0Count);
+  int estimating FX_RANGE(0, 1);
+  int t0 FX_RANGE(0, kMaxT0Count); // T0 steps since switch-on, saturating
   // Prior sigma per group (alpha, beta, delta, eps) and 1 / meas_sigma (block 0.3).
   double sig0[4] FX_RANGE(1e-9, kMaxSigMisalign);
   // 1 / meas_sigma and meas_sigma^2 over VsConfig's range; the bounds are widened by
@@ -106,12 +142,17 @@ struct VsState {
   double Sig[kGyros] FX_RANGE(-kMaxCycleAngle, kMaxCycleAngle);
   double Wn[3] FX_RANGE(-kMaxCycleAngle, kMaxCycleAngle);
   double Sign[kGyros] FX_RANGE(-kMaxCycleAngle, kMaxCycleAngle);
-  // The window's length in time (the sum of its weights times T0), the bias' influence
-  // function: T, except for the first cycle, which has no rising ramp.
-  double Tw FX_RANGE(kTcycle - 0.5 * kRamp * kT0, kTcycle);
-  int n_samples FX_RANGE(0, kStencil);     // GSP samples seen, saturating (warm-up)
+  int n_samples FX_RANGE(0, kStencil);     // GSP samples seen this interval, saturating (warm-up)
   int n_intervals FX_RANGE(0, kT0PerCycle); // GSP intervals integrated this cycle
-  int n_cycles FX_RANGE(0, kMaxCycles);     // estimation cycles done, saturating
+  int n_cycles FX_RANGE(0, kMaxCycles);     // estimation cycles done this interval, saturating
+};
+
+// What the program delivers every T0 (block 4.3's output): the 15 gyro increments corrected
+// with the calibration values by eq. 2, (1 + delta_k) dGamma_k + eps_k dt, the increment of
+// the angle about gyro k's actual axis calib_axes[k].v[0]. Turning four skewed increments into
+// the case's rotation is the navigation's (it also does fault detection on them), not VS's.
+struct VsOutput {
+  double dgamma[kTicksPerT0][kGyros] FX_RANGE(-kMaxCorrectedInc * kMargin, kMaxCorrectedInc * kMargin);
 };
 
 // The paper's 16-state filter: covariance of x - x̂ in raw units, state order
@@ -146,7 +187,7 @@ struct VsSplit {
 };
 
 // ---- Blocks (each an entry point for fxscale) ----
-FX_KERNEL void block01_orientation(VsState &s);
+FX_KERNEL void block01_orientation(VsState &s, const VsConfig &cfg);
 FX_KERNEL void block03_initial(VsState &s, const VsConfig &cfg);
 FX_KERNEL void block40_prior_dense(VsDense &f, const VsState &s);
 FX_KERNEL void block40_prior_split(VsSplit &f);
@@ -154,22 +195,29 @@ FX_KERNEL void block41_influence(VsState &s, const VsInput &in);
 FX_KERNEL void block42_estimate_dense(const VsState &s, VsDense &f, VsParams &dx);
 FX_KERNEL void block42_estimate_split(const VsState &s, VsSplit &f, VsParams &dx);
 FX_KERNEL void block43_correct(VsState &s, const VsParams &dx);
+FX_KERNEL void block43_final(VsState &s);
+FX_KERNEL void block43_output(const VsState &s, const VsInput &in, VsOutput &out);
 
 // ---- Dispatcher (paper Fig. 3, 4) ----
-// Start: blocks 0.1, 0.3 and 4.0. Step, once per T0: block 4.1, and when a cycle of 16
-// intervals is complete, blocks 4.2 and 4.3. Returns 1 when a cycle was estimated.
-FX_KERNEL void vs_start_dense(VsState &s, VsDense &f, const VsConfig &cfg);
-FX_KERNEL void vs_start_split(VsState &s, VsSplit &f, const VsConfig &cfg);
-FX_KERNEL int vs_step_dense(VsState &s, VsDense &f, const VsInput &in);
-FX_KERNEL int vs_step_split(VsState &s, VsSplit &f, const VsInput &in);
+// Start: blocks 0.1 and 0.3 (which forms the counter of estimation intervals and the first
+// interval). Step, once per T0: when an interval begins, the state's restart and block 4.0;
+// inside it, block 4.1, and
+// when a cycle of 16 intervals is complete, blocks 4.2 and 4.3; at its last step the final
+// correction, which forms the next interval; and every step, the corrected gyro output.
+// Returns what the step did: kStepIdle, kStepIntegrated, kStepEstimated or kStepFinal.
+constexpr int kStepIdle = 0;       // outside the estimation intervals
+constexpr int kStepIntegrated = 1; // block 4.1 only
+constexpr int kStepEstimated = 2;  // a cycle was estimated (blocks 4.2, 4.3)
+constexpr int kStepFinal = 3;      // an interval ended with its final correction
+FX_KERNEL void vs_start_dense(VsState &s, const VsConfig &cfg);
+FX_KERNEL void vs_start_split(VsState &s, const VsConfig &cfg);
+FX_KERNEL int vs_step_dense(VsState &s, VsDense &f, const VsInput &in, VsOutput &out);
+FX_KERNEL int vs_step_split(VsState &s, VsSplit &f, const VsInput &in, VsOutput &out);
 
 // ---- Constant tables (vs_blocks.cpp; the tests check them against their definitions) ----
-extern const double kGeometry[kGyros][3][3];            // nominal unit: [gyro][OX,OY,OZ][xyz]
 extern const double kPathGaussW[kGauss];                // Gauss-Legendre weights on [0, 1]
 extern const double kPathLag[kGauss][kStencil];         // L_m(tau_g), nodes tau = -2..3
 extern const double kPathDer[kGauss][kStencil];         // L_m'(tau_g)
-extern const double kCycleWeight[kT0PerCycle];          // weight of interval p in its cycle
-extern const double kNextWeight[kT0PerCycle];           // 1 - kCycleWeight: the next cycle's
 
 // ---- Helpers shared by the blocks (also used by the tests) ----
 // Saturation to a physical bound, written fmin(fmax(v, lo), hi) in place (a shared helper
@@ -179,10 +227,21 @@ extern const double kNextWeight[kT0PerCycle];           // 1 - kCycleWeight: the
 // Columns of O'_k = O_k M_y(a) M_z(b) (spec section 3, eq. 1).
 void actual_axes(const VsAxes &nominal, double a, double b, VsAxes &out);
 
+// The dispatcher's start of an estimation interval, before block 4.0 (the filter's prior):
+// the estimation restarts from the calibration values with empty windows and stencil.
+void start_interval(VsState &s);
+// The dispatcher's parts shared by both estimators (vs_blocks.cpp): whether this step begins an
+// interval (then the state is restarted), and the end of a step (final correction, output, clock).
+int interval_begins(VsState &s);
+int step_end(VsState &s, const VsInput &in, VsOutput &out, int done);
+// The weight of a cycle's GSP interval p (0..15) in its own tapered window (vs_config.h
+// kRamp): 1, then falling linearly over the last kRamp intervals; the next window takes 1 minus it.
+double cycle_weight(int p);
 // Residual and influence row of gyro k at the parameters (a, b, dl, ep) with axes ax
 // (which must be actual_axes(nominal[k], a, b)): z = e·W - ((1+dl) Sig_k + ep Tw),
 // h = (cos b · ez·W, -ey·W, Sig_k, Tw)  (spec section 6, eq. 3, 4; over the cycle's
-// tapered window, which is the same linear model with every interval weighted).
+// tapered window, which is the same linear model with every interval weighted; Tw is the
+// window's length: T, or kTwFirst for an interval's first cycle).
 struct VsGyroMeas {
   double z;
   double h[4];

@@ -8,22 +8,6 @@
 
 namespace vs {
 
-// Block 0.1 data: the nominal gyro unit, 4 sensitive axes on a cone about X with half
-// angle arccos(1/sqrt 3), azimuths 45 + 90(k-1) deg (spec section 2, an assumption). With
-// c = 1/sqrt3, s = sqrt(2/3), phi_k: OX = (c, s cos phi, s sin phi), OY = (0, -sin phi,
-// cos phi), OZ = (s, -c cos phi, -c sin phi). s cos 45 = 1/sqrt 3 and c cos 45 = 1/sqrt 6.
-// Another unit is another table.
-constexpr double kC = 0.57735026918962576;  // 1/sqrt(3)
-constexpr double kS = 0.81649658092772603;  // sqrt(2/3)
-constexpr double kH = 0.70710678118654752;  // 1/sqrt(2)
-constexpr double kQ = 0.40824829046386302;  // 1/sqrt(6)
-const double kGeometry[kGyros][3][3] = {
-    {{kC, kC, kC}, {0.0, -kH, kH}, {kS, -kQ, -kQ}},    // phi = 45
-    {{kC, -kC, kC}, {0.0, -kH, -kH}, {kS, kQ, -kQ}},   // phi = 135
-    {{kC, -kC, -kC}, {0.0, kH, -kH}, {kS, kQ, kQ}},    // phi = 225
-    {{kC, kC, -kC}, {0.0, kH, kH}, {kS, -kQ, kQ}},     // phi = 315
-};
-
 // Path rule (block 4.1). Over one GSP interval, normalised to tau in [0, 1], the angles
 // are the degree-5 Lagrange polynomial through the samples at tau = -2..3 (q_hist[0..5]).
 // ∫ A(q) dq over the interval = Σ_g w_g A(q(tau_g)) q'(tau_g) with the 3-point
@@ -50,19 +34,9 @@ const double kPathDer[kGauss][kStencil] = {
 // The tapered cycle window (block 4.1, vs_config.h kRamp): interval p of a cycle (p = 0..15)
 // counts with weight 1 into its cycle, except the last kRamp, whose weights fall as
 // 1 - (p - (16 - kRamp) + 1/2) / kRamp (23/24 .. 1/24 for kRamp = 12); the next cycle takes
-// the complement. The test suite recomputes both tables from this definition.
-const double kCycleWeight[kT0PerCycle] = {
-    1.0, 1.0, 1.0, 1.0,
-    23.0 / 24.0, 21.0 / 24.0, 19.0 / 24.0, 17.0 / 24.0,
-    15.0 / 24.0, 13.0 / 24.0, 11.0 / 24.0, 9.0 / 24.0,
-    7.0 / 24.0, 5.0 / 24.0, 3.0 / 24.0, 1.0 / 24.0,
-};
-const double kNextWeight[kT0PerCycle] = {
-    0.0, 0.0, 0.0, 0.0,
-    1.0 / 24.0, 3.0 / 24.0, 5.0 / 24.0, 7.0 / 24.0,
-    9.0 / 24.0, 11.0 / 24.0, 13.0 / 24.0, 15.0 / 24.0,
-    17.0 / 24.0, 19.0 / 24.0, 21.0 / 24.0, 23.0 / 24.0,
-};
+// the complement. Computed, not a table: a table of per-element prices indexed by p is a
+// value whose price an analyser without relations (Frama-C EVA) cannot follow.
+double cycle_weight(int p) { return fmin((kT0PerCycle - 0.5 - p) * (1.0 / kRamp), 1.0); }
 
 void actual_axes(const VsAxes &nominal, double a, double b, VsAxes &out) {
   const double ca = cos(a), sa = sin(a), cb = cos(b), sb = sin(b);
@@ -87,34 +61,55 @@ void measure_gyro(const VsState &s, int k, const VsAxes &ax, double b, double dl
   // eq. 2 with the parameters, then eq. 3: z = I^X - S.
   // Written Sig + dl Sig rather than (1 + dl) Sig: fxscale found that 1 + dl keeps only 19
   // of dl's bits at the price 1 needs (fx-precision-loss); the product dl Sig keeps them.
-  const double corrected = s.Sig[k] + dl * s.Sig[k] + ep * s.Tw;
+  const double tw = s.n_cycles == 0 ? kTwFirst : kTcycle; // the window's length
+  const double corrected = s.Sig[k] + dl * s.Sig[k] + ep * tw;
   m.z = ix - corrected;
   // eq. 4: dz/d(x - x̂) for alpha, beta, delta, eps.
   m.h[0] = cos(b) * iz;
   m.h[1] = -iy;
   m.h[2] = s.Sig[k];
-  m.h[3] = s.Tw;
+  m.h[3] = tw;
 }
 
-FX_KERNEL void block01_orientation(VsState &s) {
-  for (int k = 0; k < kGyros; ++k)
-    for (int a = 0; a < 3; ++a)
-      for (int i = 0; i < 3; ++i) {
-        s.nominal[k].v[a][i] = kGeometry[k][a][i];
-        s.actual[k].v[a][i] = kGeometry[k][a][i];
-      }
+// Block 0.1: the orientation matrices from the unit's geometry (spec section 2). With c, s the
+// cosine and sine of the cone's half angle and phi_k gyro k's azimuth:
+// OX = (c, s cos phi, s sin phi), OY = (0, -sin phi, cos phi), OZ = (s, -c cos phi, -c sin phi).
+FX_KERNEL void block01_orientation(VsState &s, const VsConfig &cfg) {
+  const double c = cos(cfg.unit.cone), sn = sin(cfg.unit.cone);
+  for (int k = 0; k < kGyros; ++k) {
+    const double cp = cos(cfg.unit.azimuth[k]), sp = sin(cfg.unit.azimuth[k]);
+    s.nominal[k].v[0][0] = c;
+    s.nominal[k].v[0][1] = sn * cp;
+    s.nominal[k].v[0][2] = sn * sp;
+    s.nominal[k].v[1][0] = 0.0;
+    s.nominal[k].v[1][1] = -sp;
+    s.nominal[k].v[1][2] = cp;
+    s.nominal[k].v[2][0] = sn;
+    s.nominal[k].v[2][1] = -c * cp;
+    s.nominal[k].v[2][2] = -c * sp;
+  }
 }
 
+// The dispatcher's next interval from the schedule (paper Fig. 3, "forming the estimation
+// interval"), or none: then the bounds are left as they were and never compared.
+static void form_interval(VsState &s) {
+  if (s.intervals_left == 0)
+    return;
+  const int i = s.next_interval < kMaxEstIntervals ? s.next_interval : kMaxEstIntervals - 1;
+  s.t_start = s.schedule.start[i];
+  s.t_end = s.schedule.end[i];
+}
+
+// Block 0.3: the initial values: the calibration values known before the flight (the prior
+// of the error model's parameters), the tuning of the estimation, and the dispatcher's
+// counter of estimation intervals with the first interval.
 FX_KERNEL void block03_initial(VsState &s, const VsConfig &cfg) {
   for (int k = 0; k < kGyros; ++k) {
-    s.xhat.alpha[k] = 0.0;
-    s.xhat.beta[k] = 0.0;
-    s.xhat.delta[k] = 0.0;
-    s.xhat.eps[k] = 0.0;
-    s.Sig[k] = 0.0;
-    s.Sign[k] = 0.0;
-    for (int d = 0; d < kDelay; ++d)
-      s.sig_delay[d][k] = 0.0;
+    s.calib.alpha[k] = cfg.prior.alpha[k];
+    s.calib.beta[k] = cfg.prior.beta[k];
+    s.calib.delta[k] = cfg.prior.delta[k];
+    s.calib.eps[k] = cfg.prior.eps[k];
+    actual_axes(s.nominal[k], s.calib.alpha[k], s.calib.beta[k], s.calib_axes[k]);
   }
   s.sig0[0] = cfg.sig_misalign;
   s.sig0[1] = cfg.sig_misalign;
@@ -122,6 +117,37 @@ FX_KERNEL void block03_initial(VsState &s, const VsConfig &cfg) {
   s.sig0[3] = cfg.sig_bias;
   s.inv_meas_sigma = 1.0 / cfg.meas_sigma;
   s.meas_var = cfg.meas_sigma * cfg.meas_sigma;
+  s.schedule.count = cfg.schedule.count;
+  for (int i = 0; i < kMaxEstIntervals; ++i) {
+    s.schedule.start[i] = cfg.schedule.start[i];
+    s.schedule.end[i] = cfg.schedule.end[i];
+  }
+  s.intervals_left = cfg.schedule.count;
+  s.next_interval = 0;
+  s.t_start = 0;
+  s.t_end = 0;
+  s.estimating = 0;
+  s.t0 = 0;
+  form_interval(s);
+  start_interval(s);
+}
+
+// The start of an estimation interval (the dispatcher's, before block 4.0 sets the filter's
+// prior): the estimation starts from the calibration values, with empty windows and stencil.
+void start_interval(VsState &s) {
+  for (int k = 0; k < kGyros; ++k) {
+    s.xhat.alpha[k] = s.calib.alpha[k];
+    s.xhat.beta[k] = s.calib.beta[k];
+    s.xhat.delta[k] = s.calib.delta[k];
+    s.xhat.eps[k] = s.calib.eps[k];
+    for (int a = 0; a < 3; ++a)
+      for (int i = 0; i < 3; ++i)
+        s.actual[k].v[a][i] = s.calib_axes[k].v[a][i];
+    s.Sig[k] = 0.0;
+    s.Sign[k] = 0.0;
+    for (int d = 0; d < kDelay; ++d)
+      s.sig_delay[d][k] = 0.0;
+  }
   for (int m = 0; m < kStencil; ++m)
     for (int c = 0; c < 3; ++c)
       s.q_hist[m][c] = 0.0;
@@ -129,8 +155,6 @@ FX_KERNEL void block03_initial(VsState &s, const VsConfig &cfg) {
     s.W[i] = 0.0;
     s.Wn[i] = 0.0;
   }
-  // The first cycle has no rising ramp: its window is 16 - kRamp/2 intervals long.
-  s.Tw = kTcycle - 0.5 * kRamp * kT0;
   s.n_samples = 0;
   s.n_intervals = 0;
   s.n_cycles = 0;
@@ -165,7 +189,8 @@ FX_KERNEL void block41_influence(VsState &s, const VsInput &in) {
   // This interval's place in its cycle (n_intervals < 16 whenever block 4.3 follows the
   // 16th interval, as the dispatcher does) and its weights in this cycle and the next.
   const int p = s.n_intervals < kT0PerCycle ? s.n_intervals : kT0PerCycle - 1;
-  const double wc = kCycleWeight[p], wn = kNextWeight[p];
+  const double wc = cycle_weight(p);
+  const double wn = 1.0 - wc;
   double dw[3];
   for (int i = 0; i < 3; ++i)
     dw[i] = 0.0;
@@ -218,42 +243,115 @@ FX_KERNEL void block43_correct(VsState &s, const VsParams &dx) {
     s.W[i] = s.Wn[i];
     s.Wn[i] = 0.0;
   }
-  s.Tw = kTcycle;
   s.n_intervals = 0;
   if (s.n_cycles < kMaxCycles)
     s.n_cycles = s.n_cycles + 1;
 }
 
-FX_KERNEL void vs_start_dense(VsState &s, VsDense &f, const VsConfig &cfg) {
-  block01_orientation(s);
-  block03_initial(s, cfg);
-  block40_prior_dense(f, s);
+// Block 4.3 at the end of an estimation interval, the final correction (paper Fig. 3): the
+// interval's estimates become the calibration values; the counter of intervals counts down
+// and the next interval is formed.
+FX_KERNEL void block43_final(VsState &s) {
+  for (int k = 0; k < kGyros; ++k) {
+    s.calib.alpha[k] = s.xhat.alpha[k];
+    s.calib.beta[k] = s.xhat.beta[k];
+    s.calib.delta[k] = s.xhat.delta[k];
+    s.calib.eps[k] = s.xhat.eps[k];
+    for (int a = 0; a < 3; ++a)
+      for (int i = 0; i < 3; ++i)
+        s.calib_axes[k].v[a][i] = s.actual[k].v[a][i];
+  }
+  s.estimating = 0;
+  if (s.intervals_left > 0)
+    s.intervals_left = s.intervals_left - 1;
+  if (s.next_interval < kMaxEstIntervals)
+    s.next_interval = s.next_interval + 1;
+  form_interval(s);
 }
 
-FX_KERNEL void vs_start_split(VsState &s, VsSplit &f, const VsConfig &cfg) {
-  block01_orientation(s);
-  block03_initial(s, cfg);
-  block40_prior_split(f);
+// Block 4.3's output, every T0: the gyro increments corrected with the calibration values
+// (eq. 2; written dG + delta dG: 1 + delta would keep only 19 of delta's bits at the price 1
+// needs, as in measure_gyro). The correction is formed first, at its own fine price; adding it
+// to the increment rounds it to the output's price, 2^-40 rad (fx-precision-loss says so),
+// a millionth of a gyro pulse.
+FX_KERNEL void block43_output(const VsState &s, const VsInput &in, VsOutput &out) {
+  for (int k = 0; k < kGyros; ++k) {
+    const double dl = s.calib.delta[k], bias = s.calib.eps[k] * kDt;
+    for (int t = 0; t < kTicksPerT0; ++t) {
+      const double corr = dl * in.dgamma[t][k] + bias;
+      out.dgamma[t][k] = in.dgamma[t][k] + corr;
+    }
+  }
 }
 
-FX_KERNEL int vs_step_dense(VsState &s, VsDense &f, const VsInput &in) {
-  block41_influence(s, in);
-  if (s.n_intervals < kT0PerCycle)
+FX_KERNEL void vs_start_dense(VsState &s, const VsConfig &cfg) {
+  block01_orientation(s, cfg);
+  block03_initial(s, cfg);
+}
+
+FX_KERNEL void vs_start_split(VsState &s, const VsConfig &cfg) {
+  block01_orientation(s, cfg);
+  block03_initial(s, cfg);
+}
+
+// The step of Fig. 3 and 4, in three parts around the estimator's blocks. An interval begins
+// at the first step at or after its start (the state's restart, then block 4.0); its last step
+// is the one before its end, or the first if it is empty. interval_begins: whether this step
+// begins one (and the dispatcher then restarts the state).
+int interval_begins(VsState &s) {
+  if (s.estimating == 1 || s.intervals_left == 0 || s.t0 < s.t_start)
     return 0;
-  VsParams dx;
-  block42_estimate_dense(s, f, dx);
-  block43_correct(s, dx);
+  start_interval(s);
+  s.estimating = 1;
   return 1;
 }
 
-FX_KERNEL int vs_step_split(VsState &s, VsSplit &f, const VsInput &in) {
-  block41_influence(s, in);
-  if (s.n_intervals < kT0PerCycle)
-    return 0;
-  VsParams dx;
-  block42_estimate_split(s, f, dx);
-  block43_correct(s, dx);
-  return 1;
+// The end of every step: the final correction at an interval's last step, the corrected gyro
+// output, the clock. Returns what the step did, given what the estimation part did.
+int step_end(VsState &s, const VsInput &in, VsOutput &out, int done) {
+  int result = done;
+  if (s.estimating == 1 && s.t0 + 1 >= s.t_end) {
+    block43_final(s);
+    result = kStepFinal;
+  }
+  block43_output(s, in, out);
+  if (s.t0 < kMaxT0Count)
+    s.t0 = s.t0 + 1;
+  return result;
+}
+
+FX_KERNEL int vs_step_dense(VsState &s, VsDense &f, const VsInput &in, VsOutput &out) {
+  if (interval_begins(s) == 1)
+    block40_prior_dense(f, s);
+  int done = kStepIdle;
+  if (s.estimating == 1) {
+    block41_influence(s, in);
+    done = kStepIntegrated;
+    if (s.n_intervals >= kT0PerCycle) {
+      VsParams dx;
+      block42_estimate_dense(s, f, dx);
+      block43_correct(s, dx);
+      done = kStepEstimated;
+    }
+  }
+  return step_end(s, in, out, done);
+}
+
+FX_KERNEL int vs_step_split(VsState &s, VsSplit &f, const VsInput &in, VsOutput &out) {
+  if (interval_begins(s) == 1)
+    block40_prior_split(f);
+  int done = kStepIdle;
+  if (s.estimating == 1) {
+    block41_influence(s, in);
+    done = kStepIntegrated;
+    if (s.n_intervals >= kT0PerCycle) {
+      VsParams dx;
+      block42_estimate_split(s, f, dx);
+      block43_correct(s, dx);
+      done = kStepEstimated;
+    }
+  }
+  return step_end(s, in, out, done);
 }
 
 } // namespace vs

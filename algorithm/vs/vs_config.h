@@ -86,6 +86,18 @@ constexpr double kMaxT0GimbalStep = kMaxGimbalRate * kT0;
 // Counters: saturate, so their ranges are proven. 2^20 cycles of 0.96 s = 11.6 days.
 constexpr int kMaxCycles = 1 << 20;
 
+// ---- The program (paper section 7, Fig. 3) ----
+// Estimation intervals [t_start, t_end) a schedule can hold (the paper's counter maxAn counts
+// them down), and the dispatcher's clock: T0 steps since switch-on, 2^24 T0 = 11.6 days.
+constexpr int kMaxEstIntervals = 8;
+constexpr int kMaxT0Count = 1 << 24;
+// The window of an interval's first cycle has no rising ramp: its length (the bias'
+// influence function) is kRamp/2 intervals shorter than T.
+constexpr double kTwFirst = kTcycle - 0.5 * kRamp * kT0;
+// A corrected gyro increment (eq. 2 with the calibration values, block 4.3's output): at most
+// the measured range plus the largest scale and bias corrections.
+constexpr double kMaxCorrectedInc = kMaxInc * (1.0 + kMaxScale) + kMaxBias * kDt;
+
 } // namespace vs
 
 #endif // VS_CONFIG_H

@@ -4,7 +4,8 @@ set -uo pipefail
 sim=$1
 fail=0
 for args in "--bogus" "--case 30arcmin" "--noise maybe" "--estimator sparse" "--runs 0" \
-            "--runs x" "--seed" "--duration 5"; do
+            "--runs x" "--seed" "--duration 5" "--intervals 300-100" "--intervals 0-700" \
+            "--intervals 0-300,200-400" "--intervals x" "--intervals 5-"; do
   out=$("$sim" $args 2>&1); rc=$?
   if [ $rc -ne 2 ] || ! grep -q "usage: vs-sim" <<<"$out"; then
     echo "FAIL: vs-sim $args -> exit $rc"; echo "$out"; fail=1

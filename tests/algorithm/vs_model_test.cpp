@@ -13,12 +13,11 @@ namespace {
 
 using vs::kGyros;
 
+// Gyro k's nominal axes as block 0.1 computes them for the nominal unit.
 vs::VsAxes nominal(int k) {
-  vs::VsAxes a;
-  for (int c = 0; c < 3; ++c)
-    for (int i = 0; i < 3; ++i)
-      a.v[c][i] = vs::kGeometry[k][c][i];
-  return a;
+  vs::VsState s{};
+  vs::block01_orientation(s, vssim::config_for(vssim::Case::Arcmin20, false));
+  return s.nominal[k];
 }
 
 double dot3(const double *a, const double *b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
@@ -36,13 +35,36 @@ void expect_orthonormal(const vs::VsAxes &a, double tol) {
 
 TEST(Geometry, NominalAxesAreOrthonormalAndOnTheCone) {
   for (int k = 0; k < kGyros; ++k) {
-    expect_orthonormal(nominal(k), 1e-15);
-    EXPECT_NEAR(vs::kGeometry[k][0][0], 1.0 / std::sqrt(3.0), 2e-16); // cone half-angle
-    // The table equals the simulation's independent construction from the azimuths.
+    const vs::VsAxes a = nominal(k);
+    expect_orthonormal(a, 1e-15);
+    EXPECT_NEAR(a.v[0][0], 1.0 / std::sqrt(3.0), 2e-16); // cone half-angle
+    // Block 0.1 equals the simulation's independent construction from the azimuths.
     const Eigen::Matrix3d o = vssim::nominal_matrix(k);
     for (int c = 0; c < 3; ++c)
       for (int i = 0; i < 3; ++i)
-        EXPECT_NEAR(vs::kGeometry[k][c][i], o(i, c), 1e-15);
+        EXPECT_NEAR(a.v[c][i], o(i, c), 1e-15);
+  }
+}
+
+// Another unit is other numbers: block 0.1 puts each axis on the given cone at the given
+// azimuth, orthonormal and right-handed.
+TEST(Geometry, Block01TakesAnyConeAndAzimuths) {
+  vs::VsConfig cfg = vssim::config_for(vssim::Case::Arcmin20, false);
+  cfg.unit.cone = 50.0 * vs::kDeg;
+  const double az[4] = {10.0, 100.0, 200.0, 290.0};
+  for (int k = 0; k < kGyros; ++k)
+    cfg.unit.azimuth[k] = az[k] * vs::kDeg;
+  vs::VsState s{};
+  vs::block01_orientation(s, cfg);
+  for (int k = 0; k < kGyros; ++k) {
+    const vs::VsAxes &a = s.nominal[k];
+    expect_orthonormal(a, 1e-15);
+    EXPECT_NEAR(std::acos(a.v[0][0]), cfg.unit.cone, 1e-14) << k;
+    double phi = std::atan2(a.v[0][2], a.v[0][1]);
+    if (phi < 0)
+      phi += 2.0 * M_PI;
+    EXPECT_NEAR(phi, cfg.unit.azimuth[k], 1e-14) << k;
+    EXPECT_EQ(a.v[1][0], 0.0) << k; // OY is perpendicular to the cone's axis
   }
 }
 
@@ -75,14 +97,14 @@ TEST(ErrorModel, Eq1MatchesSimulationMatrices) {
 
 // A cycle's accumulators built by the simulation's distortion of a true motion.
 vs::VsState cycle_state(const vs::VsParams &truth, std::mt19937_64 &rng) {
-  vs::VsState s;
+  vs::VsState s{};
   vs::VsConfig cfg = vssim::config_for(vssim::Case::Arcmin60, false);
-  vs::block01_orientation(s);
+  vs::block01_orientation(s, cfg);
   vs::block03_initial(s, cfg);
   std::normal_distribution<double> n(0.0, 2e-4); // per-tick rotation, rad
   for (int i = 0; i < 3; ++i)
     s.W[i] = 0.0;
-  s.Tw = vs::kTcycle; // the accumulators below are one cycle's, unweighted
+  s.n_cycles = 1; // the accumulators below are one cycle's, unweighted: Tw = T
   for (int t = 0; t < vs::kT0PerCycle * vs::kTicksPerT0; ++t) {
     const Eigen::Vector3d w(n(rng), n(rng), n(rng));
     for (int i = 0; i < 3; ++i)
@@ -209,26 +231,26 @@ TEST(PathRule, TablesMatchTheirDefinition) {
 
 // The tapered window (vs_config.h kRamp): weight 1 but for the last kRamp intervals, which
 // fall as 1 - (i + 1/2) / kRamp; the next cycle takes the complement, so the two sum to 1.
-TEST(CycleWindow, TablesMatchTheirDefinition) {
+TEST(CycleWindow, WeightsMatchTheirDefinition) {
   double sum = 0.0;
   for (int p = 0; p < vs::kT0PerCycle; ++p) {
     const int i = p - (vs::kT0PerCycle - vs::kRamp);
     const double w = i < 0 ? 1.0 : 1.0 - (i + 0.5) / vs::kRamp;
-    EXPECT_NEAR(vs::kCycleWeight[p], w, 2.3e-16) << p; // both are the quotient, rounded
-    EXPECT_NEAR(vs::kNextWeight[p], 1.0 - w, 2.3e-16) << p;
-    EXPECT_EQ(vs::kCycleWeight[p] + vs::kNextWeight[p], 1.0) << p;
-    sum += vs::kCycleWeight[p] + vs::kNextWeight[p];
+    EXPECT_NEAR(vs::cycle_weight(p), w, 2.3e-16) << p; // both are the quotient, rounded
+    sum += vs::cycle_weight(p);
   }
-  EXPECT_EQ(sum, vs::kT0PerCycle);
+  // the window's length in intervals: 16 - kRamp/2
+  EXPECT_NEAR(sum, vs::kT0PerCycle - 0.5 * vs::kRamp, 1e-14);
 }
 
 // Through the blocks themselves: the windows of consecutive cycles partition the flight, so
 // the cycles' W (and Sig) add up to the whole integral, less what the next window's rising
 // ramp holds; and the bias' influence function Tw is the window's length.
 TEST(CycleWindow, WindowsOfConsecutiveCyclesPartitionTheFlight) {
-  vs::VsState s;
-  vs::block01_orientation(s);
-  vs::block03_initial(s, vssim::config_for(vssim::Case::Arcmin20, true));
+  vs::VsState s{};
+  const vs::VsConfig cfg = vssim::config_for(vssim::Case::Arcmin20, true);
+  vs::block01_orientation(s, cfg);
+  vs::block03_initial(s, cfg);
   const double rate = 0.01;       // rad/s about X: psi grows linearly, theta = gamma = 0
   const double inc = 2.5e-5;      // gyro 1's increment per tick
   vs::VsInput in{};
@@ -244,7 +266,9 @@ TEST(CycleWindow, WindowsOfConsecutiveCyclesPartitionTheFlight) {
     if (s.n_intervals == vs::kT0PerCycle) {
       const double tw_expected =
           cycles == 0 ? vs::kTcycle - 0.5 * vs::kRamp * vs::kT0 : vs::kTcycle;
-      EXPECT_NEAR(s.Tw, tw_expected, 1e-15) << cycles;
+      vs::VsGyroMeas m;
+      vs::measure_gyro(s, 0, s.actual[0], 0.0, 0.0, 0.0, m);
+      EXPECT_NEAR(m.h[3], tw_expected, 1e-15) << cycles; // the bias' influence function
       w_sum += s.W[0];
       sig_sum += s.Sig[0];
       vs::VsParams dx{};
