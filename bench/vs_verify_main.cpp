@@ -249,7 +249,7 @@ int main(int argc, char **argv) {
       for (const char *fn : {"block01_orientation", "block03_initial", "block40_prior_split", "block41_influence",
                              "block42_estimate_split", "block43_correct", "block43_final", "block43_output",
                              "vs_start_split", "vs_step_split", "actual_axes", "measure_gyro", "form_interval",
-                             "start_interval", "cycle_weight"}) {
+                             "start_interval", "cycle_weight", "interval_begins", "step_end"}) {
         ++total;
         seen += analysed.count(fn) > 0;
       }

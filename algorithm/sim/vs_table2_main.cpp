@@ -125,6 +125,31 @@ int main(int argc, char **argv) {
   one_phase.opt.seed = seed;
   one_phase.res = monte_carlo(truth, one_phase.opt);
 
+  // The program's schedule (the dispatcher's estimation intervals, paper Fig. 3): the same
+  // flights estimated over one interval, two, and one that starts late; float and fixed point.
+  struct Schedule {
+    const char *label;
+    std::vector<std::pair<double, double>> intervals;
+    MonteCarloResult flt, fix;
+    long overflows = 0, violations = 0;
+  };
+  std::vector<Schedule> schedules = {{"one interval, 0–600 s (the table above)", {}, {}, {}},
+                                     {"two intervals, 0–300 s and 300–600 s", {{0, 300}, {300, 600}}, {}, {}},
+                                     {"one interval, 100–600 s", {{100, 600}}, {}, {}}};
+  for (Schedule &sc : schedules) {
+    SimOptions o;
+    o.noise = true;
+    o.runs = runs;
+    o.seed = seed;
+    o.intervals = sc.intervals;
+    sc.flt = monte_carlo(truth, o);
+    o.threads = 1;
+    vsfixed::reset_counters();
+    sc.fix = monte_carlo(truth, o, [](const SimOptions &) { return vsfixed::make_fixed(); });
+    sc.overflows = vsfixed::overflows();
+    sc.violations = vsfixed::assumption_violations();
+  }
+
   // Speed: 100 runs of one 600 s case (noise on, the costliest), truth included.
   SimOptions speed;
   speed.noise = true;
@@ -295,6 +320,22 @@ int main(int argc, char **argv) {
   if (!noisy_met)
     md << " Where a noisy cell above misses its target, this is the reason: without the GSP "
           "quantisation the same runs give the last row.";
+  md << "\n\n## The program's schedule (20arcmin, with noise, split)\n\n"
+        "The dispatcher (paper Fig. 3; algorithm/README.md, \"The program\") estimates over a schedule of "
+        "intervals: each restarts from the calibration values with the prior covariance (block 4.0) and "
+        "ends with the final correction, which makes its estimates the calibration values the gyro output "
+        "is corrected with. The figures are of the calibration values after the last interval; fixed "
+        "point is the emitted code running the whole program (checked build).\n\n"
+        "| schedule | α (″) | β (″) | δ (%) | ε (″/s) | fixed point: α (″) | β (″) | δ (%) | ε (″/s) | "
+        "overflows, violated fx::range |\n|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const Schedule &sc : schedules)
+    md << "| " << sc.label << " | " << fmt(sc.flt.stat.alpha_arcsec) << " | " << fmt(sc.flt.stat.beta_arcsec)
+       << " | " << fmt(sc.flt.stat.delta_percent) << " | " << fmt(sc.flt.stat.eps_arcsec_per_s) << " | "
+       << fmt(sc.fix.stat.alpha_arcsec) << " | " << fmt(sc.fix.stat.beta_arcsec) << " | "
+       << fmt(sc.fix.stat.delta_percent) << " | " << fmt(sc.fix.stat.eps_arcsec_per_s) << " | " << sc.overflows
+       << ", " << sc.violations << " |\n";
+  md << "\nA later interval starts again from the prior covariance: it does not use what the earlier "
+        "one learnt beyond its estimates, so the last interval's length sets the accuracy.";
   md << "\n\n## Observability (final σ / prior σ, mean over runs, 20arcmin, split)\n\n"
      << "| parameter | gyro 1 | gyro 2 | gyro 3 | gyro 4 | gyro 1 | gyro 2 | gyro 3 | gyro 4 |\n"
      << "|---|---|---|---|---|---|---|---|---|\n"
@@ -326,5 +367,11 @@ int main(int argc, char **argv) {
     return 1;
   }
   std::printf("wrote %s (%d runs per condition)\n", out.c_str(), runs);
+  for (const Schedule &sc : schedules)
+    if (sc.overflows > 0 || sc.violations > 0) {
+      std::fprintf(stderr, "vs-table2: the fixed-point program (%s) had %ld overflows, %ld violated fx::range\n",
+                   sc.label, sc.overflows, sc.violations);
+      return 1;
+    }
   return 0;
 }

@@ -201,6 +201,11 @@ const ir::Expr *Lowerer::expr(const Expr *e) {
   if (expr_depth_ > kMaxExprDepth)
     unsupported(e->getExprLoc(), "an expression nested more than " + std::to_string(kMaxExprDepth) + " levels deep",
                 "split the long sum or product into statements");
+  // A long double value (a cast, an L literal, arithmetic on them) would silently become one
+  // word like a double: an error, as a declaration of that type is (lower_type).
+  if (e->getType().getCanonicalType()->isSpecificBuiltinType(BuiltinType::LongDouble))
+    unsupported(e->getExprLoc(), "'long double' arithmetic (fxscale has no double-word representation yet)",
+                "use double");
   const ir::SrcLoc l = loc(e->getExprLoc());
   if (e->getType()->isArithmeticType() && !isa<CallExpr>(e))
     if (auto c = eval_const(e)) {
