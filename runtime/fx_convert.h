@@ -15,6 +15,10 @@ static inline int32_t fx_to_raw(double v, double price, int truncate) {
 }
 static inline double fx_from_raw(int32_t raw, double price) { return raw * price; }
 
+/* The host's own conversion, to nearest with ties to even (the default floating-point rounding
+ * mode, not the target's): for a host program's physical values; use NAME_to_raw (fx_to_raw,
+ * the target's rounding) where the emitted code's own rounding matters. They differ only on
+ * values exactly half-way between two raw words. */
 static inline int32_t fx_from_double(double v, double price) {
   const double r = nearbyint(v / price);
   return r >= 2147483647.0 ? INT32_MAX : r <= -2147483648.0 ? INT32_MIN : (int32_t)r;

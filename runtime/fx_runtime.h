@@ -280,6 +280,15 @@ static inline void fx_note_assume(void) {
     fx_first_assume_line = fx_site_line;
   }
 }
+/* A host's value on its way into the emitted code (fx_types.h's NAME_to_raw): in checked mode
+ * one outside the range the analysis covers, for which the price was chosen, is counted as a
+ * violated assumption, at the helper's line of fx_types.h. */
+#ifdef FX_CHECKED
+#define FX_HOST_IN(v, lo, hi)                                                                     \
+  ((v) >= (lo) && (v) <= (hi) ? (void)0 : (fx_site_file = "fx_types.h", fx_site_line = __LINE__, fx_note_assume()))
+#else
+#define FX_HOST_IN(v, lo, hi) ((void)(v))
+#endif
 static inline int64_t fx_assume64(int64_t a, int64_t lo, int64_t hi) {
 #ifdef FX_CHECKED
   if (a < lo || a > hi)

@@ -92,6 +92,10 @@ void refute_unproven(Analysis &a) {
       if (a.m->values().info(v.value).result && v.decl_loc.line == d.loc.line && v.decl_loc.file == d.loc.file &&
           v.annot && v.annot->has_range)
         keys.insert(static_cast<int>(key));
+      // a call's argument into an annotated parameter (a kernel calling another): the message
+      // names the parameter
+      if (v.annot && v.annot->has_range && d.message.rfind("cannot prove '" + v.name + "' stays inside", 0) == 0)
+        keys.insert(static_cast<int>(key));
     }
     all.insert(keys.begin(), keys.end());
     sites.push_back({&d, keys});

@@ -649,6 +649,9 @@ int write_analysis(driver::Analysis &a, ct::CommonOptionsParser &parsed, scale::
   } else if (!driver::write_report(Out, body, parsed.getSourcePathList())) {
     return 2;
   }
+  // The table holds values only: its findings (which set the exit status) go to stderr as text.
+  if (Format == "table")
+    report::text(in, errs(), sys::Process::StandardErrHasColors());
   int errors = 0, findings = 0;
   for (const fx::Diag &d : diags.items) {
     if (d.suppressed)

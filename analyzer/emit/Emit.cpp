@@ -1,5 +1,8 @@
 // Emit.cpp: prices, exponent tables, the types header and the price sheet (see Emit.h).
 #include "emit/Emitter.h"
+
+#include <llvm/ADT/SmallString.h>
+#include <llvm/Support/FileSystem.h>
 #include "ir/Values.h"
 
 #include <algorithm>
@@ -174,7 +177,8 @@ std::string Emitter::type_decl(const ir::Type *t, const std::string &name) {
 // its price, power of two and Q format, and conversions at the target's rounding. `keys`
 // are its cells; nothing is written when they do not share one price (the price tables
 // fxp_* and the price sheet give each cell's).
-std::string Emitter::interface(const std::string &id, const std::string &what, const std::vector<int> &keys) const {
+std::string Emitter::interface(const std::string &id, const std::string &what, const std::vector<int> &keys,
+                               const ir::Annot *annot) const {
   if (keys.empty() || keys[0] < 0)
     return "";
   const scale::Price &p = plan_.keys[keys[0]];
@@ -191,10 +195,16 @@ std::string Emitter::interface(const std::string &id, const std::string &what, c
   if (p.pow2)
     o << ", " << scale::q_format(p, 32);
   o << (p.dictated ? ", dictated" : "") << "; range " << hull.str() << " */\n";
+  if (annot && annot->has_range && (hull.lo > annot->lo || hull.hi < annot->hi))
+    o << "/* " << what << " is annotated [" << num(annot->lo) << ", " << num(annot->hi) << "] but priced for "
+      << hull.str() << ", the hull of what the kernels store into it: this assumes the kernels alone set it (a host "
+         "that sets it must stay inside; FX_CHECKED builds count a value outside as a violated assumption; "
+         "fxscale --no-refine-state prices the annotation) */\n";
   if (p.pow2)
     o << "#define FX_EXP_" << id << " (" << p.exp << ")\n";
-  o << "static inline int32_t " << id << "_to_raw(double v) { return fx_to_raw(v, FX_PRICE_" << id
-    << ", FX_ROUNDING == FX_ROUND_TRUNCATE); }\n"
+  // A value outside the range the analysis covers is counted in checked builds (FX_HOST_IN).
+  o << "static inline int32_t " << id << "_to_raw(double v) { FX_HOST_IN(v, " << num(hull.lo) << ", "
+    << num(hull.hi) << "); return fx_to_raw(v, FX_PRICE_" << id << ", FX_ROUNDING == FX_ROUND_TRUNCATE); }\n"
     << "static inline double " << id << "_from_raw(int32_t raw) { return fx_from_raw(raw, FX_PRICE_" << id
     << "); }\n";
   return o.str();
@@ -271,7 +281,7 @@ std::vector<File> Emitter::run() {
       if (t->scalar == ir::Scalar::Real)
         th << interface(c_name(st->name + "_" + f.name),
                         ir::without_index(m_.values().info(m_.values().field(st.get(), static_cast<int>(fi), 0)).name),
-                        cells_of(st.get(), static_cast<int>(fi)));
+                        cells_of(st.get(), static_cast<int>(fi)), &f.annot);
       std::vector<std::string> vals;
       for (int64_t i = 0; i < n; ++i) {
         const int k = key_of_field(st.get(), static_cast<int>(fi), i);
@@ -287,8 +297,28 @@ std::vector<File> Emitter::run() {
 
   // Functions by translation unit (the file that defines them), in module order.
   std::map<std::string, std::vector<const ir::Function *>> units;
+  // One output unit per source file: two files whose names give one unit (a-b.cpp and a_b.cpp,
+  // or util.cpp in two folders) would be merged into one <unit>_fx.c.
+  std::map<std::string, std::string> file_of_unit;
+  std::set<std::string> reported_units;
+  auto claim = [&](const std::string &file, ir::SrcLoc at) {
+    llvm::SmallString<256> real; // one file under two spellings (./a.cpp, /abs/a.cpp) is one file
+    const std::string id = llvm::sys::fs::real_path(file, real) ? file : std::string(real.str());
+    auto [it, fresh] = file_of_unit.emplace(unit_of(file), id);
+    if (fresh || it->second == id)
+      return true;
+    failed_ = true;
+    if (!reported_units.insert(it->first).second)
+      return false;
+    diags_.add(FindingId::Unsupported, at,
+               "emit: '" + file + "' and '" + it->second + "' would both be written as " + it->first +
+                   "_fx.c (one output unit per source file)")
+        .fix = "rename one of the two files";
+    return false;
+  };
   for (const std::string &src : opt_.sources)
-    units[unit_of(src)];
+    if (claim(src, ir::SrcLoc{}))
+      units[unit_of(src)];
   for (auto &f : m_.functions) {
     if (!f->defined)
       continue;
@@ -302,9 +332,11 @@ std::vector<File> Emitter::run() {
       todo.insert(todo.end(), s->body.begin(), s->body.end());
       todo.insert(todo.end(), s->other.begin(), s->other.end());
     }
-    if ((seen || f->is_kernel) && f->loc.valid()) // a kernel always (its body may lower to nothing)
+    if ((seen || f->is_kernel) && f->loc.valid() && claim(m_.files[f->loc.file], f->loc)) // a kernel always
       units[unit_of(m_.files[f->loc.file])].push_back(f.get());
   }
+  if (failed_)
+    return {};
   // Each unit includes its own header and those of the units whose functions it calls.
   std::map<const ir::Function *, std::string> unit_of_fn;
   for (auto &[u, fns] : units)

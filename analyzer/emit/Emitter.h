@@ -25,7 +25,10 @@ public:
   int key_of_result(const ir::Function *fn) const;
   // The header's interface constants of a value (FX_PRICE_id, FX_EXP_id, id_to_raw,
   // id_from_raw) from its cells' keys.
-  std::string interface(const std::string &id, const std::string &what, const std::vector<int> &keys) const;
+  // `annot`: the value's annotation, when a narrower range than it was priced (state refined
+  // to the hull of the kernels' stores: the header says so).
+  std::string interface(const std::string &id, const std::string &what, const std::vector<int> &keys,
+                        const ir::Annot *annot = nullptr) const;
   std::vector<int> cells_of(const ir::Var *v) const;                           // every cell's key
   std::vector<int> cells_of(const ir::StructType *st, int field) const;        // every element's
   int exp_of_key(int key) const;               // the key's price as 2^exp (pow2 keys)

@@ -281,6 +281,17 @@ ir::Function *Lowerer::function_for(const FunctionDecl *fd) {
   auto it = s_.functions.find(key);
   if (it != s_.functions.end())
     return it->second;
+  // The emitted C has one namespace of function names: two functions of one name (overloads,
+  // or the same name in two namespaces) would be two C functions of that name.
+  if (auto other = s_.by_c_name.find(fd->getName().str()); other != s_.by_c_name.end()) {
+    Diag &d = diags_.add(FindingId::Unsupported, loc(fd->getLocation()),
+                         "a second function named '" + fd->getName().str() + "' (the other is at " +
+                             m_.loc_str(other->second->loc) +
+                             "): the emitted C has one function of each name, so overloads and equal names in "
+                             "two namespaces are outside the subset fxscale supports");
+    d.fix = "give the functions different names";
+    throw Unsupported{};
+  }
   auto f = std::make_unique<ir::Function>();
   f->name = fd->getName().str();
   f->qual_name = fd->getQualifiedNameAsString();
@@ -289,6 +300,7 @@ ir::Function *Lowerer::function_for(const FunctionDecl *fd) {
   ir::Function *raw = f.get();
   m_.functions.push_back(std::move(f));
   s_.functions[key] = raw;
+  s_.by_c_name[raw->name] = raw;
   s_.broken.insert(raw); // until its signature is lowered completely
   QualType rt = fd->getReturnType();
   if (!rt->isVoidType()) {
@@ -301,7 +313,8 @@ ir::Function *Lowerer::function_for(const FunctionDecl *fd) {
     if (a.has_range || a.has_price)
       raw->ret_annot = a;
   }
-  for (const ParmVarDecl *p : fd->parameters()) {
+  for (unsigned i = 0; i < fd->getNumParams(); ++i) {
+    const ParmVarDecl *p = fd->getParamDecl(i);
     ir::Var *v = m_.new_var();
     v->kind = ir::Var::Param;
     v->owner = raw;
@@ -318,6 +331,28 @@ ir::Function *Lowerer::function_for(const FunctionDecl *fd) {
     }
     v->type = lower_type(t, p->getLocation());
     v->annot = read_annot(p);
+    // A prototype's annotations count (a header declares the kernel, a source file defines
+    // it); two declarations annotating one parameter differently are ambiguous.
+    for (const FunctionDecl *r : fd->redecls()) {
+      if (r == fd || r->getNumParams() != fd->getNumParams())
+        continue;
+      const ParmVarDecl *rp = r->getParamDecl(i);
+      ir::Annot a = read_annot(rp);
+      if (!a.has_range && !a.has_price)
+        continue;
+      if (!v->annot.has_range && !v->annot.has_price) {
+        v->annot = a;
+        continue;
+      }
+      if (a.has_range != v->annot.has_range || a.has_price != v->annot.has_price ||
+          (a.has_range && (a.lo != v->annot.lo || a.hi != v->annot.hi)) || (a.has_price && a.price != v->annot.price)) {
+        Diag &d = diags_.add(FindingId::Annotation, loc(rp->getLocation()),
+                             "parameter '" + v->name + "' is annotated differently here and at " +
+                                 m_.loc_str(loc(p->getLocation())));
+        d.fix = "annotate it once, on the declaration in the header";
+        throw Unsupported{};
+      }
+    }
     raw->params.push_back(v);
   }
   s_.broken.erase(raw);

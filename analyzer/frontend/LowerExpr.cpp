@@ -213,6 +213,19 @@ const ir::Expr *Lowerer::expr(const Expr *e) {
       x->value = *c;
       return x;
     }
+  // Unsigned subtraction and negation wrap modulo 2^N in C++ (constants, above, are folded
+  // with C++'s semantics); the emitted C computes in signed words, so `n - 5u` would be -5
+  // there and 4294967291 in the source.
+  {
+    QualType wraps;
+    if (const auto *bo = dyn_cast<BinaryOperator>(e); bo && (bo->getOpcode() == BO_Sub || bo->getOpcode() == BO_SubAssign))
+      wraps = isa<CompoundAssignOperator>(bo) ? cast<CompoundAssignOperator>(bo)->getComputationResultType() : bo->getType();
+    else if (const auto *uo = dyn_cast<UnaryOperator>(e); uo && uo->getOpcode() == UO_Minus)
+      wraps = uo->getType();
+    if (!wraps.isNull() && wraps.getCanonicalType()->isUnsignedIntegerType() && !wraps->isBooleanType())
+      unsupported(e->getExprLoc(), "unsigned subtraction or negation (it wraps modulo 2^N in C++; the emitted C computes in signed words)",
+                  "compute in int");
+  }
   if (const auto *cast = dyn_cast<CastExpr>(e)) {
     const Expr *sub = cast->getSubExpr();
     switch (cast->getCastKind()) {

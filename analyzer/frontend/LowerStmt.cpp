@@ -246,7 +246,13 @@ void Lowerer::stmt(const Stmt *st, std::vector<const ir::Stmt *> &out) {
       ir::Op op;
       switch (ca->getOpcode()) {
       case BO_AddAssign: op = ir::Op::Add; break;
-      case BO_SubAssign: op = ir::Op::Sub; break;
+      case BO_SubAssign:
+        if (ca->getComputationResultType().getCanonicalType()->isUnsignedIntegerType())
+          unsupported(ca->getOperatorLoc(),
+                      "unsigned subtraction or negation (it wraps modulo 2^N in C++; the emitted C computes in signed words)",
+                      "compute in int");
+        op = ir::Op::Sub;
+        break;
       case BO_MulAssign: op = ir::Op::Mul; break;
       case BO_DivAssign: op = ir::Op::Div; break;
       default: unsupported(ca->getOperatorLoc(), "the operator '" + ca->getOpcodeStr().str() + "'");

@@ -25,6 +25,7 @@ namespace fx::frontend {
 class Session {
 public:
   std::map<std::string, ir::Function *> functions; // by qualified name + signature
+  std::map<std::string, ir::Function *> by_c_name;  // by the name the emitted C gives it
   std::map<std::string, ir::StructType *> structs;
   std::map<std::string, ir::Var *> globals;
   std::vector<std::pair<const ir::Expr *, ir::Function *>> calls; // for finish()

@@ -706,7 +706,9 @@ llvm::Expected<Report> run(const Analysed &a, const std::vector<emit::File> &fil
     if (!given.empty()) {
       auto it = given.find(fn->name);
       if (it == given.end()) {
-        kr.skipped = "no rows in the inputs file";
+        // not run, so not compared: the run fails, as for a kernel verify cannot drive
+        kr.skipped = "no rows in the inputs file (--kernels selects the ones it has rows for)";
+        kr.unverifiable = true;
         rep.kernels.push_back(kr);
         continue;
       }

@@ -9,7 +9,7 @@
 // H: int32_t gain(int32_t u, const int32_t (*w)[3], int32_t *out, struct Filt *f);
 // H: #define FX_PRICE_gain_u 9.3132257461547852e-10 /* gain::u: 2^-30, Q1.30; range [-1, 1] */
 // H-NEXT: #define FX_EXP_gain_u (-30)
-// H-NEXT: static inline int32_t gain_u_to_raw(double v) { return fx_to_raw(v, FX_PRICE_gain_u, FX_ROUNDING == FX_ROUND_TRUNCATE); }
+// H-NEXT: static inline int32_t gain_u_to_raw(double v) { FX_HOST_IN(v, -1, 1); return fx_to_raw(v, FX_PRICE_gain_u, FX_ROUNDING == FX_ROUND_TRUNCATE); }
 // H-NEXT: static inline double gain_u_from_raw(int32_t raw) { return fx_from_raw(raw, FX_PRICE_gain_u); }
 // H: #define FX_PRICE_gain_w {{.*}} /* gain::w: 2^-28, Q3.28; range [-5, 5] */
 // H: #define FX_PRICE_gain_out {{.*}} /* gain::out: 2^-{{[0-9]+}}, Q{{.*}}; range [{{.*}}] */

@@ -13,7 +13,7 @@ struct Acc {
   double h[4] FX_RANGE(-3.0, 3.0);
 };
 
-double clip(double v FX_RANGE(-4.0, 4.0)) { return fmin(fmax(v, -3.0), 3.0); }
+double clip(double v FX_RANGE(-6.0, 6.0)) { return fmin(fmax(v, -3.0), 3.0); } // its argument reaches 5.5
 
 FX_KERNEL double step(Acc &a, double x FX_RANGE(-2.0, 2.0), double y FX_RANGE(0.5, 2.0), int n FX_RANGE(0, 3)) {
   double acc = 0.0;

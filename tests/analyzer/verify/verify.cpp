@@ -55,8 +55,10 @@ FX_KERNEL double wrong(double a FX_RANGE(-1.0, 1.0), double b FX_RANGE(-1.0, 1.0
 // USAGE: --trials must be at least 1
 // USAGE: exit: 2
 // GIVEN: | `step` | 2 | 6 | 0 |
-// GIVEN: | `wrong` | not run: no rows in the inputs file
-// GIVEN: exit: 0
+// A kernel the inputs file has no rows for is not run, so not compared: the run fails.
+// GIVEN: | `wrong` | not run: no rows in the inputs file (--kernels selects the ones it has rows for)
+// GIVEN: verify: FAILED
+// GIVEN: exit: 1
 // OUTSIDE: .csv:2: step::x = 3 is outside the range the analysis covers
 // OUTSIDE: exit: 2
 // NOCC: the emitted code does not build with '/nonexistent/cc'
