@@ -308,6 +308,24 @@ void Lowerer::stmt(const Stmt *st, std::vector<const ir::Stmt *> &out) {
         return; // (void)x: nothing to run
     unsupported(x->getExprLoc(), "the statement " + source_text(x) + " (" + x->getStmtClassName() + ")");
   }
+  // In the words of the language, with the fix the subset offers.
+  struct Named {
+    Stmt::StmtClass cls;
+    const char *what, *fix;
+  };
+  static const Named kNamed[] = {
+      {Stmt::WhileStmtClass, "a while loop", "a for loop with a constant trip count and an early if"},
+      {Stmt::DoStmtClass, "a do-while loop", "a for loop with a constant trip count and an early if"},
+      {Stmt::BreakStmtClass, "break", "a flag tested by the loop's remaining iterations"},
+      {Stmt::ContinueStmtClass, "continue", "an if around the rest of the loop's body"},
+      {Stmt::SwitchStmtClass, "a switch statement", "if/else"},
+      {Stmt::GotoStmtClass, "goto", "structured if/else and loops"},
+      {Stmt::CXXTryStmtClass, "try/catch", ""},
+      {Stmt::CXXForRangeStmtClass, "a range-based for loop", "a for loop over the array's indices"},
+  };
+  for (const Named &n : kNamed)
+    if (st->getStmtClass() == n.cls)
+      unsupported(st->getBeginLoc(), std::string(n.what) + " (" + st->getStmtClassName() + ")", n.fix);
   unsupported(st->getBeginLoc(), std::string("the statement '") + st->getStmtClassName() + "'");
 }
 

@@ -4,7 +4,7 @@
 // emitted. Its twin, the same work in the subset (a counted for loop, a reference), is quiet.
 // RUN: rm -rf %t && split-file %s %t
 // RUN: %exitcode %fxscale analyze %t/fires.cpp -- 2>&1 | FileCheck %s --check-prefix=FIRES
-// FIRES: fires.cpp:4:3: error: the statement 'WhileStmt' is outside the subset fxscale supports [fx-unsupported]
+// FIRES: fires.cpp:4:3: error: a while loop (WhileStmt) is outside the subset fxscale supports [fx-unsupported]
 // FIRES: fires.cpp:7:36: error: a parameter of type 'const double *' (pass structs and arrays by reference) is outside the subset fxscale supports [fx-unsupported]
 // FIRES: fires.cpp:8:23: error: 'long double' (fxscale has no double-word representation yet) is outside the subset fxscale supports [fx-unsupported]
 // FIRES: exit: 2

@@ -10,8 +10,25 @@ struct S {
 
 FX_KERNEL void uses_while(S &s) {
   while (s.x > 0.5)
-    // CHECK: unsupported.cpp:[[@LINE-1]]:3: error: the statement 'WhileStmt' is outside the subset fxscale supports [fx-unsupported]
+    // CHECK: unsupported.cpp:[[@LINE-1]]:3: error: a while loop (WhileStmt) is outside the subset fxscale supports [fx-unsupported]
     s.x = s.x - 0.5;
+}
+
+FX_KERNEL void uses_break(S &s) {
+  for (int i = 0; i < 4; ++i) {
+    if (s.x > 0.5)
+      break;
+    // CHECK: unsupported.cpp:[[@LINE-1]]:7: error: break (BreakStmt) is outside the subset fxscale supports [fx-unsupported]
+    s.x = s.x * 2.0;
+  }
+}
+
+FX_KERNEL void uses_switch(S &s, int n FX_RANGE(0, 2)) {
+  switch (n) {
+  // CHECK: unsupported.cpp:[[@LINE-1]]:3: error: a switch statement (SwitchStmt) is outside the subset fxscale supports [fx-unsupported]
+  case 0: s.x = 0.0; break;
+  default: s.x = 1.0;
+  }
 }
 
 FX_KERNEL void uses_pointer(S &s, double *p) {
