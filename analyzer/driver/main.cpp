@@ -722,6 +722,12 @@ int main(int argc, const char **argv) {
     return usage(("--dump-ir=" + DumpIR + ": the only form is 'located'").c_str());
   // An IR file (ir/Parser.h) in place of the C++ sources: one, alone.
   const std::vector<std::string> &srcs = parsed->getSourcePathList();
+  for (const std::string &f : srcs) // before the compiler's own chain of messages about it
+    if (!llvm::sys::fs::is_regular_file(f)) {
+      errs() << "fxscale: '" << f << "': " << (llvm::sys::fs::exists(f) ? "not a regular file" : "no such file")
+             << "\n";
+      return 2;
+    }
   int ir_files = 0;
   for (const std::string &f : srcs)
     ir_files += llvm::StringRef(f).endswith(".fxir");

@@ -75,6 +75,17 @@ std::string text(const Report &r) {
     }
   if (n_unrun)
     o << n_unrun << " kernel(s) not run, so their emitted code is not checked: " << unrun << "\n";
+  // Weak evidence, said as such: a kernel compared on few of its trials (most broke an fx::range).
+  std::string thin;
+  for (const KernelReport &k : r.kernels) {
+    const long compared = k.trials - k.assume_trials - k.draw_rejected;
+    if (k.trials > 0 && compared > 0 && compared * 10 < k.trials)
+      thin += (thin.empty() ? "" : ", ") + k.name + " (" + std::to_string(compared) + " of " +
+              std::to_string(k.trials) + ")";
+  }
+  if (!thin.empty())
+    o << "compared on under a tenth of their trials, the rest rejected by an fx::range (more --trials, or inputs "
+         "that keep the assumptions, give more evidence): " << thin << "\n";
   o << (r.clean() ? "verify: clean" : "verify: FAILED")
     << (rejected ? " (" + std::to_string(rejected) + " trials rejected: their inputs break an fx::range)" : std::string())
     << "\n";

@@ -32,5 +32,5 @@ FX_KERNEL double scale(double x FX_RANGE(-2.0, 2.0)) { return x * 0.75 + 0.125; 
 // VERIFY-IR: exit: 2
 // IR: | `scale::return` | [-1.375, 1.625] | proven |
 // IR: exit: 0
-// MISSING: fxscale: cannot read '{{.*}}missing.fxir'
+// MISSING: fxscale: '{{.*}}missing.fxir': no such file
 // MISSING: exit: 2

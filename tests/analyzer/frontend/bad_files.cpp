@@ -14,8 +14,13 @@
 // RUN: %exitcode %fxscale analyze %t.binary.cpp -- 2>&1 | FileCheck %s --check-prefix=BINARY
 // BINARY: error:
 // BINARY: exit: 2
-// RUN: %exitcode %fxscale analyze %t.does-not-exist.cpp -- 2>&1 | FileCheck %s --check-prefix=MISSING
-// MISSING: exit: 2
+// RUN: %exitcode %fxscale analyze %t.does-not-exist.cpp -- 2>&1 | FileCheck %s --check-prefix=MISSING --implicit-check-not=error:
+// MISSING: fxscale: '{{.*}}does-not-exist.cpp': no such file
+// MISSING-NEXT: exit: 2
+// RUN: rm -rf %t.dir.cpp && mkdir -p %t.dir.cpp && %exitcode %fxscale emit %t.dir.cpp -o %t.dir.out -- 2>&1 | FileCheck %s --check-prefix=DIRIN
+// DIRIN: fxscale: '{{.*}}dir.cpp': not a regular file
+// DIRIN: exit: 2
+// RUN: not test -e %t.dir.out
 // RUN: %exitcode %fxscale frobnicate %s 2>&1 | FileCheck %s --check-prefix=USAGE
 // USAGE: fxscale: unknown command 'frobnicate'
 // USAGE: exit: 2
