@@ -42,14 +42,15 @@ bool write_via_temp(const std::string &dir, const std::string &path, const std::
   {
     std::error_code ec;
     llvm::raw_fd_ostream os(tmp, ec, fs::OF_None);
+    // the user's path in the message: the temporary name is this function's business
     if (ec)
-      return fail("cannot write '" + tmp + "': " + ec.message());
+      return fail("cannot write '" + path + "': " + ec.message());
     os << text;
     os.close();
     if (os.has_error()) {
       os.clear_error();
       fs::remove(tmp);
-      return fail("cannot write '" + tmp + "'");
+      return fail("cannot write '" + path + "'");
     }
   }
   if (std::error_code ec = fs::rename(tmp, path)) {

@@ -55,7 +55,7 @@ using namespace llvm;
 using namespace fx;
 namespace ct = clang::tooling;
 
-static cl::OptionCategory Cat("fxscale analyze options");
+static cl::OptionCategory Cat("fxscale options (each says the subcommands it applies to; another subcommand's option is an error)");
 static cl::opt<std::string> Format("format", cl::desc("output: text (default), json, sarif, table"),
                                    cl::init("text"), cl::cat(Cat));
 static cl::opt<std::string> Out("o", cl::desc("write the report to this file (default: stdout; "

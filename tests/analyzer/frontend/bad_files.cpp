@@ -21,6 +21,11 @@
 // DIRIN: fxscale: '{{.*}}dir.cpp': not a regular file
 // DIRIN: exit: 2
 // RUN: not test -e %t.dir.out
+// An output in a folder that does not exist: the message names the path given.
+// RUN: printf '#include "fx/annotate.h"\nFX_KERNEL double h(double x FX_RANGE(-1, 1)) { return 0.5 * x; }\n' > %t.ok.cpp
+// RUN: %exitcode %fxscale analyze %t.ok.cpp -o %t.nodir/r.json -- 2>&1 | FileCheck %s --check-prefix=NODIR
+// NODIR: fxscale: cannot write '{{.*}}nodir/r.json': No such file or directory
+// NODIR: exit: 2
 // RUN: %exitcode %fxscale frobnicate %s 2>&1 | FileCheck %s --check-prefix=USAGE
 // USAGE: fxscale: unknown command 'frobnicate'
 // USAGE: exit: 2
