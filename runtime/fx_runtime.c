@@ -483,3 +483,125 @@ int32_t fx_log(int32_t x, int ex, int er) {
     return fx_narrow(fx_scale64(l55, 55 + er));
   }
 }
+
+/* ---- double words (fx_runtime.h) ---- */
+
+/* +-m 2^-s rounded once (s > 0) or +-m 2^|s|, m = hi 2^64 + lo an unsigned magnitude, then
+ * saturated to +-FX_WIDE_MAX. Rounding on the magnitude: to nearest, up at half (ties away
+ * from zero); truncating (floor of the signed value), up when negative and any bit drops. */
+static int64_t wide_round(int neg, uint64_t hi, uint64_t lo, int s) {
+  uint64_t q;
+  if (hi == 0 && lo == 0)
+    return 0;
+  if (s <= 0) {
+    const int k = -s;
+    if (hi != 0 || k >= 63 || lo > ((uint64_t)FX_WIDE_MAX >> k)) {
+      overflow();
+      return neg ? -FX_WIDE_MAX : FX_WIDE_MAX;
+    }
+    q = lo << k;
+  } else {
+    int up, dropped;
+    uint64_t qhi;
+    if (s >= 128) {
+      q = qhi = 0;
+      up = s == 128 && (hi >> 63) != 0; /* the half bit (nearest) */
+      dropped = 1;
+    } else {
+      const int h = s - 1; /* the half bit's position */
+      const uint64_t half = h >= 64 ? (hi >> (h - 64)) & 1 : (lo >> h) & 1;
+      /* bits below the half bit */
+      const int below = h >= 64 ? lo != 0 || (h > 64 && (hi & (((uint64_t)1 << (h - 64)) - 1)) != 0)
+                                : h > 0 && (lo & (((uint64_t)1 << h) - 1)) != 0;
+      if (s >= 64) {
+        q = s == 64 ? hi : hi >> (s - 64);
+        qhi = 0;
+      } else {
+        q = (lo >> s) | (hi << (64 - s));
+        qhi = hi >> s;
+      }
+      up = (int)half;
+      dropped = half != 0 || below;
+    }
+#if FX_ROUNDING == FX_ROUND_NEAREST
+    (void)dropped;
+#else
+    up = neg && dropped;
+#endif
+    if (qhi != 0 || q > (uint64_t)FX_WIDE_MAX - (uint64_t)up) {
+      overflow();
+      return neg ? -FX_WIDE_MAX : FX_WIDE_MAX;
+    }
+    q += (uint64_t)up;
+  }
+  return neg ? -(int64_t)q : (int64_t)q;
+}
+
+static uint64_t magnitude(int64_t v) { return v < 0 ? (uint64_t)0 - (uint64_t)v : (uint64_t)v; }
+
+int64_t fx_wmul(int64_t a, int64_t b, int s) {
+  const uint64_t x = magnitude(a), y = magnitude(b);
+  const uint64_t x0 = x & 0xffffffffu, x1 = x >> 32, y0 = y & 0xffffffffu, y1 = y >> 32;
+  const uint64_t p00 = x0 * y0, p01 = x0 * y1, p10 = x1 * y0, p11 = x1 * y1;
+  const uint64_t mid = (p00 >> 32) + (p01 & 0xffffffffu) + (p10 & 0xffffffffu);
+  const uint64_t lo = (mid << 32) | (p00 & 0xffffffffu);
+  const uint64_t hi = p11 + (p01 >> 32) + (p10 >> 32) + (mid >> 32);
+  return wide_round((a < 0) != (b < 0), hi, lo, s);
+}
+
+int64_t fx_wdiv(int64_t a, int64_t b, int s) {
+  const int neg = (a < 0) != (b < 0);
+  const uint64_t x = magnitude(a), y = magnitude(b);
+  uint64_t q = 0, r = 0;
+  int up, dropped;
+  if (y == 0) {
+    overflow();
+    return a >= 0 ? FX_WIDE_MAX : -FX_WIDE_MAX;
+  }
+  if (x == 0)
+    return 0;
+  if (s >= 0) {
+    /* x 2^s / y by long division: x's 64 bits from the top, then s zero bits; r < y <= 2^63,
+     * so 2r + 1 fits. Once q passes FX_WIDE_MAX every further bit only doubles it. */
+    const long steps = 64L + s;
+    long i;
+    for (i = 0; i < steps; ++i) {
+      const uint64_t bit = i < 64 ? (x >> (63 - i)) & 1 : 0;
+      if (q > (uint64_t)FX_WIDE_MAX) {
+        overflow();
+        return neg ? -FX_WIDE_MAX : FX_WIDE_MAX;
+      }
+      q <<= 1;
+      if (r >= y - r - bit) { /* 2r + bit >= y, without overflow */
+        r = r - (y - r - bit);
+        q |= 1;
+      } else {
+        r = 2 * r + bit;
+      }
+    }
+    up = r >= y - r; /* 2r >= y: at or past half (nearest) */
+    dropped = r != 0;
+  } else {
+    /* x / (y 2^k): q = floor(floor(x / 2^k) / y); with r1 its remainder and t the bit of x
+     * just below 2^k, the quotient's fraction is at least half iff 2 r1 + t >= y */
+    const int k = -s;
+    const uint64_t xh = k >= 64 ? 0 : x >> k;
+    const uint64_t t = k > 64 ? 0 : (x >> (k - 1)) & 1;
+    const int xl = k >= 64 ? x != 0 : (x & (((uint64_t)1 << k) - 1)) != 0;
+    q = xh / y;
+    r = xh % y;
+    up = r >= y - r - t; /* 2 r + t >= y */
+    dropped = r != 0 || xl;
+  }
+#if FX_ROUNDING == FX_ROUND_NEAREST
+  (void)dropped;
+#else
+  up = neg && dropped;
+#endif
+  if (q > (uint64_t)FX_WIDE_MAX - (uint64_t)up) {
+    overflow();
+    return neg ? -FX_WIDE_MAX : FX_WIDE_MAX;
+  }
+  q += (uint64_t)up;
+  return neg ? -(int64_t)q : (int64_t)q;
+}

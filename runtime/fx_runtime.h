@@ -372,6 +372,67 @@ static inline int64_t fx_div_wide(int32_t a, int32_t b, int s) {
 }
 static inline int64_t fx_mul_wide(int32_t a, int32_t b, int s) { return fx_scale64((int64_t)a * b, s); }
 
+/* Double words (FX_WIDE): a value whose dynamic range one 32-bit word cannot usefully hold
+ * is an int64_t raw word at a power-of-two price, of at most FX_WIDE_MAX = 2^62 - 1 in
+ * magnitude (one bit below int64_t, so that the sum of two double words is defined C). Every
+ * operation on them rounds once, as its 32-bit counterpart, and saturates to +-FX_WIDE_MAX
+ * (counted in checked mode); fx_wmul and fx_wdiv form the exact 128-bit product or
+ * pre-shifted dividend from 32-bit halves (portable C99, no 128-bit type). */
+#define FX_WIDE_MAX (INT64_MAX / 2)
+static inline int64_t fx_wsat(int64_t v) {
+#ifdef FX_PROVE_NO_OVERFLOW
+  return v; /* the EVA build: a value past the double word is an alarm where it is computed */
+#endif
+  if (v > FX_WIDE_MAX || v < -FX_WIDE_MAX) {
+#ifdef FX_CHECKED
+    fx_note_overflow();
+#endif
+    return v > 0 ? FX_WIDE_MAX : -FX_WIDE_MAX;
+  }
+  return v;
+}
+/* v * 2^-s rounded (s > 0) or v * 2^|s| (s <= 0) in the double word: a 32-bit or double-word
+ * raw value brought to another price. */
+static inline int64_t fx_wscale(int64_t v, int s) { return fx_wsat(fx_scale64(v, s)); }
+/* A double word narrowed to a 32-bit word: brought to its price by s, then saturated. */
+static inline int32_t fx_wnarrow(int64_t v, int s) { return fx_narrow(fx_scale64(v, s)); }
+static inline int64_t fx_wadd(int64_t a, int64_t b) { return fx_wsat(fx_add64(a, b)); }
+/* (an operand past the double word is saturated first, so that its negation is defined) */
+static inline int64_t fx_wsub(int64_t a, int64_t b) { return fx_wsat(fx_add64(a, -fx_wsat(b))); }
+static inline int64_t fx_wneg(int64_t a) { return -fx_wsat(a); }
+static inline int64_t fx_wabs(int64_t a) {
+  const int64_t c = fx_wsat(a);
+  return c < 0 ? -c : c;
+}
+/* a * b (each a double word or a 32-bit word) as the exact 128-bit product at pa * pb, shifted
+ * by s to the result's price and rounded once. */
+int64_t fx_wmul(int64_t a, int64_t b, int s);
+/* round(a * 2^s / b) in the double word (s < 0: a / (b * 2^-s)), exactly, for any s; b == 0
+ * counts as an overflow and saturates. */
+int64_t fx_wdiv(int64_t a, int64_t b, int s);
+/* The sign of a 2^ea - b 2^eb (-1, 0, 1) exactly, for double words and any exponents. */
+static inline int fx_wcmp_at(int64_t a, int ea, int64_t b, int eb) {
+  if (ea < eb)
+    return -fx_wcmp_at(b, eb, a, ea);
+  if (a == 0)
+    return (b < 0) - (b > 0);
+  {
+    const int d = ea - eb;
+    const uint64_t m = a < 0 ? (uint64_t)0 - (uint64_t)a : (uint64_t)a;
+    /* |a| 2^d beyond INT64_MAX is at least every |b|: a's sign decides, unless both are
+     * exactly -2^63 */
+    if (d >= 63 || m > ((uint64_t)INT64_MAX >> d)) {
+      if (a < 0 && b == INT64_MIN && d < 64 && m == ((uint64_t)1 << 63) >> d)
+        return 0;
+      return a > 0 ? 1 : -1;
+    }
+    {
+      const int64_t A = a * ((int64_t)1 << d);
+      return (A > b) - (A < b);
+    }
+  }
+}
+
 /* sqrt(x * 2^ex) at price 2^er (x >= 0; a negative x counts as an overflow, result 0). */
 int32_t fx_sqrt(int32_t x, int ex, int er);
 /* sin and cos of the angle x * 2^ex (radians) at price 2^er. */
@@ -400,7 +461,8 @@ int32_t fx_log(int32_t x, int ex, int er);
   X(fx_align_at) X(fx_add64) X(fx_add_at) X(fx_sub_at) X(fx_neg) X(fx_trunc_int) X(fx_assume64)   \
   X(fx_assume) X(fx_cmp_at) X(fx_min_at) X(fx_max_at) X(fx_sqr) X(fx_div_wide) X(fx_mul_wide)      \
   X(fx_sqrt) X(fx_sin) X(fx_cos) X(fx_sincos) X(fx_atan2) X(fx_asin) X(fx_acos) X(fx_exp) \
-  X(fx_log)
+  X(fx_log) X(fx_wsat) X(fx_wscale) X(fx_wnarrow) X(fx_wadd) X(fx_wsub) X(fx_wneg) X(fx_wabs)     \
+  X(fx_wmul) X(fx_wdiv) X(fx_wcmp_at)
 #define FX_OPC_ENUM(f) FX_OPC_##f,
 enum { FX_RUNTIME_FUNCTIONS(FX_OPC_ENUM) FX_OPC_N };
 #undef FX_OPC_ENUM
@@ -456,6 +518,16 @@ static inline void fx_count_op_at(int k, const char *file, int line) {
 #define fx_acos(...) (fx_count_op(FX_OPC_fx_acos), fx_acos(__VA_ARGS__))
 #define fx_exp(...) (fx_count_op(FX_OPC_fx_exp), fx_exp(__VA_ARGS__))
 #define fx_log(...) (fx_count_op(FX_OPC_fx_log), fx_log(__VA_ARGS__))
+#define fx_wsat(...) (fx_count_op(FX_OPC_fx_wsat), fx_wsat(__VA_ARGS__))
+#define fx_wscale(...) (fx_count_op(FX_OPC_fx_wscale), fx_wscale(__VA_ARGS__))
+#define fx_wnarrow(...) (fx_count_op(FX_OPC_fx_wnarrow), fx_wnarrow(__VA_ARGS__))
+#define fx_wadd(...) (fx_count_op(FX_OPC_fx_wadd), fx_wadd(__VA_ARGS__))
+#define fx_wsub(...) (fx_count_op(FX_OPC_fx_wsub), fx_wsub(__VA_ARGS__))
+#define fx_wneg(...) (fx_count_op(FX_OPC_fx_wneg), fx_wneg(__VA_ARGS__))
+#define fx_wabs(...) (fx_count_op(FX_OPC_fx_wabs), fx_wabs(__VA_ARGS__))
+#define fx_wmul(...) (fx_count_op(FX_OPC_fx_wmul), fx_wmul(__VA_ARGS__))
+#define fx_wdiv(...) (fx_count_op(FX_OPC_fx_wdiv), fx_wdiv(__VA_ARGS__))
+#define fx_wcmp_at(...) (fx_count_op(FX_OPC_fx_wcmp_at), fx_wcmp_at(__VA_ARGS__))
 #endif
 
 #ifdef __cplusplus

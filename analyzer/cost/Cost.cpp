@@ -581,6 +581,19 @@ const std::map<std::string, Counts> &runtime_kinds() {
       {"fx_acos", {{"acos", 1}}},
       {"fx_exp", {{"exp", 1}}},
       {"fx_log", {{"log", 1}}},
+      // double words (FX_WIDE) on a 32-bit target: counted as the word operations they take
+      // (two words with a carry; a 64 x 64 product from four 32-bit products; a quotient
+      // from two quotient digits, each a division estimate and a multiply-subtract)
+      {"fx_wsat", {{"compare", 2}}},
+      {"fx_wscale", {{"shift", 2}, {"compare", 2}}},
+      {"fx_wnarrow", {{"shift", 2}, {"compare", 1}}},
+      {"fx_wadd", {{"add", 2}, {"compare", 2}}},
+      {"fx_wsub", {{"sub", 2}, {"compare", 2}}},
+      {"fx_wneg", {{"sub", 2}}},
+      {"fx_wabs", {{"compare", 1}, {"sub", 2}}},
+      {"fx_wmul", {{"mul", 4}, {"add", 6}, {"shift", 2}, {"compare", 2}}},
+      {"fx_wdiv", {{"div", 2}, {"mul", 4}, {"sub", 4}, {"shift", 2}, {"compare", 2}}},
+      {"fx_wcmp_at", {{"compare", 2}, {"shift", 2}}},
   };
   return k;
 }

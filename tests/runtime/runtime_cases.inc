@@ -431,3 +431,129 @@ TEST(Runtime, NarrowSaturatesAndCounts) {
 }
 
 } // namespace
+
+namespace {
+// ---- double words (FX_WIDE): against 128-bit references ----
+const __int128 kWideMax = INT64_MAX / 2;
+int64_t wsat(__int128 v) { return v > kWideMax ? (int64_t)kWideMax : v < -kWideMax ? (int64_t)-kWideMax : (int64_t)v; }
+std::vector<int64_t> wide_values() {
+  std::vector<int64_t> v = {0, 1, -1, 2, -3, INT32_MAX, INT32_MIN, (int64_t)INT32_MAX + 1, INT64_MAX / 2, -(INT64_MAX / 2),
+                            INT64_MAX / 2 - 1, INT64_MAX, INT64_MIN, INT64_MIN + 1, (int64_t)1 << 40, -((int64_t)1 << 52)};
+  std::mt19937_64 g(12);
+  for (int i = 0; i < 120; ++i) v.push_back(static_cast<int64_t>(g()) >> (g() % 63));
+  return v;
+}
+} // namespace
+
+TEST(Runtime, DoubleWordProductRoundsExactlyAndSaturates) {
+  const auto vals = wide_values();
+  for (int64_t a : vals)
+    for (int64_t b : vals)
+      for (int s : {-70, -5, 0, 1, 17, 31, 62, 63, 64, 65, 100, 126, 127, 128, 129, 200}) {
+        const __int128 p = (__int128)a * b; // |p| <= 2^126
+        bool big = false;
+        __int128 expect;
+        if (s <= 0) {
+          big = p != 0 && (-s >= 63 || p > kWideMax || p < -kWideMax || (p << -s) > kWideMax || (p << -s) < -kWideMax);
+          expect = big ? (p > 0 ? kWideMax : -kWideMax) : p << -s;
+        } else if (s >= 127) { // the reference's shift would pass 127 bits: round on the sign
+          const bool half = s == 127 && (p >= ((__int128)1 << 126) || p <= -((__int128)1 << 126));
+          expect = kNearest ? (half ? (p > 0 ? 1 : -1) : 0) : (p < 0 ? -1 : 0);
+        } else {
+          expect = ref_div(p, (__int128)1 << s);
+        }
+        fx_overflow_count = 0;
+        const int64_t got = fx_wmul(a, b, s);
+        EXPECT_EQ(got, wsat(expect)) << a << " * " << b << " >> " << s;
+        EXPECT_EQ(fx_overflow_count > 0, big || expect > kWideMax || expect < -kWideMax) << a << " * " << b << " >> " << s;
+      }
+}
+
+TEST(Runtime, DoubleWordQuotientRoundsExactlyAtAnyPreShift) {
+  const auto vals = wide_values();
+  for (int64_t a : vals)
+    for (int64_t b : vals) {
+      if (b == 0)
+        continue;
+      for (int s : {-130, -64, -63, -40, -1, 0, 1, 20, 62, 63}) {
+        __int128 n = a, d = b;
+        if (s >= 0) {
+          n *= (__int128)1 << s; // |a| 2^63 fits
+        } else if (-s >= 64) { // |b| 2^64 would not fit: x / (|b| 2^k) < 1, rounded by its half
+          const __int128 x = n < 0 ? -n : n, y = d < 0 ? -d : d;
+          const bool neg = (n < 0) != (d < 0);
+          const bool half = -s == 64 && y == 1 && x == ((__int128)1 << 63); // exactly 1/2
+          const __int128 q = kNearest ? (half ? 1 : 0) : (neg && x != 0 ? 1 : 0);
+          EXPECT_EQ(fx_wdiv(a, b, s), neg ? -(int64_t)q : (int64_t)q) << a << " / " << b << " pre-shift " << s;
+          continue;
+        } else {
+          d *= (__int128)1 << -s;
+        }
+        if (d < 0) { n = -n; d = -d; }
+        const __int128 expect = ref_div(n, d);
+        fx_overflow_count = 0;
+        EXPECT_EQ(fx_wdiv(a, b, s), wsat(expect)) << a << " / " << b << " pre-shift " << s;
+        EXPECT_EQ(fx_overflow_count > 0, expect > kWideMax || expect < -kWideMax) << a << " / " << b << " pre-shift " << s;
+      }
+    }
+  fx_overflow_count = 0;
+  EXPECT_EQ(fx_wdiv(5, 0, 3), INT64_MAX / 2);
+  EXPECT_EQ(fx_wdiv(-5, 0, 3), -(INT64_MAX / 2));
+  EXPECT_EQ(fx_wdiv(1, 3, 100000), INT64_MAX / 2); // a huge pre-shift ends once it is past the word
+  EXPECT_EQ(fx_overflow_count, 3);
+}
+
+TEST(Runtime, DoubleWordSumsScalesAndCompares) {
+  const auto vals = wide_values();
+  for (int64_t a : vals) {
+    for (int s : {-70, -3, 0, 5, 40, 62, 63, 64, 90}) {
+      fx_overflow_count = 0;
+      const int64_t got = fx_wscale(a, s);
+      if (s > 0) {
+        const __int128 e = s >= 64 ? (kNearest ? 0 : (a < 0 ? -1 : 0)) : ref_div(a, (__int128)1 << s);
+        if (s == 63 && kNearest && (a >= ((int64_t)1 << 62) || a <= -((int64_t)1 << 62))) {
+          EXPECT_EQ(got, a > 0 ? 1 : -1);
+        } else if (s < 64 || !kNearest) {
+          EXPECT_EQ(got, wsat(e)) << a << " >> " << s;
+        }
+      } else if (a != 0 && (-s > 62 || (__int128)a * ((__int128)1 << -s) > kWideMax ||
+                            (__int128)a * ((__int128)1 << -s) < -kWideMax)) {
+        EXPECT_EQ(got, a > 0 ? INT64_MAX / 2 : -(INT64_MAX / 2)) << a << " << " << -s;
+        EXPECT_GT(fx_overflow_count, 0);
+      } else {
+        EXPECT_EQ(got, (int64_t)((__int128)a * ((__int128)1 << -s)));
+      }
+    }
+    for (int64_t b : vals) {
+      const __int128 A = a, B = b;
+      if (a >= -kWideMax && a <= kWideMax && b >= -kWideMax && b <= kWideMax) {
+        EXPECT_EQ(fx_wadd(a, b), wsat(A + B)) << a << " + " << b;
+        EXPECT_EQ(fx_wsub(a, b), wsat(A - B)) << a << " - " << b;
+      }
+      for (auto [ea, eb] : {std::pair{0, 0}, {3, -2}, {-40, 20}, {70, 0}, {0, 63}, {62, 0}, {-100, -99}}) {
+        // sign of a 2^ea - b 2^eb in 256-bit terms: compare after bringing both to the finer exponent
+        const int lo = std::min(ea, eb);
+        const int da = ea - lo, db = eb - lo;
+        // one of da, db is 0; a side shifted by 64 bits or more exceeds the other (< 2^64)
+        auto big = [](__int128 v, int d) { // v 2^d exactly, or its sign beyond 2^64
+          if (v == 0) return std::pair<int, __int128>{0, 0};
+          if (d >= 64) return std::pair<int, __int128>{v > 0 ? 2 : -2, 0};
+          return std::pair<int, __int128>{0, v << d};
+        };
+        const auto [sa, va] = big(a, da);
+        const auto [sb, vb] = big(b, db);
+        int expect;
+        if (sa != 0 || sb != 0) expect = sa != 0 ? (sa > 0 ? 1 : -1) : (sb > 0 ? -1 : 1);
+        else expect = (va > vb) - (va < vb);
+        EXPECT_EQ(fx_wcmp_at(a, ea, b, eb), expect) << a << "@" << ea << " vs " << b << "@" << eb;
+      }
+    }
+  }
+  fx_overflow_count = 0;
+  EXPECT_EQ(fx_wnarrow(((int64_t)1 << 40) + 3, 10), 1 << 30); // 2^30 + 3/1024 rounds down either way
+  EXPECT_EQ(fx_wnarrow(-((int64_t)1 << 40) - 1, 10), kNearest ? -(1 << 30) : -(1 << 30) - 1);
+  EXPECT_EQ(fx_wnarrow((int64_t)1 << 40, 2), INT32_MAX);
+  EXPECT_EQ(fx_overflow_count, 1);
+  EXPECT_EQ(fx_wneg(INT64_MIN), INT64_MAX / 2);
+  EXPECT_EQ(fx_wabs(-(INT64_MAX / 2)), INT64_MAX / 2);
+}
