@@ -137,26 +137,13 @@ void dynamic_range(const ir::Module &m, const ranges::Result &r, const scale::Pl
   }
 }
 
-// Every statement of every function, at any depth.
-void each_stmt(const ir::Module &m, const std::function<void(const ir::Stmt *)> &fn) {
-  std::vector<const ir::Stmt *> todo;
-  for (auto &f : m.functions)
-    todo.insert(todo.end(), f->body.begin(), f->body.end());
-  while (!todo.empty()) {
-    const ir::Stmt *s = todo.back();
-    todo.pop_back();
-    fn(s);
-    todo.insert(todo.end(), s->body.begin(), s->body.end());
-    todo.insert(todo.end(), s->other.begin(), s->other.end());
-  }
-}
 
 // Stores: a value rounded to a much coarser price by its destination (one variable used for
 // values of very different sizes) loses bits like an aligned addend does.
 void stores(const ir::Module &m, const ranges::Result &r, const scale::Plan &plan, const Options &opt,
             DiagList &diags) {
   std::map<int, const ir::Expr *> value_of; // stmt id -> its value expression
-  each_stmt(m, [&](const ir::Stmt *s) {
+  ir::each_stmt(m, [&](const ir::Stmt *s) {
     if ((s->kind == ir::Stmt::Assign || s->kind == ir::Stmt::Decl) && s->value)
       value_of[s->id] = s->value;
   });
@@ -251,7 +238,7 @@ void moving_indices(const ir::Module &m, const ranges::Result &r, DiagList &diag
     for (const ir::Place &p : e->ref_args)
       place(p);
   }
-  each_stmt(m, [&](const ir::Stmt *s) {
+  ir::each_stmt(m, [&](const ir::Stmt *s) {
     if (s->kind == ir::Stmt::Assign || s->kind == ir::Stmt::Copy)
       place(s->lhs);
     if (s->kind == ir::Stmt::Copy)

@@ -165,6 +165,11 @@ double Machine::eprice(const ir::Expr *e) const {
   return p > 0 ? p : 1.0;
 }
 
+int Machine::ebits(const ir::Expr *e) const {
+  const auto &b = pricing_->expr_bits;
+  return static_cast<size_t>(e->id) < b.size() && b[e->id] > 0 ? b[e->id] + 1 : word_bits_;
+}
+
 void Machine::check_word(long long raw, int bits) {
   const long long lim = (1LL << (bits - 1)) - 1;
   if (raw > lim || raw < -lim - 1)
@@ -220,7 +225,10 @@ Machine::V Machine::load(int64_t cell, const ir::Expr *at) {
 void Machine::store(int64_t cell, V v, double from_price) {
   if (mode_ == Mode::Fixed) {
     v.raw = cell_scalar_[cell] == ir::Scalar::Real ? rescale(v.raw, from_price, cell_price_[cell]) : v.raw;
-    check_word(v.raw, word_bits_);
+    const int key = cell_key_[cell];
+    check_word(v.raw, key >= 0 && static_cast<size_t>(key) < pricing_->key_bits.size() && pricing_->key_bits[key] > 0
+                          ? pricing_->key_bits[key] + 1
+                          : word_bits_);
   }
   mem_[cell] = v;
   const int key = cell_key_[cell];

@@ -145,6 +145,7 @@ private:
   Mode mode_;
   const scale::Pricing *pricing_;
   int word_bits_;
+  int ebits(const ir::Expr *e) const; // the bits of e's word (a double word's 63, else word_bits_)
   std::vector<V> mem_;
   std::vector<int> cell_key_;
   std::vector<double> cell_price_; // fixed mode: the key's price (1 for integers)

@@ -147,7 +147,7 @@ Machine::V Machine::add_sub(const ir::Expr *e, Frame &f, bool add) {
   }
   const V a = operand(e, e->args[0], f), b = operand(e, e->args[1], f);
   r.raw = add ? a.raw + b.raw : a.raw - b.raw;
-  check_word(r.raw, word_bits_);
+  check_word(r.raw, ebits(e));
   return r;
 }
 Machine::V Machine::op_Add(const ir::Expr *e, Frame &f) { return add_sub(e, f, true); }
@@ -175,7 +175,7 @@ Machine::V Machine::op_Mul(const ir::Expr *e, Frame &f) {
   } else {
     r.raw = static_cast<long long>(std::llround(static_cast<long double>(prod) * pp / p));
   }
-  check_word(r.raw, word_bits_);
+  check_word(r.raw, ebits(e));
   return r;
 }
 
@@ -211,7 +211,7 @@ Machine::V Machine::op_Div(const ir::Expr *e, Frame &f) {
   } else {
     r.raw = static_cast<long long>(std::llround(static_cast<long double>(a.raw) * ratio / b.raw));
   }
-  check_word(r.raw, word_bits_);
+  check_word(r.raw, ebits(e));
   return r;
 }
 

@@ -81,9 +81,18 @@ ir::Annot Lowerer::read_annot(const Decl *d) {
   ir::Annot a;
   for (const AnnotateAttr *at : d->specific_attrs<AnnotateAttr>()) {
     const StringRef name = at->getAnnotation();
-    if ((name != "fx.range" && name != "fx.price") || at->isInherited())
+    if ((name != "fx.range" && name != "fx.price" && name != "fx.wide") || at->isInherited())
       continue;
     const ir::SrcLoc l = loc(at->getLocation());
+    if (name == "fx.wide") { // FX_WIDE: no arguments; what it may stand on is checked by the caller
+      if (at->args_size() != 0)
+        diags_.add(FindingId::Annotation, l, "fx.wide takes no arguments");
+      else if (a.wide)
+        diags_.add(FindingId::Annotation, l, "FX_WIDE given twice on one declaration");
+      a.wide = true;
+      a.wide_loc = l;
+      continue;
+    }
     const size_t want = name == "fx.range" ? 2 : 1;
     std::vector<double> v;
     bool ok = at->args_size() == want;
@@ -310,7 +319,7 @@ ir::Function *Lowerer::function_for(const FunctionDecl *fd) {
   }
   for (const FunctionDecl *r : fd->redecls()) {
     ir::Annot a = read_annot(r);
-    if (a.has_range || a.has_price)
+    if (a.any())
       raw->ret_annot = a;
   }
   for (unsigned i = 0; i < fd->getNumParams(); ++i) {
@@ -338,13 +347,13 @@ ir::Function *Lowerer::function_for(const FunctionDecl *fd) {
         continue;
       const ParmVarDecl *rp = r->getParamDecl(i);
       ir::Annot a = read_annot(rp);
-      if (!a.has_range && !a.has_price)
+      if (!a.any())
         continue;
-      if (!v->annot.has_range && !v->annot.has_price) {
+      if (!v->annot.any()) {
         v->annot = a;
         continue;
       }
-      if (a.has_range != v->annot.has_range || a.has_price != v->annot.has_price ||
+      if (a.has_range != v->annot.has_range || a.has_price != v->annot.has_price || a.wide != v->annot.wide ||
           (a.has_range && (a.lo != v->annot.lo || a.hi != v->annot.hi)) || (a.has_price && a.price != v->annot.price)) {
         Diag &d = diags_.add(FindingId::Annotation, loc(rp->getLocation()),
                              "parameter '" + v->name + "' is annotated differently here and at " +
@@ -392,7 +401,7 @@ void Lowerer::lower_body(const FunctionDecl *def, ir::Function *f) {
     if (!p->getName().empty())
       v->name = p->getName().str();
     ir::Annot a = read_annot(p);
-    if (a.has_range || a.has_price)
+    if (a.any())
       v->annot = a;
     vars_[p] = v;
   }

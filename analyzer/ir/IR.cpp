@@ -150,6 +150,21 @@ CellInfo describe_cell(const Var *root, int64_t cell) {
   return info;
 }
 
+void each_stmt(const std::vector<const Stmt *> &body, const std::function<void(const Stmt *)> &fn) {
+  std::vector<const Stmt *> todo(body.begin(), body.end());
+  while (!todo.empty()) {
+    const Stmt *s = todo.back();
+    todo.pop_back();
+    fn(s);
+    todo.insert(todo.end(), s->body.begin(), s->body.end());
+    todo.insert(todo.end(), s->other.begin(), s->other.end());
+  }
+}
+void each_stmt(const Module &m, const std::function<void(const Stmt *)> &fn) {
+  for (auto &f : m.functions)
+    each_stmt(f->body, fn);
+}
+
 void collect_locals(const std::vector<const Stmt *> &body, std::vector<const Var *> &out) {
   for (const Stmt *s : body) {
     if ((s->kind == Stmt::Decl || s->kind == Stmt::For) && s->var)

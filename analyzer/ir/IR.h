@@ -13,6 +13,7 @@
 #define FX_IR_IR_H
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -31,7 +32,9 @@ struct Annot {
   double lo = 0, hi = 0;
   bool has_price = false;
   double price = 0;
-  SrcLoc range_loc, price_loc;
+  bool wide = false; // FX_WIDE: held in a double word
+  SrcLoc range_loc, price_loc, wide_loc;
+  bool any() const { return has_range || has_price || wide; }
 };
 
 enum class Scalar { Real, Int, Bool };
@@ -220,6 +223,10 @@ CellInfo describe_cell(const Var *root, int64_t cell);
 // Every local and loop variable a function body declares, at any depth (interpreters
 // allocate them all at the function's entry).
 void collect_locals(const std::vector<const Stmt *> &body, std::vector<const Var *> &out);
+
+// Every statement of a body, or of every function of a module, at any depth.
+void each_stmt(const std::vector<const Stmt *> &body, const std::function<void(const Stmt *)> &fn);
+void each_stmt(const Module &m, const std::function<void(const Stmt *)> &fn);
 
 } // namespace fx::ir
 

@@ -222,6 +222,12 @@ private:
           fail(k, "a price must be finite and positive");
         a.has_price = true;
         a.price_loc = node_loc(k);
+      } else if (is("wide") && !is("(", 1) && !is(":", 1)) {
+        const Tok &k = next();
+        if (a.wide)
+          fail(k, "a second wide");
+        a.wide = true;
+        a.wide_loc = node_loc(k);
       } else {
         return a;
       }

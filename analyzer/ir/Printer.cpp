@@ -69,6 +69,8 @@ public:
       s += " range(" + num(a.lo) + ", " + num(a.hi) + ")" + at(a.range_loc);
     if (a.has_price)
       s += " price(" + num(a.price) + ")" + at(a.price_loc);
+    if (a.wide)
+      s += " wide" + at(a.wide_loc);
     return s;
   }
 

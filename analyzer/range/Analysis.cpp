@@ -77,10 +77,56 @@ void report_violations(const PassState &ps, const Result &res, DiagList &diags) 
   }
 }
 
+// FX_WIDE stands on a real value (a scalar, or an array of them) or on a function returning
+// one; anything else is the input's error, at the annotation.
+bool wide_annotations_hold(const ir::Module &m, DiagList &diags) {
+  bool ok = true;
+  auto check = [&](const ir::Annot &a, const ir::Type *t, const std::string &what) {
+    if (!a.wide)
+      return;
+    while (t && t->kind == ir::Type::ArrayT)
+      t = t->elem;
+    std::string why, fix = "remove FX_WIDE here";
+    const std::string only = ": only a real value can be held in a double word";
+    if (!t) {
+      why = ", a function returning nothing" + only;
+    } else if (t->kind == ir::Type::StructT) {
+      why = ", a struct" + only;
+      fix = "put FX_WIDE on the struct's real fields that need it";
+    } else if (t->scalar != ir::Scalar::Real) {
+      why = (t->scalar == ir::Scalar::Int ? ", an integer" : ", a bool") + only;
+    } else if (a.has_price) {
+      why = ", which has a dictated price: FX_PRICE fixes a 32-bit interface, and a double word takes the price "
+            "fxscale chooses";
+      fix = "keep one of FX_WIDE and FX_PRICE";
+    }
+    if (why.empty())
+      return;
+    diags.add(FindingId::Annotation, a.wide_loc, "FX_WIDE on " + what + why).fix = fix;
+    ok = false;
+  };
+  for (const auto &st : m.structs)
+    for (const ir::Field &f : st->fields)
+      check(f.annot, f.type, "'" + st->name + "::" + f.name + "'");
+  for (const ir::Var *g : m.globals)
+    check(g->annot, g->type, "'" + g->name + "'");
+  for (const auto &fn : m.functions) {
+    check(fn->ret_annot, fn->ret, "'" + fn->name + "'");
+    for (const ir::Var *p : fn->params)
+      check(p->annot, p->type, "'" + fn->name + "::" + p->name + "'");
+    std::vector<const ir::Var *> locals;
+    ir::collect_locals(fn->body, locals);
+    for (const ir::Var *v : locals)
+      check(v->annot, v->type, "'" + fn->name + "::" + v->name + "'");
+  }
+  return ok;
+}
 } // namespace
 
 Result analyze(const ir::Module &m, const Options &opt, DiagList &diags) {
   Result res;
+  if (!wide_annotations_hold(m, diags))
+    return res;
   Prover prover(opt.z3);
   DiagList scratch;
   PassState p1;

@@ -86,6 +86,84 @@ Operand addend(const Plan &plan, const ranges::Result &r, const ir::Expr *x, con
   return o;
 }
 
+// Which expressions are held in a double word: a load of double-word cells; an arithmetic
+// operation, a selection or an assumption on a double-word operand; and a product, quotient,
+// sum or negation whose result goes straight into a double word (stored into a double-word
+// cell, or an operand of a double-word sum or negation): a product of two words is exact in
+// the double word, so an accumulator keeps every bit of its terms.
+std::vector<char> wide_exprs(const ir::Module &m, const ranges::Result &r, const Plan &plan) {
+  std::vector<char> w(m.expr_count(), 0);
+  auto real = [](const ir::Expr *e) { return e && e->type == ir::Scalar::Real; };
+  auto arith = [](const ir::Expr *e) {
+    switch (e->op) {
+    case ir::Op::Add: case ir::Op::Sub: case ir::Op::Neg: case ir::Op::Mul: case ir::Op::Div: return true;
+    default: return false;
+    }
+  };
+  for (int i = 0; i < m.expr_count(); ++i) {
+    const ir::Expr *e = m.expr(i);
+    const ranges::ExprRange &er = r.exprs[i];
+    if (e->op == ir::Op::Load && real(e) && er.seen && !er.keys.empty()) {
+      bool all = true;
+      for (int k : er.keys)
+        all = all && plan.keys[k].wide;
+      w[i] = all;
+    }
+    if (e->op == ir::Op::Call && real(e) && e->callee && e->callee->ret_annot.wide)
+      w[i] = 1;
+  }
+  // statements storing into double-word cells
+  std::map<int, const ir::Stmt *> by_id;
+  ir::each_stmt(m, [&](const ir::Stmt *s) { by_id[s->id] = s; });
+  for (const auto &[sk, hull] : r.stores) {
+    (void)hull;
+    const auto s = by_id.find(sk.first);
+    if (s == by_id.end() || !plan.keys[sk.second].wide)
+      continue;
+    const ir::Expr *v = s->second->value;
+    if (real(v) && arith(v))
+      w[v->id] = 1;
+  }
+  for (const auto &f : m.functions) // a double-word result returned
+    if (f->ret_annot.wide)
+      ir::each_stmt(f->body, [&](const ir::Stmt *s) {
+        if (s->kind == ir::Stmt::Return && real(s->value) && arith(s->value))
+          w[s->value->id] = 1;
+      });
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (int i = 0; i < m.expr_count(); ++i) {
+      const ir::Expr *e = m.expr(i);
+      if (!real(e))
+        continue;
+      bool now = w[i];
+      switch (e->op) {
+      case ir::Op::Add: case ir::Op::Sub: case ir::Op::Neg: case ir::Op::Fabs: case ir::Op::Mul: case ir::Op::Div:
+      case ir::Op::Min: case ir::Op::Max: case ir::Op::Assume:
+        for (const ir::Expr *a : e->args)
+          now = now || (real(a) && w[a->id]);
+        break;
+      case ir::Op::Select:
+        for (size_t k = 1; k < e->args.size(); ++k)
+          now = now || (real(e->args[k]) && w[e->args[k]->id]);
+        break;
+      default: break;
+      }
+      if (now && (e->op == ir::Op::Add || e->op == ir::Op::Sub || e->op == ir::Op::Neg))
+        for (const ir::Expr *a : e->args) // its terms formed in the double word
+          if (real(a) && arith(a) && !w[a->id]) {
+            w[a->id] = 1;
+            changed = true;
+          }
+      if (now && !w[i]) {
+        w[i] = 1;
+        changed = true;
+      }
+    }
+  }
+  return w;
+}
+
 // The alignment plan of every operation (Scale.h, Form).
 void align(const ir::Module &m, const ranges::Result &r, Plan &plan) {
   plan.align.assign(m.expr_count(), Align());
@@ -137,7 +215,7 @@ void align(const ir::Module &m, const ranges::Result &r, Plan &plan) {
         break;
       bool wide = false;
           for (int side = 0; side < 2; ++side)
-        al.ops[side] = addend(plan, r, e->args[side], p, plan.word_bits, wide);
+        al.ops[side] = addend(plan, r, e->args[side], p, p.wide ? kWideBits : plan.word_bits, wide);
       al.form = wide ? Form::Wide : Form::Word;
       for (int side = 0; side < 2; ++side)
         al.ops[side].exp = wide ? own_exp(plan, e->args[side], E) : E;
@@ -206,9 +284,9 @@ void align(const ir::Module &m, const ranges::Result &r, Plan &plan) {
       // checked at the operand's own price, before it is brought to the assumed range's price
       const ir::Expr *x = e->args[0];
       al.check_exp = own_exp(plan, x, E);
-      std::tie(al.lo_raw, al.hi_raw) = raw_enclosing(e->lo, e->hi, std::ldexp(1.0, al.check_exp));
       const Price &px = plan.exprs[x->id];
-      if ((x->op == ir::Op::Div || x->op == ir::Op::Mul) && x->type == ir::Scalar::Real && (px.pow2 || px.price == 0) &&
+      std::tie(al.lo_raw, al.hi_raw) = raw_enclosing(e->lo, e->hi, std::ldexp(1.0, al.check_exp), px.wide);
+      if (!px.wide && (x->op == ir::Op::Div || x->op == ir::Op::Mul) && x->type == ir::Scalar::Real && (px.pow2 || px.price == 0) &&
           !ir::same_loaded_value(x->args[0], x->args[1])) {
         // a product or quotient computed at the assumed range's price: assumed on the wide
         // value, then narrowed
@@ -319,9 +397,10 @@ std::pair<long long, long long> raw_inside(double lo, double hi, double price) {
           static_cast<long long>(std::min(std::floor(hi / price), 2147483647.0))};
 }
 
-std::pair<long long, long long> raw_enclosing(double lo, double hi, double price) {
-  return {std::llround(std::max(std::floor(lo / price), -2147483648.0)),
-          std::llround(std::min(std::ceil(hi / price), 2147483647.0))};
+std::pair<long long, long long> raw_enclosing(double lo, double hi, double price, bool wide) {
+  const double lim = wide ? std::ldexp(1.0, kWideBits - 1) - 1024 : 2147483647.0; // (a double below 2^62)
+  return {std::llround(std::max(std::floor(lo / price), wide ? -lim : -2147483648.0)),
+          std::llround(std::min(std::ceil(hi / price), lim))};
 }
 
 Plan choose(const ir::Module &m, const ranges::Result &r, DiagList &diags, int bits, const Locks *locks) {
@@ -329,8 +408,17 @@ Plan choose(const ir::Module &m, const ranges::Result &r, DiagList &diags, int b
   plan.word_bits = bits;
   plan.keys.resize(r.values.size());
   std::map<std::tuple<int, unsigned, unsigned, std::string>, int> unbounded; // per declaration
+  const int narrow_bits = bits;
   for (size_t k = 0; k < r.values.size(); ++k) {
     const ranges::ValueRange &v = r.values[k];
+    const bool wide = v.scalar == ir::Scalar::Real && v.annot && v.annot->wide;
+    const int bits = wide ? kWideBits : narrow_bits; // the word this value is held in
+    auto mark = [&](Price &p) {
+      if (wide) {
+        p.wide = true;
+        p.word_bits = 64;
+      }
+    };
     if (!v.seen) {
       // A field no kernel touches keeps its annotation's price (the caller still converts
       // it through the header); it is no source of findings.
@@ -338,6 +426,7 @@ Plan choose(const ir::Module &m, const ranges::Result &r, DiagList &diags, int b
         const ranges::Interval ann(v.annot->lo, v.annot->hi);
         plan.keys[k] = v.annot->has_price ? dictated_price(v.annot->price, ann.mag(), bits)
                                           : held_price(ann, ann.mag(), bits);
+        mark(plan.keys[k]);
       }
       continue;
     }
@@ -385,8 +474,10 @@ Plan choose(const ir::Module &m, const ranges::Result &r, DiagList &diags, int b
       else if (p.unbounded)
         ++unbounded[{v.decl_loc.file, v.decl_loc.line, v.decl_loc.col, v.name.substr(0, v.name.find('['))}];
     }
+    mark(p);
     plan.keys[k] = p;
   }
+  const std::vector<char> wide_expr = wide_exprs(m, r, plan);
   for (auto &[decl, cells] : unbounded) {
     ir::SrcLoc l;
     l.file = std::get<0>(decl);
@@ -422,12 +513,15 @@ Plan choose(const ir::Module &m, const ranges::Result &r, DiagList &diags, int b
     // A load takes its cell's price when that is a power of two; a dictated price that is
     // not is converted once, at the load, to the finest power of two holding the value, so
     // that every operation works on powers of two (and the conversion is counted once).
+    const bool wide = wide_expr[i];
     if ((dict || (e->op == ir::Op::Load && er.keys.size() == 1)) && plan.keys[er.keys[0]].pow2)
       p = plan.keys[er.keys[0]];
     else
-      p = held_price(er.range, held_mag(er.range, er.has_fixed, er.fixed), bits);
+      p = held_price(er.range, held_mag(er.range, er.has_fixed, er.fixed), wide ? kWideBits : bits);
+    p.wide = wide;
+    p.word_bits = wide ? 64 : bits;
     if (e->op == ir::Op::Mul || e->op == ir::Op::Div)
-      p.word_bits = 2 * bits; // formed in the wide intermediate, then rounded to `price`
+      p.word_bits = wide ? 128 : 2 * bits; // formed in the wide intermediate, then rounded to `price`
     plan.exprs[i] = p;
     if (p.unbounded) {
       bool root_cause = true;
@@ -453,6 +547,11 @@ Pricing to_pricing(const Plan &plan, Rounding rounding) {
     p.key_price.push_back(k.price);
   for (const Price &e : plan.exprs)
     p.expr_price.push_back(e.price);
+  auto bits = [&](const Price &x) { return x.price > 0 ? (x.wide ? kWideBits : plan.word_bits) - 1 : 0; };
+  for (const Price &k : plan.keys)
+    p.key_bits.push_back(bits(k));
+  for (const Price &e : plan.exprs)
+    p.expr_bits.push_back(bits(e));
   for (const Align &a : plan.align)
     p.formed_price.push_back(a.form == Form::Scaled ? std::ldexp(1.0, a.shift) : 0.0);
   return p;

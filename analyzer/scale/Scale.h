@@ -37,7 +37,15 @@ struct Pricing {
   std::vector<double> formed_price;
   Rounding rounding = Rounding::Nearest;
   double trig_err_lsb = 3.0; // runtime sin/cos/sqrt error bound, in LSBs of the result (fx_runtime.h)
+  // by key and by expr id: the magnitude bits of the word the value is held in (31 for a
+  // 32-bit word, kWideBits - 1 for a double word); 0: not priced
+  std::vector<int> key_bits, expr_bits;
 };
+
+// A double word (FX_WIDE, fx_runtime.h): an int64_t raw word of at most 2^62 - 1 in
+// magnitude, priced as a 63-bit word (reported as 64 bits), one bit below int64_t so that
+// the sum of two is defined C.
+constexpr int kWideBits = 63;
 
 
 struct Price {
@@ -51,6 +59,7 @@ struct Price {
   double raw_max = 0;     // max |raw integer|
   int headroom_bits = 0;  // free high bits of the word at max|range|
   int word_bits = 32;     // 64 for a product/quotient intermediate
+  bool wide = false;      // held in a double word (FX_WIDE, or formed in one for a double word)
 };
 
 // The alignment plan of one operation: how its operands are brought to it and to its
@@ -129,7 +138,7 @@ long long quantise(double value, double price);
 // word), and the ones enclosing it (a value rounded to the point just past a bound off the
 // grid still keeps the range).
 std::pair<long long, long long> raw_inside(double lo, double hi, double price);
-std::pair<long long, long long> raw_enclosing(double lo, double hi, double price);
+std::pair<long long, long long> raw_enclosing(double lo, double hi, double price, bool wide = false);
 
 // The exponents fxscale's prices keep to: a product of two prices (a 64-bit intermediate)
 // stays a normal double, and every shift between them is one the runtime defines. A value

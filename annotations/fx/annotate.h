@@ -10,6 +10,11 @@
  *                      function (its return value): every value it holds lies in [lo, hi].
  *   FX_PRICE(p)        a dictated price: the value of one LSB (hardware I/O, fixed interfaces).
  *   FX_KERNEL          on a function: an entry point to analyse and emit.
+ *   FX_WIDE            on a real variable, parameter, struct field (an array: every element)
+ *                      or function (its return value): held in a double word (int64_t, 62
+ *                      bits and a sign) where one 32-bit word cannot usefully hold its
+ *                      dynamic range (an accumulator, a covariance); products and sums
+ *                      feeding it are formed in the double word too.
  *   fx::range(e,lo,hi) returns e; the tool assumes [lo, hi] for it (reported as an assumption
  *                      and checked at run time by the verification build).
  *   FX_DRAW(kernel)    on a function `void d(P1 &, P2 &, ...)` whose parameters are the
@@ -20,7 +25,7 @@
  *                      outside an annotation is a rejected trial.
  *
  * Contract: ../../shared/design/architecture.md, "Annotations". The attribute names
- * ("fx.range", "fx.price", "fx.kernel", "fx.assume"; "fx.draw" added) are part of that contract.
+ * ("fx.range", "fx.price", "fx.kernel", "fx.assume"; "fx.draw" and "fx.wide" added) are part of that contract.
  */
 #ifndef FX_ANNOTATE_H
 #define FX_ANNOTATE_H
@@ -30,11 +35,13 @@
 #define FX_PRICE(p) __attribute__((annotate("fx.price", (p))))
 #define FX_KERNEL __attribute__((annotate("fx.kernel")))
 #define FX_DRAW(kernel) __attribute__((annotate("fx.draw", #kernel)))
+#define FX_WIDE __attribute__((annotate("fx.wide")))
 #else
 #define FX_RANGE(lo, hi)
 #define FX_PRICE(p)
 #define FX_KERNEL
 #define FX_DRAW(kernel)
+#define FX_WIDE
 #endif
 
 #ifdef __cplusplus

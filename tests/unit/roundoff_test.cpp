@@ -39,6 +39,16 @@ const Case kCases[] = {
         return small + t * 1e-6; })", 2},
     {"trig", R"(FX_KERNEL double k(double a FX_RANGE(-0.5, 0.5), double b FX_RANGE(-0.5, 0.5)) {
         return cos(a) * sin(b) - sin(a) * cos(b); })", 2},
+    // Double words (FX_WIDE): an accumulator of products over a 2^27 dynamic range, and a
+    // quotient by a double word, each narrowed into the result's word.
+    {"wide_accumulator", R"(FX_KERNEL double k(double x FX_RANGE(-1.0, 1.0), double y FX_RANGE(-1.0, 1.0)) {
+        double acc FX_WIDE = 0.0;
+        for (int i = 0; i < 8; ++i)
+          acc += (x * 4000.0 - 3.0 * i) * (y * 4000.0 + 2.0 * i);
+        return acc * 1e-7; })", 2},
+    {"wide_quotient", R"(FX_KERNEL double k(double x FX_RANGE(0.0, 1000.0), double y FX_RANGE(-1.0, 1.0)) {
+        double s FX_WIDE = x * x + 1.0;
+        return y / s + s * 1e-7; })", 2},
 };
 
 void check_sound(const Case &c, fx::scale::Rounding rounding) {
@@ -145,3 +155,26 @@ TEST(Exec, CallsNestedBeyondTheLimitAreRefusedNotZero) {
 }
 
 } // namespace
+
+// A double word keeps the bits one word loses: the same accumulator held in one word rounds
+// each sum at 2^-4, and its bound is over twice the double word's (whose bound is mostly
+// the inputs' quantisation carried through the products); the double word's bound holds (above).
+TEST(Roundoff, DoubleWordAccumulatorKeepsItsTermsBits) {
+  const std::string wide = kCases[6].code, narrow = [&] {
+    std::string n = wide;
+    n.erase(n.find(" FX_WIDE"), 8);
+    return n;
+  }();
+  auto w = fxtest::analyse(wide, fx::scale::Rounding::Nearest);
+  auto n = fxtest::analyse(narrow, fx::scale::Rounding::Nearest);
+  ASSERT_TRUE(w->ok && n->ok);
+  const int kw = w->key("k::acc"), kn = n->key("k::acc");
+  ASSERT_GE(kw, 0);
+  ASSERT_GE(kn, 0);
+  EXPECT_TRUE(w->plan.keys[kw].wide);
+  EXPECT_EQ(w->plan.keys[kw].word_bits, 64);
+  EXPECT_FALSE(n->plan.keys[kn].wide);
+  // 31 more bits of price, the same range
+  EXPECT_EQ(n->plan.keys[kn].exp - w->plan.keys[kw].exp, 31);
+  EXPECT_LT(w->r.values[kw].err * 2, n->r.values[kn].err) << w->r.values[kw].err << " vs " << n->r.values[kn].err;
+}
