@@ -5,7 +5,7 @@
 # Clang headers; ir's parser uses LLVM's (llvm::Expected, the analyzer's error style). The shared clang-cpp and LLVM libraries are linked, not the
 # static component libraries, to keep the build lean.
 
-add_library(fx_ir STATIC ir/IR.cpp ir/Values.cpp ir/Printer.cpp ir/Parser.cpp ir/Lexer.cpp ir/Diag.cpp)
+add_library(fx_ir STATIC ir/IR.cpp ir/Values.cpp ir/Printer.cpp ir/Parser.cpp ir/ParserBody.cpp ir/Lexer.cpp ir/Diag.cpp)
 target_include_directories(fx_ir PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(fx_ir SYSTEM PUBLIC ${LLVM_INCLUDE_DIRS})
 target_link_libraries(fx_ir PUBLIC LLVM)

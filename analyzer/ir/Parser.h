@@ -8,7 +8,7 @@
 // Grammar (one item or statement per line; `;` starts a comment; `@line:col` right after
 // a node is its location, ` @line:col` after a statement the statement's):
 //   file N "path"
-//   struct S { field: type [range(lo, hi)] [price(p)] ... }
+//   struct S { field: type [range(lo, hi)] [price(p)] [wide] ... }
 //   global t: real[3] = {0.5, 0.25, 0.125}
 //   draw kernel "qualified::draw_function"
 //   kernel|func f ["qual::name"]([ref|cref|const] p: type [annotations], ...) -> type|void [annotations] {
