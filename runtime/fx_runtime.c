@@ -605,3 +605,80 @@ int64_t fx_wdiv(int64_t a, int64_t b, int s) {
   q += (uint64_t)up;
   return neg ? -(int64_t)q : (int64_t)q;
 }
+
+/* a 2^ea + b 2^eb at 2^e (fx_runtime.h): two's complement 128-bit values as (hi, lo) pairs.
+ * Operands more than 63 bits apart: the finer one (below half the coarser one's LSB) is brought
+ * to a working exponent w at most e - 1 by a floor shift that remembers whether it dropped a
+ * bit (sticky), and the sum is rounded from 2 S + sticky at 2^(w-1) ("round to odd"): the
+ * exact sum lies strictly between 2 S and 2 S + 2 there, as does 2 S + 1, and no rounding
+ * point at 2^e (two or more bits coarser: even multiples) lies between them, so both round
+ * alike. */
+/* (hi, lo) = -(hi, lo) in 128-bit two's complement */
+static void neg128(uint64_t *hi, uint64_t *lo) {
+  *lo = ~*lo + 1;
+  *hi = ~*hi + (*lo == 0);
+}
+/* sa a 2^ea + sb b 2^eb at 2^e, sa and sb signs (+1 or -1) */
+static int64_t wide_add_at(int64_t a, int ea, int na, int64_t b, int eb, int nb, int e) {
+  uint64_t ahi, alo, bhi, blo, hi, lo;
+  int neg, w, k, sticky = 0;
+  if (ea < eb) /* the coarser operand first */
+    return wide_add_at(b, eb, nb, a, ea, na, e);
+  /* at most 63 bits apart: exact at 2^eb (|a| 2^63 + |b| < 2^127) */
+  w = eb;
+  k = ea - eb;
+  if (k > 63) {
+    /* |b 2^eb| < 2^(ea - 1): b is below half of a's LSB. Worked at 2^w, w <= e - 1, with b's
+     * bits below 2^w as a sticky bit, and a shifted at most 62 bits */
+    w = ea - 62;
+    if (w > e - 1)
+      w = e - 1;
+    k = ea - w;
+    if (a == 0) { /* b alone: exact */
+      w = eb;
+      k = 0;
+    } else if (k > 63 || (k == 63 && magnitude(a) > 1)) {
+      /* |a 2^ea + b 2^eb| > |a| 2^(ea - 1) >= 2^62 LSB of 2^e: past the double word */
+      overflow();
+      return (a > 0) != na ? FX_WIDE_MAX : -FX_WIDE_MAX;
+    }
+  }
+  if (w > eb) { /* b to 2^w: floor, remembering whether a bit dropped */
+    const int kb = w - eb;
+    if (kb <= 62) {
+      sticky = ((uint64_t)b & (((uint64_t)1 << kb) - 1)) != 0;
+      b = fx_floor_shr64(b, kb);
+    } else {
+      sticky = b != 0 && !(kb == 63 && b == INT64_MIN);
+      b = b < 0 ? -1 : 0;
+    }
+  }
+  /* -(b + f), 0 < f < 1, is (-b - 1) + (1 - f): its floor is -b - 1 (|b| <= 2^62 here) */
+  if (nb && sticky)
+    b = -b - 1;
+  bhi = b < 0 ? ~(uint64_t)0 : 0;
+  blo = (uint64_t)b;
+  if (nb && !sticky)
+    neg128(&bhi, &blo);
+  ahi = a < 0 ? ~(uint64_t)0 : 0;
+  alo = (uint64_t)a;
+  if (k > 0 && a != 0) { /* a 2^k: a shift of the 128-bit value (at most 63 bits) */
+    ahi = (ahi << k) | (alo >> (64 - k));
+    alo <<= k;
+  }
+  if (na)
+    neg128(&ahi, &alo);
+  lo = alo + blo;
+  hi = ahi + bhi + (lo < alo);
+  if (sticky) { /* 2 S + 1 at 2^(w-1) */
+    hi = (hi << 1) | (lo >> 63);
+    lo = (lo << 1) | 1;
+    w -= 1;
+  }
+  neg = (int)(hi >> 63);
+  if (neg)
+    neg128(&hi, &lo); /* the magnitude */
+  return wide_round(neg, hi, lo, e - w);
+}
+int64_t fx_wadd_at(int64_t a, int ea, int64_t b, int eb, int e) { return wide_add_at(a, ea, 0, b, eb, 0, e); }
+int64_t fx_wsub_at(int64_t a, int ea, int64_t b, int eb, int e) { return wide_add_at(a, ea, 0, b, eb, 1, e); }

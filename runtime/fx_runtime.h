@@ -410,6 +410,12 @@ int64_t fx_wmul(int64_t a, int64_t b, int s);
 /* round(a * 2^s / b) in the double word (s < 0: a / (b * 2^-s)), exactly, for any s; b == 0
  * counts as an overflow and saturates. */
 int64_t fx_wdiv(int64_t a, int64_t b, int s);
+/* a 2^ea + b 2^eb (and minus) at 2^e for double words at any two exponents, rounded once to
+ * 2^e and saturated: the exact sum in 128 bits (where the operands are more than 62 bits
+ * apart, the finer one's bits below that, remembered as a sticky bit). The form for a
+ * cancelling difference, whose operands do not fit the double word at its price. */
+int64_t fx_wadd_at(int64_t a, int ea, int64_t b, int eb, int e);
+int64_t fx_wsub_at(int64_t a, int ea, int64_t b, int eb, int e);
 /* The sign of a 2^ea - b 2^eb (-1, 0, 1) exactly, for double words and any exponents. */
 static inline int fx_wcmp_at(int64_t a, int ea, int64_t b, int eb) {
   if (ea < eb)
@@ -462,7 +468,7 @@ int32_t fx_log(int32_t x, int ex, int er);
   X(fx_assume) X(fx_cmp_at) X(fx_min_at) X(fx_max_at) X(fx_sqr) X(fx_div_wide) X(fx_mul_wide)      \
   X(fx_sqrt) X(fx_sin) X(fx_cos) X(fx_sincos) X(fx_atan2) X(fx_asin) X(fx_acos) X(fx_exp) \
   X(fx_log) X(fx_wsat) X(fx_wscale) X(fx_wnarrow) X(fx_wadd) X(fx_wsub) X(fx_wneg) X(fx_wabs)     \
-  X(fx_wmul) X(fx_wdiv) X(fx_wcmp_at)
+  X(fx_wmul) X(fx_wdiv) X(fx_wcmp_at) X(fx_wadd_at) X(fx_wsub_at)
 #define FX_OPC_ENUM(f) FX_OPC_##f,
 enum { FX_RUNTIME_FUNCTIONS(FX_OPC_ENUM) FX_OPC_N };
 #undef FX_OPC_ENUM
@@ -528,6 +534,8 @@ static inline void fx_count_op_at(int k, const char *file, int line) {
 #define fx_wmul(...) (fx_count_op(FX_OPC_fx_wmul), fx_wmul(__VA_ARGS__))
 #define fx_wdiv(...) (fx_count_op(FX_OPC_fx_wdiv), fx_wdiv(__VA_ARGS__))
 #define fx_wcmp_at(...) (fx_count_op(FX_OPC_fx_wcmp_at), fx_wcmp_at(__VA_ARGS__))
+#define fx_wadd_at(...) (fx_count_op(FX_OPC_fx_wadd_at), fx_wadd_at(__VA_ARGS__))
+#define fx_wsub_at(...) (fx_count_op(FX_OPC_fx_wsub_at), fx_wsub_at(__VA_ARGS__))
 #endif
 
 #ifdef __cplusplus

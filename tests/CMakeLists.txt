@@ -85,6 +85,11 @@ add_test(NAME fuzz_seeded
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fxfuzz.py $<TARGET_FILE:fxscale>
                  --count 200 --seed 1 --jobs 2 --work ${CMAKE_CURRENT_BINARY_DIR}/fuzz_seeded)
 set_tests_properties(fuzz_seeded PROPERTIES ENVIRONMENT "TMPDIR=${CMAKE_CURRENT_BINARY_DIR}" TIMEOUT 1800)
+# The same generator with FX_WIDE on random values (double words), 100 programs of seed 3.
+add_test(NAME fuzz_seeded_wide
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fxfuzz.py $<TARGET_FILE:fxscale>
+                 --count 100 --seed 3 --jobs 2 --wide --work ${CMAKE_CURRENT_BINARY_DIR}/fuzz_seeded_wide)
+set_tests_properties(fuzz_seeded_wide PROPERTIES ENVIRONMENT "TMPDIR=${CMAKE_CURRENT_BINARY_DIR}" TIMEOUT 1800)
 
 # The outside corpus (tests/corpus/): every kernel analysed, emitted, compiled warning-free
 # by gcc and clang, linked with the runtime and verified under both targets.

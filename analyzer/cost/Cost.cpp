@@ -594,6 +594,8 @@ const std::map<std::string, Counts> &runtime_kinds() {
       {"fx_wmul", {{"mul", 4}, {"add", 6}, {"shift", 2}, {"compare", 2}}},
       {"fx_wdiv", {{"div", 2}, {"mul", 4}, {"sub", 4}, {"shift", 2}, {"compare", 2}}},
       {"fx_wcmp_at", {{"compare", 2}, {"shift", 2}}},
+      {"fx_wadd_at", {{"add", 4}, {"shift", 4}, {"compare", 2}}},
+      {"fx_wsub_at", {{"sub", 4}, {"shift", 4}, {"compare", 2}}},
   };
   return k;
 }

@@ -62,19 +62,68 @@ std::string Emitter::convert(const std::string &v, double from_price, double to_
   return "fx_rescale_const(" + v + ", INT32_C(" + std::to_string(q.m) + "), " + std::to_string(q.s) + ")";
 }
 
-std::string Emitter::to_key(const std::string &v, int from_exp, int key) {
+std::string Emitter::to_key(const std::string &v, int from_exp, int key, bool from_wide) {
   if (pow2_key(key)) {
     const int ke = exp_of_key(key);
-    return shift(v, std::to_string(from_exp), std::to_string(ke));
+    return wshift(v, std::to_string(from_exp), std::to_string(ke), from_wide, wide_key(key));
   }
+  if (from_wide) // (a dictated price is never a double word's: fx-annotation)
+    return convert(wshift(v, std::to_string(from_exp), std::to_string(from_exp), true, false), std::ldexp(1.0, from_exp),
+                   plan_.keys[key].price);
   return convert(v, std::ldexp(1.0, from_exp), plan_.keys[key].price);
 }
-std::string Emitter::from_key(const std::string &v, int key, int to_exp) {
+std::string Emitter::from_key(const std::string &v, int key, int to_exp, bool to_wide) {
   if (pow2_key(key)) {
     const int ke = exp_of_key(key);
-    return shift(v, std::to_string(ke), std::to_string(to_exp));
+    return wshift(v, std::to_string(ke), std::to_string(to_exp), wide_key(key), to_wide);
   }
-  return convert(v, plan_.keys[key].price, std::ldexp(1.0, to_exp));
+  const std::string c = convert(v, plan_.keys[key].price, std::ldexp(1.0, to_exp));
+  return to_wide ? "((int64_t)" + c + ")" : c;
+}
+
+bool Emitter::place_wide(const ir::Place &p) const {
+  bool w = p.root->annot.wide;
+  const ir::Type *t = p.root->type;
+  for (const ir::PathStep &st : p.path) {
+    if (st.field >= 0) {
+      w = t->st->fields[st.field].annot.wide;
+      t = t->st->fields[st.field].type;
+    } else {
+      t = t->elem;
+    }
+  }
+  return w;
+}
+
+std::string Emitter::no_wide(const ir::Expr *e, const std::string &what) {
+  failed_ = true;
+  if (!quiet_ && reported_wide_.insert(e->loc.line * 4096 + e->loc.col).second)
+    diags_.add(FindingId::Unsupported, e->loc, "emit: " + what + " is not emitted yet")
+        .fix = "assign the double word to a variable without FX_WIDE first (one rounding, shown by analyze)";
+  return "0";
+}
+
+namespace {
+// The exponent difference to - from as C text (folded where both are literals).
+std::string exp_diff(const std::string &to, const std::string &from) {
+  try {
+    size_t a = 0, b = 0;
+    const long long t = std::stoll(to, &a), f = std::stoll(from, &b);
+    if (a == to.size() && b == from.size())
+      return std::to_string(t - f);
+  } catch (...) {
+  }
+  return "(" + to + ") - (" + from + ")";
+}
+} // namespace
+
+std::string Emitter::wshift(const std::string &v, const std::string &from, const std::string &to, bool from_wide,
+                            bool to_wide) {
+  if (!from_wide && !to_wide)
+    return shift(v, from, to);
+  if (to_wide && from == to)
+    return v; // a word reads as a double word where it is used (int64_t arguments)
+  return std::string(to_wide ? "fx_wscale(" : "fx_wnarrow(") + v + ", " + exp_diff(to, from) + ")";
 }
 
 namespace {
@@ -207,7 +256,12 @@ std::string Emitter::shift(const std::string &v, const std::string &from, const 
 }
 
 // v (the C text of expression `from`) brought to 2^to_exp (a C expression).
-std::string Emitter::rescale(const std::string &v, const ir::Expr *from, const std::string &to_exp) {
+std::string Emitter::rescale(const std::string &v, const ir::Expr *from, const std::string &to_exp, bool to_wide) {
+  if (wide(from) || to_wide) {
+    if (!expr_pow2(from))
+      return no_wide(from, "a double word (FX_WIDE) meeting a dictated price");
+    return wshift(v, std::to_string(expr_exp(from)), to_exp, wide(from), to_wide);
+  }
   if (!expr_pow2(from)) {
     int te = 0;
     try {
@@ -248,7 +302,7 @@ std::string Emitter::expr_node(const ir::Expr *e) {
   if (!r_.exprs[e->id].seen)
     return "0 /* never evaluated */";
   const bool real = e->type == ir::Scalar::Real;
-  const Node n{e, plan_.align[e->id], real, real ? std::to_string(expr_exp(e)) : "0"};
+  const Node n{e, plan_.align[e->id], real, real ? std::to_string(expr_exp(e)) : "0", wide(e)};
   using Text = std::string (Emitter::*)(const Node &);
   static const Text table[] = {
 #define FX_OP(E, name, arity, kind, source, runtime) &Emitter::op_##E,
@@ -260,21 +314,21 @@ std::string Emitter::expr_node(const ir::Expr *e) {
 // The plan says how each operand is brought to the operation (scale::Align): operand `side`
 // of the plan, the C text of expression `a`, at the exponent the plan reads it at.
 std::string Emitter::operand(const Node &n, const ir::Expr *a, int side) {
-  return rescale(expr(a), a, std::to_string(n.al.ops[side].exp));
+  return rescale(expr(a), a, std::to_string(n.al.ops[side].exp), n.wide);
 }
 std::string Emitter::exp_of(const Node &n, int side) const { return std::to_string(n.al.ops[side].exp); }
 
 // A product or quotient by a power of two: the other operand's raw word read at the plan's
 // exponent, brought to the result's price (nothing to do when the two are equal).
 std::string Emitter::by_pow2(const Node &n, const std::string &a, const std::string &note) {
-  const std::string moved = shift(a, std::to_string(n.al.shift), n.E);
+  const std::string moved = wshift(a, std::to_string(n.al.shift), n.E, n.wide, n.wide);
   return moved == a ? "(" + a + note + ")" : moved + note;
 }
 
 std::string Emitter::op_Const(const Node &n) {
   if (!n.real)
     return std::to_string(static_cast<long long>(n.e->value));
-  return "INT32_C(" + std::to_string(n.al.raw) + ") /* " + short_num(n.e->value) + " */";
+  return std::string(n.wide ? "INT64_C(" : "INT32_C(") + std::to_string(n.al.raw) + ") /* " + short_num(n.e->value) + " */";
 }
 
 std::string Emitter::op_Load(const Node &n) {
@@ -286,12 +340,14 @@ std::string Emitter::op_Load(const Node &n) {
   if (!n.real)
     return lv;
   if (!er.keys.empty() && !pow2_key(er.keys[0]))
-    return from_key(lv, er.keys[0], expr_exp(e)); // a dictated price, converted once at the load
+    return from_key(lv, er.keys[0], expr_exp(e), n.wide); // a dictated price, converted once at the load
   const std::string ke = place_exp(e->place, er.keys);
-  return shift(lv, ke, n.E);
+  return wshift(lv, ke, n.E, n.wide, n.wide);
 }
 
 std::string Emitter::op_Neg(const Node &n) {
+  if (n.wide)
+    return "fx_wneg(" + operand(n, n.e->args[0], 0) + ")";
   return n.real ? "fx_neg(" + operand(n, n.e->args[0], 0) + ")" : "(-" + expr(n.e->args[0]) + ")";
 }
 
@@ -305,7 +361,14 @@ std::string Emitter::add_sub(const Node &n, bool add) {
   if (n.al.form == scale::Form::Word) {
     // (the right operand's text first: common subexpressions keep the numbers they had)
     const std::string b = operand(n, e->args[1], 1), a = operand(n, e->args[0], 0);
+    if (n.wide)
+      return std::string(add ? "fx_wadd(" : "fx_wsub(") + a + ", " + b + ")";
     return std::string(add ? "fx_add(" : "fx_sub(") + a + ", " + b + ")";
+  }
+  if (n.wide) { // a cancelling sum: exact in 128 bits (fx_wadd_at), then rounded once
+    const std::string a = operand(n, e->args[0], 0), b = operand(n, e->args[1], 1);
+    return std::string(add ? "fx_wadd_at(" : "fx_wsub_at(") + a + ", " + exp_of(n, 0) + ", " + b + ", " + exp_of(n, 1) +
+           ", " + n.E + ")";
   }
   const std::string a = operand(n, e->args[0], 0), b = operand(n, e->args[1], 1);
   return std::string(add ? "fx_add_at(" : "fx_sub_at(") + a + ", " + exp_of(n, 0) + ", " + b + ", " + exp_of(n, 1) +
@@ -321,6 +384,11 @@ std::string Emitter::op_Mul(const Node &n) {
       return std::to_string(v);
     return "(" + expr(e->args[0]) + " * " + expr(e->args[1]) + ")";
   }
+  if (n.wide && n.al.form == scale::Form::Square) {
+    const std::string a = operand(n, e->args[0], 0);
+    return std::string(wide(e->args[0]) ? "fx_wmul(" + a + ", " + a : "fx_mul_wide(" + a + ", " + a) + ", " +
+           std::to_string(n.al.shift) + ")";
+  }
   if (n.al.form == scale::Form::Square) // non-negative, and seen to be
     return "fx_sqr(" + operand(n, e->args[0], 0) + ", " + std::to_string(n.al.shift) + ")";
   if (n.al.form == scale::Form::Scaled) { // by a positive power of two: a shift, or a free change of price
@@ -328,6 +396,9 @@ std::string Emitter::op_Mul(const Node &n) {
     return by_pow2(n, operand(n, e->args[other], other), " /* x " + short_num(e->args[n.al.scaled_side]->value) + " */");
   }
   const std::string a = operand(n, e->args[0], 0), b = operand(n, e->args[1], 1);
+  if (n.wide) // two words: their product is exact in 64 bits; else the 128-bit product
+    return std::string(wide(e->args[0]) || wide(e->args[1]) ? "fx_wmul(" : "fx_mul_wide(") + a + ", " + b + ", " +
+           std::to_string(n.al.shift) + ")";
   return "fx_mul(" + a + ", " + b + ", " + std::to_string(n.al.shift) + ")";
 }
 
@@ -338,6 +409,8 @@ std::string Emitter::op_Div(const Node &n) {
   if (n.al.form == scale::Form::Scaled) // by a positive power of two: a shift (as for a product)
     return by_pow2(n, operand(n, e->args[0], 0), " /* / " + short_num(e->args[1]->value) + " */");
   const std::string a = operand(n, e->args[0], 0), b = operand(n, e->args[1], 1);
+  if (n.wide)
+    return "fx_wdiv(" + a + ", " + b + ", " + std::to_string(n.al.shift) + ")";
   return "fx_div(" + a + ", " + b + ", " + std::to_string(n.al.shift) + ")";
 }
 
@@ -359,7 +432,9 @@ std::string Emitter::op_Atan2(const Node &n) { // each operand at its own price:
   return "fx_atan2(" + y + ", " + exp_of(n, 0) + ", " + x + ", " + exp_of(n, 1) + ", " + n.E + ")";
 }
 
-std::string Emitter::op_Fabs(const Node &n) { return "fx_abs(" + operand(n, n.e->args[0], 0) + ")"; }
+std::string Emitter::op_Fabs(const Node &n) {
+  return std::string(n.wide ? "fx_wabs(" : "fx_abs(") + operand(n, n.e->args[0], 0) + ")";
+}
 
 // Compared exactly at the operands' own prices: the loser may not fit the result's price.
 std::string Emitter::min_max(const Node &n, bool min) {
@@ -374,6 +449,10 @@ std::string Emitter::compare(const Node &n, const char *op) {
   const ir::Expr *a = n.e->args[0], *b = n.e->args[1];
   if (a->type != ir::Scalar::Real || b->type != ir::Scalar::Real)
     return "(" + expr(a) + op + expr(b) + ")";
+  if (wide(a) || wide(b)) { // exactly, at the operands' own prices
+    const std::string x = rescale(expr(a), a, exp_of(n, 0), true), y = rescale(expr(b), b, exp_of(n, 1), true);
+    return "(fx_wcmp_at(" + x + ", " + exp_of(n, 0) + ", " + y + ", " + exp_of(n, 1) + ")" + op + "0)";
+  }
   const std::string x = operand(n, a, 0), y = operand(n, b, 1);
   if (n.al.form == scale::Form::CompareWide)
     return "(fx_cmp_at(" + x + ", " + exp_of(n, 0) + ", " + y + ", " + exp_of(n, 1) + ")" + op + "0)";
@@ -432,6 +511,10 @@ std::string Emitter::op_Assume(const Node &n) {
                           num + ", " + den + ", " + std::to_string(al.shift) + "), " + lo + ", " + hi + "))";
     return shift(q, std::to_string(al.check_exp), n.E);
   }
+  if (n.wide) {
+    const std::string chk = "fx_assume64(" + operand(n, x, 0) + ", INT64_C(" + lo + "), INT64_C(" + hi + "))";
+    return wshift(chk, std::to_string(al.check_exp), n.E, true, true);
+  }
   const std::string chk = "fx_assume(" + operand(n, x, 0) + ", INT32_C(" + lo + "), INT32_C(" + hi + "))";
   return shift(chk, std::to_string(al.check_exp), n.E);
 }
@@ -452,7 +535,7 @@ std::string Emitter::op_Call(const Node &n) {
     } else {
       const ir::Expr *a = e->args[ai++];
       if (a->type == ir::Scalar::Real)
-        s += to_key(rescale(expr(a), a, std::to_string(expr_exp(a))), expr_exp(a), key_of_cell(p, 0));
+        s += to_key(rescale(expr(a), a, std::to_string(expr_exp(a)), wide(a)), expr_exp(a), key_of_cell(p, 0), wide(a));
       else
         s += expr(a);
     }
@@ -460,7 +543,7 @@ std::string Emitter::op_Call(const Node &n) {
   s += ")";
   if (!n.real)
     return s;
-  return from_key(s, key_of_result(e->callee), expr_exp(e));
+  return from_key(s, key_of_result(e->callee), expr_exp(e), n.wide);
 }
 
 void Emitter::stmt(const ir::Stmt *s, int depth, std::ostringstream &o) {
@@ -511,10 +594,11 @@ void Emitter::stmt_text(const ir::Stmt *s, int depth, std::ostringstream &o) {
       return;
     }
     if (!pow2_key(keys[0])) {
-      o << ind << lc << " " << lv << " = " << to_key(expr(s->value), expr_exp(s->value), keys[0]) << ";\n";
+      o << ind << lc << " " << lv << " = " << to_key(expr(s->value), expr_exp(s->value), keys[0], wide(s->value)) << ";\n";
       return;
     }
-    o << ind << lc << " " << lv << " = " << rescale(expr(s->value), s->value, place_exp(s->lhs, keys)) << ";\n";
+    o << ind << lc << " " << lv << " = " << rescale(expr(s->value), s->value, place_exp(s->lhs, keys), wide_key(keys[0]))
+      << ";\n";
     return;
   }
   case ir::Stmt::Copy:
@@ -525,7 +609,7 @@ void Emitter::stmt_text(const ir::Stmt *s, int depth, std::ostringstream &o) {
       o << ind << lc << " /* " << s->var->name << ": folded into its uses */\n";
       return;
     }
-    o << ind << lc << " " << type_decl(s->var->type, s->var->name) << ";\n";
+    o << ind << lc << " " << type_decl(s->var->type, s->var->name, s->var->annot.wide) << ";\n";
     if (s->value) {
       ir::Place p;
       p.root = s->var;
@@ -534,9 +618,10 @@ void Emitter::stmt_text(const ir::Stmt *s, int depth, std::ostringstream &o) {
       if (s->var->type->scalar != ir::Scalar::Real)
         o << ind << s->var->name << " = " << expr(s->value) << ";\n";
       else if (!keys.empty() && !pow2_key(keys[0]))
-        o << ind << s->var->name << " = " << to_key(expr(s->value), expr_exp(s->value), keys[0]) << ";\n";
+        o << ind << s->var->name << " = " << to_key(expr(s->value), expr_exp(s->value), keys[0], wide(s->value)) << ";\n";
       else if (!keys.empty())
-        o << ind << s->var->name << " = " << rescale(expr(s->value), s->value, place_exp(p, keys)) << ";\n";
+        o << ind << s->var->name << " = " << rescale(expr(s->value), s->value, place_exp(p, keys), wide_key(keys[0]))
+          << ";\n";
     }
     return;
   }
@@ -577,7 +662,7 @@ void Emitter::stmt_text(const ir::Stmt *s, int depth, std::ostringstream &o) {
     if (!s->value) {
       o << ind << lc << " return;\n";
     } else if (s->value->type == ir::Scalar::Real) {
-      o << ind << lc << " return " << to_key(expr(s->value), expr_exp(s->value), key_of_result(cur_))
+      o << ind << lc << " return " << to_key(expr(s->value), expr_exp(s->value), key_of_result(cur_), wide(s->value))
         << ";\n";
     } else {
       o << ind << lc << " return " << expr(s->value) << ";\n";
@@ -621,15 +706,15 @@ void Emitter::function(const ir::Function *f, std::ostringstream &c, std::ostrin
   cur_ = f;
   read_vars_.clear();
   reads_of(f->body, read_vars_);
-  std::string sig = (f->ret ? "int32_t " : "void ") + f->name + "(";
+  std::string sig = (f->ret ? (f->ret_annot.wide ? "int64_t " : "int32_t ") : "void ") + f->name + "(";
   for (size_t i = 0; i < f->params.size(); ++i) {
     const ir::Var *p = f->params[i];
     sig += i ? ", " : "";
     if (p->is_ref) // (*name)[3] for an array; *name for a scalar (parentheses there are noise)
       sig += std::string(p->is_const ? "const " : "") +
-             type_decl(p->type, p->type->kind == ir::Type::ArrayT ? "(*" + p->name + ")" : "*" + p->name);
+             type_decl(p->type, p->type->kind == ir::Type::ArrayT ? "(*" + p->name + ")" : "*" + p->name, p->annot.wide);
     else
-      sig += "int32_t " + p->name;
+      sig += (p->annot.wide ? "int64_t " : "int32_t ") + p->name;
   }
   if (f->params.empty())
     sig += "void";

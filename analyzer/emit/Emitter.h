@@ -58,6 +58,7 @@ public:
     const scale::Align &al;
     bool real;
     std::string E;
+    bool wide; // held in a double word (int64_t): every operand is read into 64 bits
   };
 #define FX_OP(E, name, arity, kind, source, runtime) std::string op_##E(const Node &n);
 #include "ir/Ops.def"
@@ -73,16 +74,25 @@ public:
   // where that is exact: a constant word moved without losing a bit, a move into a finer
   // price and straight out again.
   std::string shift(const std::string &v, const std::string &from, const std::string &to);
-  std::string rescale(const std::string &v, const ir::Expr *from, const std::string &to_exp);
+  // v (the C text of expression `from`) brought to 2^to_exp in a double word (to_wide) or a word
+  std::string rescale(const std::string &v, const ir::Expr *from, const std::string &to_exp, bool to_wide);
+  // v at 2^from in a double word or a word (from_wide) brought to 2^to in the other or the same
+  std::string wshift(const std::string &v, const std::string &from, const std::string &to, bool from_wide, bool to_wide);
+  bool wide(const ir::Expr *e) const { return e->type == ir::Scalar::Real && plan_.exprs[e->id].wide; }
+  bool wide_key(int key) const { return key >= 0 && plan_.keys[key].wide; }
+  bool place_wide(const ir::Place &p) const; // the place's declaration is FX_WIDE
+  // refuse what double words do not support yet (fx-unsupported at e: "emit: WHAT is not
+  // emitted yet"); returns a placeholder
+  std::string no_wide(const ir::Expr *e, const std::string &what);
   std::string convert(const std::string &v, double from_price, double to_price);
   // A value at 2^from_exp brought to a key's price (a power of two or a dictated price), and
   // a key's raw value brought to 2^to_exp.
-  std::string to_key(const std::string &v, int from_exp, int key);
-  std::string from_key(const std::string &v, int key, int to_exp);
+  std::string to_key(const std::string &v, int from_exp, int key, bool from_wide);
+  std::string from_key(const std::string &v, int key, int to_exp, bool to_wide);
   void stmt(const ir::Stmt *s, int depth, std::ostringstream &o);      // with the temps before and after it
   void stmt_text(const ir::Stmt *s, int depth, std::ostringstream &o); // the statement itself
   void function(const ir::Function *f, std::ostringstream &c, std::ostringstream &h);
-  std::string type_decl(const ir::Type *t, const std::string &name);
+  std::string type_decl(const ir::Type *t, const std::string &name, bool wide);
   std::string loc_comment(ir::SrcLoc l) const;
 
   const ir::Module &m_;
@@ -99,6 +109,7 @@ public:
   std::string eva_driver(const std::string &unit, const std::vector<const ir::Function *> &kernels);
   std::string cell_assignments(const std::string &lv, const ir::Type *t, const ir::Var *root, int64_t &cell);
   bool failed_ = false;
+  std::set<long long> reported_wide_; // no_wide: one finding per site
   // Loops being unrolled (second pass): induction variable -> its value in this copy.
   std::map<const ir::Var *, long long> bound_;
   bool int_value(const ir::Expr *e, long long &v) const;

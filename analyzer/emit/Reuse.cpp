@@ -549,7 +549,7 @@ void Emitter::promote_before(const ir::Stmt *s, const std::string &ind, std::ost
   for (Promotion &p : it->second) {
     const std::string lv = lvalue(*p.rep);
     p.name = "fxt_" + std::to_string(++temp_count_);
-    o << ind << "int32_t " << p.name << (p.load ? " = " + lv : std::string()) << "; /* " << lv
+    o << ind << (place_wide(*p.rep) ? "int64_t " : "int32_t ") << p.name << (p.load ? " = " + lv : std::string()) << "; /* " << lv
       << " held in a local over the loop below */\n";
     promoted_[p.text] = p.name;
   }
@@ -584,7 +584,8 @@ void Emitter::reuse_before(const ir::Stmt *s, const std::string &ind, std::ostri
       continue;
     }
     t.name = "fxt_" + std::to_string(++temp_count_); // numbered in the order of the code
-    o << ind << "const int32_t " << t.name << " = " << expr_node(t.rep) << "; /* " << t.note << " */\n";
+    o << ind << (wide(t.rep) ? "const int64_t " : "const int32_t ") << t.name << " = " << expr_node(t.rep) << "; /* "
+      << t.note << " */\n";
     active_[t.text] = t.name;
   }
 }

@@ -211,6 +211,15 @@ std::string Transfer::op(const ir::Expr *e, const AVal &a, const AVal *b, AVal &
 #define FX_OP(E, name, arity, kind, source, runtime) &Transfer::op_##E,
 #include "ir/Ops.def"
   };
+  const size_t id = static_cast<size_t>(e->id);
+  if (id < p_.narrow_read.size() && (p_.narrow_read[id][0] > 0 || p_.narrow_read[id][1] > 0)) {
+    // a double word read as one word: that rounding first (Pricing::narrow_read)
+    AVal na = a, nb = b ? *b : AVal();
+    to_price(na, p_.narrow_read[id][0]);
+    if (b)
+      to_price(nb, p_.narrow_read[id][1]);
+    return (this->*table[static_cast<int>(e->op)])(e, na, b ? &nb : nullptr, r);
+  }
   return (this->*table[static_cast<int>(e->op)])(e, a, b, r);
 }
 

@@ -12,7 +12,13 @@
 namespace fx::scale {
 
 namespace {
-double word_max(int bits) { return std::ldexp(1.0, bits - 1) - 1.0; }
+// The largest raw magnitude a word of `bits` holds, as a double the comparisons below can
+// trust: 2^(bits-1) - 1 exactly up to 53 bits; beyond (a double word's 63), where that is not
+// a double, 2^(bits-1) - 2^(bits-53), a double below it by more than a rounding of the raw
+// values compared with it (a raw word within 2^10 LSB of 2^62 gets the next coarser price).
+double word_max(int bits) {
+  return bits <= 53 ? std::ldexp(1.0, bits - 1) - 1.0 : std::ldexp(1.0, bits - 1) - std::ldexp(1.0, bits - 53);
+}
 int headroom(double raw, int bits) {
   if (raw < 1)
     return bits - 1;
@@ -139,7 +145,7 @@ std::vector<char> wide_exprs(const ir::Module &m, const ranges::Result &r, const
       bool now = w[i];
       switch (e->op) {
       case ir::Op::Add: case ir::Op::Sub: case ir::Op::Neg: case ir::Op::Fabs: case ir::Op::Mul: case ir::Op::Div:
-      case ir::Op::Min: case ir::Op::Max: case ir::Op::Assume:
+      case ir::Op::Assume:
         for (const ir::Expr *a : e->args)
           now = now || (real(a) && w[a->id]);
         break;
@@ -263,8 +269,20 @@ void align(const ir::Module &m, const ranges::Result &r, Plan &plan) {
     case ir::Op::Min:
     case ir::Op::Max:
       al.form = Form::OwnPrices;
-      for (size_t side = 0; side < e->args.size(); ++side)
+      for (size_t side = 0; side < e->args.size(); ++side) {
         al.ops[side] = own(static_cast<int>(side));
+        const ir::Expr *a = e->args[side];
+        if (a->type == ir::Scalar::Real && plan.exprs[a->id].wide) {
+          // these take one word: the double word narrowed once, to the finest price of one
+          // word that holds it
+          const ranges::ExprRange &ar = r.exprs[a->id];
+          const Price np = held_price(ar.range, held_mag(ar.range, ar.has_fixed, ar.fixed), plan.word_bits);
+          if (!np.unbounded) {
+            al.ops[side].exp = np.exp;
+            al.ops[side].narrowed = true;
+          }
+        }
+      }
       break;
     case ir::Op::Lt:
     case ir::Op::Le:
@@ -392,9 +410,10 @@ double shift_bits(double from_price, double to_price) {
 
 long long quantise(double value, double price) { return std::llround(value / price); }
 
-std::pair<long long, long long> raw_inside(double lo, double hi, double price) {
-  return {static_cast<long long>(std::max(std::ceil(lo / price), -2147483648.0)),
-          static_cast<long long>(std::min(std::floor(hi / price), 2147483647.0))};
+std::pair<long long, long long> raw_inside(double lo, double hi, double price, bool wide) {
+  const double lim = wide ? std::ldexp(1.0, kWideBits - 1) - 1024 : 2147483647.0; // (a double below 2^62)
+  return {static_cast<long long>(std::max(std::ceil(lo / price), wide ? -lim : -2147483648.0)),
+          static_cast<long long>(std::min(std::floor(hi / price), lim))};
 }
 
 std::pair<long long, long long> raw_enclosing(double lo, double hi, double price, bool wide) {
@@ -552,8 +571,11 @@ Pricing to_pricing(const Plan &plan, Rounding rounding) {
     p.key_bits.push_back(bits(k));
   for (const Price &e : plan.exprs)
     p.expr_bits.push_back(bits(e));
-  for (const Align &a : plan.align)
+  for (const Align &a : plan.align) {
     p.formed_price.push_back(a.form == Form::Scaled ? std::ldexp(1.0, a.shift) : 0.0);
+    p.narrow_read.push_back({a.ops[0].narrowed ? std::ldexp(1.0, a.ops[0].exp) : 0.0,
+                             a.ops[1].narrowed ? std::ldexp(1.0, a.ops[1].exp) : 0.0});
+  }
   return p;
 }
 

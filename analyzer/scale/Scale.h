@@ -16,6 +16,7 @@
 #include "ir/Diag.h"
 #include "range/Analysis.h"
 
+#include <array>
 #include <map>
 #include <string>
 #include <utility>
@@ -40,6 +41,10 @@ struct Pricing {
   // by key and by expr id: the magnitude bits of the word the value is held in (31 for a
   // 32-bit word, kWideBits - 1 for a double word); 0: not priced
   std::vector<int> key_bits, expr_bits;
+  // by expr id, per operand: the price a double-word operand is read at by an operation that
+  // takes one word (a math function, fmin/fmax, atan2, a conversion to an integer): narrowed
+  // once to the finest price holding its range (0: read at its own price)
+  std::vector<std::array<double, 2>> narrow_read;
 };
 
 // A double word (FX_WIDE, fx_runtime.h): an int64_t raw word of at most 2^62 - 1 in
@@ -89,6 +94,7 @@ enum class Form {
 
 struct Operand {
   int exp = 0;         // the exponent 2^exp the operand's raw word is read at
+  bool narrowed = false; // a double word read as one word at 2^exp (Pricing::narrow_read)
   double bits = 0;     // the right shift that brings it to the result's price (log2 of the
                        // price ratio; negative: a left shift; 0 when either is not priced)
   double lost = 0;       // (a ± b) the low bits the alignment drops (0 where it drops nothing
@@ -137,7 +143,7 @@ long long quantise(double value, double price);
 // The raw words at a price inside [lo, hi] (the grid points of the range, clamped to a 32-bit
 // word), and the ones enclosing it (a value rounded to the point just past a bound off the
 // grid still keeps the range).
-std::pair<long long, long long> raw_inside(double lo, double hi, double price);
+std::pair<long long, long long> raw_inside(double lo, double hi, double price, bool wide = false);
 std::pair<long long, long long> raw_enclosing(double lo, double hi, double price, bool wide = false);
 
 // The exponents fxscale's prices keep to: a product of two prices (a 64-bit intermediate)

@@ -30,11 +30,15 @@ bool build_emitted(const Options &opt, const std::string &dir, const std::vector
                    bool ubsan, const std::string &so, std::string &error);
 
 // fxv_wrap.c: per kernel K that `skipped` does not name, an entry with one signature,
-//   int64_t fxv_K(void *const *refs, const int32_t *vals)
-// calling the emitted K with its reference arguments from refs and the others from vals.
+//   int64_t fxv_K(void *const *refs, const int64_t *vals)
+// calling the emitted K with its reference arguments from refs and the others from vals;
+// per struct S of `layouts` (a struct's cell paths, in CellMap's order), the emitted struct's
+// layout as the compiler lays it out, which verify fills and reads cells by:
+//   const size_t fxv_layout_S[] = {sizeof(struct S), offsetof(struct S, path_0), ...}
 std::string wrapper_source(const std::vector<const ir::Function *> &kernels,
                            const std::map<const ir::Function *, std::string> &skipped,
-                           const std::vector<std::string> &headers);
+                           const std::vector<std::string> &headers,
+                           const std::map<std::string, std::vector<std::string>> &layouts);
 
 // The built code, loaded: the emitted code in checked mode with its runtime's counters
 // (overflows, fx::range violations, the sites of the first of each since they were last 0,

@@ -22,6 +22,7 @@
 #include <fstream>
 #include <map>
 #include <random>
+#include <cstring>
 #include <set>
 #include <sstream>
 
@@ -40,6 +41,7 @@ CellMap cells_of(const Analysed &a, const std::string &st_name) {
       c.key.push_back(key);
       c.real.push_back(real);
       c.price.push_back(key >= 0 && real && a.plan.keys[key].price > 0 ? a.plan.keys[key].price : 1.0);
+      c.wide.push_back(key >= 0 && real && a.plan.keys[key].wide);
       c.path.push_back(exec::cell_path(type, i));
     }
   }
@@ -95,14 +97,19 @@ namespace {
 // integer for the fixed-point code, quantised by the target's rounding as a converter would.
 struct Draw {
   double value = 0; // physical
-  int32_t raw = 0;
+  int64_t raw = 0;
 };
-int32_t quantise(double x, double price, bool truncate) {
-  double r = truncate ? std::floor(x / price) : std::round(x / price);
-  r = std::min(std::max(r, -2147483648.0), 2147483647.0);
-  return static_cast<int32_t>(r);
+// (a double word, FX_WIDE: saturated to +-(2^62 - 1), fx_runtime.h's FX_WIDE_MAX)
+int64_t quantise(double x, double price, bool truncate, bool wide = false) {
+  const double r = truncate ? std::floor(x / price) : std::round(x / price);
+  if (wide) {
+    const double lim = 4611686018427387904.0; // 2^62
+    return r >= lim ? INT64_MAX / 2 : r <= -lim ? -(INT64_MAX / 2) : static_cast<int64_t>(r);
+  }
+  return static_cast<int32_t>(std::min(std::max(r, -2147483648.0), 2147483647.0));
 }
-Draw draw(std::mt19937_64 &g, long trial, double lo, double hi, double price, bool real, bool truncate) {
+Draw draw(std::mt19937_64 &g, long trial, double lo, double hi, double price, bool real, bool truncate,
+          bool wide) {
   Draw d;
   double x;
   if (trial == 0)
@@ -122,7 +129,7 @@ Draw draw(std::mt19937_64 &g, long trial, double lo, double hi, double price, bo
     return d;
   }
   d.value = std::min(std::max(x, lo), hi);
-  d.raw = quantise(d.value, price, truncate);
+  d.raw = quantise(d.value, price, truncate, wide);
   return d;
 }
 
@@ -229,7 +236,7 @@ bool read_inputs(const Analysed &a, const std::vector<const ir::Function *> &ker
 // The same calls in the UBSan build, in a child process: a trap (undefined behaviour in the
 // emitted code or the runtime) kills only the child. True when one trapped.
 bool replay_ubsan(const std::string &so, const std::string &kernel,
-                  const std::vector<std::pair<std::vector<std::vector<int32_t>>, std::vector<int32_t>>> &calls,
+                  const std::vector<std::pair<std::vector<std::vector<uint64_t>>, std::vector<int64_t>>> &calls,
                   std::string &note) {
   std::fflush(nullptr);
   const pid_t pid = ::fork();
@@ -241,7 +248,7 @@ bool replay_ubsan(const std::string &so, const std::string &kernel,
     void *h = ::dlopen(so.c_str(), RTLD_NOW | RTLD_LOCAL);
     if (!h)
       ::_exit(3);
-    using Entry = int64_t (*)(void *const *, const int32_t *);
+    using Entry = int64_t (*)(void *const *, const int64_t *);
     Entry e = reinterpret_cast<Entry>(::dlsym(h, ("fxv_" + kernel).c_str()));
     if (!e)
       ::_exit(3);
@@ -363,18 +370,23 @@ public:
   bool setup(std::string &error);
   // Every trial (rows: given inputs, else opt.trials drawn); false with error set.
   bool trials(const std::vector<std::map<int, double>> *rows, std::string &error);
-  const std::vector<std::pair<std::vector<std::vector<int32_t>>, std::vector<int32_t>>> &replay() const {
+  const std::vector<std::pair<std::vector<std::vector<uint64_t>>, std::vector<int64_t>>> &replay() const {
     return replay_;
   }
 
 private:
-  using Entry = int64_t (*)(void *const *, const int32_t *);
+  using Entry = int64_t (*)(void *const *, const int64_t *);
   using RefEntry = double (*)(double *const *, const double *);
   using DrawEntry = void (*)(double *const *, double *);
   // The inputs of trial t (a given row's values, the others drawn); false: the FX_DRAW
   // function moved them outside an annotation (the trial is rejected).
   bool inputs(long t, const std::map<int, double> *row);
   Draw pick(long t, const std::map<int, double> *row, int key, double lo, double hi, double price, bool real);
+  bool wide(int key) const { return key >= 0 && a_.plan.keys[key].wide; }
+  // the cells of the reference parameters into the emitted structs (by the layout the
+  // compiler gave them, fxv_layout_S) and back
+  void pack();
+  void unpack();
   // Runs the trial on the inputs and judges its outputs; false with error set.
   bool call(std::string &error);
   void compare(int key, double fixed, double exact, double flt, double interp) {
@@ -398,13 +410,15 @@ private:
   DrawEntry draw_fn_ = nullptr;
   std::vector<Param> params_;
   std::vector<int> fobj_, eobj_;
-  std::vector<std::vector<int32_t>> raw_; // the reference parameters' cells: raw words
+  std::vector<std::vector<int64_t>> raw_; // the reference parameters' cells: raw words
+  std::vector<std::vector<size_t>> layout_; // each one's struct: its size, then each cell's offset
+  std::vector<std::vector<uint64_t>> obj_;  // and the struct itself, as the emitted code sees it
   std::vector<std::vector<double>> refv_; // and real values (the compiled original's)
-  std::vector<int32_t> vals_;             // the value parameters: raw words
+  std::vector<int64_t> vals_;             // the value parameters: raw words
   std::vector<double> fscal_;             // and real values
   int ret_key_ = -1;
   // Every trial's raw inputs, replayed in the UBSan build afterwards.
-  std::vector<std::pair<std::vector<std::vector<int32_t>>, std::vector<int32_t>>> replay_;
+  std::vector<std::pair<std::vector<std::vector<uint64_t>>, std::vector<int64_t>>> replay_;
 };
 
 bool KernelRun::setup(std::string &error) {
@@ -444,6 +458,14 @@ bool KernelRun::setup(std::string &error) {
       eobj_.push_back(ex_.object(p.var->type->st->name));
       raw_.emplace_back(p.cells.path.size(), 0);
       refv_.emplace_back(p.cells.path.size(), 0.0);
+      const std::string lay = "fxv_layout_" + p.var->type->st->name;
+      const size_t *l = static_cast<const size_t *>(::dlsym(built_.fixed, lay.c_str()));
+      if (!l) {
+        error = "the built code has no " + lay;
+        return false;
+      }
+      layout_.emplace_back(l, l + 1 + p.cells.path.size());
+      obj_.emplace_back((l[0] + 7) / 8, 0); // 8-byte words: aligned for any field
     }
   ret_key_ = a_.r.key(a_.m->values().result(fn_));
   return true;
@@ -451,16 +473,17 @@ bool KernelRun::setup(std::string &error) {
 
 Draw KernelRun::pick(long t, const std::map<int, double> *row, int key, double lo, double hi, double price,
                      bool real) {
+  const bool w = real && wide(key);
   if (row) {
     auto v = row->find(key);
     if (v != row->end()) {
       Draw d;
       d.value = real ? v->second : std::round(v->second);
-      d.raw = real ? quantise(v->second, price, truncate_) : static_cast<int32_t>(d.value);
+      d.raw = real ? quantise(v->second, price, truncate_, w) : static_cast<int32_t>(d.value);
       return d;
     }
   }
-  return draw(g_, row ? t + 2 : t, lo, hi, price, real, truncate_);
+  return draw(g_, row ? t + 2 : t, lo, hi, price, real, truncate_, w);
 }
 
 bool KernelRun::inputs(long t, const std::map<int, double> *row) {
@@ -502,7 +525,8 @@ bool KernelRun::inputs(long t, const std::map<int, double> *row) {
       inside = false;
     if (!real)
       v = std::round(v);
-    return real ? quantise(v, price, truncate_) : static_cast<int32_t>(std::min(std::max(v, -2147483648.0), 2147483647.0));
+    return real ? quantise(v, price, truncate_, wide(key))
+                : static_cast<int64_t>(std::min(std::max(v, -2147483648.0), 2147483647.0));
   };
   ri = 0;
   size_t vi = 0;
@@ -520,6 +544,48 @@ bool KernelRun::inputs(long t, const std::map<int, double> *row) {
   return inside;
 }
 
+void KernelRun::pack() {
+  size_t ri = 0;
+  for (const Param &p : params_) {
+    if (!p.var->is_ref)
+      continue;
+    unsigned char *b = reinterpret_cast<unsigned char *>(obj_[ri].data());
+    for (size_t i = 0; i < p.cells.path.size(); ++i) {
+      const size_t off = layout_[ri][i + 1];
+      if (p.cells.wide[i]) {
+        const int64_t v = raw_[ri][i];
+        std::memcpy(b + off, &v, sizeof v);
+      } else {
+        const int32_t v = static_cast<int32_t>(raw_[ri][i]);
+        std::memcpy(b + off, &v, sizeof v);
+      }
+    }
+    ++ri;
+  }
+}
+
+void KernelRun::unpack() {
+  size_t ri = 0;
+  for (const Param &p : params_) {
+    if (!p.var->is_ref)
+      continue;
+    const unsigned char *b = reinterpret_cast<const unsigned char *>(obj_[ri].data());
+    for (size_t i = 0; i < p.cells.path.size(); ++i) {
+      const size_t off = layout_[ri][i + 1];
+      if (p.cells.wide[i]) {
+        int64_t v = 0;
+        std::memcpy(&v, b + off, sizeof v);
+        raw_[ri][i] = v;
+      } else {
+        int32_t v = 0;
+        std::memcpy(&v, b + off, sizeof v);
+        raw_[ri][i] = v;
+      }
+    }
+    ++ri;
+  }
+}
+
 bool KernelRun::call(std::string &error) {
   size_t ri = 0;
   for (const Param &p : params_)
@@ -530,11 +596,12 @@ bool KernelRun::call(std::string &error) {
       }
       ++ri;
     }
+  pack();
   if (opt_.ubsan)
-    replay_.push_back({raw_, vals_});
+    replay_.push_back({obj_, vals_});
   std::vector<void *> refs;
-  for (auto &r : raw_)
-    refs.push_back(r.data());
+  for (auto &o : obj_)
+    refs.push_back(o.data());
   std::vector<double *> rrefs;
   for (auto &r : refv_)
     rrefs.push_back(r.data());
@@ -543,6 +610,7 @@ bool KernelRun::call(std::string &error) {
   *built_.assume_count = 0;
   std::fill(built_.op_calls, built_.op_calls + built_.n_ops, 0ULL);
   const int64_t ret_raw = entry_(refs.data(), vals_.data());
+  unpack();
   if (const cost::FunctionCost *fc = costs_.find(fn_->name)) {
     kr_.ops_exact = fc->exact;
     ++kr_.ops_checked;
@@ -649,7 +717,13 @@ llvm::Expected<Report> run(const Analysed &a, const std::vector<emit::File> &fil
     if (!why.empty())
       skipped[fn] = why;
   }
-  std::ofstream(dir + "/fxv_wrap.c") << wrapper_source(kernels, skipped, headers);
+  std::map<std::string, std::vector<std::string>> layouts; // the structs the kernels take by reference
+  for (const ir::Function *fn : kernels)
+    if (!skipped.count(fn))
+      for (const ir::Var *p : fn->params)
+        if (p->is_ref && p->type->kind == ir::Type::StructT && !layouts.count(p->type->st->name))
+          layouts[p->type->st->name] = cells_of(a, p->type->st->name).path;
+  std::ofstream(dir + "/fxv_wrap.c") << wrapper_source(kernels, skipped, headers, layouts);
   sources.push_back(dir + "/fxv_wrap.c");
   sources.push_back(opt.runtime_dir + "/fx_runtime.c");
 

@@ -52,6 +52,7 @@ struct CellMap {
   std::vector<int> key;           // analysis key (-1: never seen)
   std::vector<double> price;      // the key's price (1 for integers)
   std::vector<bool> real;
+  std::vector<bool> wide;         // held in a double word (int64_t) in the emitted struct
 };
 CellMap cells_of(const Analysed &a, const std::string &struct_name);
 

@@ -22,7 +22,9 @@ annotations. The outcome of a program is one of:
   HANG       no answer within the time limit (a bug)
 
 Usage: fxfuzz.py FXSCALE --count N [--seed S] [--jobs J] [--work DIR] [--trials T]
-                 [--batch B] [--keep DIR] [--report FILE]
+                 [--batch B] [--keep DIR] [--report FILE] [--wide]
+--wide puts FX_WIDE on some unpriced values (fields, parameters, locals, state), drawn from a
+random stream of its own: the same seeds give the same programs otherwise.
 Programs are verified B at a time (one file, each program with its own names, so the
 compilers run once per batch); a program that is not clean in its batch is rerun alone, so
 every outcome and every kept reproducer is that of the single program.
@@ -49,10 +51,16 @@ def fmt(x):
 
 
 class Gen:
-    def __init__(self, seed):
+    def __init__(self, seed, wide=False):
         self.r = random.Random(seed)
         self.lines = []
         self.n = 0
+        # --wide: FX_WIDE on some unpriced values (double words), drawn from a stream of its
+        # own, so that a seed's program is otherwise the same as without it
+        self.w = random.Random(seed * 7919 + 17) if wide else None
+
+    def wide(self, price=None):
+        return " FX_WIDE" if self.w is not None and not price and self.w.random() < 0.3 else ""
 
     def rng_range(self):
         m = mag(self.r)
@@ -146,11 +154,12 @@ class Gen:
         arr_range = self.rng_range()
         out.append("struct Vec {")
         for name, rg, pr in fields:
-            out.append(f"  double {name}{self.annot(rg, pr)};")
+            out.append(f"  double {name}{self.wide(pr)}{self.annot(rg, pr)};")
         out.append(f"  double v[{alen}]{self.annot(arr_range)};")
         out.append("};")
         state_range = self.rng_range()
-        out.append(f"struct State {{\n  double s{self.annot(state_range)};\n  double hist[{alen}]{self.annot(state_range)};\n}};")
+        out.append(f"struct State {{\n  double s{self.wide()}{self.annot(state_range)};\n"
+                   f"  double hist[{alen}]{self.wide()}{self.annot(state_range)};\n}};")
         # a helper
         hr = self.rng_range()
         out.append(f"double helper(double a{self.annot(hr)}, double b) {{ return {self.expr(['a', 'b'], 2)}; }}")
@@ -158,7 +167,8 @@ class Gen:
         scalars = []
         for i in range(r.randint(1, 3)):
             lo, hi = self.rng_range()
-            params.append(f"double x{i}{self.annot((lo, hi), self.price())}")
+            pr = self.price()
+            params.append(f"double x{i}{self.wide(pr)}{self.annot((lo, hi), pr)}")
             scalars.append(f"x{i}")
         two_roles = r.random() < 0.5
         sig = ", ".join(["const Vec &in"] + (["Vec &out"] if two_roles else []) + ["State &st"] + params)
@@ -167,11 +177,11 @@ class Gen:
         body = []
         for t in range(r.randint(1, 4)):
             e = self.expr(vars_, r.randint(1, 3))
-            body.append(f"  double t{t} = {e};")
+            body.append(f"  double t{t}{self.wide()} = {e};")
             vars_.append(f"t{t}")
         if r.random() < 0.7:
             e = self.expr(vars_ + ["in.v[i]", "st.hist[i]"], 2)
-            body.append(f"  double acc = 0.0;")
+            body.append(f"  double acc{self.wide()} = 0.0;")
             body.append(f"  for (int i = 0; i < {alen}; ++i) {{")
             body.append(f"    acc = acc + {self.expr(vars_ + ['in.v[i]'], 2)};")
             lo, hi = state_range
@@ -179,7 +189,7 @@ class Gen:
             body.append("  }")
             vars_.append("acc")
         if r.random() < 0.5:
-            body.append(f"  double b = 0.0;")
+            body.append(f"  double b{self.wide()} = 0.0;")
             body.append(f"  if ({self.cond(vars_)}) {{")
             body.append(f"    b = {self.expr(vars_, 2)};")
             body.append("  } else {")
@@ -215,7 +225,7 @@ def emit_opts(args, i):
 
 def run_one(args, i):
     seed = seed_of(args, i)
-    src = Gen(seed).program()
+    src = Gen(seed, args.wide).program()
     path = os.path.join(args.work, f"p{i}.cpp")
     with open(path, "w") as f:
         f.write(src)
@@ -270,7 +280,7 @@ def run_batch(args, first):
         return [run_one(args, ids[0])]
     parts = ['#include "fx/annotate.h"', "#include <cmath>", ""]
     for i in ids:
-        body = Gen(seed_of(args, i)).program().split("\n", 3)[3]
+        body = Gen(seed_of(args, i), args.wide).program().split("\n", 3)[3]
         parts.append(BATCH_NAMES.sub(lambda m: f"{m.group(1)}_{i}", body))
     path = os.path.join(args.work, f"batch{first}.cpp")
     with open(path, "w") as f:
@@ -312,6 +322,7 @@ def main():
     ap.add_argument("--report", help="write a Markdown summary here")
     ap.add_argument("--no-fail", action="store_true", help="exit 0 even when bugs were found (the report lists them)")
     ap.add_argument("--batch", type=int, default=8, help="programs per verify run (default 8; 1: each alone)")
+    ap.add_argument("--wide", action="store_true", help="FX_WIDE on some unpriced values (double words)")
     args = ap.parse_args()
     os.makedirs(args.work, exist_ok=True)
     t0 = time.time()

@@ -6,6 +6,7 @@
 #include <climits>
 #include <cmath>
 #include <random>
+#include <tuple>
 
 namespace {
 
@@ -556,4 +557,73 @@ TEST(Runtime, DoubleWordSumsScalesAndCompares) {
   EXPECT_EQ(fx_overflow_count, 1);
   EXPECT_EQ(fx_wneg(INT64_MIN), INT64_MAX / 2);
   EXPECT_EQ(fx_wabs(-(INT64_MAX / 2)), INT64_MAX / 2);
+}
+
+// The exact sum a 2^ea + b 2^eb, at 2^lo, when the exponents are at most 62 apart; beyond,
+// the exact sum rounded to 2^e by its sign and floor part alone, computed from the exact
+// rational (the finer part is below a's LSB): S_hi 2^(lo') + S_lo with S_lo the finer
+// operand, rounded by ref_div on a 2^(ea - e) + floor(b 2^(eb - e)) and the fraction's sign.
+TEST(Runtime, DoubleWordAlignedSumIsTheExactSumRoundedOnce) {
+  const auto vals = wide_values();
+  for (int64_t a : vals)
+    for (int64_t b : vals)
+      for (auto [ea, eb, e] : {std::tuple{0, 0, 0}, {0, -62, -40}, {-62, 0, -10}, {5, -3, 2}, {-20, -20, -25}, {10, -50, 12},
+                               {-30, 30, 40}, {0, 0, 70}, {0, -1, -1}, {0, -63, -2}, {0, -64, 0}, {10, -100, -20},
+                               {-100, 10, -30}, {0, -70, -8}, {0, -200, 1}, {64, 0, 60}, {0, -63, -70},
+                               {-10, -75, -72}, {-10, -75, -71}, {-10, -75, -73}, {0, -65, -62}}) {
+        const int lo = std::min(ea, eb);
+        if (std::abs(ea - eb) > 63) { // far apart: against a reference built from the rational
+          for (int sub = 0; sub < 2; ++sub) {
+            // value = C + F, C the coarser term, F the finer (|F| < 2^(finer + 63) <= coarser's LSB)
+            const bool a_coarse = ea > eb;
+            const int64_t c = a_coarse ? a : b, f = a_coarse ? b : a;
+            const int ec = a_coarse ? ea : eb, ef = a_coarse ? eb : ea;
+            const int sc = (!a_coarse && sub) ? -1 : 1, sf = (a_coarse && sub) ? -1 : 1;
+            // at 2^t, t = min(ec, e - 2): C exact (when it fits), F = its floor plus a sticky fraction
+            const int t = std::min(ec, e - 2);
+            if (c != 0 && (ec - e > 62 || (ec - e == 62 && (c > 1 || c < -1)))) {
+              // |C + F| > |C| / 2 >= 2^62 LSB of 2^e: past the double word, saturated and counted
+              fx_overflow_count = 0;
+              const int64_t got = sub ? fx_wsub_at(a, ea, b, eb, e) : fx_wadd_at(a, ea, b, eb, e);
+              EXPECT_EQ(got, (sc * c > 0) ? INT64_MAX / 2 : -(INT64_MAX / 2)) << a << "@" << ea << " and " << b << "@" << eb;
+              EXPECT_GT(fx_overflow_count, 0);
+              continue;
+            }
+            if (ec - t > 62 && (c > 1 || c < -1))
+              continue; // not a case the 128-bit reference can form (|C| 2^(ec - t) past 2^126)
+            const __int128 Ct = (__int128)sc * ((__int128)c << (ec - t));
+            const int k = t - ef; // > 0
+            const __int128 Fs = (__int128)sf * f;
+            __int128 Ff; bool frac;
+            if (k >= 127) { Ff = Fs < 0 ? -1 : 0; frac = Fs != 0; }
+            else { Ff = Fs >> k; frac = (Ff << k) != Fs; } // floor (arithmetic shift of a 128-bit value)
+            const __int128 T = 2 * (Ct + Ff) + (frac ? 1 : 0); // at 2^(t-1): round to odd
+            const int s = e - (t - 1);
+            const __int128 expect = s >= 127 ? (kNearest ? 0 : (T < 0 ? -1 : 0)) : ref_div(T, (__int128)1 << s);
+            const int64_t got = sub ? fx_wsub_at(a, ea, b, eb, e) : fx_wadd_at(a, ea, b, eb, e);
+            EXPECT_EQ(got, wsat(expect)) << a << "@" << ea << (sub ? " - " : " + ") << b << "@" << eb << " at " << e;
+          }
+          continue;
+        }
+        const __int128 A = (__int128)a * ((__int128)1 << (ea - lo)), B = (__int128)b * ((__int128)1 << (eb - lo)); // |.| <= 2^126
+        for (int sub = 0; sub < 2; ++sub) {
+          const __int128 S = sub ? A - B : A + B;
+          const int s = e - lo;
+          __int128 expect;
+          bool big = false; // past the double word before any rounding
+          if (s <= 0) {
+            const __int128 m = S < 0 ? -S : S;
+            big = S != 0 && (s < -62 || m > (kWideMax >> -s));
+            expect = big ? (S > 0 ? kWideMax : -kWideMax) : S * ((__int128)1 << -s);
+          } else if (s >= 127)
+            expect = kNearest ? 0 : (S < 0 ? -1 : 0);
+          else
+            expect = ref_div(S, (__int128)1 << s);
+          fx_overflow_count = 0;
+          const int64_t got = sub ? fx_wsub_at(a, ea, b, eb, e) : fx_wadd_at(a, ea, b, eb, e);
+          EXPECT_EQ(got, wsat(expect)) << a << "@" << ea << (sub ? " - " : " + ") << b << "@" << eb << " at " << e;
+          EXPECT_EQ(fx_overflow_count > 0, big || expect > kWideMax || expect < -kWideMax)
+              << a << "@" << ea << (sub ? " - " : " + ") << b << "@" << eb << " at " << e;
+        }
+      }
 }

@@ -2,8 +2,12 @@
 // sign, priced as a 63-bit word. The accumulator of four squares over [0, 2.56e8] gets 2^-34
 // (2.56e8 / 2^-34 = 4.4e18 <= 2^62) where one word gives 2^-3, and its bound drops from
 // 0.43 (four roundings at 2^-3) to the inputs' quantisation carried through the squares.
-// The products feeding it are formed in the double word. emit refuses double words (not
-// written yet), exit 2, writing nothing; bad uses of FX_WIDE are fx-annotation at their line.
+// The products feeding it are formed in the double word (fx_mul_wide: exact). emit writes
+// int64_t and the double-word runtime; verify runs it against the float original under both
+// targets, with double-word state, parameters and results (state.cpp). An operation that takes
+// one word (sqrt, fmin) reads a double word narrowed once to the finest price of one word
+// holding it (narrowed.cpp: 2^-11 for [1, 1e6 + 1]), a rounding the bound includes. Bad uses
+// of FX_WIDE are fx-annotation.
 // RUN: rm -rf %t && split-file %s %t
 // RUN: %fxscale analyze --format=json %t/acc.cpp -- | FileCheck %s --check-prefix=WIDE
 // WIDE:      "error": 0.122070312
@@ -18,10 +22,26 @@
 // NARROW:      "price": 0.125,
 // NARROW-NEXT: "q_format": "Q28.3",
 // NARROW:      "word_bits": 32
-// RUN: %exitcode %fxscale emit %t/acc.cpp -o %t/out -- 2>&1 | FileCheck %s --check-prefix=EMIT
-// EMIT: acc.cpp:6:13: error: emit: 'gain::pp' is a double word (FX_WIDE): fxscale analyses and prices double words, but does not emit them yet [fx-unsupported]
-// EMIT: exit: 2
-// RUN: not ls %t/out
+// RUN: %fxscale emit %t/acc.cpp -o %t/out -- && FileCheck %s --check-prefix=EMIT < %t/out/acc_fx.c
+// EMIT: int32_t gain(const struct In *in) {
+// EMIT: int64_t pp;
+// EMIT: pp = fx_wadd(pp, fx_wscale(fx_mul_wide(in->phi[j], in->phi[j], 0), 2));
+// EMIT: return fx_wnarrow(fx_wdiv(INT32_C(1073741824) /* 1 */, fx_wadd(pp, fx_wscale(INT32_C(1073741824) /* 1 */, -4)), 65), 31);
+// RUN: %fxscale emit %t/state.cpp -o %t/out2 -- && FileCheck %s --check-prefix=STATE < %t/out2/fx_types.h
+// STATE: int64_t sum; /* [0, 1e+06], price 2^-42 */
+// STATE: #define FX_PRICE_Acc_sum 2.2737367544323206e-13 /* Acc::sum: 2^-42, Q21.42 in a double word (int64_t); range [0, 1e+06] */
+// STATE: static inline int64_t Acc_sum_to_raw(double v) {
+// RUN: %fxscale verify --trials 300 %t/acc.cpp %t/state.cpp -- | FileCheck %s --check-prefix=VERIFY
+// RUN: %fxscale verify --trials 300 --target truncating %t/acc.cpp %t/state.cpp -- | FileCheck %s --check-prefix=VERIFY
+// VERIFY-DAG: | `mean_square` | 300 | {{[0-9]+}} | 0 |
+// VERIFY-DAG: | `wide_dot` | 300 | 300 | 0 |
+// VERIFY-DAG: | `gain` | 300 | 300 | 0 |
+// VERIFY: verify: clean
+// RUN: %fxscale emit %t/narrowed.cpp -o %t/out3 -- && FileCheck %s --check-prefix=NARROWED < %t/out3/narrowed_fx.c
+// NARROWED: return fx_add(fx_sqrt(fx_wnarrow(s, 31), -11, -21), fx_rescale(fx_min_at(fx_wnarrow(s, 31), -11,
+// RUN: %fxscale verify --trials 300 %t/narrowed.cpp -- | FileCheck %s --check-prefix=VERIFY2
+// VERIFY2: | `k` | 300 | 300 | 0 |
+// VERIFY2: verify: clean
 // RUN: %exitcode %fxscale analyze %t/bad.cpp -- 2>&1 | FileCheck %s --check-prefix=BAD
 // BAD: bad.cpp:3:9: error: FX_WIDE on 'Io::n', an integer: only a real value can be held in a double word [fx-annotation]
 // BAD: bad.cpp:4:13: error: FX_WIDE on 'Io::flag', a bool: only a real value can be held in a double word [fx-annotation]
@@ -45,6 +65,28 @@ FX_KERNEL double gain(const In &in) {
   for (int j = 0; j < 4; ++j)
     pp += in.phi[j] * in.phi[j];
   return 1.0 / (pp + 1.0);
+}
+//--- state.cpp
+#include "fx/annotate.h"
+// A running sum of squared residuals and its mean square: the sum in a double word.
+struct Acc {
+  double sum FX_WIDE FX_RANGE(0.0, 1.0e6);
+  double n FX_RANGE(0.0, 1.0e6);
+};
+FX_KERNEL double mean_square(Acc &a, double r FX_RANGE(-1.0, 1.0)) {
+  a.sum = fx::range(a.sum + r * r, 0.0, 1.0e6);
+  a.n = fx::range(a.n + 1.0, 0.0, 1.0e6);
+  return a.sum / (a.n + 1.0);
+}
+FX_KERNEL FX_WIDE double wide_dot(double x FX_WIDE FX_RANGE(-1000.0, 1000.0), double y FX_RANGE(-1.0, 1.0)) {
+  return x * y + 1e-9 * x;
+}
+//--- narrowed.cpp
+#include "fx/annotate.h"
+#include <cmath>
+FX_KERNEL double k(double x FX_RANGE(0.0, 1000.0)) {
+  double s FX_WIDE = x * x + 1.0;
+  return sqrt(s) + fmin(s, 2.0);
 }
 //--- bad.cpp
 #include "fx/annotate.h"
