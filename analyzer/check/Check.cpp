@@ -66,8 +66,10 @@ void additions(const ir::Module &m, const ranges::Result &r, const scale::Plan &
                                        scale::price_str(px)});
         d.notes.push_back({e->loc, "the result's range " + r.exprs[i].range.str() +
                                        " needs the coarser price " + scale::price_str(pr)});
-        d.fix = "narrow the larger operand's range (a tighter annotation of its inputs), reorder "
-                "to add small terms first, or use a 64-bit accumulator";
+        d.fix = pr.wide ? "narrow the larger operand's range (a tighter annotation of its inputs), or reorder to add "
+                          "small terms first (the sum is already a double word)"
+                        : "narrow the larger operand's range (a tighter annotation of its inputs), reorder "
+                          "to add small terms first, or hold the sum in a double word (FX_WIDE on its variable)";
       }
     }
   }

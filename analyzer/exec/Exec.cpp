@@ -122,9 +122,10 @@ void Machine::set(int obj, const std::string &path, double value) {
     mem_[c].raw = to_raw(value, cell_price_[c]);
 }
 
-double Machine::get(int obj, const std::string &path) const {
+double Machine::get(int obj, const std::string &path) const { return static_cast<double>(get_long(obj, path)); }
+long double Machine::get_long(int obj, const std::string &path) const {
   const int64_t c = objects_.at(obj).cells.at(path);
-  return mode_ != Mode::Fixed ? static_cast<double>(mem_[c].f) : mem_[c].raw * cell_price_[c];
+  return mode_ != Mode::Fixed ? mem_[c].f : static_cast<long double>(mem_[c].raw) * cell_price_[c];
 }
 
 // Round a quotient num / den (den != 0) to an integer under the target's rounding:
@@ -327,8 +328,10 @@ double Machine::call_or_throw(const std::string &function, const std::vector<int
     prices.push_back(price);
   }
   const V r = run(fn, refs, args, prices);
+  last_result_ = 0;
   if (!fn->ret)
     return 0;
+  last_result_ = mode_ != Mode::Fixed ? r.f : static_cast<long double>(r.raw) * last_ret_price_;
   if (mode_ != Mode::Fixed)
     return static_cast<double>(r.f);
   if (fn->ret->scalar != ir::Scalar::Real)

@@ -59,6 +59,10 @@ public:
   // "dgamma[3][1]", "xhat.alpha[2]"), in physical units (fixed mode converts).
   void set(int obj, const std::string &path, double value);
   double get(int obj, const std::string &path) const;
+  // The same in long double: the exact mode's value itself (a double word's 62 bits are more
+  // than a double holds), and the last call's result.
+  long double get_long(int obj, const std::string &path) const;
+  long double last_result() const { return last_result_; }
   // Call a function: reference parameters take objects in order, value parameters the
   // scalars in order. Returns the result (0 for void), or an error where the program cannot
   // be run (a division by zero, an index out of bounds, calls nested too deep, no such
@@ -145,6 +149,7 @@ private:
   Mode mode_;
   const scale::Pricing *pricing_;
   int word_bits_;
+  long double last_result_ = 0;
   int ebits(const ir::Expr *e) const; // the bits of e's word (a double word's 63, else word_bits_)
   std::vector<V> mem_;
   std::vector<int> cell_key_;

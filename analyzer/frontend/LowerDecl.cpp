@@ -494,13 +494,27 @@ int Lowerer::lower_kernels() {
   class Finder : public RecursiveASTVisitor<Finder> {
   public:
     std::vector<const FunctionDecl *> found;
+    std::vector<const AnnotateAttr *> on_typedefs; // fx annotations a typedef carries
     bool VisitFunctionDecl(FunctionDecl *fd) {
       if (fd->doesThisDeclarationHaveABody() && has_kernel_attr(fd))
         found.push_back(fd);
       return true;
     }
+    bool VisitTypedefNameDecl(TypedefNameDecl *td) {
+      for (const AnnotateAttr *at : td->specific_attrs<AnnotateAttr>())
+        if (at->getAnnotation().startswith("fx."))
+          on_typedefs.push_back(at);
+      return true;
+    }
   } finder;
   finder.TraverseDecl(ctx_.getTranslationUnitDecl());
+  // An annotation on a type name would apply to nothing fxscale reads: said, not dropped.
+  for (const AnnotateAttr *at : finder.on_typedefs)
+    if (!sm_.isInSystemHeader(at->getLocation()))
+      diags_.add(FindingId::Annotation, loc(at->getLocation()),
+                 "an annotation on a typedef or using declaration is not read (fxscale reads annotations on "
+                 "variables, parameters, fields and functions)")
+          .fix = "put the annotation on each variable, parameter or field of that type";
   lower_draws(finder.found);
   for (const FunctionDecl *fd : finder.found) {
     if (sm_.isInSystemHeader(fd->getLocation()))

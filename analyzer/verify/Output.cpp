@@ -86,8 +86,30 @@ std::string text(const Report &r) {
   if (!thin.empty())
     o << "compared on under a tenth of their trials, the rest rejected by an fx::range (more --trials, or inputs "
          "that keep the assumptions, give more evidence): " << thin << "\n";
-  o << (r.clean() ? "verify: clean" : "verify: FAILED")
-    << (rejected ? " (" + std::to_string(rejected) + " trials rejected: their inputs break an fx::range)" : std::string())
+  // Why it failed, by kernel, in the table's words (the rejected trials are not a failure).
+  std::string why;
+  for (const KernelReport &k : r.kernels) {
+    std::string w;
+    auto add = [&](bool on, const std::string &what) {
+      if (on)
+        w += (w.empty() ? "" : ", ") + what;
+    };
+    add(k.above_bound > 0, std::to_string(k.above_bound) + " value(s) above their bound");
+    add(k.outside_range > 0, std::to_string(k.outside_range) + " outside their static range");
+    add(k.overflows > 0, std::to_string(k.overflows) + " overflow(s)");
+    add(k.assume_fixed > 0, "the emitted code broke an fx::range " + std::to_string(k.assume_fixed) + " time(s)");
+    add(k.lowering_mismatch > 0, "the original and the IR differ on " + std::to_string(k.lowering_mismatch) + " value(s)");
+    add(k.ub, "UBSan");
+    add(k.ops_outside > 0, "operation counts outside fxscale cost's bounds");
+    add(k.unverifiable, "not run");
+    add(k.trials > 0 && k.assume_trials + k.draw_rejected == k.trials, "every trial rejected");
+    if (!w.empty())
+      why += (why.empty() ? "" : "; ") + k.name + ": " + w;
+  }
+  o << (r.clean() ? "verify: clean" : "verify: FAILED (" + why + ")")
+    << (rejected ? std::string(r.clean() ? " (" : "; ") + std::to_string(rejected) +
+                       " trials rejected: their inputs break an fx::range" + (r.clean() ? ")" : "")
+                 : std::string())
     << "\n";
   return o.str();
 }

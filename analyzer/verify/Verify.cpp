@@ -277,7 +277,7 @@ bool replay_ubsan(const std::string &so, const std::string &kernel,
 void judge(KernelReport &kr, const ranges::ValueRange &v, double price, const Sample &s) {
   if (!v.seen)
     return; // a cell no analysed kernel touches: nothing to compare
-  const double diff = std::fabs(s.fixed - s.exact);
+  const double diff = static_cast<double>(std::fabs(s.fixed - s.exact));
   ++kr.compared;
   if (diff > v.err)
     ++kr.above_bound;
@@ -290,7 +290,7 @@ void judge(KernelReport &kr, const ranges::ValueRange &v, double price, const Sa
     kr.worst_lsb = diff / price;
     kr.worst_lsb_cell = v.name;
   }
-  const double fd = std::fabs(s.fixed - s.flt);
+  const double fd = static_cast<double>(std::fabs(s.fixed - s.flt));
   if (kr.worst_float_cell.empty() || fd > kr.worst_float_diff) {
     kr.worst_float_diff = fd;
     kr.worst_float_cell = v.name;
@@ -389,7 +389,7 @@ private:
   void unpack();
   // Runs the trial on the inputs and judges its outputs; false with error set.
   bool call(std::string &error);
-  void compare(int key, double fixed, double exact, double flt, double interp) {
+  void compare(int key, long double fixed, long double exact, double flt, double interp) {
     if (key < 0)
       return;
     const double price = a_.plan.keys[key].price > 0 ? a_.plan.keys[key].price : 1.0;
@@ -620,7 +620,7 @@ bool KernelRun::call(std::string &error) {
     kr_.ops_outside += !note.empty();
   }
   const long trial_overflows = *built_.overflow_count, trial_assume = *built_.assume_count;
-  double fret = 0, eret = 0, cret = 0;
+  double fret = 0, cret = 0;
   llvm::Expected<double> fr = fl_.call(fn_->name, fobj_, fscal_);
   llvm::Expected<double> er = fr ? ex_.call(fn_->name, eobj_, fscal_) : llvm::Expected<double>(0.0);
   if (!fr || !er) {
@@ -630,7 +630,7 @@ bool KernelRun::call(std::string &error) {
     return false;
   }
   fret = *fr;
-  eret = *er;
+  (void)*er; // the exact result: ex_.last_result(), in long double
   cret = ref_ ? ref_(rrefs.data(), fscal_.data()) : fret;
   ++kr_.trials;
   if (ex_.assumption_violations() > assumed_before) {
@@ -648,7 +648,7 @@ bool KernelRun::call(std::string &error) {
   if (ret_key_ >= 0) {
     const bool real = fn_->ret->scalar == ir::Scalar::Real;
     const double price = real && a_.plan.keys[ret_key_].price > 0 ? a_.plan.keys[ret_key_].price : 1.0;
-    compare(ret_key_, static_cast<double>(ret_raw) * price, eret, cret, fret);
+    compare(ret_key_, static_cast<long double>(ret_raw) * price, ex_.last_result(), cret, fret);
   }
   ri = 0;
   for (const Param &p : params_) {
@@ -657,7 +657,7 @@ bool KernelRun::call(std::string &error) {
     if (!p.var->is_const) {
       const CellMap &c = p.cells;
       for (size_t i = 0; i < c.path.size(); ++i)
-        compare(c.key[i], raw_[ri][i] * c.price[i], ex_.get(eobj_[ri], c.path[i]),
+        compare(c.key[i], static_cast<long double>(raw_[ri][i]) * c.price[i], ex_.get_long(eobj_[ri], c.path[i]),
                 ref_ ? refv_[ri][i] : fl_.get(fobj_[ri], c.path[i]), fl_.get(fobj_[ri], c.path[i]));
     }
     ++ri;

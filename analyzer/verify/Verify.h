@@ -130,7 +130,10 @@ struct Report {
 // exact (long double from the real inputs), flt (the compiled original, or fxscale's
 // interpreter in double without one), interp (fxscale's interpreter in double).
 struct Sample {
-  double fixed = 0, exact = 0, flt = 0, interp = 0;
+  // the fixed-point value and the exact reference in long double: a double word has 62 bits,
+  // more than a double holds, and their difference is what is judged
+  long double fixed = 0, exact = 0;
+  double flt = 0, interp = 0;
 };
 // Counts one sample of value `v` (at `price`) into `kr`: above its error bound, outside its
 // static range, the original against the IR, and the worst cases.

@@ -354,6 +354,9 @@ def main():
                     "random kernel in fxscale's subset, run through `fxscale verify` (analysis, emission, "
                     "checked and UBSan builds, the float original compiled by a real compiler, the exact "
                     "reference) from inputs drawn inside the annotations.\n\n")
+            if args.wide:
+                f.write("With `--wide`: `FX_WIDE` (a double word) on random unpriced values (struct fields, "
+                        "state, parameters, locals), drawn from a random stream of its own.\n\n")
             f.write(f"Programs: {args.count} (seed {args.seed}, {args.trials} calls each); wall time {wall:.0f} s "
                     f"on {args.jobs} jobs, {args.batch} programs per verify run (any program not clean "
                     f"there is rerun alone); every other verify run emits with `--unroll=8`, the rest with loops kept, "

@@ -42,6 +42,13 @@
 // RUN: %fxscale verify --trials 300 %t/narrowed.cpp -- | FileCheck %s --check-prefix=VERIFY2
 // VERIFY2: | `k` | 300 | 300 | 0 |
 // VERIFY2: verify: clean
+// A double word at 2^-55 holding up to 100 rad: 62 bits, more than a double's 53, so verify
+// judges the fixed value against the exact reference in long double (in double, a correct
+// integrator was reported 62 times its bound: 64 LSB of double rounding).
+// RUN: %fxscale verify --trials 300 %t/integ.cpp -- | FileCheck %s --check-prefix=INTEG
+// RUN: %fxscale verify --trials 300 --target truncating %t/integ.cpp -- | FileCheck %s --check-prefix=INTEG
+// INTEG: | `integrate` | 300 | {{[0-9]+}} | 0 |
+// INTEG: verify: clean
 // RUN: %exitcode %fxscale analyze %t/bad.cpp -- 2>&1 | FileCheck %s --check-prefix=BAD
 // BAD: bad.cpp:3:9: error: FX_WIDE on 'Io::n', an integer: only a real value can be held in a double word [fx-annotation]
 // BAD: bad.cpp:4:13: error: FX_WIDE on 'Io::flag', a bool: only a real value can be held in a double word [fx-annotation]
@@ -55,6 +62,9 @@
 // RUN: %exitcode %fxscale analyze %t/args.cpp -- 2>&1 | FileCheck %s --check-prefix=ARGS
 // ARGS: args.cpp:2:59: error: fx.wide takes no arguments [fx-annotation]
 // ARGS: exit: 2
+// RUN: %exitcode %fxscale analyze %t/typedef.cpp -- 2>&1 | FileCheck %s --check-prefix=TYPEDEF
+// TYPEDEF: typedef.cpp:2:21: error: an annotation on a typedef or using declaration is not read (fxscale reads annotations on variables, parameters, fields and functions) [fx-annotation]
+// TYPEDEF: exit: 2
 //--- acc.cpp
 #include "fx/annotate.h"
 struct In {
@@ -88,6 +98,15 @@ FX_KERNEL double k(double x FX_RANGE(0.0, 1000.0)) {
   double s FX_WIDE = x * x + 1.0;
   return sqrt(s) + fmin(s, 2.0);
 }
+//--- integ.cpp
+#include "fx/annotate.h"
+// A drift angle integrated over a long mission: 1 ms steps of a rate up to 1e-6 rad/s.
+struct Att {
+  double theta FX_WIDE FX_RANGE(-100.0, 100.0);
+};
+FX_KERNEL void integrate(Att &a, double rate FX_RANGE(-1e-6, 1e-6)) {
+  a.theta = fx::range(a.theta + rate * 0.001, -100.0, 100.0);
+}
 //--- bad.cpp
 #include "fx/annotate.h"
 struct Io {
@@ -108,3 +127,7 @@ FX_KERNEL double k2(Io &io FX_WIDE) { return io.x; }
 //--- args.cpp
 #include "fx/annotate.h"
 FX_KERNEL double k(double x FX_RANGE(0, 1) __attribute__((annotate("fx.wide", 3)))) { return x; }
+//--- typedef.cpp
+#include "fx/annotate.h"
+typedef double real FX_WIDE;
+FX_KERNEL real f(real x FX_RANGE(-1, 1)) { return x * x; }

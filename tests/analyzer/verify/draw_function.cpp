@@ -46,7 +46,7 @@ FX_DRAW(attitude_step) void unit_quaternion(Quat &q, double &, double &, double 
 // CHECK: verify: clean
 // CHECK: exit: 0
 // NODRAW: | `attitude_step` | 300 | 0 | 0 |
-// NODRAW: verify: FAILED (300 trials rejected: their inputs break an fx::range)
+// NODRAW: verify: FAILED (attitude_step: every trial rejected); 300 trials rejected: their inputs break an fx::range
 // NODRAW: exit: 1
 // OUTSIDE: `attitude_step`: inputs drawn through `unit_quaternion` (FX_DRAW); 300 trials rejected
 // OUTSIDE: verify: FAILED
