@@ -6,7 +6,8 @@
 // IR on integers at the prices of a scale::Plan with the target's rounding: every operation
 // result is rounded to its own price, products are formed exactly (64-bit raw product,
 // then a rounding shift), quotients from a pre-shifted dividend, sqrt/sin/cos rounded to
-// nearest from the exact function of the fixed input. This is the semantics the emitted C
+// nearest from the exact function of the fixed input; a double word that an operation taking
+// one word reads is narrowed first, as emitted. This is the semantics the emitted C
 // implements; measured against long double it checks the roundoff bounds.
 //
 // Objects (a kernel's reference arguments) persist across calls: state lives in them.
@@ -151,6 +152,7 @@ private:
   int word_bits_;
   long double last_result_ = 0;
   int ebits(const ir::Expr *e) const; // the bits of e's word (a double word's 63, else word_bits_)
+  long double read(const ir::Expr *e, int side, const V &v) const; // operand `side` as e reads it
   std::vector<V> mem_;
   std::vector<int> cell_key_;
   std::vector<double> cell_price_; // fixed mode: the key's price (1 for integers)

@@ -108,6 +108,18 @@ long double Machine::real(const ir::Expr *a, const V &v) const {
   return mode_ == Mode::Fixed ? static_cast<long double>(v.raw) * eprice(a) : v.f;
 }
 
+// Operand `side` of e as e reads it: a double word narrowed once to one word's price where
+// the plan reads it so (scale::Pricing::narrow_read), as the emitted fx_wnarrow does.
+long double Machine::read(const ir::Expr *e, int side, const V &v) const {
+  const ir::Expr *a = e->args[side];
+  if (mode_ == Mode::Fixed && a->type == ir::Scalar::Real && static_cast<size_t>(e->id) < pricing_->narrow_read.size()) {
+    const double nr = pricing_->narrow_read[e->id][side];
+    if (nr > 0)
+      return static_cast<long double>(rescale(v.raw, eprice(a), nr)) * nr;
+  }
+  return real(a, v);
+}
+
 Machine::V Machine::eval_op(const ir::Expr *e, Frame &f) {
   using Transfer = V (Machine::*)(const ir::Expr *, Frame &);
   static const Transfer table[] = {
@@ -222,7 +234,7 @@ Machine::V Machine::math(const ir::Expr *e, Frame &f, long double (*exact)(long 
                          bool clamp_unit) {
   V r;
   const V a = eval(e->args[0], f);
-  const long double x = real(e->args[0], a);
+  const long double x = read(e, 0, a);
   const bool fx = mode_ == Mode::Fixed;
   const long double u = fx && clamp_unit ? std::max(-1.0L, std::min(1.0L, x)) : x;
   const long double y = mode_ == Mode::Float ? dbl(static_cast<double>(x)) : exact(u);
@@ -258,9 +270,9 @@ Machine::V Machine::op_Log(const ir::Expr *e, Frame &f) { return math(e, f, log_
 Machine::V Machine::op_Atan2(const ir::Expr *e, Frame &f) {
   V r;
   const V a = eval(e->args[0], f);
-  const long double y = real(e->args[0], a);
+  const long double y = read(e, 0, a);
   const V b = eval(e->args[1], f);
-  const long double x = real(e->args[1], b);
+  const long double x = read(e, 1, b);
   const long double t = mode_ == Mode::Float ? std::atan2(static_cast<double>(y), static_cast<double>(x)) : atan2l(y, x);
   r.f = static_cast<double>(t);
   if (mode_ == Mode::Fixed)
@@ -277,7 +289,15 @@ Machine::V Machine::op_Fabs(const ir::Expr *e, Frame &f) {
 
 Machine::V Machine::min_max(const ir::Expr *e, Frame &f, bool mn) {
   V r;
-  const V a = operand(e, e->args[0], f), b = operand(e, e->args[1], f);
+  V a = eval(e->args[0], f), b = eval(e->args[1], f);
+  if (mode_ == Mode::Fixed)
+    for (int side = 0; side < 2; ++side) { // at the result's price; a double word narrowed first, as emitted
+      V &v = side ? b : a;
+      const double from = eprice(e->args[side]);
+      const double nr =
+          static_cast<size_t>(e->id) < pricing_->narrow_read.size() ? pricing_->narrow_read[e->id][side] : 0.0;
+      v.raw = nr > 0 ? rescale(rescale(v.raw, from, nr), nr, eprice(e)) : rescale(v.raw, from, eprice(e));
+    }
   if (mode_ == Mode::Fixed)
     r.raw = mn ? std::min(a.raw, b.raw) : std::max(a.raw, b.raw);
   r.f = mn ? std::fmin(a.f, b.f) : std::fmax(a.f, b.f);
@@ -339,7 +359,7 @@ Machine::V Machine::op_ToReal(const ir::Expr *e, Frame &f) {
 Machine::V Machine::op_ToInt(const ir::Expr *e, Frame &f) {
   V r;
   const V a = eval(e->args[0], f);
-  r.raw = static_cast<long long>(std::trunc(real(e->args[0], a)));
+  r.raw = static_cast<long long>(std::trunc(read(e, 0, a)));
   r.f = static_cast<double>(r.raw);
   return r;
 }

@@ -49,6 +49,10 @@ const Case kCases[] = {
     {"wide_quotient", R"(FX_KERNEL double k(double x FX_RANGE(0.0, 1000.0), double y FX_RANGE(-1.0, 1.0)) {
         double s FX_WIDE = x * x + 1.0;
         return y / s + s * 1e-7; })", 2},
+    // operations taking one word read a double word narrowed once (sqrt, fmin, (int))
+    {"wide_narrowed", R"(FX_KERNEL double k(double x FX_RANGE(0.0, 1000.0), double y FX_RANGE(-1.0, 1.0)) {
+        double s FX_WIDE = x * x + 1.0 + y * 1e-6;
+        return sqrt(s) + fmin(s, 2.0) + (double)(int)(s * 1e-3); })", 2},
 };
 
 void check_sound(const Case &c, fx::scale::Rounding rounding) {
