@@ -190,9 +190,13 @@ const ir::Type *Lowerer::lower_type(QualType t, SourceLocation where) {
   if (c->isIntegerType() && !c->isEnumeralType())
     return m_.scalar(ir::Scalar::Int);
   if (c->isSpecificBuiltinType(BuiltinType::LongDouble))
-    unsupported(where, "'long double' (fxscale has no double-word representation yet)", "use double");
-  if (c->isRealFloatingType())
+    unsupported(where, "'long double' (a double word is FX_WIDE on a double)",
+                "use double, with FX_WIDE where one word cannot hold the value");
+  if (c->isRealFloatingType()) {
+    if (!c->isSpecificBuiltinType(BuiltinType::Double))
+      m_.single_precision = true; // float (or half): the compiled original rounds to it
     return m_.scalar(ir::Scalar::Real);
+  }
   if (const auto *at = ctx_.getAsConstantArrayType(c))
     return m_.array_of(lower_type(at->getElementType(), where), at->getSize().getSExtValue());
   if (const auto *rt = c->getAs<RecordType>())

@@ -204,8 +204,8 @@ const ir::Expr *Lowerer::expr(const Expr *e) {
   // A long double value (a cast, an L literal, arithmetic on them) would silently become one
   // word like a double: an error, as a declaration of that type is (lower_type).
   if (e->getType().getCanonicalType()->isSpecificBuiltinType(BuiltinType::LongDouble))
-    unsupported(e->getExprLoc(), "'long double' arithmetic (fxscale has no double-word representation yet)",
-                "use double");
+    unsupported(e->getExprLoc(), "'long double' arithmetic (a double word is FX_WIDE on a double)",
+                "use double, with FX_WIDE where one word cannot hold the value");
   const ir::SrcLoc l = loc(e->getExprLoc());
   if (e->getType()->isArithmeticType() && !isa<CallExpr>(e))
     if (auto c = eval_const(e)) {

@@ -175,6 +175,9 @@ public:
   std::vector<std::unique_ptr<StructType>> structs;
   std::vector<std::unique_ptr<Function>> functions;
   std::vector<const Var *> globals;
+  // The source computes in single precision somewhere (float): the compiled original rounds
+  // to 24 bits where the IR, a real computation, does not (verify's original-vs-IR check).
+  bool single_precision = false;
 
   const Type *scalar(Scalar s);
   const Type *array_of(const Type *elem, int64_t n);

@@ -299,7 +299,7 @@ void judge(KernelReport &kr, const ranges::ValueRange &v, double price, const Sa
   // operations in the same order, so any difference beyond libm's last bits is a lowering
   // bug (a loop one trip short, a dropped term).
   const double ld = std::fabs(s.flt - s.interp), scale = std::max({std::fabs(s.flt), v.range.mag(), 1e-300});
-  if (ld > 1e-12 * scale) {
+  if (ld > s.original_rel * scale) {
     ++kr.lowering_mismatch;
     if (ld > kr.worst_lowering) {
       kr.worst_lowering = ld;
@@ -308,7 +308,7 @@ void judge(KernelReport &kr, const ranges::ValueRange &v, double price, const Sa
   }
   if (!v.assumed) { // proven ranges hold the real values; the fixed one stays in fixed_range
     const ranges::Interval fr = v.has_fixed ? hull(v.range, v.fixed) : v.range;
-    const double slack = 1e-12 * std::max(v.range.mag(), 1e-300); // the float original's rounding
+    const double slack = s.original_rel * std::max(v.range.mag(), 1e-300); // the float original's rounding
     const bool exact_out = s.exact < v.range.lo || s.exact > v.range.hi;
     const bool float_out = s.flt < v.range.lo - slack || s.flt > v.range.hi + slack;
     const bool fixed_out = s.fixed < fr.lo || s.fixed > fr.hi;
@@ -393,7 +393,7 @@ private:
     if (key < 0)
       return;
     const double price = a_.plan.keys[key].price > 0 ? a_.plan.keys[key].price : 1.0;
-    judge(kr_, a_.r.values[key], price, Sample{fixed, exact, flt, interp});
+    judge(kr_, a_.r.values[key], price, Sample{fixed, exact, flt, interp, a_.m->single_precision ? 1e-4 : 1e-12});
   }
 
   const Analysed &a_;

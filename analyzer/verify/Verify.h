@@ -134,6 +134,10 @@ struct Sample {
   // more than a double holds, and their difference is what is judged
   long double fixed = 0, exact = 0;
   double flt = 0, interp = 0;
+  // how far the compiled original may stand from the IR read in double, relative to the
+  // value's magnitude: libm's last bits; a source in single precision (float) rounds to 24
+  // bits at every operation, and over a kernel's operations that reaches 1e-4
+  double original_rel = 1e-12;
 };
 // Counts one sample of value `v` (at `price`) into `kr`: above its error bound, outside its
 // static range, the original against the IR, and the worst cases.

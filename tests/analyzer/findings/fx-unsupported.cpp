@@ -6,7 +6,7 @@
 // RUN: %exitcode %fxscale analyze %t/fires.cpp -- 2>&1 | FileCheck %s --check-prefix=FIRES
 // FIRES: fires.cpp:4:3: error: a while loop (WhileStmt) is outside the subset fxscale supports [fx-unsupported]
 // FIRES: fires.cpp:7:36: error: a parameter of type 'const double *' (pass structs and arrays by reference) is outside the subset fxscale supports [fx-unsupported]
-// FIRES: fires.cpp:8:23: error: 'long double' (fxscale has no double-word representation yet) is outside the subset fxscale supports [fx-unsupported]
+// FIRES: fires.cpp:8:23: error: 'long double' (a double word is FX_WIDE on a double) is outside the subset fxscale supports [fx-unsupported]
 // FIRES: exit: 2
 // RUN: %exitcode %fxscale analyze %t/rec.cpp -- 2>&1 | FileCheck %s --check-prefix=REC
 // REC: rec.cpp:2:41: error: recursive call of 'twice' is outside the subset fxscale supports [fx-unsupported]

@@ -1,4 +1,4 @@
-// long double has no fixed-point representation yet (no double words): an input error at
+// long double is not a double word (FX_WIDE on a double is): an input error at
 // the declaration, or at the expression that computes in it, not a silent int32_t.
 // RUN: split-file %s %t
 // RUN: %exitcode %fxscale analyze %t/decl.cpp -- 2>&1 | FileCheck %s --check-prefix=DECL --implicit-check-not=error:
@@ -6,11 +6,11 @@
 // RUN: %exitcode %fxscale analyze %t/literal.cpp -- 2>&1 | FileCheck %s --check-prefix=LIT --implicit-check-not=error:
 // RUN: rm -rf %t.out && %exitcode %fxscale emit %t/literal.cpp -o %t.out -- 2>&1 | FileCheck %s --check-prefix=EMIT
 // RUN: not test -e %t.out
-// DECL: decl.cpp:3:23: error: 'long double' (fxscale has no double-word representation yet) is outside the subset fxscale supports [fx-unsupported]
+// DECL: decl.cpp:3:23: error: 'long double' (a double word is FX_WIDE on a double) is outside the subset fxscale supports [fx-unsupported]
 // DECL: exit: 2
-// CAST: cast.cpp:4:31: error: 'long double' arithmetic (fxscale has no double-word representation yet) is outside the subset fxscale supports [fx-unsupported]
+// CAST: cast.cpp:4:31: error: 'long double' arithmetic (a double word is FX_WIDE on a double) is outside the subset fxscale supports [fx-unsupported]
 // CAST: exit: 2
-// LIT: literal.cpp:4:9: error: 'long double' arithmetic (fxscale has no double-word representation yet) is outside the subset fxscale supports [fx-unsupported]
+// LIT: literal.cpp:4:9: error: 'long double' arithmetic (a double word is FX_WIDE on a double) is outside the subset fxscale supports [fx-unsupported]
 // LIT: exit: 2
 // EMIT: error: 'long double' arithmetic
 // EMIT: exit: 2
