@@ -486,9 +486,28 @@ int32_t fx_log(int32_t x, int ex, int er) {
 
 /* ---- double words (fx_runtime.h) ---- */
 
+/* The signed result of a magnitude q (qhi: any bits above 64) whose dropped part was at least
+ * half (half) or nonzero (dropped): rounded as the target rounds, on the magnitude (to nearest,
+ * up at half: ties away from zero; truncating, the floor of the signed value: up when
+ * negative and anything dropped), then saturated to +-FX_WIDE_MAX. */
+static int64_t wide_finish(int neg, uint64_t q, uint64_t qhi, int half, int dropped) {
+#if FX_ROUNDING == FX_ROUND_NEAREST
+  const int up = half;
+  (void)dropped;
+#else
+  const int up = neg && dropped;
+  (void)half;
+#endif
+  if (qhi != 0 || q > (uint64_t)FX_WIDE_MAX - (uint64_t)up) {
+    overflow();
+    return neg ? -FX_WIDE_MAX : FX_WIDE_MAX;
+  }
+  q += (uint64_t)up;
+  return neg ? -(int64_t)q : (int64_t)q;
+}
+
 /* +-m 2^-s rounded once (s > 0) or +-m 2^|s|, m = hi 2^64 + lo an unsigned magnitude, then
- * saturated to +-FX_WIDE_MAX. Rounding on the magnitude: to nearest, up at half (ties away
- * from zero); truncating (floor of the signed value), up when negative and any bit drops. */
+ * saturated to +-FX_WIDE_MAX (wide_finish). */
 static int64_t wide_round(int neg, uint64_t hi, uint64_t lo, int s) {
   uint64_t q;
   if (hi == 0 && lo == 0)
@@ -523,16 +542,7 @@ static int64_t wide_round(int neg, uint64_t hi, uint64_t lo, int s) {
       up = (int)half;
       dropped = half != 0 || below;
     }
-#if FX_ROUNDING == FX_ROUND_NEAREST
-    (void)dropped;
-#else
-    up = neg && dropped;
-#endif
-    if (qhi != 0 || q > (uint64_t)FX_WIDE_MAX - (uint64_t)up) {
-      overflow();
-      return neg ? -FX_WIDE_MAX : FX_WIDE_MAX;
-    }
-    q += (uint64_t)up;
+    return wide_finish(neg, q, qhi, up, dropped);
   }
   return neg ? -(int64_t)q : (int64_t)q;
 }
@@ -593,17 +603,7 @@ int64_t fx_wdiv(int64_t a, int64_t b, int s) {
     up = r >= y - r - t; /* 2 r + t >= y */
     dropped = r != 0 || xl;
   }
-#if FX_ROUNDING == FX_ROUND_NEAREST
-  (void)dropped;
-#else
-  up = neg && dropped;
-#endif
-  if (q > (uint64_t)FX_WIDE_MAX - (uint64_t)up) {
-    overflow();
-    return neg ? -FX_WIDE_MAX : FX_WIDE_MAX;
-  }
-  q += (uint64_t)up;
-  return neg ? -(int64_t)q : (int64_t)q;
+  return wide_finish(neg, q, 0, up, dropped);
 }
 
 /* a 2^ea + b 2^eb at 2^e (fx_runtime.h): two's complement 128-bit values as (hi, lo) pairs.

@@ -95,14 +95,6 @@ bool Emitter::place_wide(const ir::Place &p) const {
   return w;
 }
 
-std::string Emitter::no_wide(const ir::Expr *e, const std::string &what) {
-  failed_ = true;
-  if (!quiet_ && reported_wide_.insert(e->loc.line * 4096 + e->loc.col).second)
-    diags_.add(FindingId::Unsupported, e->loc, "emit: " + what + " is not emitted yet")
-        .fix = "assign the double word to a variable without FX_WIDE first (one rounding, shown by analyze)";
-  return "0";
-}
-
 namespace {
 // The exponent difference to - from as C text (folded where both are literals).
 std::string exp_diff(const std::string &to, const std::string &from) {
@@ -257,11 +249,9 @@ std::string Emitter::shift(const std::string &v, const std::string &from, const 
 
 // v (the C text of expression `from`) brought to 2^to_exp (a C expression).
 std::string Emitter::rescale(const std::string &v, const ir::Expr *from, const std::string &to_exp, bool to_wide) {
-  if (wide(from) || to_wide) {
-    if (!expr_pow2(from))
-      return no_wide(from, "a double word (FX_WIDE) meeting a dictated price");
+  // (a double word's price is a power of two: FX_WIDE with FX_PRICE is fx-annotation)
+  if ((wide(from) || to_wide) && expr_pow2(from))
     return wshift(v, std::to_string(expr_exp(from)), to_exp, wide(from), to_wide);
-  }
   if (!expr_pow2(from)) {
     int te = 0;
     try {

@@ -81,9 +81,6 @@ public:
   bool wide(const ir::Expr *e) const { return e->type == ir::Scalar::Real && plan_.exprs[e->id].wide; }
   bool wide_key(int key) const { return key >= 0 && plan_.keys[key].wide; }
   bool place_wide(const ir::Place &p) const; // the place's declaration is FX_WIDE
-  // refuse what double words do not support yet (fx-unsupported at e: "emit: WHAT is not
-  // emitted yet"); returns a placeholder
-  std::string no_wide(const ir::Expr *e, const std::string &what);
   std::string convert(const std::string &v, double from_price, double to_price);
   // A value at 2^from_exp brought to a key's price (a power of two or a dictated price), and
   // a key's raw value brought to 2^to_exp.
@@ -109,7 +106,6 @@ public:
   std::string eva_driver(const std::string &unit, const std::vector<const ir::Function *> &kernels);
   std::string cell_assignments(const std::string &lv, const ir::Type *t, const ir::Var *root, int64_t &cell);
   bool failed_ = false;
-  std::set<long long> reported_wide_; // no_wide: one finding per site
   // Loops being unrolled (second pass): induction variable -> its value in this copy.
   std::map<const ir::Var *, long long> bound_;
   bool int_value(const ir::Expr *e, long long &v) const;
