@@ -79,8 +79,49 @@ bool Machine::exec(const ir::Stmt *s, Frame &f) {
   }
   case ir::Stmt::CallStmt: eval(s->value, f); return true;
   case ir::Stmt::Block: exec(s->body, f); return !f.returned;
+  case ir::Stmt::Relate:
+    // A relation of the real algorithm: checked on the float and exact runs (the fixed
+    // values may break it by their rounding). Within a few ulps of the magnitudes it
+    // compares, as the rounding of those runs allows.
+    if (mode_ != Mode::Fixed && !relation_holds(s->relation, f)) {
+      ++assume_viol_;
+      ++assume_by_expr_[s->relation->id];
+    }
+    return true;
   }
   return true;
+}
+
+// A polynomial of a relation and the sum of its terms' magnitudes (for the rounding slack).
+Machine::V Machine::relation_value(const ir::Expr *e, Frame &f, long double &mag) {
+  V r;
+  switch (e->op) {
+  case ir::Op::Const: r.f = e->value; mag = std::fabs(r.f); return r;
+  case ir::Op::Load: r.f = mem_[cell_of(e->place, f)].f; mag = std::fabs(r.f); return r;
+  case ir::Op::ToReal: return relation_value(e->args[0], f, mag);
+  case ir::Op::Neg: r = relation_value(e->args[0], f, mag); r.f = -r.f; return r;
+  default: {
+    long double ma = 0, mb = 0;
+    const V a = relation_value(e->args[0], f, ma), b = relation_value(e->args[1], f, mb);
+    r.f = e->op == ir::Op::Add ? a.f + b.f : e->op == ir::Op::Sub ? a.f - b.f : a.f * b.f;
+    mag = e->op == ir::Op::Mul ? ma * mb : ma + mb;
+    return r;
+  }
+  }
+}
+
+bool Machine::relation_holds(const ir::Expr *e, Frame &f) {
+  if (e->op == ir::Op::And)
+    return relation_holds(e->args[0], f) && relation_holds(e->args[1], f);
+  long double ma = 0, mb = 0;
+  const long double a = relation_value(e->args[0], f, ma).f, b = relation_value(e->args[1], f, mb).f;
+  const long double slack = std::ldexp(ma + mb, mode_ == Mode::Float ? -44 : -56);
+  switch (e->op) {
+  case ir::Op::Lt: return a < b + slack;
+  case ir::Op::Le: return a <= b + slack;
+  case ir::Op::Gt: return a + slack > b;
+  default: return a + slack >= b; // Ge
+  }
 }
 
 Machine::V Machine::eval(const ir::Expr *e, Frame &f) {

@@ -144,10 +144,15 @@ std::map<int, Witness> refute(const ir::Module &m, const ranges::Result &r, cons
           sv[in[i].scalar] = x[i];
       }
       mc.reset_observed();
+      const long long assumed_before = mc.assumption_violations();
       if (llvm::Expected<double> r = mc.call(k->name, objects, sv); !r) {
         llvm::consumeError(r.takeError());
         break; // the kernel cannot be run here (a limit of the interpreter): no witness from it
       }
+      // Inputs that break an fx::range or fx::assume are outside what the analysis claims
+      // anything for: no witness.
+      if (mc.assumption_violations() != assumed_before)
+        continue;
       for (int key : keys) {
         if (found.count(key))
           continue;

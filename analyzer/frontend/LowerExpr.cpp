@@ -42,6 +42,31 @@ ir::Op intrinsic(const FunctionDecl *fd, unsigned nargs) {
 bool is_fx_range(const FunctionDecl *fd) { return fd->getQualifiedNameAsString() == "fx::range"; }
 } // namespace
 
+bool is_fx_assume(const FunctionDecl *fd) { return fd && fd->getQualifiedNameAsString() == "fx::assume"; }
+
+void Lowerer::relation(const CallExpr *ce, std::vector<const ir::Stmt *> &out) {
+  const ir::SrcLoc l = loc(ce->getExprLoc());
+  if (ce->getNumArgs() != 1) {
+    diags_.add(FindingId::Annotation, l, "fx::assume takes one relation");
+    return;
+  }
+  const Expr *arg = ce->getArg(0)->IgnoreParens();
+  const ir::Expr *rel = expr(arg);
+  const ir::Expr *bad = rel->type == ir::Scalar::Bool ? ir::non_relation(rel) : rel;
+  if (bad) {
+    diags_
+        .add(FindingId::Annotation, bad == rel ? loc(arg->getExprLoc()) : bad->loc,
+             "fx::assume takes comparisons (<, <=, >, >=) of polynomials (+, -, *) in the values in scope, "
+             "joined by &&; " +
+                 source_text(arg) + " is not one")
+        .fix = "state the relation as, e.g., fx::assume(x * x + y * y <= 1.0)";
+    return;
+  }
+  ir::Stmt *s = m_.new_stmt(ir::Stmt::Relate, l);
+  s->relation = rel;
+  out.push_back(s);
+}
+
 const ir::Expr *Lowerer::as_real(const ir::Expr *e) {
   if (e->type == ir::Scalar::Real)
     return e;
@@ -118,6 +143,10 @@ const ir::Expr *Lowerer::call(const CallExpr *ce) {
     }
     return expr(a);
   };
+  if (is_fx_assume(fd)) {
+    diags_.add(FindingId::Annotation, l, "fx::assume is a statement, not a value: it states a relation where it stands");
+    return m_.new_expr(ir::Op::Const, ir::Scalar::Int, l);
+  }
   if (is_fx_range(fd)) {
     if (ce->getNumArgs() != 3)
       unsupported(ce->getExprLoc(), "fx::range with other than 3 arguments");

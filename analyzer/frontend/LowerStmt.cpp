@@ -298,6 +298,10 @@ void Lowerer::stmt(const Stmt *st, std::vector<const ir::Stmt *> &out) {
       }
     }
     if (const auto *ce = dyn_cast<CallExpr>(x)) {
+      if (is_fx_assume(ce->getDirectCallee())) {
+        relation(ce, out);
+        return;
+      }
       ir::Stmt *s = m_.new_stmt(ir::Stmt::CallStmt, loc(ce->getExprLoc()));
       s->value = call(ce);
       out.push_back(s);

@@ -70,6 +70,8 @@ public:
   const ir::Expr *rvalue_of(const clang::Expr *e, ir::Scalar t);
   ir::Place place(const clang::Expr *e);
   const ir::Expr *call(const clang::CallExpr *ce);
+  // fx::assume(rel) as a statement: a Relate of its relation (ir/IR.h, non_relation).
+  void relation(const clang::CallExpr *ce, std::vector<const ir::Stmt *> &out);
 
   // ---- LowerStmt.cpp ----
   void stmt(const clang::Stmt *st, std::vector<const ir::Stmt *> &out);
@@ -92,6 +94,7 @@ public:
 };
 
 ir::Scalar scalar_of(clang::QualType t);
+bool is_fx_assume(const clang::FunctionDecl *fd);
 
 } // namespace fx::frontend
 

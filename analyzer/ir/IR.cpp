@@ -165,6 +165,44 @@ void each_stmt(const Module &m, const std::function<void(const Stmt *)> &fn) {
     each_stmt(f->body, fn);
 }
 
+namespace {
+const Expr *non_polynomial(const Expr *e) {
+  switch (e->op) {
+  case Op::Const:
+  case Op::Load: return nullptr;
+  case Op::Neg:
+  case Op::ToReal:
+  case Op::Add:
+  case Op::Sub:
+  case Op::Mul:
+    for (const Expr *a : e->args)
+      if (const Expr *bad = non_polynomial(a))
+        return bad;
+    return nullptr;
+  default: return e;
+  }
+}
+} // namespace
+
+const Expr *non_relation(const Expr *e) {
+  switch (e->op) {
+  case Op::And:
+    if (const Expr *bad = non_relation(e->args[0]))
+      return bad;
+    return non_relation(e->args[1]);
+  case Op::Lt:
+  case Op::Le:
+  case Op::Gt:
+  case Op::Ge:
+    if (e->args[0]->type == Scalar::Bool || e->args[1]->type == Scalar::Bool)
+      return e;
+    if (const Expr *bad = non_polynomial(e->args[0]))
+      return bad;
+    return non_polynomial(e->args[1]);
+  default: return e;
+  }
+}
+
 void collect_locals(const std::vector<const Stmt *> &body, std::vector<const Var *> &out) {
   for (const Stmt *s : body) {
     if ((s->kind == Stmt::Decl || s->kind == Stmt::For) && s->var)

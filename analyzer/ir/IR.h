@@ -131,7 +131,7 @@ struct Expr {
 };
 
 struct Stmt {
-  enum Kind { Assign, Copy, Decl, For, If, Return, CallStmt, Block } kind = Block;
+  enum Kind { Assign, Copy, Decl, For, If, Return, CallStmt, Block, Relate } kind = Block;
   int id = 0;
   SrcLoc loc;
   Place lhs;                       // Assign, Copy (destination)
@@ -140,6 +140,10 @@ struct Stmt {
   const Expr *value = nullptr;     // Assign rhs, Decl init (may be null), Return value, CallStmt
   int64_t from = 0, to = 0, step = 1; // For: var = from; var < to (step > 0) or > to (step < 0)
   const Expr *cond = nullptr;      // If
+  // Relate: fx::assume(relation), a fact among the values in scope the range analysis may use
+  // (proven by it, or assumed and checked at run time). Only is_relation forms; its nodes
+  // are never computed by the emitted code.
+  const Expr *relation = nullptr;
   std::vector<const Stmt *> body;  // For, If-then, Block
   std::vector<const Stmt *> other; // If-else
 };
@@ -222,6 +226,11 @@ struct CellInfo {
   SrcLoc decl_loc;
 };
 CellInfo describe_cell(const Var *root, int64_t cell);
+
+// What fx::assume accepts: comparisons (<, <=, >, >=) of polynomials (+, -, *, negation,
+// constants, loads, int-to-real) joined by &&. Returns null if e is one, else the first node
+// that is not (for the diagnostic's location).
+const Expr *non_relation(const Expr *e);
 
 // Every local and loop variable a function body declares, at any depth (interpreters
 // allocate them all at the function's entry).

@@ -354,6 +354,17 @@ const Stmt *Parser::stmt() {
     s->value = v;
     return s;
   }
+  if (keyword("relate")) {
+    next();
+    const Tok &ct = peek();
+    const Expr *c = expr();
+    want(ct, c, Scalar::Bool, "a relation");
+    if (non_relation(c))
+      fail(ct, "a relation is comparisons (<, <=, >, >=) of polynomials (+, -, *) joined by &&");
+    Stmt *s = m_.new_stmt(Stmt::Relate, stmt_loc(at));
+    s->relation = c;
+    return s;
+  }
   if (keyword("call")) {
     const Expr *c = expr();
     Stmt *s = m_.new_stmt(Stmt::CallStmt, stmt_loc(at));

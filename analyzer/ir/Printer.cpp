@@ -170,6 +170,7 @@ public:
       break;
     case Stmt::Return: line(d, s->value ? "return " + expr(s->value) : "return", s->loc); break;
     case Stmt::CallStmt: line(d, expr(s->value), s->loc); break;
+    case Stmt::Relate: line(d, "relate " + expr(s->relation), s->loc); break;
     case Stmt::Block:
       line(d, "block", s->loc, true);
       stmts(s->body, d + 1);

@@ -36,6 +36,30 @@ std::string base_name(const std::string &n) { return n.substr(0, n.find('[')); }
 
 // One finding per statement (or fx::range), however many cells it stores.
 void report_violations(const PassState &ps, const Result &res, DiagList &diags) {
+  for (const auto &[id, rel] : ps.relations) {
+    if (rel.contradicted > 0) {
+      diags
+          .add(FindingId::Annotation, rel.loc,
+               "fx::assume contradicts the ranges: Z3 shows that no values inside them satisfy this relation" +
+                   std::string(rel.met > 1 ? " (at " + std::to_string(rel.contradicted) + " of the " +
+                                                 std::to_string(rel.met) + " times the analysis meets it)"
+                                           : ""))
+          .fix = "correct the relation, or the ranges of the values it reads";
+    } else if (rel.unusable > 0) {
+      diags.add(FindingId::UnprovenRange, rel.loc,
+                "fx::assume is not used: the analysis cannot tie it to the values it reads (Z3 is off, or it "
+                "reads an array element at an index the analysis does not know); it neither proves nor uses it");
+    } else if (rel.proven < rel.met) {
+      diags
+          .add(FindingId::UnprovenRange, rel.loc,
+               "fx::assume relation not proven" +
+                   std::string(rel.met > 1 ? " (proven at " + std::to_string(rel.proven) + " of the " +
+                                                 std::to_string(rel.met) + " times the analysis meets it)"
+                                           : "") +
+                   ": the analysis assumes it where it uses it (checked by fxscale verify's reference run)")
+          .fix = "what it proves rests on it: the report names those values as assumed";
+    }
+  }
   std::map<int, std::vector<std::pair<int, PassState::Violation>>> by_node;
   for (auto &[k, v] : ps.violations)
     by_node[v.is_assume ? -2 - k.first : k.first].push_back({k.second, v});

@@ -193,9 +193,13 @@ void Interp::store(int64_t cell, AVal v, const ir::Stmt *at, bool weak) {
     if (!ann.contains(r)) {
       bool proven = false;
       if (prover_ && opt_.use_z3 && v.sym >= 0 && r.bounded())
-        proven = prover_->proves_within(syms_, v.sym, ann.lo, ann.hi, at ? at->id : -1);
+        proven = prove_within(v.sym, ann.lo, ann.hi, at ? at->id : -1);
       if (proven) {
         v.iv = meet(r, ann);
+        if (last_proof_assumed_ >= 0) { // proven from an fx::assume that is itself assumed
+          v.set_assumed(true);
+          v.why = last_proof_assumed_;
+        }
       } else {
         ps_.unproven.insert(key);
         auto &viol = ps_.violations[{at ? at->id : -1, key}];
@@ -226,7 +230,9 @@ void Interp::store(int64_t cell, AVal v, const ir::Stmt *at, bool weak) {
   vr.written = true;
   if (v.assumed() && !vr.assumed) {
     vr.assumed = true;
-    vr.origin_reason = v.why >= 0 ? "rests on the fx::range assumption at " + m_.loc_str(m_.expr(v.why)->loc)
+    vr.origin_reason = v.why >= 0 ? std::string(m_.expr(v.why)->type == ir::Scalar::Bool ? "rests on the fx::assume relation at "
+                                                                                   : "rests on the fx::range assumption at ") +
+                                        m_.loc_str(m_.expr(v.why)->loc)
                                   : "computed from assumed ranges";
   }
   if (tr_)
@@ -348,22 +354,111 @@ void Interp::exec(const ir::Stmt *s, Frame &f) {
   }
   case ir::Stmt::CallStmt: eval(s->value, f); return; // eval records the call node
   case ir::Stmt::Block: exec(s->body, f); return;
+  case ir::Stmt::Relate: relate(s, f); return;
   }
+}
+
+// ---- fx::assume ----
+
+int Interp::relation_node(const ir::Expr *e, Frame &f) {
+  switch (e->op) {
+  case ir::Op::Const: return syms_.constant(e->value);
+  case ir::Op::Load: {
+    const std::vector<int64_t> cells = resolve(e->place, f, e->loc);
+    if (cells.size() != 1 || !mem_[cells[0]].init)
+      return -1;
+    AVal &v = mem_[cells[0]];
+    if (v.sym < 0)
+      v.sym = syms_.leaf(v.range());
+    return v.sym;
+  }
+  case ir::Op::ToReal: return relation_node(e->args[0], f);
+  case ir::Op::Neg: {
+    const int a = relation_node(e->args[0], f);
+    return a < 0 ? -1 : syms_.op(ir::Op::Neg, a, -1, -syms_[a].iv);
+  }
+  default: { // + - *
+    const int a = relation_node(e->args[0], f), b = relation_node(e->args[1], f);
+    if (a < 0 || b < 0)
+      return -1;
+    const Interval &x = syms_[a].iv, &y = syms_[b].iv;
+    const Interval iv = e->op == ir::Op::Add   ? x + y
+                        : e->op == ir::Op::Sub ? x - y
+                        : a == b               ? sqr(x)
+                                               : x * y;
+    return syms_.op(e->op, a, b, iv);
+  }
+  }
+}
+
+bool Interp::relation_atoms(const ir::Expr *e, Frame &f, std::vector<SymRelation> &out) {
+  if (e->op == ir::Op::And)
+    return relation_atoms(e->args[0], f, out) && relation_atoms(e->args[1], f, out);
+  SymRelation r;
+  r.op = e->op;
+  r.a = relation_node(e->args[0], f);
+  r.b = relation_node(e->args[1], f);
+  out.push_back(r);
+  return r.a >= 0 && r.b >= 0;
+}
+
+void Interp::relate(const ir::Stmt *s, Frame &f) {
+  PassState::RelationSeen &seen = ps_.relations[s->id];
+  seen.loc = s->loc;
+  ++seen.met;
+  std::vector<SymRelation> atoms;
+  if (!relation_atoms(s->relation, f, atoms) || !prover_ || !opt_.use_z3) {
+    ++seen.unusable;
+    return;
+  }
+  std::vector<SymRelation> known;
+  for (const Fact &k : facts_)
+    known.push_back(k.rel);
+  // The ranges-only passes judge it; the roundoff passes (over input boxes too, where a
+  // relation may exclude a whole box) take it as the ranges-only passes left it.
+  Verdict v = Verdict::Unknown;
+  if (!tr_) {
+    v = prover_->judge(syms_, atoms, known, 3000000 + s->id);
+    seen.proven += v == Verdict::Proven;
+    seen.contradicted += v == Verdict::Contradicted;
+    if (v == Verdict::Contradicted)
+      return;
+  }
+  for (const SymRelation &a : atoms)
+    facts_.push_back({a, v == Verdict::Proven ? -1 : s->relation->id});
+}
+
+bool Interp::prove_within(int sym, double lo, double hi, int site) {
+  last_proof_assumed_ = -1;
+  std::vector<SymRelation> known;
+  for (const Fact &k : facts_)
+    known.push_back(k.rel);
+  std::vector<SymRelation> used;
+  if (!prover_->proves_within(syms_, sym, lo, hi, site, known, &used))
+    return false;
+  for (const SymRelation &u : used)
+    for (const Fact &k : facts_)
+      if (k.assumed_by >= 0 && k.rel.op == u.op && k.rel.a == u.a && k.rel.b == u.b)
+        last_proof_assumed_ = k.assumed_by;
+  return true;
 }
 
 void Interp::exec_if(const ir::Stmt *s, Frame &f) {
   const AVal cv = eval(s->cond, f);
   const Interval c = cv.range();
+  const size_t facts_before = facts_.size();
   if (tr_ && cv.flip) {
     // The fixed-point code may take the other arm (roundoff pass): both arms from the same
     // state, unrefined, and every cell they leave different carries the jump between them.
     std::vector<AVal> before = mem_;
     exec(s->body, f);
+    facts_.resize(facts_before);
     const bool dead_then = f.dead;
     std::vector<AVal> after_then = std::move(mem_);
     mem_ = std::move(before);
     f.dead = false;
     exec(s->other, f);
+    facts_.resize(facts_before);
     const bool dead_else = f.dead;
     if (dead_then || dead_else) {
       // a return in a flipping branch: whether the fixed code returns here at all may
@@ -396,12 +491,14 @@ void Interp::exec_if(const ir::Stmt *s, Frame &f) {
   std::vector<AVal> before = mem_;
   refine(s->cond, true, f);
   exec(s->body, f);
+  facts_.resize(facts_before);
   const bool dead_then = f.dead;
   std::vector<AVal> after_then = std::move(mem_);
   mem_ = std::move(before);
   f.dead = false;
   refine(s->cond, false, f);
   exec(s->other, f);
+  facts_.resize(facts_before);
   const bool dead_else = f.dead;
   if (dead_then && dead_else) {
     f.dead = true;

@@ -47,6 +47,13 @@ struct PassState {
     bool set = false;
   };
   std::map<std::pair<int, int>, Violation> violations; // (node id, key) -> what failed
+  // fx::assume statements (by stmt id): how often each was met, and how often proven or
+  // contradicted by Z3 (the ranges-only passes judge them; the roundoff passes use them).
+  struct RelationSeen {
+    ir::SrcLoc loc;
+    int met = 0, proven = 0, contradicted = 0, unusable = 0;
+  };
+  std::map<int, RelationSeen> relations;
   bool emit = false;               // report findings in this pass
   // The roundoff pass: operations whose fixed-point operands leave their domain where the
   // exact ones do not (ErrorTransfer::op's message), by expr id; reported by with_errors.
@@ -99,6 +106,15 @@ private:
   std::optional<AVal> call(const ir::Expr *e, Frame &f);
   AVal returned(const ir::Function *fn, AVal r);
   void refine(const ir::Expr *cond, bool truth, Frame &f);
+  // fx::assume: judged (ranges-only passes) and, unless contradicted, a fact for later
+  // queries of this kernel's path (facts_; a branch's own facts end with it).
+  void relate(const ir::Stmt *s, Frame &f);
+  bool relation_atoms(const ir::Expr *e, Frame &f, std::vector<SymRelation> &out);
+  int relation_node(const ir::Expr *e, Frame &f); // -1: not one cell's value
+  // An fx::range or annotation Z3 proves: whether the proof used an assumed fact (then the
+  // expr id of its relation, else -1).
+  int facts_assumed_in_last_proof() const { return last_proof_assumed_; }
+  bool prove_within(int sym, double lo, double hi, int site);
 
   // ---- expressions (InterpExpr.cpp) ----
   AVal eval(const ir::Expr *e, Frame &f);
@@ -133,6 +149,12 @@ private:
   PassState &ps_;
   const ErrorTransfer *tr_; // the roundoff pass: the error transfer (null: ranges only)
   SymGraph syms_;
+  struct Fact {
+    SymRelation rel;
+    int assumed_by = -1; // the relation's expr id where it is an assumption
+  };
+  std::vector<Fact> facts_;
+  int last_proof_assumed_ = -1;
   std::vector<AVal> mem_;
   std::vector<int> cell_key_;
   std::vector<bool> stored_; // per cell of the kernel's parameters: stored to in this call

@@ -20,15 +20,6 @@
 
 namespace fx::ranges {
 
-struct Prover::Impl {
-  ProverLimits lim;
-  std::unordered_map<std::string, bool> cache;
-  std::set<int> failed_sites;
-};
-
-Prover::Prover(const ProverLimits &limits) : impl_(new Impl{limits, {}, {}}) {}
-Prover::~Prover() { delete impl_; }
-
 namespace {
 
 // Nodes reachable from root, in increasing order (children before parents).
@@ -47,6 +38,36 @@ bool collect(const SymGraph &g, int root, unsigned limit, std::vector<int> &orde
     stack.push_back(g[n].b);
   }
   for (auto &p : seen)
+    order.push_back(p.first);
+  return true;
+}
+
+// Nodes within `depth` steps of the roots, in increasing order; those at the depth are
+// `cut` (encoded as leaves). False past limit.
+bool collect_to(const SymGraph &g, const std::vector<int> &roots, int depth, unsigned limit, std::vector<int> &order,
+                std::set<int> &cut) {
+  std::map<int, int> at; // node -> its least depth
+  std::vector<int> level;
+  for (int r : roots)
+    if (r >= 0 && at.emplace(r, 0).second)
+      level.push_back(r);
+  for (int d = 0; !level.empty(); ++d) {
+    std::vector<int> next;
+    for (int n : level) {
+      if (d == depth) {
+        if (g[n].a >= 0)
+          cut.insert(n);
+        continue;
+      }
+      for (int c : {g[n].a, g[n].b})
+        if (c >= 0 && at.emplace(c, d + 1).second)
+          next.push_back(c);
+    }
+    if (at.size() > limit)
+      return false;
+    level = std::move(next);
+  }
+  for (auto &p : at)
     order.push_back(p.first);
   return true;
 }
@@ -71,36 +92,106 @@ z3::expr real_of(z3::context &c, double v) {
   return e >= 0 ? (num * p).simplify() : (num / p).simplify();
 }
 
+
+z3::expr compare(ir::Op op, const z3::expr &a, const z3::expr &b) {
+  switch (op) {
+  case ir::Op::Lt: return a < b;
+  case ir::Op::Gt: return a > b;
+  case ir::Op::Ge: return a >= b;
+  default: return a <= b;
+  }
+}
+
+struct Encoding {
+  std::vector<int> order;
+  std::set<int> cut;
+  std::map<int, int> local;
+  std::vector<SymRelation> facts; // those the query uses
+  std::string key;
+};
+
+// The nodes of a query (the roots and the facts sharing a node with them), to a depth
+// (-1: all), and its cache key. False past the node limit.
+bool encoding(const SymGraph &g, std::vector<int> roots, const std::vector<SymRelation> &facts, int depth,
+              unsigned limit, Encoding &en) {
+  if (depth < 0 && facts.empty()) {
+    if (roots.size() != 1 || !collect(g, roots[0], limit, en.order))
+      return false;
+  } else {
+    std::vector<int> first;
+    std::set<int> cut0;
+    if (!collect_to(g, roots, depth, limit, first, cut0))
+      return false;
+    const std::set<int> in(first.begin(), first.end());
+    auto touches = [&](const SymRelation &r) { // a node of the fact's own DAG is the query's
+      std::vector<int> mine;
+      std::set<int> ignored;
+      if (!collect_to(g, {r.a, r.b}, depth, limit, mine, ignored))
+        return in.count(r.a) || in.count(r.b);
+      for (int n : mine)
+        if (g[n].op != ir::Op::Const && in.count(n))
+          return true;
+      return false;
+    };
+    for (const SymRelation &r : facts)
+      if (touches(r)) {
+        en.facts.push_back(r);
+        roots.push_back(r.a);
+        roots.push_back(r.b);
+      }
+    if (en.facts.empty()) {
+      en.order = std::move(first);
+      en.cut = std::move(cut0);
+    } else if (!collect_to(g, roots, depth, 2 * limit, en.order, en.cut)) {
+      return false;
+    }
+  }
+  std::ostringstream key;
+  for (int n : en.order)
+    en.local[n] = static_cast<int>(en.local.size());
+  key.precision(17);
+  for (int n : en.order) {
+    const SymNode &s = g[n];
+    if (en.cut.count(n))
+      key << "c," << s.iv.lo << ',' << s.iv.hi << ';';
+    else
+      key << int(s.op) << ',' << (s.a >= 0 ? en.local[s.a] : -1) << ',' << (s.b >= 0 ? en.local[s.b] : -1) << ','
+          << s.value << ',' << s.iv.lo << ',' << s.iv.hi << ';';
+  }
+  for (const SymRelation &r : en.facts)
+    key << 'f' << int(r.op) << ',' << en.local[r.a] << ',' << en.local[r.b] << ';';
+  en.key = key.str();
+  return true;
+}
+
 } // namespace
 
-bool Prover::proves_within(const SymGraph &g, int root, double lo, double hi, int site) {
-  if (root < 0 || !std::isfinite(lo) || !std::isfinite(hi))
+struct Prover::Impl {
+  ProverLimits lim;
+  std::unordered_map<std::string, bool> cache;
+  std::set<int> failed_sites;
+
+  // Is the goal's negation, with the encoded nodes and facts, unsatisfiable? `negated`
+  // builds it. Out of budget: no.
+  template <class Negated>
+  bool unsat(Prover &pr, const SymGraph &g, const Encoding &en, const std::string &goal_key, Negated negated);
+};
+
+Prover::Prover(const ProverLimits &limits) : impl_(new Impl{limits, {}, {}}) {}
+Prover::~Prover() { delete impl_; }
+
+template <class Negated>
+bool Prover::Impl::unsat(Prover &pr, const SymGraph &g, const Encoding &en, const std::string &goal_key,
+                         Negated negated) {
+  if (pr.rlimit_spent >= lim.budget_rlimit)
     return false;
-  if (impl_->failed_sites.count(site) || rlimit_spent >= impl_->lim.budget_rlimit) {
-    ++skipped;
-    return false;
-  }
-  std::vector<int> order;
-  if (!collect(g, root, impl_->lim.max_nodes, order))
-    return false;
-  // Cache key: the DAG relative to its nodes (ids renumbered), the leaves' boxes, [lo, hi].
-  std::ostringstream key;
-  std::map<int, int> local;
-  for (int n : order)
-    local[n] = static_cast<int>(local.size());
-  key.precision(17);
-  for (int n : order) {
-    const SymNode &s = g[n];
-    key << int(s.op) << ',' << (s.a >= 0 ? local[s.a] : -1) << ',' << (s.b >= 0 ? local[s.b] : -1)
-        << ',' << s.value << ',' << s.iv.lo << ',' << s.iv.hi << ';';
-  }
-  key << lo << ',' << hi << '@' << local[root];
-  auto it = impl_->cache.find(key.str());
-  if (it != impl_->cache.end()) {
-    ++cached;
+  const std::string key = en.key + goal_key;
+  auto it = cache.find(key);
+  if (it != cache.end()) {
+    ++pr.cached;
     return it->second;
   }
-  ++queries;
+  ++pr.queries;
   bool ok = false;
   const auto t0 = std::chrono::steady_clock::now();
   try {
@@ -108,14 +199,14 @@ bool Prover::proves_within(const SymGraph &g, int root, double lo, double hi, in
     z3::solver s(c, "QF_NRA");
     z3::params p(c);
     p.set("rlimit", static_cast<unsigned>(std::min<unsigned long long>(
-                        impl_->lim.rlimit, impl_->lim.budget_rlimit - rlimit_spent)));
+                        lim.rlimit, lim.budget_rlimit - pr.rlimit_spent)));
     s.set(p);
     std::map<int, z3::expr> ex;
-    for (int n : order) {
+    for (int n : en.order) {
       const SymNode &sn = g[n];
-      z3::expr v = c.real_const(("n" + std::to_string(local[n])).c_str());
+      z3::expr v = c.real_const(("n" + std::to_string(en.local.at(n))).c_str());
       auto arg = [&](int i) { return ex.at(i); };
-      switch (sn.op) {
+      switch (en.cut.count(n) ? ir::Op::Load : sn.op) {
       case ir::Op::Const: v = real_of(c, sn.value); break;
       case ir::Op::Add: v = arg(sn.a) + arg(sn.b); break;
       case ir::Op::Sub: v = arg(sn.a) - arg(sn.b); break;
@@ -132,31 +223,102 @@ bool Prover::proves_within(const SymGraph &g, int root, double lo, double hi, in
       case ir::Op::Fabs: s.add(v >= arg(sn.a) && v >= -arg(sn.a) && (v == arg(sn.a) || v == -arg(sn.a))); break;
       case ir::Op::Min: s.add(v <= arg(sn.a) && v <= arg(sn.b) && (v == arg(sn.a) || v == arg(sn.b))); break;
       case ir::Op::Max: s.add(v >= arg(sn.a) && v >= arg(sn.b) && (v == arg(sn.a) || v == arg(sn.b))); break;
-      default: break; // leaf, sin, cos, assume: bounded by the interval below
+      default: break; // leaf, cut node, sin, cos, assume: bounded by the interval below
       }
       if (sn.op != ir::Op::Const && std::isfinite(sn.iv.lo) && std::isfinite(sn.iv.hi))
         s.add(v >= real_of(c, sn.iv.lo) && v <= real_of(c, sn.iv.hi));
       ex.emplace(n, v);
     }
-    const z3::expr r = ex.at(root);
-    s.add(r < real_of(c, lo) || r > real_of(c, hi));
+    for (const SymRelation &r : en.facts)
+      s.add(compare(r.op, ex.at(r.a), ex.at(r.b)));
+    s.add(negated(c, ex));
     ok = s.check() == z3::unsat;
     const z3::stats st = s.statistics();
     unsigned long long used = 0;
     for (unsigned i = 0; i < st.size(); ++i)
       if (st.key(i) == "rlimit count")
         used = st.uint_value(i);
-    rlimit_spent += used;
+    pr.rlimit_spent += used;
   } catch (const z3::exception &) {
     ok = false;
   }
-  spent_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-  if (ok)
-    ++proved;
-  else
-    impl_->failed_sites.insert(site);
-  impl_->cache[key.str()] = ok;
+  pr.spent_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  cache[key] = ok;
   return ok;
+}
+
+namespace {
+// The depths a query with facts is encoded to, shallow first; -1: the whole DAG.
+constexpr int kDepths[] = {4, 10, -1};
+} // namespace
+
+bool Prover::proves_within(const SymGraph &g, int root, double lo, double hi, int site,
+                           const std::vector<SymRelation> &facts, std::vector<SymRelation> *used) {
+  if (root < 0 || !std::isfinite(lo) || !std::isfinite(hi))
+    return false;
+  std::ostringstream gk;
+  gk.precision(17);
+  gk << lo << ',' << hi << '@';
+  if (impl_->failed_sites.count(site) || rlimit_spent >= impl_->lim.budget_rlimit) {
+    ++skipped;
+    return false;
+  }
+  bool ok = false, tried = false;
+  const unsigned cached_before = cached;
+  for (int depth : kDepths) {
+    if (facts.empty() && depth >= 0)
+      continue; // without facts, the whole DAG as always
+    Encoding en;
+    if (!encoding(g, {root}, facts, depth, impl_->lim.max_nodes, en))
+      continue;
+    if (depth >= 0 && en.facts.empty())
+      continue; // no fact touches it: the whole-DAG query decides
+    tried = true;
+    ok = impl_->unsat(*this, g, en, gk.str() + std::to_string(en.local.at(root)), [&](z3::context &c, auto &ex) {
+      const z3::expr r = ex.at(root);
+      return r < real_of(c, lo) || r > real_of(c, hi);
+    });
+    if (ok) {
+      if (used)
+        *used = en.facts;
+      break;
+    }
+  }
+  if (ok && cached == cached_before) // a cached answer is counted once, when asked
+    ++proved;
+  else if (!ok && tried)
+    impl_->failed_sites.insert(site);
+  return ok;
+}
+
+Verdict Prover::judge(const SymGraph &g, const std::vector<SymRelation> &rel, const std::vector<SymRelation> &facts,
+                      int site) {
+  std::vector<int> roots;
+  std::ostringstream gk;
+  for (const SymRelation &r : rel) {
+    roots.push_back(r.a);
+    roots.push_back(r.b);
+  }
+  for (int depth : kDepths) {
+    Encoding en;
+    if (!encoding(g, roots, facts, depth, impl_->lim.max_nodes, en))
+      continue;
+    std::ostringstream k;
+    for (const SymRelation &r : rel)
+      k << 'r' << int(r.op) << ',' << en.local.at(r.a) << ',' << en.local.at(r.b) << ';';
+    auto all = [&](z3::context &c, auto &ex) {
+      z3::expr e = c.bool_val(true);
+      for (const SymRelation &r : rel)
+        e = e && compare(r.op, ex.at(r.a), ex.at(r.b));
+      return e;
+    };
+    if (impl_->unsat(*this, g, en, k.str() + "!", [&](z3::context &c, auto &ex) { return !all(c, ex); }))
+      return Verdict::Proven;
+    if (impl_->unsat(*this, g, en, k.str(), [&](z3::context &c, auto &ex) { return all(c, ex); }))
+      return Verdict::Contradicted;
+  }
+  (void)site;
+  return Verdict::Unknown;
 }
 
 } // namespace fx::ranges

@@ -49,6 +49,16 @@ private:
 // resource counts (rlimit), not time. No wall-clock timeout is set: Z3 4.8.12's timer
 // (scoped_timer's thread pool) can deadlock (Z3Prover/z3#5371, #5990; seen here in a verify
 // run), and a timed answer would differ between machines.
+// A relation among two nodes, `a op b` (op one of Lt, Le, Gt, Ge): a fact fx::assume states
+// (proven or assumed), which later queries may use.
+struct SymRelation {
+  ir::Op op = ir::Op::Le;
+  int a = -1, b = -1;
+};
+
+// What Z3 says of an fx::assume relation, given the relations before it.
+enum class Verdict { Proven, Contradicted, Unknown };
+
 struct ProverLimits {
   unsigned long long rlimit = 200000;         // per query
   unsigned long long budget_rlimit = 2000000; // all queries of one run together
@@ -58,7 +68,17 @@ class Prover {
 public:
   explicit Prover(const ProverLimits &limits);
   ~Prover();
-  bool proves_within(const SymGraph &g, int root, double lo, double hi, int site);
+  // facts: relations that hold where the query is asked (fx::assume). Those that share a
+  // node with root's DAG are added as hypotheses; then the DAG is encoded to a few depths
+  // (nodes deeper than the depth are leaves bounded by their interval: fewer facts, so still
+  // sound), shallow first, since a relation usually needs only the nodes it names.
+  // used: the facts the proof was given (on success).
+  bool proves_within(const SymGraph &g, int root, double lo, double hi, int site,
+                     const std::vector<SymRelation> &facts = {}, std::vector<SymRelation> *used = nullptr);
+  // Whether the conjunction `rel` holds for every assignment (Proven), for none
+  // (Contradicted: no values inside their ranges satisfy it), or neither is shown.
+  Verdict judge(const SymGraph &g, const std::vector<SymRelation> &rel, const std::vector<SymRelation> &facts,
+                int site);
   unsigned queries = 0, proved = 0, cached = 0, skipped = 0;
   unsigned long long rlimit_spent = 0;
   double spent_ms = 0;

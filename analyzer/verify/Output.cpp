@@ -108,7 +108,7 @@ std::string text(const Report &r) {
   }
   o << (r.clean() ? "verify: clean" : "verify: FAILED (" + why + ")")
     << (rejected ? std::string(r.clean() ? " (" : "; ") + std::to_string(rejected) +
-                       " trials rejected: their inputs break an fx::range" + (r.clean() ? ")" : "")
+                       " trials rejected: their inputs break an fx::range or fx::assume" + (r.clean() ? ")" : "")
                  : std::string())
     << "\n";
   return o.str();

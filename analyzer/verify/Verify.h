@@ -16,7 +16,7 @@
 //            the exact and float values inside their static ranges, the fixed value inside
 //            its fixed-point range, overflows counted by the checked build, fx::range checks
 //            failing in the fixed code, the compiled original against the IR, UBSan traps.
-// A trial whose inputs break an fx::range (in the exact reference) is rejected: the
+// A trial whose inputs break an fx::range or fx::assume (in the exact reference) is rejected: the
 // assumption rules it out; such trials are counted apart, and a kernel whose trials were all
 // rejected is a failure (it was not tested). What verify does not prove: it samples; the
 // error bounds and ranges are proven by the analysis, verify only fails to refute them.

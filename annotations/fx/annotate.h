@@ -17,6 +17,12 @@
  *                      feeding it are formed in the double word too.
  *   fx::range(e,lo,hi) returns e; the tool assumes [lo, hi] for it (reported as an assumption
  *                      and checked at run time by the verification build).
+ *   fx::assume(rel)    a statement: rel (comparisons <, <=, >, >= of polynomials in the values
+ *                      in scope, joined by &&) holds here, a relation the ranges cannot state
+ *                      (a norm bound, |S phi| <= |phi|). The range analysis proves it with Z3
+ *                      or assumes it (reported as such, checked by fxscale verify's reference
+ *                      run), and uses it where it proves an fx::range or an annotation. A
+ *                      relation no values inside their ranges satisfy is an error.
  *   FX_DRAW(kernel)    on a function `void d(P1 &, P2 &, ...)` whose parameters are the
  *                      kernel's, each by non-const reference: `fxscale verify` calls it on
  *                      every set of inputs it draws from the annotations, before quantising,
@@ -25,7 +31,8 @@
  *                      outside an annotation is a rejected trial.
  *
  * Contract: ../../shared/design/architecture.md, "Annotations". The attribute names
- * ("fx.range", "fx.price", "fx.kernel", "fx.assume"; "fx.draw" and "fx.wide" added) are part of that contract.
+ * ("fx.range", "fx.price", "fx.kernel", "fx.assume"; "fx.draw", "fx.wide" and
+ * "fx.relation" added) are part of that contract.
  */
 #ifndef FX_ANNOTATE_H
 #define FX_ANNOTATE_H
@@ -55,6 +62,12 @@ __attribute__((annotate("fx.assume")))
 constexpr inline double range(double e, double lo, double hi) {
   return (void)lo, (void)hi, e;
 }
+/* fx::assume(rel): found by name (and by its annotation) like fx::range; for a compiler it
+ * does nothing. */
+#if defined(__clang__)
+__attribute__((annotate("fx.relation")))
+#endif
+constexpr inline void assume(bool rel) { (void)rel; }
 } // namespace fx
 #endif
 
