@@ -391,15 +391,58 @@ int Interp::relation_node(const ir::Expr *e, Frame &f) {
   }
 }
 
-bool Interp::relation_atoms(const ir::Expr *e, Frame &f, std::vector<SymRelation> &out) {
-  if (e->op == ir::Op::And)
-    return relation_atoms(e->args[0], f, out) && relation_atoms(e->args[1], f, out);
+bool Interp::relation_atoms(const ir::Expr *e, Frame &f, std::vector<SymRelation> &out,
+                            std::vector<const ir::Expr *> &atoms) {
+  if (e->op == ir::Op::And) {
+    const bool a = relation_atoms(e->args[0], f, out, atoms);
+    return relation_atoms(e->args[1], f, out, atoms) && a;
+  }
   SymRelation r;
   r.op = e->op;
   r.a = relation_node(e->args[0], f);
   r.b = relation_node(e->args[1], f);
   out.push_back(r);
+  atoms.push_back(e);
   return r.a >= 0 && r.b >= 0;
+}
+
+// x OP y with x one cell's value: x's range is met with the bound y's range gives (as a
+// branch's condition refines it); narrowed bounds rest on the relation unless it is proven.
+bool Interp::relation_bound(const ir::Expr *atom, const SymRelation &r, Frame &f, int assumed_by) {
+  bool narrowed = false;
+  for (int side = 0; side < 2; ++side) {
+    const ir::Expr *x = atom->args[side];
+    const int other = side == 0 ? r.b : r.a;
+    if (x->op != ir::Op::Load || other < 0)
+      continue;
+    const std::vector<int64_t> cells = resolve(x->place, f, x->loc);
+    if (cells.size() != 1 || !mem_[cells[0]].init)
+      continue;
+    ir::Op o = r.op;
+    if (side == 1) // y OP x  ==  x OP' y
+      o = o == ir::Op::Lt ? ir::Op::Gt : o == ir::Op::Le ? ir::Op::Ge : o == ir::Op::Gt ? ir::Op::Lt : ir::Op::Le;
+    const Interval yr = syms_[other].iv;
+    const double gap = x->type == ir::Scalar::Int ? 1.0 : 0.0;
+    AVal &v = mem_[cells[0]];
+    const Interval before = v.range();
+    Interval b = Interval::top();
+    if (o == ir::Op::Lt) b.hi = yr.hi - gap;
+    if (o == ir::Op::Le) b.hi = yr.hi;
+    if (o == ir::Op::Gt) b.lo = yr.lo + gap;
+    if (o == ir::Op::Ge) b.lo = yr.lo;
+    const Interval after = meet(before, b);
+    if (after == before)
+      continue;
+    v.iv = after;
+    v.vid = next_vid_++;
+    if (assumed_by >= 0) {
+      v.assumed_lo = v.assumed_lo || after.lo > before.lo;
+      v.assumed_hi = v.assumed_hi || after.hi < before.hi;
+      v.why = assumed_by;
+    }
+    narrowed = true;
+  }
+  return narrowed;
 }
 
 void Interp::relate(const ir::Stmt *s, Frame &f) {
@@ -407,25 +450,31 @@ void Interp::relate(const ir::Stmt *s, Frame &f) {
   seen.loc = s->loc;
   ++seen.met;
   std::vector<SymRelation> atoms;
-  if (!relation_atoms(s->relation, f, atoms) || !prover_ || !opt_.use_z3) {
-    ++seen.unusable;
-    return;
-  }
-  std::vector<SymRelation> known;
-  for (const Fact &k : facts_)
-    known.push_back(k.rel);
-  // The ranges-only passes judge it; the roundoff passes (over input boxes too, where a
-  // relation may exclude a whole box) take it as the ranges-only passes left it.
+  std::vector<const ir::Expr *> exprs;
+  const bool tied = relation_atoms(s->relation, f, atoms, exprs);
+  const bool z3 = tied && prover_ && opt_.use_z3;
+  // The ranges-only passes judge it; the roundoff passes (which use no Z3, and run over
+  // input boxes too, where a relation may exclude a whole box) take it as it stands.
   Verdict v = Verdict::Unknown;
-  if (!tr_) {
+  if (z3 && !tr_) {
+    std::vector<SymRelation> known;
+    for (const Fact &k : facts_)
+      known.push_back(k.rel);
     v = prover_->judge(syms_, atoms, known, 3000000 + s->id);
     seen.proven += v == Verdict::Proven;
     seen.contradicted += v == Verdict::Contradicted;
     if (v == Verdict::Contradicted)
       return;
   }
-  for (const SymRelation &a : atoms)
-    facts_.push_back({a, v == Verdict::Proven ? -1 : s->relation->id});
+  const int assumed_by = !tr_ && v != Verdict::Proven ? s->relation->id : -1;
+  bool bounded = false;
+  for (size_t i = 0; i < atoms.size(); ++i)
+    bounded = relation_bound(exprs[i], atoms[i], f, assumed_by) || bounded;
+  if (z3)
+    for (const SymRelation &a : atoms)
+      facts_.push_back({a, v == Verdict::Proven ? -1 : s->relation->id});
+  else if (!bounded)
+    ++seen.unusable;
 }
 
 bool Interp::prove_within(int sym, double lo, double hi, int site) {

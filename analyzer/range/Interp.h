@@ -109,7 +109,9 @@ private:
   // fx::assume: judged (ranges-only passes) and, unless contradicted, a fact for later
   // queries of this kernel's path (facts_; a branch's own facts end with it).
   void relate(const ir::Stmt *s, Frame &f);
-  bool relation_atoms(const ir::Expr *e, Frame &f, std::vector<SymRelation> &out);
+  bool relation_atoms(const ir::Expr *e, Frame &f, std::vector<SymRelation> &out,
+                      std::vector<const ir::Expr *> &atoms);
+  bool relation_bound(const ir::Expr *atom, const SymRelation &r, Frame &f, int assumed_by);
   int relation_node(const ir::Expr *e, Frame &f); // -1: not one cell's value
   // An fx::range or annotation Z3 proves: whether the proof used an assumed fact (then the
   // expr id of its relation, else -1).

@@ -49,12 +49,27 @@ FX_KERNEL double branch(double s FX_RANGE(-100, 100), double p FX_RANGE(0, 10000
   return fx::range(s / (p + 1.0), -0.5, 0.5) + g;
   // CHECK: relation.cpp:[[@LINE-1]]:10: warning: fx::range assumption not proven: the value's range is [-100, 100]
 }
+// A bound on one value (h P h^T >= 0: P is positive semi-definite) narrows its range as a
+// branch's condition would, with Z3 or without: the divisor then excludes zero (without the
+// relation, an fx-domain error).
+FX_KERNEL double innovation(double hph FX_RANGE(-1, 1), double r FX_RANGE(0.01, 1)) {
+  fx::assume(hph >= 0.0);
+  // CHECK: relation.cpp:[[@LINE-1]]:3: warning: fx::assume relation not proven
+  // NOZ3: relation.cpp:[[@LINE-2]]:3: warning: fx::assume relation not proven
+  return 1.0 / (hph + r);
+}
 // CHECK: exit: 0
 // NOZ3: exit: 0
 
 // JSON-LABEL: "name": "gain::return",
 // JSON: "origin": "assumed",
 // JSON-NEXT: "origin_reason": "rests on the fx::assume relation at {{.*}}relation.cpp:{{[0-9]+}}:
+// JSON-LABEL: "name": "innovation::return",
+// JSON: "origin": "assumed",
+// JSON-NEXT: "origin_reason": "rests on the fx::assume relation at {{.*}}relation.cpp:{{[0-9]+}}:
+// JSON: "range": [
+// JSON-NEXT: 0.5,
+// JSON-NEXT: 100
 // JSON-LABEL: "name": "proven::return",
 // JSON: "origin": "proven",
 // JSON-LABEL: "name": "unit::xy",

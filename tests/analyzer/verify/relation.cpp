@@ -23,5 +23,5 @@ FX_DRAW(gain) void inside(double &s, double &p) { s = s / 100.0 * std::sqrt(p); 
 // CHECK: verify: clean
 // CHECK: exit: 0
 // NODRAW: | `gain` | 400 | {{[0-9]+}} | 0 |
-// NODRAW: verify: clean ({{[1-9][0-9]*}} trials rejected: their inputs break an fx::range)
+// NODRAW: verify: clean ({{[1-9][0-9]*}} trials rejected: their inputs break an fx::range or fx::assume)
 // NODRAW: exit: 0

@@ -6,7 +6,7 @@
 // CHECK: | `narrow` | 400 |
 // CHECK: compared on under a tenth of their trials, the rest rejected by an fx::range {{.*}}: narrow ({{[1-9][0-9]?}} of 400)
 // CHECK-NOT: wide (
-// CHECK: verify: clean ({{[0-9]+}} trials rejected: their inputs break an fx::range)
+// CHECK: verify: clean ({{[0-9]+}} trials rejected: their inputs break an fx::range or fx::assume)
 // CHECK: exit: 0
 #include "fx/annotate.h"
 

@@ -50,7 +50,7 @@ FX_KERNEL double wrong(double a FX_RANGE(-1.0, 1.0), double b FX_RANGE(-1.0, 1.0
 // IR, and is clean there.
 // BROKEN: | `wrong` | 500 | {{[1-9][0-9]*}} | 0 |
 // BROKEN-SAME: | 0 | 0 | 0 / {{[1-9][0-9]*}} | {{[1-9][0-9]*}} | same | clean |
-// BROKEN: verify: clean ({{[1-9][0-9]*}} trials rejected: their inputs break an fx::range)
+// BROKEN: verify: clean ({{[1-9][0-9]*}} trials rejected: their inputs break an fx::range or fx::assume)
 // BROKEN: exit: 0
 // USAGE: --trials must be at least 1
 // USAGE: exit: 2
