@@ -399,8 +399,8 @@ std::string report(const Args &args, const Flights &fl, const Tightness &t, cons
      << "| observed outside their proven range (ascent flights) | " << t.outside << " | 0 |\n"
      << "| observed outside their proven range (stress flights, " << fl.stress_runs << " runs per condition) | "
      << t.stress_outside << " | 0 |\n"
-     << "| fx::range assumptions violated (evaluations, ascent) | " << fl.obs.assumption_violations << " | reported |\n"
-     << "| fx::range assumptions violated (evaluations, stress) | " << fl.stress.assumption_violations
+     << "| fx::range and fx::assume assumptions violated (evaluations, ascent) | " << fl.obs.assumption_violations << " | reported |\n"
+     << "| fx::range and fx::assume assumptions violated (evaluations, stress) | " << fl.stress.assumption_violations
      << " | reported |\n"
      << "| assumed values observed | " << t.assumed_keys << " | |\n\n";
   if (t.outside || t.stress_outside)

@@ -94,6 +94,8 @@ int main(int argc, char **argv) {
     long exceed = 0, compared = 0;
     std::string worst_name, worst_lsb_name;
     std::vector<double> ratio_by_key(a->r.values.size(), 0);
+    // the largest difference each cell showed over the flight: a sound bound cannot be below it
+    std::vector<double> diff_by_key(a->r.values.size(), 0);
     std::set<int> compared_keys;
     auto sync = [&](const CellMap &map, const int32_t *raw, int obj) {
       for (size_t i = 0; i < map.path.size(); ++i)
@@ -109,6 +111,7 @@ int main(int argc, char **argv) {
         compared_keys.insert(map.key[i]);
         if (diff > bound)
           ++exceed;
+        diff_by_key[map.key[i]] = std::max(diff_by_key[map.key[i]], diff);
         const double ratio = bound > 0 ? diff / bound : 0;
         ratio_by_key[map.key[i]] = std::max(ratio_by_key[map.key[i]], ratio);
         if (ratio > worst_ratio) {
@@ -154,16 +157,20 @@ int main(int argc, char **argv) {
     // How informative the bounds are: a bound at or above the value's own magnitude says
     // nothing a range does not (worst-case propagation through the Potter update's loose
     // ranges); one below 2^-10 of it is a useful accuracy statement.
-    int finite = 0, useful = 0, vacuous = 0;
+    int finite = 0, useful = 0, vacuous = 0, beyond = 0;
     for (int key : compared_keys) {
       const auto &v = a->r.values[key];
       finite += std::isfinite(v.err);
       useful += v.err <= std::ldexp(v.range.mag(), -10);
       vacuous += v.err >= v.range.mag();
+      beyond += diff_by_key[key] > std::ldexp(v.range.mag(), -10);
     }
     md << "| state cells with a finite bound | " << finite << " of " << compared_keys.size() << " |\n"
        << "| cells whose bound is below 2^-10 of their magnitude | " << useful << " |\n"
-       << "| cells whose bound is at least their magnitude (says nothing) | " << vacuous << " |\n\n";
+       << "| cells whose bound is at least their magnitude (says nothing) | " << vacuous << " |\n"
+       << "| cells whose observed difference already exceeds 2^-10 of their magnitude (no sound bound can be "
+          "below it for them) | "
+       << beyond << " |\n\n";
   }
 
   // ---- 2. Monte Carlo ----

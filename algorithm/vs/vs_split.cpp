@@ -44,13 +44,19 @@ FX_KERNEL void block42_estimate_split(const VsState &s, VsSplit &f, VsParams &dx
     // whitened residual 6 more bits.
     const double y = fx::range(m.z, -kMaxResidual, kMaxResidual) * s.inv_meas_sigma;
     double phi[4];
-    double pp = 0.0;
     for (int j = 0; j < 4; ++j) {
       phi[j] = 0.0;
       for (int i = 0; i < 4; ++i)
         phi[j] += f.S[k][i][j] * hn[i];
-      pp += phi[j] * phi[j];
     }
+    // |phi| = |S^T hn| <= |hn| (S S^T <= I): stated, since the ranges of S cannot say it
+    // (assumed, checked by verify's reference run). fxscale narrows each phi_j and pp to it.
+    for (int j = 0; j < 4; ++j)
+      fx::assume(phi[j] * phi[j] <= hn[0] * hn[0] + hn[1] * hn[1] + hn[2] * hn[2] + hn[3] * hn[3]);
+    double pp = 0.0;
+    for (int j = 0; j < 4; ++j)
+      pp += phi[j] * phi[j];
+    fx::assume(pp <= hn[0] * hn[0] + hn[1] * hn[1] + hn[2] * hn[2] + hn[3] * hn[3]);
     const double an = 1.0 / (pp + 1.0);
     // Potter's g / a, in [1/2, 1). sqrt(an) >= 5.9e-5 (fxscale proves it from the bound of
     // |phi|), so the floor kSqrtFloor never acts, in float or in fixed point; it is there
@@ -66,10 +72,15 @@ FX_KERNEL void block42_estimate_split(const VsState &s, VsSplit &f, VsParams &dx
         sphi += f.S[k][i][j] * phi[j];
       // The normalised gain K_i = a (S phi)_i: |S phi| <= |phi| (S S^T <= I), so
       // |K| <= |phi| / (1 + |phi|^2) <= 1/2; and |K_i phi_j| <= |phi|^2 / (1 + |phi|^2) < 1.
-      // Intervals cannot see either (they treat phi and a as unrelated): both bounds are
-      // stated as assumptions, which the verification build checks at run time.
+      // Intervals cannot see either (they treat phi and a as unrelated). The relation
+      // (S phi)_i^2 <= |phi|^2 is stated (an assumption: it rests on S S^T <= I, which the
+      // ranges of S cannot express; verify's reference run checks it), and fxscale proves
+      // the first bound from it with Z3 (kg's fx::range is proven, its value resting on the
+      // relation). The second (gkphi's below) needs a degree-4 argument Z3 does not find
+      // within its limits: it stays an fx::range assumption.
       // Computed as sphi / (pp + 1) rather than a * sphi: a spans 28 bits (fxscale's
       // fx-dynamic-range at the line of a), so a * sphi would keep only a few of them.
+      fx::assume(sphi * sphi <= pp);
       const double kg = fx::range(sphi / (pp + 1.0), -0.5, 0.5);
       // the estimate from a zero start: K y'. Saturations (never active in a healthy run):
       // u at kMaxNormErr; S at 1, since S S^T <= I keeps every entry in [-1, 1].

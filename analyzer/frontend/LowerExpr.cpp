@@ -53,6 +53,11 @@ void Lowerer::relation(const CallExpr *ce, std::vector<const ir::Stmt *> &out) {
   const Expr *arg = ce->getArg(0)->IgnoreParens();
   const ir::Expr *rel = expr(arg);
   const ir::Expr *bad = rel->type == ir::Scalar::Bool ? ir::non_relation(rel) : rel;
+  if (rel->op == ir::Op::Const) {
+    diags_.add(FindingId::Annotation, loc(arg->getExprLoc()),
+               "fx::assume of " + source_text(arg) + ", a constant: it relates no values (remove it)");
+    return;
+  }
   if (bad) {
     diags_
         .add(FindingId::Annotation, bad == rel ? loc(arg->getExprLoc()) : bad->loc,

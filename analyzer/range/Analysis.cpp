@@ -47,8 +47,9 @@ void report_violations(const PassState &ps, const Result &res, DiagList &diags) 
           .fix = "correct the relation, or the ranges of the values it reads";
     } else if (rel.unusable > 0) {
       diags.add(FindingId::UnprovenRange, rel.loc,
-                "fx::assume is not used: the analysis cannot tie it to the values it reads (Z3 is off, or it "
-                "reads an array element at an index the analysis does not know); it neither proves nor uses it");
+                "fx::assume is not used: the analysis cannot tie it to the values it reads (Z3 is off, it reads "
+                "a value before it is set, or an array element at an index the analysis does not know); it "
+                "neither proves nor uses it");
     } else if (rel.proven < rel.met) {
       diags
           .add(FindingId::UnprovenRange, rel.loc,

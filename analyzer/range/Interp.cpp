@@ -174,7 +174,9 @@ AVal Interp::load(int64_t cell, const ir::Expr * /*at*/) {
   vr.seen = true;
   if (v.assumed() && !vr.assumed) {
     vr.assumed = true;
-    vr.origin_reason = "its entry range is an annotation the kernels could not be shown to keep";
+    vr.origin_reason = v.why >= 0 && m_.expr(v.why)->type == ir::Scalar::Bool // narrowed by an fx::assume
+                           ? "rests on the fx::assume relation at " + m_.loc_str(m_.expr(v.why)->loc)
+                           : "its entry range is an annotation the kernels could not be shown to keep";
   }
   if (tr_)
     tr_->note(vr, v);
@@ -413,23 +415,39 @@ bool Interp::relation_bound(const ir::Expr *atom, const SymRelation &r, Frame &f
   for (int side = 0; side < 2; ++side) {
     const ir::Expr *x = atom->args[side];
     const int other = side == 0 ? r.b : r.a;
+    ir::Op o = r.op;
+    if (side == 1) // y OP x  ==  x OP' y
+      o = o == ir::Op::Lt ? ir::Op::Gt : o == ir::Op::Le ? ir::Op::Ge : o == ir::Op::Gt ? ir::Op::Lt : ir::Op::Le;
+    // x * x <= y (or <): |x| <= sqrt(y), for x one value read twice
+    const bool square = x->op == ir::Op::Mul && x->args[0]->op == ir::Op::Load && x->args[1]->op == ir::Op::Load &&
+                        (o == ir::Op::Le || o == ir::Op::Lt);
+    if (square)
+      x = x->args[0];
     if (x->op != ir::Op::Load || other < 0)
       continue;
     const std::vector<int64_t> cells = resolve(x->place, f, x->loc);
     if (cells.size() != 1 || !mem_[cells[0]].init)
       continue;
-    ir::Op o = r.op;
-    if (side == 1) // y OP x  ==  x OP' y
-      o = o == ir::Op::Lt ? ir::Op::Gt : o == ir::Op::Le ? ir::Op::Ge : o == ir::Op::Gt ? ir::Op::Lt : ir::Op::Le;
+    if (square) {
+      const std::vector<int64_t> second = resolve(atom->args[side]->args[1]->place, f, x->loc);
+      if (second.size() != 1 || second[0] != cells[0])
+        continue;
+    }
     const Interval yr = syms_[other].iv;
     const double gap = x->type == ir::Scalar::Int ? 1.0 : 0.0;
     AVal &v = mem_[cells[0]];
     const Interval before = v.range();
     Interval b = Interval::top();
-    if (o == ir::Op::Lt) b.hi = yr.hi - gap;
-    if (o == ir::Op::Le) b.hi = yr.hi;
-    if (o == ir::Op::Gt) b.lo = yr.lo + gap;
-    if (o == ir::Op::Ge) b.lo = yr.lo;
+    if (square) {
+      if (!(yr.hi >= 0))
+        continue;
+      const double root = sqrt(Interval(0.0, yr.hi)).hi; // outward rounded
+      b = Interval(-root, root);
+    }
+    else if (o == ir::Op::Lt) b.hi = yr.hi - gap;
+    else if (o == ir::Op::Le) b.hi = yr.hi;
+    else if (o == ir::Op::Gt) b.lo = yr.lo + gap;
+    else if (o == ir::Op::Ge) b.lo = yr.lo;
     const Interval after = meet(before, b);
     if (after == before)
       continue;
@@ -453,10 +471,11 @@ void Interp::relate(const ir::Stmt *s, Frame &f) {
   std::vector<const ir::Expr *> exprs;
   const bool tied = relation_atoms(s->relation, f, atoms, exprs);
   const bool z3 = tied && prover_ && opt_.use_z3;
-  // The ranges-only passes judge it; the roundoff passes (which use no Z3, and run over
-  // input boxes too, where a relation may exclude a whole box) take it as it stands.
+  // The reported pass judges it (the earlier ones use it as an assumption: what they find
+  // is not reported); the roundoff passes (which use no Z3, and run over input boxes too,
+  // where a relation may exclude a whole box) take it as it stands.
   Verdict v = Verdict::Unknown;
-  if (z3 && !tr_) {
+  if (z3 && !tr_ && ps_.emit) {
     std::vector<SymRelation> known;
     for (const Fact &k : facts_)
       known.push_back(k.rel);
@@ -466,7 +485,7 @@ void Interp::relate(const ir::Stmt *s, Frame &f) {
     if (v == Verdict::Contradicted)
       return;
   }
-  const int assumed_by = !tr_ && v != Verdict::Proven ? s->relation->id : -1;
+  const int assumed_by = !tr_ && ps_.emit && v != Verdict::Proven ? s->relation->id : -1;
   bool bounded = false;
   for (size_t i = 0; i < atoms.size(); ++i)
     bounded = relation_bound(exprs[i], atoms[i], f, assumed_by) || bounded;

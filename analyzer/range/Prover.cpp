@@ -6,6 +6,12 @@
 // node's interval (fabs, min, max also by their defining inequalities). Every node's own
 // interval is added as a lemma, which is sound (the analysis proved it) and gives nlsat
 // the box it needs. The query asks for a value outside [lo, hi]: unsat = proven.
+//
+// Relations (fx::assume, SymRelation) that share a node with the query are added as
+// hypotheses. Such a query is encoded to depth 2, then 6, then whole: a node at the depth is
+// a leaf bounded by its interval (fewer facts than the whole DAG, so an unsat answer still
+// holds), and a relation usually needs only the few nodes it names, where the whole DAG's
+// nonlinear terms would use up the query's rlimit.
 #include "range/Sym.h"
 
 #include <z3++.h>
@@ -249,7 +255,7 @@ bool Prover::Impl::unsat(Prover &pr, const SymGraph &g, const Encoding &en, cons
 
 namespace {
 // The depths a query with facts is encoded to, shallow first; -1: the whole DAG.
-constexpr int kDepths[] = {4, 10, -1};
+constexpr int kDepths[] = {2, 6, -1};
 } // namespace
 
 bool Prover::proves_within(const SymGraph &g, int root, double lo, double hi, int site,
@@ -293,13 +299,19 @@ bool Prover::proves_within(const SymGraph &g, int root, double lo, double hi, in
 
 Verdict Prover::judge(const SymGraph &g, const std::vector<SymRelation> &rel, const std::vector<SymRelation> &facts,
                       int site) {
+  if (impl_->failed_sites.count(site) || rlimit_spent >= impl_->lim.budget_rlimit) {
+    ++skipped;
+    return Verdict::Unknown;
+  }
   std::vector<int> roots;
-  std::ostringstream gk;
   for (const SymRelation &r : rel) {
     roots.push_back(r.a);
     roots.push_back(r.b);
   }
-  for (int depth : kDepths) {
+  // Not the whole DAG: a relation the first depths cannot show usually needs what the ranges
+  // cannot state (an assumption by design), and the whole DAG's query would spend its rlimit.
+  bool first = true;
+  for (int depth : {2, 6}) {
     Encoding en;
     if (!encoding(g, roots, facts, depth, impl_->lim.max_nodes, en))
       continue;
@@ -314,10 +326,13 @@ Verdict Prover::judge(const SymGraph &g, const std::vector<SymRelation> &rel, co
     };
     if (impl_->unsat(*this, g, en, k.str() + "!", [&](z3::context &c, auto &ex) { return !all(c, ex); }))
       return Verdict::Proven;
-    if (impl_->unsat(*this, g, en, k.str(), [&](z3::context &c, auto &ex) { return all(c, ex); }))
+    // A contradiction shows with few nodes (the ranges alone exclude it): asked once, at the
+    // shallowest depth (a relaxation of the deeper ones, so its unsat holds for them too).
+    if (first && impl_->unsat(*this, g, en, k.str(), [&](z3::context &c, auto &ex) { return all(c, ex); }))
       return Verdict::Contradicted;
+    first = false;
   }
-  (void)site;
+  impl_->failed_sites.insert(site); // its other unrolled instances would fail the same way
   return Verdict::Unknown;
 }
 

@@ -130,6 +130,11 @@ void Transfer::to_price(AVal &v, double p) const {
     return;
   const Interval F = convert(v.fixed(), v.price, p);
   const double rescale = requant(v.price, p) + const_err(v.price, p, v.fixed().mag());
+  if (rescale == 0) { // an exact shift to a finer price: the same value, its error and form
+    v.price = p;
+    settle(v, F);
+    return;
+  }
   Form f = form_of(v) + rounding(rescale);
   v.err += rescale;
   take(v, std::move(f));

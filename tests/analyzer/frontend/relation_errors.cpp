@@ -21,6 +21,8 @@ FX_KERNEL double a(double x FX_RANGE(0, 1), double y FX_RANGE(0, 1)) {
   // FORM: form.cpp:10:22: error: fx::assume takes comparisons {{.*}}; `x < 1.0 || y < 1.0` is not one [fx-annotation]
   fx::assume(x / y < 1.0);
   // FORM: form.cpp:12:16: error: fx::assume takes comparisons {{.*}}; `x / y < 1.0` is not one [fx-annotation]
+  fx::assume(1.0 < 2.0);
+  // FORM: form.cpp:14:18: error: fx::assume of `1.0 < 2.0`, a constant: it relates no values (remove it) [fx-annotation]
   return x + y;
 }
 // FORM: exit: 2
