@@ -498,9 +498,14 @@ void Interp::relate(const ir::Stmt *s, Frame &f) {
 
 bool Interp::prove_within(int sym, double lo, double hi, int site) {
   last_proof_assumed_ = -1;
+  // Relations are Z3's hypotheses in the reported pass only: the earlier passes (which find
+  // the state's entry) prove without them, so a state annotation that only a relation proves
+  // stays assumed there, never the other way round; their Z3 queries are what made relations
+  // cost time.
   std::vector<SymRelation> known;
-  for (const Fact &k : facts_)
-    known.push_back(k.rel);
+  if (ps_.emit)
+    for (const Fact &k : facts_)
+      known.push_back(k.rel);
   std::vector<SymRelation> used;
   if (!prover_->proves_within(syms_, sym, lo, hi, site, known, &used))
     return false;

@@ -16,6 +16,8 @@
 
 #include <z3++.h>
 
+#include <llvm/ADT/ArrayRef.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -175,7 +177,8 @@ bool encoding(const SymGraph &g, std::vector<int> roots, const std::vector<SymRe
 struct Prover::Impl {
   ProverLimits lim;
   std::unordered_map<std::string, bool> cache;
-  std::set<int> failed_sites;
+  std::set<std::pair<int, bool>> failed_sites; // (site, with relations): asked with relations, a
+                                                // site that failed without them is asked again
 
   // Is the goal's negation, with the encoded nodes and facts, unsatisfiable? `negated`
   // builds it. Out of budget: no.
@@ -204,8 +207,10 @@ bool Prover::Impl::unsat(Prover &pr, const SymGraph &g, const Encoding &en, cons
     z3::context c;
     z3::solver s(c, "QF_NRA");
     z3::params p(c);
-    p.set("rlimit", static_cast<unsigned>(std::min<unsigned long long>(
-                        lim.rlimit, lim.budget_rlimit - pr.rlimit_spent)));
+    // A query with relations gets a quarter of the per-query limit: the relations' proofs on
+    // the VS algorithm take under 25,000; the ones that fail spend all they are given.
+    const unsigned long long per = en.facts.empty() ? lim.rlimit : lim.rlimit / 4;
+    p.set("rlimit", static_cast<unsigned>(std::min<unsigned long long>(per, lim.budget_rlimit - pr.rlimit_spent)));
     s.set(p);
     std::map<int, z3::expr> ex;
     for (int n : en.order) {
@@ -254,8 +259,10 @@ bool Prover::Impl::unsat(Prover &pr, const SymGraph &g, const Encoding &en, cons
 }
 
 namespace {
-// The depths a query with facts is encoded to, shallow first; -1: the whole DAG.
-constexpr int kDepths[] = {2, 6, -1};
+// The depths a query with facts is encoded to, shallow first (without facts: the whole DAG,
+// as it was asked in the earlier passes). Deeper queries with relations spent their whole
+// rlimit on the VS algorithm without proving anything the shallow ones did not.
+constexpr int kDepths[] = {2, 6};
 } // namespace
 
 bool Prover::proves_within(const SymGraph &g, int root, double lo, double hi, int site,
@@ -265,15 +272,15 @@ bool Prover::proves_within(const SymGraph &g, int root, double lo, double hi, in
   std::ostringstream gk;
   gk.precision(17);
   gk << lo << ',' << hi << '@';
-  if (impl_->failed_sites.count(site) || rlimit_spent >= impl_->lim.budget_rlimit) {
+  const std::pair<int, bool> at{site, !facts.empty()};
+  if (impl_->failed_sites.count(at) || rlimit_spent >= impl_->lim.budget_rlimit) {
     ++skipped;
     return false;
   }
   bool ok = false, tried = false;
   const unsigned cached_before = cached;
-  for (int depth : kDepths) {
-    if (facts.empty() && depth >= 0)
-      continue; // without facts, the whole DAG as always
+  static const int kWhole[] = {-1};
+  for (int depth : facts.empty() ? llvm::ArrayRef<int>(kWhole) : llvm::ArrayRef<int>(kDepths)) {
     Encoding en;
     if (!encoding(g, {root}, facts, depth, impl_->lim.max_nodes, en))
       continue;
@@ -293,13 +300,13 @@ bool Prover::proves_within(const SymGraph &g, int root, double lo, double hi, in
   if (ok && cached == cached_before) // a cached answer is counted once, when asked
     ++proved;
   else if (!ok && tried)
-    impl_->failed_sites.insert(site);
+    impl_->failed_sites.insert(at);
   return ok;
 }
 
 Verdict Prover::judge(const SymGraph &g, const std::vector<SymRelation> &rel, const std::vector<SymRelation> &facts,
                       int site) {
-  if (impl_->failed_sites.count(site) || rlimit_spent >= impl_->lim.budget_rlimit) {
+  if (impl_->failed_sites.count({site, true}) || rlimit_spent >= impl_->lim.budget_rlimit) {
     ++skipped;
     return Verdict::Unknown;
   }
@@ -308,10 +315,10 @@ Verdict Prover::judge(const SymGraph &g, const std::vector<SymRelation> &rel, co
     roots.push_back(r.a);
     roots.push_back(r.b);
   }
-  // Not the whole DAG: a relation the first depths cannot show usually needs what the ranges
-  // cannot state (an assumption by design), and the whole DAG's query would spend its rlimit.
+  // A relation the shallowest depth cannot show usually needs what the ranges cannot state
+  // (an assumption by design): deeper queries spent their rlimit without an answer.
   bool first = true;
-  for (int depth : {2, 6}) {
+  for (int depth : {2}) {
     Encoding en;
     if (!encoding(g, roots, facts, depth, impl_->lim.max_nodes, en))
       continue;
@@ -332,7 +339,7 @@ Verdict Prover::judge(const SymGraph &g, const std::vector<SymRelation> &rel, co
       return Verdict::Contradicted;
     first = false;
   }
-  impl_->failed_sites.insert(site); // its other unrolled instances would fail the same way
+  impl_->failed_sites.insert({site, true}); // its other unrolled instances would fail the same way
   return Verdict::Unknown;
 }
 
