@@ -55,7 +55,9 @@ void Lowerer::relation(const CallExpr *ce, std::vector<const ir::Stmt *> &out) {
   const ir::Expr *bad = rel->type == ir::Scalar::Bool ? ir::non_relation(rel) : rel;
   if (rel->op == ir::Op::Const) {
     diags_.add(FindingId::Annotation, loc(arg->getExprLoc()),
-               "fx::assume of " + source_text(arg) + ", a constant: it relates no values (remove it)");
+               "fx::assume of " + source_text(arg) + ", a constant: " +
+                   (rel->value != 0 ? std::string("it relates no values (remove it)")
+                                    : std::string("it is always false, so no values satisfy it")));
     return;
   }
   if (bad) {

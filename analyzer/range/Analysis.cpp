@@ -40,7 +40,8 @@ void report_violations(const PassState &ps, const Result &res, DiagList &diags) 
     if (rel.contradicted > 0) {
       diags
           .add(FindingId::Annotation, rel.loc,
-               "fx::assume contradicts the ranges: Z3 shows that no values inside them satisfy this relation" +
+               "fx::assume contradicts the ranges (and the relations stated before it): Z3 shows that no values "
+               "inside them satisfy this relation" +
                    std::string(rel.met > 1 ? " (at " + std::to_string(rel.contradicted) + " of the " +
                                                  std::to_string(rel.met) + " times the analysis meets it)"
                                            : ""))
@@ -57,7 +58,8 @@ void report_violations(const PassState &ps, const Result &res, DiagList &diags) 
                    std::string(rel.met > 1 ? " (proven at " + std::to_string(rel.proven) + " of the " +
                                                  std::to_string(rel.met) + " times the analysis meets it)"
                                            : "") +
-                   ": the analysis assumes it where it uses it (checked by fxscale verify's reference run)")
+                   ": the analysis assumes it where it uses it (fxscale verify's reference run rejects and counts the trials "
+                   "that break it: your own runs must show none)")
           .fix = "what it proves rests on it: the report names those values as assumed";
     }
   }

@@ -13,8 +13,8 @@ namespace fx::verify {
 std::string text(const Report &r) {
   std::ostringstream o;
   o << "| kernel | trials | values compared | above bound | largest diff / bound | largest diff (LSB) | "
-       "largest fixed − float | outside static range | overflows | fx::range violated (fixed / float) | "
-       "trials rejected (inputs break an fx::range) | original vs IR | UBSan |\n"
+       "largest fixed − float | outside static range | overflows | fx::range violated (fixed / float; float: fx::assume too) | "
+       "trials rejected (inputs break an fx::range or fx::assume) | original vs IR | UBSan |\n"
        "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   char buf[64];
   auto g = [&](double v) {

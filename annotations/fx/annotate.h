@@ -20,9 +20,12 @@
  *   fx::assume(rel)    a statement: rel (comparisons <, <=, >, >= of polynomials in the values
  *                      in scope, joined by &&) holds here, a relation the ranges cannot state
  *                      (a norm bound, |S phi| <= |phi|). The range analysis proves it with Z3
- *                      or assumes it (reported as such, checked by fxscale verify's reference
- *                      run), and uses it where it proves an fx::range or an annotation. A
- *                      relation no values inside their ranges satisfy is an error.
+ *                      or assumes it (reported as such; fxscale verify's reference run
+ *                      rejects and counts the trials that break it, as it does for
+ *                      fx::range), and uses it where it proves an fx::range or an
+ *                      annotation, and to narrow x where one side is x or x * x (x <= b,
+ *                      x * x <= b): state it after x is computed. A relation no values
+ *                      inside their ranges satisfy is an error.
  *   FX_DRAW(kernel)    on a function `void d(P1 &, P2 &, ...)` whose parameters are the
  *                      kernel's, each by non-const reference: `fxscale verify` calls it on
  *                      every set of inputs it draws from the annotations, before quantising,

@@ -31,7 +31,7 @@ FX_KERNEL double a(double x FX_RANGE(0, 1), double y FX_RANGE(0, 1)) {
 #include "fx/annotate.h"
 FX_KERNEL double a(double x FX_RANGE(0, 1), double y FX_RANGE(0, 1)) {
   fx::assume(x + y > 3.0);
-  // CONTRA: contradict.cpp:3:3: error: fx::assume contradicts the ranges: Z3 shows that no values inside them satisfy this relation [fx-annotation]
+  // CONTRA: contradict.cpp:3:3: error: fx::assume contradicts the ranges (and the relations stated before it): Z3 shows that no values inside them satisfy this relation [fx-annotation]
   return x + y;
 }
 FX_KERNEL double b(double x FX_RANGE(-1, 1), double y FX_RANGE(-1, 1)) {

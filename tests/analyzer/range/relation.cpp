@@ -14,7 +14,7 @@
 // ranges: assumed.
 FX_KERNEL double gain(double s FX_RANGE(-100, 100), double p FX_RANGE(0, 10000)) {
   fx::assume(s * s <= p);
-  // CHECK: relation.cpp:[[@LINE-1]]:3: warning: fx::assume relation not proven: the analysis assumes it where it uses it (checked by fxscale verify's reference run) [fx-unproven-range]
+  // CHECK: relation.cpp:[[@LINE-1]]:3: warning: fx::assume relation not proven: the analysis assumes it where it uses it (fxscale verify's reference run rejects and counts the trials that break it: your own runs must show none) [fx-unproven-range]
   // NOZ3: relation.cpp:[[@LINE-2]]:3: warning: fx::assume is not used: the analysis cannot tie it to the values it reads (Z3 is off, it reads a value before it is set, or an array element at an index the analysis does not know); it neither proves nor uses it [fx-unproven-range]
   return fx::range(s / (p + 1.0), -0.5, 0.5);
   // NOZ3: relation.cpp:[[@LINE-1]]:10: warning: fx::range assumption not proven
