@@ -8,7 +8,7 @@
 // the box it needs. The query asks for a value outside [lo, hi]: unsat = proven.
 //
 // Relations (fx::assume, SymRelation) that share a node with the query are added as
-// hypotheses. Such a query is encoded to depth 2, then 6, then whole: a node at the depth is
+// hypotheses. Such a query is encoded to depth 2, then 6 (not whole): a node at the depth is
 // a leaf bounded by its interval (fewer facts than the whole DAG, so an unsat answer still
 // holds), and a relation usually needs only the few nodes it names, where the whole DAG's
 // nonlinear terms would use up the query's rlimit.
