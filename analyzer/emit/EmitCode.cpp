@@ -659,7 +659,7 @@ void Emitter::stmt_text(const ir::Stmt *s, int depth, std::ostringstream &o) {
     }
     return;
   case ir::Stmt::CallStmt: o << ind << lc << " (void)" << expr(s->value) << ";\n"; return;
-  case ir::Stmt::Relate: // a fact for the analysis (checked by verify's reference run), no code
+  case ir::Stmt::Relate: // a fact for the analysis (verify's reference run rejects trials breaking it), no code
     o << ind << lc << " /* fx::assume: a relation the analysis relies on; not computed here */\n";
     return;
   case ir::Stmt::Block:

@@ -134,7 +134,7 @@ private:
   bool exec(const ir::Stmt *s, Frame &f); // false: returned
   int64_t cell_of(const ir::Place &p, Frame &f);
   bool relation_holds(const ir::Expr *rel, Frame &f); // fx::assume (float and exact modes)
-  V relation_value(const ir::Expr *e, Frame &f, long double &mag);
+  long double relation_value(const ir::Expr *e, Frame &f, long double &mag);
   V load(int64_t cell, const ir::Expr *at);
   void store(int64_t cell, V v, double from_price);
   V run(const ir::Function *fn, std::vector<int64_t> ref_bases, std::vector<V> args,

@@ -93,19 +93,21 @@ bool Machine::exec(const ir::Stmt *s, Frame &f) {
 }
 
 // A polynomial of a relation and the sum of its terms' magnitudes (for the rounding slack).
-Machine::V Machine::relation_value(const ir::Expr *e, Frame &f, long double &mag) {
-  V r;
+long double Machine::relation_value(const ir::Expr *e, Frame &f, long double &mag) {
   switch (e->op) {
-  case ir::Op::Const: r.f = e->value; mag = std::fabs(r.f); return r;
-  case ir::Op::Load: r.f = mem_[cell_of(e->place, f)].f; mag = std::fabs(r.f); return r;
+  case ir::Op::Const: mag = std::fabs(static_cast<long double>(e->value)); return e->value;
+  case ir::Op::Load: {
+    const long double v = mem_[cell_of(e->place, f)].f;
+    mag = std::fabs(v);
+    return v;
+  }
   case ir::Op::ToReal: return relation_value(e->args[0], f, mag);
-  case ir::Op::Neg: r = relation_value(e->args[0], f, mag); r.f = -r.f; return r;
+  case ir::Op::Neg: return -relation_value(e->args[0], f, mag);
   default: {
     long double ma = 0, mb = 0;
-    const V a = relation_value(e->args[0], f, ma), b = relation_value(e->args[1], f, mb);
-    r.f = e->op == ir::Op::Add ? a.f + b.f : e->op == ir::Op::Sub ? a.f - b.f : a.f * b.f;
+    const long double a = relation_value(e->args[0], f, ma), b = relation_value(e->args[1], f, mb);
     mag = e->op == ir::Op::Mul ? ma * mb : ma + mb;
-    return r;
+    return e->op == ir::Op::Add ? a + b : e->op == ir::Op::Sub ? a - b : a * b;
   }
   }
 }
@@ -114,7 +116,7 @@ bool Machine::relation_holds(const ir::Expr *e, Frame &f) {
   if (e->op == ir::Op::And)
     return relation_holds(e->args[0], f) && relation_holds(e->args[1], f);
   long double ma = 0, mb = 0;
-  const long double a = relation_value(e->args[0], f, ma).f, b = relation_value(e->args[1], f, mb).f;
+  const long double a = relation_value(e->args[0], f, ma), b = relation_value(e->args[1], f, mb);
   const long double slack = std::ldexp(ma + mb, mode_ == Mode::Float ? -44 : -56);
   switch (e->op) {
   case ir::Op::Lt: return a < b + slack;

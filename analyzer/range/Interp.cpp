@@ -175,7 +175,7 @@ AVal Interp::load(int64_t cell, const ir::Expr * /*at*/) {
   if (v.assumed() && !vr.assumed) {
     vr.assumed = true;
     vr.origin_reason = v.why >= 0 && m_.expr(v.why)->type == ir::Scalar::Bool // narrowed by an fx::assume
-                           ? "rests on the fx::assume relation at " + m_.loc_str(m_.expr(v.why)->loc)
+                           ? resting_on(v.why)
                            : "its entry range is an annotation the kernels could not be shown to keep";
   }
   if (tr_)
@@ -194,13 +194,14 @@ void Interp::store(int64_t cell, AVal v, const ir::Stmt *at, bool weak) {
     Interval r = v.range();
     if (!ann.contains(r)) {
       bool proven = false;
+      int assumed_by = -1;
       if (prover_ && opt_.use_z3 && v.sym >= 0 && r.bounded())
-        proven = prove_within(v.sym, ann.lo, ann.hi, at ? at->id : -1);
+        proven = prove_within(v.sym, ann.lo, ann.hi, at ? at->id : -1, assumed_by);
       if (proven) {
         v.iv = meet(r, ann);
-        if (last_proof_assumed_ >= 0) { // proven from an fx::assume that is itself assumed
+        if (assumed_by >= 0) { // proven from an fx::assume that is itself assumed
           v.set_assumed(true);
-          v.why = last_proof_assumed_;
+          v.why = assumed_by;
         }
       } else {
         ps_.unproven.insert(key);
@@ -232,10 +233,7 @@ void Interp::store(int64_t cell, AVal v, const ir::Stmt *at, bool weak) {
   vr.written = true;
   if (v.assumed() && !vr.assumed) {
     vr.assumed = true;
-    vr.origin_reason = v.why >= 0 ? std::string(m_.expr(v.why)->type == ir::Scalar::Bool ? "rests on the fx::assume relation at "
-                                                                                   : "rests on the fx::range assumption at ") +
-                                        m_.loc_str(m_.expr(v.why)->loc)
-                                  : "computed from assumed ranges";
+    vr.origin_reason = v.why >= 0 ? resting_on(v.why) : "computed from assumed ranges";
   }
   if (tr_)
     tr_->note(vr, v);
@@ -360,162 +358,6 @@ void Interp::exec(const ir::Stmt *s, Frame &f) {
   }
 }
 
-// ---- fx::assume ----
-
-int Interp::relation_node(const ir::Expr *e, Frame &f) {
-  switch (e->op) {
-  case ir::Op::Const: return syms_.constant(e->value);
-  case ir::Op::Load: {
-    const std::vector<int64_t> cells = resolve(e->place, f, e->loc);
-    if (cells.size() != 1 || !mem_[cells[0]].init)
-      return -1;
-    AVal &v = mem_[cells[0]];
-    if (v.sym < 0)
-      v.sym = syms_.leaf(v.range());
-    return v.sym;
-  }
-  case ir::Op::ToReal: return relation_node(e->args[0], f);
-  case ir::Op::Neg: {
-    const int a = relation_node(e->args[0], f);
-    return a < 0 ? -1 : syms_.op(ir::Op::Neg, a, -1, -syms_[a].iv);
-  }
-  default: { // + - *
-    const int a = relation_node(e->args[0], f), b = relation_node(e->args[1], f);
-    if (a < 0 || b < 0)
-      return -1;
-    const Interval &x = syms_[a].iv, &y = syms_[b].iv;
-    const Interval iv = e->op == ir::Op::Add   ? x + y
-                        : e->op == ir::Op::Sub ? x - y
-                        : a == b               ? sqr(x)
-                                               : x * y;
-    return syms_.op(e->op, a, b, iv);
-  }
-  }
-}
-
-bool Interp::relation_atoms(const ir::Expr *e, Frame &f, std::vector<SymRelation> &out,
-                            std::vector<const ir::Expr *> &atoms) {
-  if (e->op == ir::Op::And) {
-    const bool a = relation_atoms(e->args[0], f, out, atoms);
-    return relation_atoms(e->args[1], f, out, atoms) && a;
-  }
-  SymRelation r;
-  r.op = e->op;
-  r.a = relation_node(e->args[0], f);
-  r.b = relation_node(e->args[1], f);
-  out.push_back(r);
-  atoms.push_back(e);
-  return r.a >= 0 && r.b >= 0;
-}
-
-// x OP y with x one cell's value: x's range is met with the bound y's range gives (as a
-// branch's condition refines it); narrowed bounds rest on the relation unless it is proven.
-bool Interp::relation_bound(const ir::Expr *atom, const SymRelation &r, Frame &f, int assumed_by) {
-  bool narrowed = false;
-  for (int side = 0; side < 2; ++side) {
-    const ir::Expr *x = atom->args[side];
-    const int other = side == 0 ? r.b : r.a;
-    ir::Op o = r.op;
-    if (side == 1) // y OP x  ==  x OP' y
-      o = o == ir::Op::Lt ? ir::Op::Gt : o == ir::Op::Le ? ir::Op::Ge : o == ir::Op::Gt ? ir::Op::Lt : ir::Op::Le;
-    // x * x <= y (or <): |x| <= sqrt(y), for x one value read twice
-    const bool square = x->op == ir::Op::Mul && x->args[0]->op == ir::Op::Load && x->args[1]->op == ir::Op::Load &&
-                        (o == ir::Op::Le || o == ir::Op::Lt);
-    if (square)
-      x = x->args[0];
-    if (x->op != ir::Op::Load || other < 0)
-      continue;
-    const std::vector<int64_t> cells = resolve(x->place, f, x->loc);
-    if (cells.size() != 1 || !mem_[cells[0]].init)
-      continue;
-    if (square) {
-      const std::vector<int64_t> second = resolve(atom->args[side]->args[1]->place, f, x->loc);
-      if (second.size() != 1 || second[0] != cells[0])
-        continue;
-    }
-    const Interval yr = syms_[other].iv;
-    const double gap = x->type == ir::Scalar::Int ? 1.0 : 0.0;
-    AVal &v = mem_[cells[0]];
-    const Interval before = v.range();
-    Interval b = Interval::top();
-    if (square) {
-      if (!(yr.hi >= 0))
-        continue;
-      const double root = sqrt(Interval(0.0, yr.hi)).hi; // outward rounded
-      b = Interval(-root, root);
-    }
-    else if (o == ir::Op::Lt) b.hi = yr.hi - gap;
-    else if (o == ir::Op::Le) b.hi = yr.hi;
-    else if (o == ir::Op::Gt) b.lo = yr.lo + gap;
-    else if (o == ir::Op::Ge) b.lo = yr.lo;
-    const Interval after = meet(before, b);
-    if (after == before)
-      continue;
-    v.iv = after;
-    v.vid = next_vid_++;
-    if (assumed_by >= 0) {
-      v.assumed_lo = v.assumed_lo || after.lo > before.lo;
-      v.assumed_hi = v.assumed_hi || after.hi < before.hi;
-      v.why = assumed_by;
-    }
-    narrowed = true;
-  }
-  return narrowed;
-}
-
-void Interp::relate(const ir::Stmt *s, Frame &f) {
-  PassState::RelationSeen &seen = ps_.relations[s->id];
-  seen.loc = s->loc;
-  ++seen.met;
-  std::vector<SymRelation> atoms;
-  std::vector<const ir::Expr *> exprs;
-  const bool tied = relation_atoms(s->relation, f, atoms, exprs);
-  const bool z3 = tied && prover_ && opt_.use_z3;
-  // The reported pass judges it (the earlier ones use it as an assumption: what they find
-  // is not reported); the roundoff passes (which use no Z3, and run over input boxes too,
-  // where a relation may exclude a whole box) take it as it stands.
-  Verdict v = Verdict::Unknown;
-  if (z3 && !tr_ && ps_.emit) {
-    std::vector<SymRelation> known;
-    for (const Fact &k : facts_)
-      known.push_back(k.rel);
-    v = prover_->judge(syms_, atoms, known, 3000000 + s->id);
-    seen.proven += v == Verdict::Proven;
-    seen.contradicted += v == Verdict::Contradicted;
-    if (v == Verdict::Contradicted)
-      return;
-  }
-  const int assumed_by = !tr_ && ps_.emit && v != Verdict::Proven ? s->relation->id : -1;
-  bool bounded = false;
-  for (size_t i = 0; i < atoms.size(); ++i)
-    bounded = relation_bound(exprs[i], atoms[i], f, assumed_by) || bounded;
-  if (z3)
-    for (const SymRelation &a : atoms)
-      facts_.push_back({a, v == Verdict::Proven ? -1 : s->relation->id});
-  else if (!bounded)
-    ++seen.unusable;
-}
-
-bool Interp::prove_within(int sym, double lo, double hi, int site) {
-  last_proof_assumed_ = -1;
-  // Relations are Z3's hypotheses in the reported pass only: the earlier passes (which find
-  // the state's entry) prove without them, so a state annotation that only a relation proves
-  // stays assumed there, never the other way round; their Z3 queries are what made relations
-  // cost time.
-  std::vector<SymRelation> known;
-  if (ps_.emit)
-    for (const Fact &k : facts_)
-      known.push_back(k.rel);
-  std::vector<SymRelation> used;
-  if (!prover_->proves_within(syms_, sym, lo, hi, site, known, &used))
-    return false;
-  for (const SymRelation &u : used)
-    for (const Fact &k : facts_)
-      if (k.assumed_by >= 0 && k.rel.op == u.op && k.rel.a == u.a && k.rel.b == u.b)
-        last_proof_assumed_ = k.assumed_by;
-  return true;
-}
-
 void Interp::exec_if(const ir::Stmt *s, Frame &f) {
   const AVal cv = eval(s->cond, f);
   const Interval c = cv.range();
@@ -605,17 +447,9 @@ void Interp::refine(const ir::Expr *cond, bool truth, Frame &f) {
     std::vector<int64_t> cells = resolve(x->place, f, x->loc);
     if (cells.size() != 1 || !mem_[cells[0]].init)
       continue;
-    ir::Op o = op;
-    if (side == 1) // y OP x  ==  x OP' y
-      o = o == ir::Op::Lt ? ir::Op::Gt : o == ir::Op::Le ? ir::Op::Ge : o == ir::Op::Gt ? ir::Op::Lt : ir::Op::Le;
-    const Interval yr = eval(y, f).range();
-    const double gap = x->type == ir::Scalar::Int ? 1.0 : 0.0;
+    const ir::Op o = side == 1 ? mirrored(op) : op;
+    const Interval b = bound_of(o, eval(y, f).range(), x->type); // before v: eval may grow mem_
     AVal &v = mem_[cells[0]];
-    Interval b = Interval::top();
-    if (o == ir::Op::Lt) b.hi = yr.hi - gap;
-    if (o == ir::Op::Le) b.hi = yr.hi;
-    if (o == ir::Op::Gt) b.lo = yr.lo + gap;
-    if (o == ir::Op::Ge) b.lo = yr.lo;
     v.iv = meet(v.range(), b);
     v.vid = next_vid_++;
   }

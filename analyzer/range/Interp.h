@@ -99,7 +99,7 @@ private:
   AVal join(const AVal &a, const AVal &b);
   void join_into(std::vector<AVal> &into, const std::vector<AVal> &other);
 
-  // ---- statements (Interp.cpp) ----
+  // ---- statements (Interp.cpp; fx::assume in Relate.cpp) ----
   void exec(const std::vector<const ir::Stmt *> &body, Frame &f);
   void exec(const ir::Stmt *s, Frame &f);
   void exec_if(const ir::Stmt *s, Frame &f);
@@ -113,10 +113,11 @@ private:
                       std::vector<const ir::Expr *> &atoms);
   bool relation_bound(const ir::Expr *atom, const SymRelation &r, Frame &f, int assumed_by);
   int relation_node(const ir::Expr *e, Frame &f); // -1: not one cell's value
-  // An fx::range or annotation Z3 proves: whether the proof used an assumed fact (then the
-  // expr id of its relation, else -1).
-  int facts_assumed_in_last_proof() const { return last_proof_assumed_; }
-  bool prove_within(int sym, double lo, double hi, int site);
+  std::vector<SymRelation> known_facts() const;
+  // Z3 on an fx::range or annotation, with the facts in the reported pass; assumed_by: the
+  // expr id of an assumed relation the proof used (-1: none).
+  bool prove_within(int sym, double lo, double hi, int site, int &assumed_by);
+  std::string resting_on(int why) const; // an assumed value's origin: its fx::range or relation
 
   // ---- expressions (InterpExpr.cpp) ----
   AVal eval(const ir::Expr *e, Frame &f);
@@ -156,7 +157,6 @@ private:
     int assumed_by = -1; // the relation's expr id where it is an assumption
   };
   std::vector<Fact> facts_;
-  int last_proof_assumed_ = -1;
   std::vector<AVal> mem_;
   std::vector<int> cell_key_;
   std::vector<bool> stored_; // per cell of the kernel's parameters: stored to in this call
@@ -172,6 +172,11 @@ private:
 // After every kernel of a pass: the values state cells hold on return join their ranges
 // (and, with prices, their error bounds and fixed-point hulls).
 void hull_exit_values(PassState &ps, Result &res, bool priced);
+
+// A comparison's operator with its operands swapped, and the bound `x OP y` puts on x
+// (an integer x strictly: x < y is x <= y - 1). Branch refinement and fx::assume share them.
+ir::Op mirrored(ir::Op o);
+Interval bound_of(ir::Op o, const Interval &y, ir::Scalar x_type);
 
 } // namespace fx::ranges
 

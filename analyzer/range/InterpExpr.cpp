@@ -276,17 +276,15 @@ AVal Interp::op_Assume(const ir::Expr *e, Frame &f) {
   AVal a = eval(e->args[0], f);
   const Interval ann(e->lo, e->hi), r = a.range();
   bool proven = ann.contains(r);
-  if (!proven && prover_ && opt_.use_z3 && a.sym >= 0 && r.bounded()) {
-    proven = prove_within(a.sym, ann.lo, ann.hi, 1000000 + e->id);
-    if (proven && last_proof_assumed_ >= 0) { // from an fx::assume that is itself assumed
-      a.iv = meet(r, ann);
-      a.set_assumed(true);
-      a.why = last_proof_assumed_;
-      return a;
-    }
-  }
+  int assumed_by = -1;
+  if (!proven && prover_ && opt_.use_z3 && a.sym >= 0 && r.bounded())
+    proven = prove_within(a.sym, ann.lo, ann.hi, 1000000 + e->id, assumed_by);
   if (proven) {
     a.iv = meet(r, ann);
+    if (assumed_by >= 0) { // from an fx::assume that is itself assumed
+      a.set_assumed(true);
+      a.why = assumed_by;
+    }
     return a;
   }
   auto &viol = ps_.violations[{e->id, -1}];

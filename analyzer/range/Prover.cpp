@@ -30,26 +30,6 @@ namespace fx::ranges {
 
 namespace {
 
-// Nodes reachable from root, in increasing order (children before parents).
-bool collect(const SymGraph &g, int root, unsigned limit, std::vector<int> &order) {
-  std::map<int, bool> seen;
-  std::vector<int> stack{root};
-  while (!stack.empty()) {
-    const int n = stack.back();
-    stack.pop_back();
-    if (n < 0 || seen.count(n))
-      continue;
-    seen[n] = true;
-    if (seen.size() > limit)
-      return false;
-    stack.push_back(g[n].a);
-    stack.push_back(g[n].b);
-  }
-  for (auto &p : seen)
-    order.push_back(p.first);
-  return true;
-}
-
 // Nodes within `depth` steps of the roots, in increasing order; those at the depth are
 // `cut` (encoded as leaves). False past limit.
 bool collect_to(const SymGraph &g, const std::vector<int> &roots, int depth, unsigned limit, std::vector<int> &order,
@@ -122,10 +102,7 @@ struct Encoding {
 // (-1: all), and its cache key. False past the node limit.
 bool encoding(const SymGraph &g, std::vector<int> roots, const std::vector<SymRelation> &facts, int depth,
               unsigned limit, Encoding &en) {
-  if (depth < 0 && facts.empty()) {
-    if (roots.size() != 1 || !collect(g, roots[0], limit, en.order))
-      return false;
-  } else {
+  {
     std::vector<int> first;
     std::set<int> cut0;
     if (!collect_to(g, roots, depth, limit, first, cut0))
@@ -315,13 +292,10 @@ Verdict Prover::judge(const SymGraph &g, const std::vector<SymRelation> &rel, co
     roots.push_back(r.a);
     roots.push_back(r.b);
   }
-  // A relation the shallowest depth cannot show usually needs what the ranges cannot state
-  // (an assumption by design): deeper queries spent their rlimit without an answer.
-  bool first = true;
-  for (int depth : {2}) {
-    Encoding en;
-    if (!encoding(g, roots, facts, depth, impl_->lim.max_nodes, en))
-      continue;
+  // At depth 2 only: a relation that depth cannot show usually needs what the ranges cannot
+  // state (an assumption by design), and deeper queries spent their rlimit without an answer.
+  Encoding en;
+  if (encoding(g, roots, facts, 2, impl_->lim.max_nodes, en)) {
     std::ostringstream k;
     for (const SymRelation &r : rel)
       k << 'r' << int(r.op) << ',' << en.local.at(r.a) << ',' << en.local.at(r.b) << ';';
@@ -333,11 +307,10 @@ Verdict Prover::judge(const SymGraph &g, const std::vector<SymRelation> &rel, co
     };
     if (impl_->unsat(*this, g, en, k.str() + "!", [&](z3::context &c, auto &ex) { return !all(c, ex); }))
       return Verdict::Proven;
-    // A contradiction shows with few nodes (the ranges alone exclude it): asked once, at the
-    // shallowest depth (a relaxation of the deeper ones, so its unsat holds for them too).
-    if (first && impl_->unsat(*this, g, en, k.str(), [&](z3::context &c, auto &ex) { return all(c, ex); }))
+    // A contradiction shows with few nodes (the ranges alone exclude it), and an unsat answer
+    // on this relaxation holds for the whole DAG too.
+    if (impl_->unsat(*this, g, en, k.str(), [&](z3::context &c, auto &ex) { return all(c, ex); }))
       return Verdict::Contradicted;
-    first = false;
   }
   impl_->failed_sites.insert({site, true}); // its other unrolled instances would fail the same way
   return Verdict::Unknown;
