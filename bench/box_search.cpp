@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cmath>
 #include <map>
+#include <sstream>
 #include <random>
 
 namespace boxsearch {
@@ -140,13 +141,22 @@ private:
 
   // Groups of cells of one array that a joint move keeps related: all cells of a field, and
   // those along each one index (q_hist[*][c], S[k][*][j], ...). A constraint such as an
-  // fx::range on a difference of neighbours survives a common shift or scaling.
+  // fx::range on a difference of neighbours survives a common shift or scaling. Also the
+  // real cells of one argument that enter with the same range, values of one kind (two
+  // sensors' sums of one rotation, W and Sig): a relation between them (|ix - Sig| small)
+  // survives their common scaling, which moves no cell alone.
   void find_groups() {
     std::map<std::string, std::vector<size_t>> by;
     for (size_t i : movable_) {
       const Slot &sl = slots_[i];
       if (sl.obj < 0 || sl.integer)
         continue;
+      {
+        std::ostringstream kind;
+        kind.precision(17);
+        kind << sl.obj << ":range:" << sl.lo << ":" << sl.hi;
+        by[kind.str()].push_back(i);
+      }
       std::vector<std::pair<size_t, size_t>> idx; // [ ... ] spans
       for (size_t b = sl.path.find('['); b != std::string::npos; b = sl.path.find('[', b + 1))
         idx.push_back({b, sl.path.find(']', b)});

@@ -25,6 +25,8 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <map>
+#include <regex>
 #include <set>
 #include <sstream>
 
@@ -90,47 +92,59 @@ int main(int argc, char **argv) {
     vssim::SimOptions o;
     o.noise = true;
     vssim::run_one(truth, o, 0, rec);
-    double worst_ratio = 0, worst_lsb = 0;
-    long exceed = 0, compared = 0;
-    std::string worst_name, worst_lsb_name;
-    std::vector<double> ratio_by_key(a->r.values.size(), 0);
-    // the largest difference each cell showed over the flight: a sound bound cannot be below it
-    std::vector<double> diff_by_key(a->r.values.size(), 0);
+    // Two references per call, both from the fixed code's state: the float original on the
+    // quantised inputs the fixed code gets (its arithmetic alone), and on the real inputs the
+    // flight delivers (the contract: a bound covers input quantisation too).
+    struct Stats {
+      double worst_ratio = 0, worst_lsb = 0;
+      long exceed = 0, compared = 0;
+      std::string worst_name, worst_lsb_name;
+      // the largest difference each cell showed over the flight: a sound bound cannot be below it
+      std::vector<double> diff_by_key;
+    } quant, real;
+    quant.diff_by_key.assign(a->r.values.size(), 0);
+    real.diff_by_key.assign(a->r.values.size(), 0);
+    fx::exec::Machine fr(*a->m, a->r, fx::exec::Mode::Float);
+    const int rst = fr.object("VsState"), rfl = fr.object("VsSplit"), rin = fr.object("VsInput"),
+              rout = fr.object("VsOutput");
     std::set<int> compared_keys;
-    auto sync = [&](const CellMap &map, const int32_t *raw, int obj) {
+    auto sync = [&](fx::exec::Machine &mc, const CellMap &map, const int32_t *raw, int obj) {
       for (size_t i = 0; i < map.path.size(); ++i)
-        fl.set(obj, map.path[i], map.real[i] ? raw[i] * map.price[i] : raw[i]);
+        mc.set(obj, map.path[i], map.real[i] ? raw[i] * map.price[i] : raw[i]);
     };
-    auto compare = [&](const CellMap &map, const int32_t *raw, int obj) {
+    auto compare = [&](fx::exec::Machine &mc, Stats &st, const CellMap &map, const int32_t *raw, int obj) {
       for (size_t i = 0; i < map.path.size(); ++i) {
         if (!map.real[i] || map.key[i] < 0)
           continue;
-        const double diff = std::fabs(raw[i] * map.price[i] - fl.get(obj, map.path[i]));
+        const double diff = std::fabs(raw[i] * map.price[i] - mc.get(obj, map.path[i]));
         const double bound = a->r.values[map.key[i]].err;
-        ++compared;
+        ++st.compared;
         compared_keys.insert(map.key[i]);
         if (diff > bound)
-          ++exceed;
-        diff_by_key[map.key[i]] = std::max(diff_by_key[map.key[i]], diff);
+          ++st.exceed;
+        st.diff_by_key[map.key[i]] = std::max(st.diff_by_key[map.key[i]], diff);
         const double ratio = bound > 0 ? diff / bound : 0;
-        ratio_by_key[map.key[i]] = std::max(ratio_by_key[map.key[i]], ratio);
-        if (ratio > worst_ratio) {
-          worst_ratio = ratio;
-          worst_name = a->r.values[map.key[i]].name;
+        if (ratio > st.worst_ratio) {
+          st.worst_ratio = ratio;
+          st.worst_name = a->r.values[map.key[i]].name;
         }
-        if (diff / map.price[i] > worst_lsb) {
-          worst_lsb = diff / map.price[i];
-          worst_lsb_name = a->r.values[map.key[i]].name;
+        if (diff / map.price[i] > st.worst_lsb) {
+          st.worst_lsb = diff / map.price[i];
+          st.worst_lsb_name = a->r.values[map.key[i]].name;
         }
       }
     };
     for (const vs::VsInput &in : rec.inputs) {
-      sync(sm, reinterpret_cast<const int32_t *>(&cs), ost);
-      sync(fm, reinterpret_cast<const int32_t *>(&cf), ofl);
+      sync(fl, sm, reinterpret_cast<const int32_t *>(&cs), ost);
+      sync(fl, fm, reinterpret_cast<const int32_t *>(&cf), ofl);
+      sync(fr, sm, reinterpret_cast<const int32_t *>(&cs), rst);
+      sync(fr, fm, reinterpret_cast<const int32_t *>(&cf), rfl);
       for (int t = 0; t < vs::kTicksPerT0; ++t)
         for (int k = 0; k < vs::kGyros; ++k) {
+          const std::string path = "dgamma[" + std::to_string(t) + "][" + std::to_string(k) + "]";
           ci.dgamma[t][k] = fx_from_double(in.dgamma[t][k], fxp_VsInput_dgamma[t][k]);
-          fl.set(oin, "dgamma[" + std::to_string(t) + "][" + std::to_string(k) + "]", ci.dgamma[t][k] * fxp_VsInput_dgamma[t][k]);
+          fl.set(oin, path, ci.dgamma[t][k] * fxp_VsInput_dgamma[t][k]);
+          fr.set(rin, path, in.dgamma[t][k]);
         }
       ci.psi = fx_from_double(in.psi, fxp_VsInput_psi);
       ci.theta = fx_from_double(in.theta, fxp_VsInput_theta);
@@ -138,39 +152,81 @@ int main(int argc, char **argv) {
       fl.set(oin, "psi", ci.psi * fxp_VsInput_psi);
       fl.set(oin, "theta", ci.theta * fxp_VsInput_theta);
       fl.set(oin, "gamma", ci.gamma * fxp_VsInput_gamma);
+      fr.set(rin, "psi", in.psi);
+      fr.set(rin, "theta", in.theta);
+      fr.set(rin, "gamma", in.gamma);
       fxbench::must(fl.call("vs_step_split", {ost, ofl, oin, oout}), "vs_step_split");
+      fxbench::must(fr.call("vs_step_split", {rst, rfl, rin, rout}), "vs_step_split");
       (void)vs_step_split(&cs, &cf, &ci, &co);
-      compare(sm, reinterpret_cast<const int32_t *>(&cs), ost);
-      compare(fm, reinterpret_cast<const int32_t *>(&cf), ofl);
-      compare(om, reinterpret_cast<const int32_t *>(&co), oout);
+      compare(fl, quant, sm, reinterpret_cast<const int32_t *>(&cs), ost);
+      compare(fl, quant, fm, reinterpret_cast<const int32_t *>(&cf), ofl);
+      compare(fl, quant, om, reinterpret_cast<const int32_t *>(&co), oout);
+      compare(fr, real, sm, reinterpret_cast<const int32_t *>(&cs), rst);
+      compare(fr, real, fm, reinterpret_cast<const int32_t *>(&cf), rfl);
+      compare(fr, real, om, reinterpret_cast<const int32_t *>(&co), rout);
     }
     md << "## Per call: every state value against its static error bound\n\n"
           "One 600 s flight (20′, with noise), " << rec.inputs.size() << " calls of `vs_step_split`; before each "
           "call the float original is given the fixed-point state, so the difference after the call is "
           "that call's error, which the static bound (per call: state entering exact at its price, inputs "
-          "quantised to their prices) must cover.\n\n| measure | value |\n|---|---|\n"
-       << "| state values compared | " << compared << " |\n"
-       << "| above their static bound | " << exceed << " |\n"
-       << "| largest difference / bound | " << worst_ratio << " (`" << worst_name << "`) |\n"
-       << "| largest difference in LSBs of the value's price | " << worst_lsb << " (`" << worst_lsb_name
-       << "`, whose bound is " << a->r.values.at(a->r.key(a->m->values().find(worst_lsb_name))).err << ") |\n";
+          "quantised to their prices) must cover. The float original runs twice from that state: on the "
+          "quantised inputs the fixed code gets (the difference is the fixed arithmetic's alone), and on "
+          "the real inputs of the flight (the simulated devices' outputs, off the price grid by their "
+          "random zero phase), the reference the bound is stated against (architecture.md: input "
+          "quantisation included).\n\n"
+          "| measure | reference on the quantised inputs | reference on the real inputs |\n|---|---|---|\n"
+       << "| state values compared | " << quant.compared << " | " << real.compared << " |\n"
+       << "| above their static bound | " << quant.exceed << " | " << real.exceed << " |\n"
+       << "| largest difference / bound | " << quant.worst_ratio << " (`" << quant.worst_name << "`) | "
+       << real.worst_ratio << " (`" << real.worst_name << "`) |\n";
+    auto bound_of = [&](const std::string &name) {
+      return a->r.values.at(a->r.key(a->m->values().find(name))).err;
+    };
+    md << "| largest difference in LSBs of the value's price | " << quant.worst_lsb << " (`" << quant.worst_lsb_name
+       << "`, whose bound is " << bound_of(quant.worst_lsb_name) << ") | " << real.worst_lsb << " (`"
+       << real.worst_lsb_name << "`, whose bound is " << bound_of(real.worst_lsb_name) << ") |\n";
     // How informative the bounds are: a bound at or above the value's own magnitude says
     // nothing a range does not (worst-case propagation through the Potter update's loose
-    // ranges); one below 2^-10 of it is a useful accuracy statement.
-    int finite = 0, useful = 0, vacuous = 0, beyond = 0;
+    // ranges); one below 2^-10 of it is a useful accuracy statement. A cell whose observed
+    // difference from either reference exceeds 2^-10 of its magnitude can have no useful sound
+    // bound (each reference is one the bound must cover: on-grid inputs are real inputs too).
+    int finite = 0, useful = 0, vacuous = 0, beyond_q = 0, beyond_r = 0, beyond = 0;
+    // the cells without a useful bound, by field (indices dropped), for the reader; and those
+    // of them no sound bound can make useful
+    std::map<std::string, int> not_useful, not_possible;
+    auto field_of = [](const std::string &name) { return std::regex_replace(name, std::regex("\\[[0-9]+\\]"), "[]"); };
     for (int key : compared_keys) {
       const auto &v = a->r.values[key];
+      const double tenth = std::ldexp(v.range.mag(), -10);
       finite += std::isfinite(v.err);
-      useful += v.err <= std::ldexp(v.range.mag(), -10);
+      useful += v.err <= tenth;
       vacuous += v.err >= v.range.mag();
-      beyond += diff_by_key[key] > std::ldexp(v.range.mag(), -10);
+      beyond_q += quant.diff_by_key[key] > tenth;
+      beyond_r += real.diff_by_key[key] > tenth;
+      const bool impossible = std::max(quant.diff_by_key[key], real.diff_by_key[key]) > tenth;
+      beyond += impossible;
+      if (!(v.err <= tenth))
+        ++not_useful[field_of(v.name)];
+      if (impossible)
+        ++not_possible[field_of(v.name)];
     }
-    md << "| state cells with a finite bound | " << finite << " of " << compared_keys.size() << " |\n"
-       << "| cells whose bound is below 2^-10 of their magnitude | " << useful << " |\n"
-       << "| cells whose bound is at least their magnitude (says nothing) | " << vacuous << " |\n"
+    md << "| state cells with a finite bound | " << finite << " of " << compared_keys.size() << " | |\n"
+       << "| cells whose bound is below 2^-10 of their magnitude | " << useful << " | |\n"
+       << "| cells whose bound is at least their magnitude (says nothing) | " << vacuous << " | |\n"
        << "| cells whose observed difference already exceeds 2^-10 of their magnitude (no sound bound can be "
           "below it for them) | "
-       << beyond << " |\n\n";
+       << beyond_q << " | " << beyond_r << " |\n\n";
+    auto by_field = [&](const char *what, const std::map<std::string, int> &m) {
+      md << what;
+      for (const auto &[field, n] : m)
+        md << " `" << field << "` " << n << (&field == &m.rbegin()->first ? "." : ",");
+      md << (m.empty() ? " none.\n\n" : "\n\n");
+    };
+    by_field("Cells without a bound below 2^-10 of their magnitude, by field:", not_useful);
+    md << "Cells that no sound bound can give 2^-10 of their magnitude (a difference from either reference above "
+          "it), by field (" << beyond << " of " << compared_keys.size() << ", so at most "
+       << compared_keys.size() - beyond << " cells can have a useful bound):";
+    by_field("", not_possible);
   }
 
   // ---- 2. Monte Carlo ----

@@ -59,11 +59,19 @@ void measure_gyro(const VsState &s, int k, const VsAxes &ax, double b, double dl
     iz += ax.v[2][i] * s.W[i];
   }
   // eq. 2 with the parameters, then eq. 3: z = I^X - S.
-  // Written Sig + dl Sig rather than (1 + dl) Sig: fxscale found that 1 + dl keeps only 19
-  // of dl's bits at the price 1 needs (fx-precision-loss); the product dl Sig keeps them.
+  // ix (the GSP's rotation W over the cycle, on the gyro's axis) and Sig[k] (the gyro's own
+  // sum) measure one rotation: they differ by what the axis, scale and bias errors make the
+  // gyro miss, and its noise, at most kMaxResidual (vs.h). Intervals cannot see that, and
+  // put |ix - Sig| at 0.96 rad; stated as a relation (an assumption: fxscale verify and the
+  // flights check it), it narrows ix and proves the miss's and z's ranges from it.
+  fx::assume(ix <= s.Sig[k] + kMaxResidual && ix >= s.Sig[k] - kMaxResidual);
+  const double miss = fx::range(ix - s.Sig[k], -kMaxResidual, kMaxResidual);
+  // The correction by the estimates, dl Sig + ep Tw, formed first at its own fine price.
+  // (dl Sig, not (1 + dl) Sig: fxscale found that 1 + dl keeps only 19 of dl's bits at the
+  // price 1 needs, fx-precision-loss; the product dl Sig keeps them.)
   const double tw = s.n_cycles == 0 ? kTwFirst : kTcycle; // the window's length
-  const double corrected = s.Sig[k] + dl * s.Sig[k] + ep * tw;
-  m.z = ix - corrected;
+  const double correction = dl * s.Sig[k] + ep * tw;
+  m.z = miss - correction;
   // eq. 4: dz/d(x - x̂) for alpha, beta, delta, eps.
   m.h[0] = cos(b) * iz;
   m.h[1] = -iy;

@@ -38,11 +38,9 @@ FX_KERNEL void block42_estimate_split(const VsState &s, VsSplit &f, VsParams &dx
     for (int j = 0; j < 4; ++j)
       hn[j] = m.h[j] * sw[j];
     // |z| is the angle the axis, scale and bias errors make the gyro miss over one cycle
-    // (eq. 3), plus noise: at most 2 kMaxMisalign kMaxCycleAngle + kMaxScale kMaxCycleAngle
-    // + kMaxBias T + 1e-4 rad of noise (40 sigma). The static range of z (about 1 rad) cannot
-    // see that e.W and Sig measure the same rotation; stated as an assumption, it gives the
-    // whitened residual 6 more bits.
-    const double y = fx::range(m.z, -kMaxResidual, kMaxResidual) * s.inv_meas_sigma;
+    // (eq. 3), plus noise: the relation measure_gyro states between the GSP's and the gyro's
+    // measure of one rotation bounds it (kMaxResidual and the correction by the estimates).
+    const double y = m.z * s.inv_meas_sigma;
     double phi[4];
     for (int j = 0; j < 4; ++j) {
       phi[j] = 0.0;
