@@ -20,6 +20,7 @@
 #include "fx_convert.h"
 #include "emit/Emit.h"
 #include "verify/Verify.h"
+#include "driver/Paths.h"
 
 #include <cmath>
 #include <cstdio>
@@ -354,6 +355,15 @@ int main(int argc, char **argv) {
     fx::verify::Options vo;
     vo.trials = 300;
     vo.runtime_dir = FX_RUNTIME_DIR;
+    // The float original compiled from the VS sources, as `fxscale verify` on the command
+    // line does: the reference runs the user's own code (compared with fxscale's IR), and
+    // block 4.2 draws its state through its FX_DRAW function (a valid Potter factor S).
+    {
+      const std::string src = FX_SOURCE_DIR "/algorithm/vs/";
+      vo.sources = {src + "vs_blocks.cpp", src + "vs_dense.cpp", src + "vs_split.cpp"};
+      vo.source_flags.assign(vo.sources.size(), {"-std=c++17", "-I" + src});
+      vo.annotations_dir = fx::driver::annotations_dir();
+    }
     llvm::Expected<fx::verify::Report> ran = fx::verify::run(vsfx::analysed(*a), files, vo);
     if (!ran) {
       std::fprintf(stderr, "vs-verify: fxscale verify cannot run: %s\n", llvm::toString(ran.takeError()).c_str());
@@ -368,14 +378,16 @@ int main(int argc, char **argv) {
           "by the target's rounding, against the exact reference on the real values, with every call replayed "
           "in a UBSan build:\n\n"
        << fx::verify::text(vr)
-       << "\nTrials whose inputs break one of a kernel's fx::range statements are rejected and counted "
-          "(the column of rejected trials), and the emitted code is checked on the rest: block 4.1 assumes "
-          "that a gimbal angle moves at most kMaxT0GimbalStep between two GSP samples, and block 4.2 that "
-          "the Potter gains stay below 1/2 and 1 (true when S S^T <= I, which a random S in [-1, 1] is "
-          "not), so most random starts of those blocks are rejected; no flight run above breaks them. "
-          "Here the float reference is fxscale's interpreter of the IR (this program builds the VS code "
-          "itself); `fxscale verify` on the command line also compiles the float original from the "
-          "sources and compares the two.\n\n";
+       << "\nTrials whose inputs break one of a kernel's fx::range or fx::assume statements are rejected "
+          "and counted (the column of rejected trials), and the emitted code is checked on the rest: block 4.1 "
+          "assumes that a gimbal angle moves at most kMaxT0GimbalStep between two GSP samples, and the "
+          "dispatcher's block 4.2 that S S^T <= I (the Potter relations) and that the gyro sums follow the "
+          "GSP's rotation (measure_gyro's relation), which random state inside the ranges seldom keeps; no "
+          "flight run above breaks them. Block 4.2 on its own draws its state through its FX_DRAW function "
+          "(vs_split.cpp: S made a valid factor, each sum put inside the residual's band, the prior sigmas "
+          "in their groups' ranges), so every one of its trials is compared. The float reference is the VS "
+          "sources compiled (the `original vs IR` column compares them with fxscale's interpreter of the "
+          "IR), as `fxscale verify` on the command line does.\n\n";
   }
 
   // ---- 3. machine cost ----

@@ -26,17 +26,24 @@ FX_KERNEL void block40_prior_split(VsSplit &f) {
 
 FX_KERNEL void block42_estimate_split(const VsState &s, VsSplit &f, VsParams &dx) {
   // The normalisation of the influence row, the same for the four gyros: h'_j = h_j sw_j.
+  // One statement per element (here and for h' below): the four groups' scales span 29 bits
+  // (5.8e3 for alpha's to 1e-5 for eps's), and a loop's one product would round every element
+  // to the price the largest needs (fxscale: fx-precision-loss, 18 bits of sw[3] lost).
   double sw[4];
-  for (int j = 0; j < 4; ++j)
-    sw[j] = s.sig0[j] * s.inv_meas_sigma;
+  sw[0] = s.sig0[0] * s.inv_meas_sigma;
+  sw[1] = s.sig0[1] * s.inv_meas_sigma;
+  sw[2] = s.sig0[2] * s.inv_meas_sigma;
+  sw[3] = s.sig0[3] * s.inv_meas_sigma;
   for (int k = 0; k < kGyros; ++k) {
     // The cycle's measurement, linearised at the current estimate (u = 0: the feedback form,
     // actual axes from block 4.3).
     VsGyroMeas m;
     measure_gyro(s, k, s.actual[k], s.xhat.beta[k], s.xhat.delta[k], s.xhat.eps[k], m);
     double hn[4];
-    for (int j = 0; j < 4; ++j)
-      hn[j] = m.h[j] * sw[j];
+    hn[0] = m.h[0] * sw[0];
+    hn[1] = m.h[1] * sw[1];
+    hn[2] = m.h[2] * sw[2];
+    hn[3] = m.h[3] * sw[3];
     // |z| is the angle the axis, scale and bias errors make the gyro miss over one cycle
     // (eq. 3), plus noise: the relation measure_gyro states between the GSP's and the gyro's
     // measure of one rotation bounds it (kMaxResidual and the correction by the estimates).
@@ -51,7 +58,11 @@ FX_KERNEL void block42_estimate_split(const VsState &s, VsSplit &f, VsParams &dx
     // (assumed, checked by verify's reference run). fxscale narrows each phi_j and pp to it.
     for (int j = 0; j < 4; ++j)
       fx::assume(phi[j] * phi[j] <= hn[0] * hn[0] + hn[1] * hn[1] + hn[2] * hn[2] + hn[3] * hn[3]);
-    double pp = 0.0;
+    // |phi|^2 spans 28 bits (up to 1.4e8; near 0 where S has shrunk along hn): one word at
+    // the price 1.4e8 needs (2^-3) gave a and the gain a few percent of error wherever |phi|
+    // is small, and S an error of 0.011 (fxscale verify on random valid S); in a double word
+    // (FX_WIDE, 2^-34) that is 1.1e-5.
+    double pp FX_WIDE = 0.0;
     for (int j = 0; j < 4; ++j)
       pp += phi[j] * phi[j];
     fx::assume(pp <= hn[0] * hn[0] + hn[1] * hn[1] + hn[2] * hn[2] + hn[3] * hn[3]);
@@ -95,12 +106,79 @@ FX_KERNEL void block42_estimate_split(const VsState &s, VsSplit &f, VsParams &dx
     dx.alpha[k] = s.sig0[0] * u[0];
     dx.beta[k] = s.sig0[1] * u[1];
     // sig0 has one annotation for its four groups, so inputs inside it (a delta prior sigma
-    // as large as alpha's) can carry delta and eps beyond their physical bounds: fxscale
-    // names such inputs (fx-refuted-range). With the priors block 0.3 sets from VsConfig
-    // they stay inside; stated here as assumptions, checked at run time.
-    dx.delta[k] = fx::range(s.sig0[2] * u[2], -kMaxScale, kMaxScale);
-    dx.eps[k] = fx::range(s.sig0[3] * u[3], -kMaxBias, kMaxBias);
+    // as large as alpha's) could carry delta and eps beyond their physical bounds; with the
+    // priors block 0.3 sets from VsConfig, sig0 u stays inside them (at kMaxNormErr exactly on
+    // them). Saturated there, as u is: never active in a healthy run, and where u is
+    // saturated the fixed-point product may round one LSB past the bound (fxscale verify
+    // found it when these were fx::range statements).
+    dx.delta[k] = fmin(fmax(s.sig0[2] * u[2], -kMaxScale), kMaxScale);
+    dx.eps[k] = fmin(fmax(s.sig0[3] * u[3], -kMaxBias), kMaxBias);
   }
+}
+
+// fxscale verify's draw for block 4.2 (FX_DRAW, annotations/fx/annotate.h; compiled with the
+// float original, neither analysed nor emitted): what the ranges cannot state and the block
+// assumes, made true of the state verify draws inside them. Each S[k] becomes a valid
+// square-root factor (S S^T <= I, which the Potter relations rest on) by dividing it by its
+// largest singular value where that is above 1; each gyro sum Sig[k] is put within
+// kMaxResidual of the GSP's rotation on that gyro's axis (measure_gyro's relation), W first
+// shrunk where no sum inside its range could be; and the prior sigmas, one annotation for the
+// four groups, are each put in its group's range (VsConfig, which block 0.3 copies them from),
+// at the same place: a delta sigma as large as alpha's would carry the estimates past the
+// bounds block 4.2 states (fx-refuted-range in reports/analysis.md). Every value stays inside
+// its range.
+FX_DRAW(block42_estimate_split) void draw_estimate_split(VsState &s, VsSplit &f, VsParams &) {
+  const double group_lo[4] = {kArcmin, kArcmin, 1e-6, 1e-9};
+  const double group_hi[4] = {kMaxSigMisalign, kMaxSigMisalign, 0.01e-2 / 3.0, 0.01 * kArcsec / 3.0};
+  for (int g = 0; g < 4; ++g) {
+    const double at = (s.sig0[g] - 1e-9) / (kMaxSigMisalign - 1e-9);
+    s.sig0[g] = std::fmin(std::fmax(group_lo[g] + at * (group_hi[g] - group_lo[g]), group_lo[g]), group_hi[g]);
+  }
+  for (int k = 0; k < kGyros; ++k) {
+    double(&S)[4][4] = f.S[k];
+    // the largest eigenvalue of S S^T by power iteration (its Rayleigh quotient converges from
+    // below, so a margin of 1e-6 is added; a factor left a little above I is a rejected trial)
+    double v[4] = {0.5, 0.5, 0.5, 0.5}, top = 0.0;
+    for (int it = 0; it < 200; ++it) {
+      double w[4], n = 0.0;
+      for (int i = 0; i < 4; ++i) {
+        w[i] = 0.0;
+        for (int j = 0; j < 4; ++j)
+          for (int l = 0; l < 4; ++l)
+            w[i] += S[i][j] * S[l][j] * v[l];
+        n += w[i] * w[i];
+      }
+      n = std::sqrt(n);
+      if (n == 0.0)
+        break;
+      top = n;
+      for (int i = 0; i < 4; ++i)
+        v[i] = w[i] / n;
+    }
+    const double sv = std::sqrt(top) * (1.0 + 1e-6);
+    if (sv > 1.0)
+      for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 4; ++j)
+          S[i][j] /= sv;
+  }
+  double ix[kGyros], largest = 0.0;
+  for (int k = 0; k < kGyros; ++k) {
+    ix[k] = 0.0;
+    for (int i = 0; i < 3; ++i)
+      ix[k] += s.actual[k].v[0][i] * s.W[i];
+    largest = std::fmax(largest, std::fabs(ix[k]));
+  }
+  if (largest > kMaxCycleAngle) {
+    const double shrink = kMaxCycleAngle / largest * (1.0 - 1e-9);
+    for (int i = 0; i < 3; ++i)
+      s.W[i] *= shrink;
+    for (int k = 0; k < kGyros; ++k)
+      ix[k] *= shrink;
+  }
+  // the drawn sum, as a fraction of its range, places it inside the residual's band
+  for (int k = 0; k < kGyros; ++k)
+    s.Sig[k] = std::fmin(std::fmax(ix[k] + 0.999 * (s.Sig[k] / kMaxCycleAngle) * kMaxResidual, -kMaxCycleAngle),
+                         kMaxCycleAngle);
 }
 
 } // namespace vs

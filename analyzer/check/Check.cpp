@@ -152,40 +152,91 @@ void stores(const ir::Module &m, const ranges::Result &r, const scale::Plan &pla
   struct Worst {
     double bits = 0;
     int key = -1;
+    scale::Price from; // the price the bits are counted from
   };
   std::map<int, Worst> per_stmt;
+  // The other way round: a destination finer than the stored expression, whose one price the
+  // expression's other values set (a loop body's product over elements of very different
+  // sizes, a helper called with them): the value was rounded to that price before the store.
+  std::map<int, Worst> shared;
   for (auto &[sk, hullv] : r.stores) {
     auto it = value_of.find(sk.first);
     if (it == value_of.end() || it->second->type != ir::Scalar::Real)
       continue;
     const scale::Price &pv = plan.exprs[it->second->id], &pk = plan.keys[sk.second];
-    if (pv.price <= 0 || pk.price <= 0 || pv.unbounded || pk.unbounded || hullv.mag() == 0 || pk.price <= pv.price)
+    if (pv.price <= 0 || pk.price <= 0 || pv.unbounded || pk.unbounded || hullv.mag() == 0)
+      continue;
+    if (pk.price < pv.price) {
+      // a load carries its variable's price: where that lost bits, the store into the
+      // variable is the finding
+      if (it->second->op == ir::Op::Load)
+        continue;
+      // the finest price this store's own values fit in the destination's word, no finer
+      // than the destination's
+      const scale::Price own = scale::pow2_price(hullv.mag(), pk.wide ? scale::kWideBits : plan.word_bits);
+      if (own.unbounded || own.price <= 0)
+        continue;
+      const double bits = scale::shift_bits(std::max(own.price, pk.price), pv.price);
+      Worst &w = shared[sk.first];
+      if (bits > w.bits) {
+        w.bits = bits;
+        w.key = sk.second;
+        w.from = pv;
+      }
+      continue;
+    }
+    if (pk.price <= pv.price)
       continue;
     if (!hullv.contains_zero())
       continue; // a range away from zero is fx-dynamic-range's finding
-    const double bits = scale::shift_bits(pv.price, pk.price); // the store's rescale
+    // The store's rescale, counted from the finest price the destination's word would give
+    // the stored values themselves: bits below that no variable of this word could keep (a
+    // quotient formed in 64 bits, at a price far finer than any word holds, stored into the
+    // variable its own range prices) are not lost to the variable's other sizes.
+    const scale::Price own = scale::pow2_price(hullv.mag(), pk.wide ? scale::kWideBits : plan.word_bits);
+    const scale::Price &from = own.unbounded || own.price <= pv.price ? pv : own;
+    const double bits = scale::shift_bits(from.price, pk.price);
     Worst &w = per_stmt[sk.first];
     if (bits > w.bits) {
       w.bits = bits;
       w.key = sk.second;
+      w.from = from;
     }
   }
-  for (auto &[sid, w] : per_stmt) {
-    if (w.bits < opt.min_lost_bits)
-      continue;
-    const ir::Expr *v = value_of[sid];
-    const ranges::ValueRange &dst = r.values[w.key];
-    const scale::Price &pk = plan.keys[w.key];
-    const ir::SrcLoc loc = r.store_locs.count(sid) ? r.store_locs.at(sid) : v->loc;
-    Diag &d = diags.add(FindingId::PrecisionLoss, loc,
-                        "the value stored into '" + dst.name + "' loses " +
-                            std::to_string(static_cast<int>(std::floor(w.bits + 1e-9))) + " bits (price " +
-                            scale::price_str(plan.exprs[v->id]) + " -> " + scale::price_str(pk) +
-                            "): its range " + r.exprs[v->id].range.str() + " is stored at the price set by '" +
-                            dst.name + "''s whole range " + dst.range.str());
-    d.notes.push_back({dst.decl_loc, "'" + dst.name + "' holds values of very different sizes"});
-    d.fix = "use a separate variable for each magnitude (a variable per meaning), so each gets its own price";
-  }
+  // One finding per statement: its value, its worst destination, where the store is.
+  auto report = [&](const std::map<int, Worst> &worst, bool at_destination) {
+    for (auto &[sid, w] : worst) {
+      if (w.bits < opt.min_lost_bits)
+        continue;
+      const ir::Expr *v = value_of[sid];
+      const ranges::ValueRange &dst = r.values[w.key];
+      const scale::Price &pk = plan.keys[w.key];
+      const ir::SrcLoc loc = r.store_locs.count(sid) ? r.store_locs.at(sid) : v->loc;
+      const std::string lost = "the value stored into '" + dst.name + "' loses " +
+                               std::to_string(static_cast<int>(std::floor(w.bits + 1e-9))) + " bits";
+      if (at_destination) {
+        Diag &d = diags.add(FindingId::PrecisionLoss, loc,
+                            lost + " (price " + scale::price_str(w.from) + " -> " + scale::price_str(pk) +
+                                "): its range " + r.exprs[v->id].range.str() + " is stored at the price set by '" +
+                                dst.name + "''s whole range " + dst.range.str());
+        d.notes.push_back({dst.decl_loc, "'" + dst.name + "' holds values of very different sizes"});
+        d.fix = "use a separate variable for each magnitude (a variable per meaning), so each gets its own price";
+        continue;
+      }
+      const auto st = r.stores.find({sid, w.key});
+      Diag &d = diags.add(FindingId::PrecisionLoss, loc,
+                          lost + ": it is formed at price " + scale::price_str(w.from) +
+                              ", which the expression's whole range " + r.exprs[v->id].range.str() +
+                              " sets (one price for every iteration or call), while its own values " +
+                              (st != r.stores.end() ? st->second.str() : dst.range.str()) + " would keep them ('" +
+                              dst.name + "' is at " + scale::price_str(pk) + ")");
+      d.notes.push_back({v->loc, "one expression computes values of very different sizes here"});
+      d.fix = "compute each magnitude in its own expression (a statement per element instead of a loop over "
+              "elements of different sizes, or a variable per meaning), so each gets its own price";
+    }
+  };
+  report(per_stmt, true);
+  report(shared, false);
 }
 
 } // namespace

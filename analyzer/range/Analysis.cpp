@@ -191,6 +191,36 @@ Result analyze(const ir::Module &m, const Options &opt, DiagList &diags) {
   res.stats.z3_skipped = prover.skipped;
   res.stats.z3_ms = prover.spent_ms;
   res.stats.z3_rlimit = prover.rlimit_spent;
+  // The value of an assignment holds only what it stores: where a store narrows it (to its
+  // variable's annotation, proven or assumed), so is the expression's range, which its price
+  // and the reports then follow (scale::choose). A store of many magnitudes (a loop over
+  // elements) keeps their hull.
+  {
+    std::map<int, int> value_of; // stmt id -> value expr id
+    ir::each_stmt(m, [&](const ir::Stmt *st) {
+      if ((st->kind == ir::Stmt::Assign || st->kind == ir::Stmt::Decl) && st->value &&
+          st->value->op != ir::Op::Load && st->value->type == ir::Scalar::Real)
+        value_of[st->id] = st->value->id;
+    });
+    std::map<int, std::pair<Interval, bool>> stored; // value expr id -> (hull, rests on an assumption)
+    for (const auto &[sk, hullv] : res.stores) {
+      auto it = value_of.find(sk.first);
+      if (it == value_of.end())
+        continue;
+      const bool assumed = sk.second >= 0 && sk.second < static_cast<int>(res.values.size()) &&
+                           res.values[sk.second].assumed;
+      auto [at, fresh] = stored.emplace(it->second, std::make_pair(hullv, assumed));
+      if (!fresh)
+        at->second = {hull(at->second.first, hullv), at->second.second || assumed};
+    }
+    for (const auto &[id, h] : stored) {
+      ExprRange &er = res.exprs[id];
+      if (!er.seen || !h.first.bounded() || !er.range.bounded() || !(h.first.mag() < er.range.mag()))
+        continue;
+      er.range = meet(er.range, h.first);
+      er.assumed = er.assumed || h.second;
+    }
+  }
   // Keep the pass-2 entry configuration for the roundoff pass.
   res.refined_entry = p2ref.entry;
   res.unproven_entry = p2ref.entry_assumed;
