@@ -412,7 +412,7 @@ bool read_lock(const std::string &path, const std::vector<std::string> &sources,
   }
   for (const report::Run::Value &v : run.values)
     if (v.type == "real" && v.has_exp && v.price > 0)
-      locks[v.name] = v.price;
+      locks[v.name] = {v.price, v.word_bits};
   return true;
 }
 

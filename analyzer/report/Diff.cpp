@@ -172,6 +172,8 @@ bool parse_run(const std::string &text, const std::string &path, Run &out, std::
                        "\"error_method\"", here);
       v.error_method = em->str();
     }
+    if (auto wb = o->getInteger("word_bits"))
+      v.word_bits = static_cast<int>(*wb);
     if (auto b = o->getInteger("error_boxes")) {
       if (*b < 1)
         return rd.fail("value '" + v.name + "': \"error_boxes\" is below 1", "\"error_boxes\"", here);

@@ -32,6 +32,7 @@ struct Run {
     std::string type; // real, int, bool
     std::string error_method; // exact, interval, taylor ("" in a report that predates it)
     int error_boxes = 1;      // the bound is the largest over that many input boxes
+    int word_bits = 0;        // 32, or 64 for a double word (0: the report does not say)
   };
   struct Finding {
     std::string id, severity, file, source, message;

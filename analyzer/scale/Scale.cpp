@@ -472,8 +472,18 @@ Plan choose(const ir::Module &m, const ranges::Result &r, DiagList &diags, int b
     } else {
       p = held_price(v.range, mag, bits);
       const auto lock = locks ? locks->find(v.name) : Locks::const_iterator();
-      if (locks && lock != locks->end() && !p.unbounded && lock->second != p.price) {
-        Price l = dictated_price(lock->second, mag, bits);
+      const int word_now = wide ? 64 : narrow_bits;
+      if (locks && lock != locks->end() && lock->second.word_bits > 0 && lock->second.word_bits != word_now) {
+        // FX_WIDE added or removed: the value's word, and with it its interface, moved
+        Diag &d = diags.add(FindingId::LockMoved, v.decl_loc,
+                            "'" + v.name + "' is locked as a " + std::to_string(lock->second.word_bits) +
+                                "-bit value at " + price_str(dictated_price(lock->second.price, mag, bits)) +
+                                " but is now held in " +
+                                (wide ? "a double word (FX_WIDE)" : "one " + std::to_string(narrow_bits) + "-bit word") +
+                                ": its interface moves with its declaration, priced " + price_str(p));
+        d.fix = "accept the new price (analyze --baseline FILE --accept, and lock that)";
+      } else if (locks && lock != locks->end() && !p.unbounded && lock->second.price != p.price) {
+        Price l = dictated_price(lock->second.price, mag, bits);
         l.dictated = false;
         if (l.pow2 && l.exp >= kMinExp && l.exp <= kMaxExp && l.raw_max + 0.5 <= word_max(bits)) {
           p = l;

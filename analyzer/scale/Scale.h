@@ -119,7 +119,13 @@ struct Align {
 // analyze --lock: accepted prices by value name (powers of two). A value keeps its locked
 // price where its word still holds it there; one that cannot is priced afresh and named by
 // an fx-lock-moved finding.
-using Locks = std::map<std::string, double>;
+// A value locked as one word is not held to it once it is a double word (FX_WIDE), or back:
+// its interface moved with the declaration (fx-lock-moved).
+struct Lock {
+  double price = 0;
+  int word_bits = 0; // of the accepted run: 32, 64 (a double word), 0 (not said)
+};
+using Locks = std::map<std::string, Lock>;
 
 struct Plan {
   int word_bits = 32;
