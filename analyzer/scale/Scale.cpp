@@ -480,7 +480,7 @@ Plan choose(const ir::Module &m, const ranges::Result &r, DiagList &diags, int b
                                 "-bit value at " + price_str(dictated_price(lock->second.price, mag, bits)) +
                                 " but is now held in " +
                                 (wide ? "a double word (FX_WIDE)" : "one " + std::to_string(narrow_bits) + "-bit word") +
-                                ": its interface moves with its declaration, priced " + price_str(p));
+                                ": its word and price move with its declaration (an interface where it is one), now " + price_str(p));
         d.fix = "accept the new price (analyze --baseline FILE --accept, and lock that)";
       } else if (locks && lock != locks->end() && !p.unbounded && lock->second.price != p.price) {
         Price l = dictated_price(lock->second.price, mag, bits);

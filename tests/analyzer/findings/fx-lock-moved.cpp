@@ -24,7 +24,7 @@
 // RUN: %fxscale analyze %t/acc.cpp --format json -o %t/acc.json --
 // RUN: sed -e 's/double s = 0.0;/double s FX_WIDE = 0.0;/' %t/acc_orig.cpp > %t/acc.cpp
 // RUN: %exitcode %fxscale analyze %t/acc.cpp --lock %t/acc.json -- 2>&1 | FileCheck %s --check-prefix=WIDE
-// WIDE: acc.cpp:4:10: error: 'sum::s' is locked as a 32-bit value at 2^-14 but is now held in a double word (FX_WIDE): its interface moves with its declaration, priced 2^-45 [fx-lock-moved]
+// WIDE: acc.cpp:4:10: error: 'sum::s' is locked as a 32-bit value at 2^-14 but is now held in a double word (FX_WIDE): its word and price move with its declaration (an interface where it is one), now 2^-45 [fx-lock-moved]
 // WIDE: note: suggested fix: accept the new price
 // WIDE: exit: 1
 //--- acc_orig.cpp
