@@ -13,8 +13,9 @@
  *   FX_WIDE            on a real variable, parameter, struct field (an array: every element)
  *                      or function (its return value): held in a double word (int64_t, 62
  *                      bits and a sign) where one 32-bit word cannot usefully hold its
- *                      dynamic range (an accumulator, a covariance); products and sums
- *                      feeding it are formed in the double word too.
+ *                      dynamic range (an accumulator, a covariance); the products,
+ *                      quotients and sums whose result goes straight into it are formed
+ *                      in the double word too (in (w * x) * x only the outer product).
  *   fx::range(e,lo,hi) returns e; the tool assumes [lo, hi] for it (reported as an assumption
  *                      and checked at run time by the verification build).
  *   fx::assume(rel)    a statement: rel (comparisons <, <=, >, >= of polynomials in the values
