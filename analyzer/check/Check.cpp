@@ -144,11 +144,7 @@ void dynamic_range(const ir::Module &m, const ranges::Result &r, const scale::Pl
 // values of very different sizes) loses bits like an aligned addend does.
 void stores(const ir::Module &m, const ranges::Result &r, const scale::Plan &plan, const Options &opt,
             DiagList &diags) {
-  std::map<int, const ir::Expr *> value_of; // stmt id -> its value expression
-  ir::each_stmt(m, [&](const ir::Stmt *s) {
-    if ((s->kind == ir::Stmt::Assign || s->kind == ir::Stmt::Decl) && s->value)
-      value_of[s->id] = s->value;
-  });
+  const std::map<int, const ir::Expr *> value_of = ir::assigned_values(m); // stmt id -> its value
   struct Worst {
     double bits = 0;
     int key = -1;
@@ -159,48 +155,32 @@ void stores(const ir::Module &m, const ranges::Result &r, const scale::Plan &pla
   // expression's other values set (a loop body's product over elements of very different
   // sizes, a helper called with them): the value was rounded to that price before the store.
   std::map<int, Worst> shared;
+  auto note = [](std::map<int, Worst> &worst, int sid, double bits, int key, const scale::Price &from) {
+    Worst &w = worst[sid];
+    if (bits > w.bits)
+      w = {bits, key, from};
+  };
   for (auto &[sk, hullv] : r.stores) {
     auto it = value_of.find(sk.first);
     if (it == value_of.end() || it->second->type != ir::Scalar::Real)
       continue;
     const scale::Price &pv = plan.exprs[it->second->id], &pk = plan.keys[sk.second];
-    if (pv.price <= 0 || pk.price <= 0 || pv.unbounded || pk.unbounded || hullv.mag() == 0)
+    if (pv.price <= 0 || pk.price <= 0 || pv.unbounded || pk.unbounded || hullv.mag() == 0 || pk.price == pv.price)
       continue;
+    // Bits are counted from the finest price the destination's word would give the stored
+    // values themselves: bits below that no variable of this word could keep (a quotient
+    // formed in 64 bits, at a price far finer than any word holds, stored into the variable
+    // its own range prices) are not lost to the variable's other sizes.
+    const scale::Price own = scale::pow2_price(hullv.mag(), pk.wide ? scale::kWideBits : plan.word_bits);
+    const bool own_priced = !own.unbounded && own.price > 0;
     if (pk.price < pv.price) {
       // a load carries its variable's price: where that lost bits, the store into the
       // variable is the finding
-      if (it->second->op == ir::Op::Load)
-        continue;
-      // the finest price this store's own values fit in the destination's word, no finer
-      // than the destination's
-      const scale::Price own = scale::pow2_price(hullv.mag(), pk.wide ? scale::kWideBits : plan.word_bits);
-      if (own.unbounded || own.price <= 0)
-        continue;
-      const double bits = scale::shift_bits(std::max(own.price, pk.price), pv.price);
-      Worst &w = shared[sk.first];
-      if (bits > w.bits) {
-        w.bits = bits;
-        w.key = sk.second;
-        w.from = pv;
-      }
-      continue;
-    }
-    if (pk.price <= pv.price)
-      continue;
-    if (!hullv.contains_zero())
-      continue; // a range away from zero is fx-dynamic-range's finding
-    // The store's rescale, counted from the finest price the destination's word would give
-    // the stored values themselves: bits below that no variable of this word could keep (a
-    // quotient formed in 64 bits, at a price far finer than any word holds, stored into the
-    // variable its own range prices) are not lost to the variable's other sizes.
-    const scale::Price own = scale::pow2_price(hullv.mag(), pk.wide ? scale::kWideBits : plan.word_bits);
-    const scale::Price &from = own.unbounded || own.price <= pv.price ? pv : own;
-    const double bits = scale::shift_bits(from.price, pk.price);
-    Worst &w = per_stmt[sk.first];
-    if (bits > w.bits) {
-      w.bits = bits;
-      w.key = sk.second;
-      w.from = from;
+      if (it->second->op != ir::Op::Load && own_priced)
+        note(shared, sk.first, scale::shift_bits(std::max(own.price, pk.price), pv.price), sk.second, pv);
+    } else if (hullv.contains_zero()) { // a range away from zero is fx-dynamic-range's finding
+      const scale::Price &from = own_priced && own.price > pv.price ? own : pv;
+      note(per_stmt, sk.first, scale::shift_bits(from.price, pk.price), sk.second, from);
     }
   }
   // One finding per statement: its value, its worst destination, where the store is.
@@ -208,7 +188,7 @@ void stores(const ir::Module &m, const ranges::Result &r, const scale::Plan &pla
     for (auto &[sid, w] : worst) {
       if (w.bits < opt.min_lost_bits)
         continue;
-      const ir::Expr *v = value_of[sid];
+      const ir::Expr *v = value_of.at(sid);
       const ranges::ValueRange &dst = r.values[w.key];
       const scale::Price &pk = plan.keys[w.key];
       const ir::SrcLoc loc = r.store_locs.count(sid) ? r.store_locs.at(sid) : v->loc;

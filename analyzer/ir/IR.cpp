@@ -165,6 +165,15 @@ void each_stmt(const Module &m, const std::function<void(const Stmt *)> &fn) {
     each_stmt(f->body, fn);
 }
 
+std::map<int, const Expr *> assigned_values(const Module &m) {
+  std::map<int, const Expr *> out;
+  each_stmt(m, [&](const Stmt *s) {
+    if ((s->kind == Stmt::Assign || s->kind == Stmt::Decl) && s->value)
+      out[s->id] = s->value;
+  });
+  return out;
+}
+
 namespace {
 const Expr *non_polynomial(const Expr *e) {
   switch (e->op) {

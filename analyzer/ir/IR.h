@@ -14,6 +14,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -239,6 +240,8 @@ void collect_locals(const std::vector<const Stmt *> &body, std::vector<const Var
 // Every statement of a body, or of every function of a module, at any depth.
 void each_stmt(const std::vector<const Stmt *> &body, const std::function<void(const Stmt *)> &fn);
 void each_stmt(const Module &m, const std::function<void(const Stmt *)> &fn);
+// The value expression of every assignment and initialised declaration, by statement id.
+std::map<int, const Expr *> assigned_values(const Module &m);
 
 } // namespace fx::ir
 

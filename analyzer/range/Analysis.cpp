@@ -193,38 +193,36 @@ Result analyze(const ir::Module &m, const Options &opt, DiagList &diags) {
   res.stats.z3_rlimit = prover.rlimit_spent;
   // The value of an assignment holds only what it stores: where a store narrows it (to its
   // variable's annotation, proven or assumed), so is the expression's range, which its price
-  // and the reports then follow (scale::choose). A store of many magnitudes (a loop over
-  // elements) keeps their hull.
-  {
-    std::map<int, int> value_of; // stmt id -> value expr id
-    ir::each_stmt(m, [&](const ir::Stmt *st) {
-      if ((st->kind == ir::Stmt::Assign || st->kind == ir::Stmt::Decl) && st->value &&
-          st->value->op != ir::Op::Load && st->value->type == ir::Scalar::Real)
-        value_of[st->id] = st->value->id;
-    });
-    std::map<int, std::pair<Interval, bool>> stored; // value expr id -> (hull, rests on an assumption)
-    for (const auto &[sk, hullv] : res.stores) {
-      auto it = value_of.find(sk.first);
-      if (it == value_of.end())
-        continue;
-      const bool assumed = sk.second >= 0 && sk.second < static_cast<int>(res.values.size()) &&
-                           res.values[sk.second].assumed;
-      auto [at, fresh] = stored.emplace(it->second, std::make_pair(hullv, assumed));
-      if (!fresh)
-        at->second = {hull(at->second.first, hullv), at->second.second || assumed};
-    }
-    for (const auto &[id, h] : stored) {
-      ExprRange &er = res.exprs[id];
-      if (!er.seen || !h.first.bounded() || !er.range.bounded() || !(h.first.mag() < er.range.mag()))
-        continue;
-      er.range = meet(er.range, h.first);
-      er.assumed = er.assumed || h.second;
-    }
+  // and the reports then follow. A store of many magnitudes (a loop over elements) keeps
+  // their hull.
+  for (const auto &[id, st] : stored_by_value(m, res)) {
+    ExprRange &er = res.exprs[id];
+    const ir::Expr *e = m.expr(id);
+    if (e->op == ir::Op::Load || e->type != ir::Scalar::Real || !er.seen || !st.hull.bounded() ||
+        !er.range.bounded() || !(st.hull.mag() < er.range.mag()))
+      continue;
+    er.range = meet(er.range, st.hull);
+    er.assumed = er.assumed || st.assumed;
   }
   // Keep the pass-2 entry configuration for the roundoff pass.
   res.refined_entry = p2ref.entry;
   res.unproven_entry = p2ref.entry_assumed;
   return res;
+}
+
+std::map<int, Stored> stored_by_value(const ir::Module &m, const Result &r) {
+  const std::map<int, const ir::Expr *> value_of = ir::assigned_values(m);
+  std::map<int, Stored> out;
+  for (const auto &[sk, hullv] : r.stores) {
+    auto it = value_of.find(sk.first);
+    if (it == value_of.end())
+      continue;
+    const bool assumed = sk.second >= 0 && sk.second < static_cast<int>(r.values.size()) && r.values[sk.second].assumed;
+    auto [at, fresh] = out.emplace(it->second->id, Stored{hullv, assumed});
+    if (!fresh)
+      at->second = {hull(at->second.hull, hullv), at->second.assumed || assumed};
+  }
+  return out;
 }
 
 bool with_errors(const ir::Module &m, const Options &opt, const ErrorTransfer &t, Result &r, DiagList &diags) {

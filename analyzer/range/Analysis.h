@@ -97,6 +97,16 @@ struct Result {
 
 // Ranges (pass 1, and pass 2 from refined state). Findings go to diags.
 Result analyze(const ir::Module &m, const Options &opt, DiagList &diags);
+
+// What each assignment's value expression stores: the hull of its statement's stores (by
+// value expr id), and whether a destination's range rests on an assumption. Where a store
+// narrows the value (to its variable's annotation), the hull is narrower than the
+// expression's own range (analyze narrows that range to it; scale::choose its fixed hull).
+struct Stored {
+  Interval hull;
+  bool assumed = false;
+};
+std::map<int, Stored> stored_by_value(const ir::Module &m, const Result &r);
 class ErrorTransfer;
 // The final pass again, with the roundoff stage's error transfer (range/ErrorTransfer.h):
 // fills r's error bounds and fixed-point hulls (err, fixed). The fx-domain findings of

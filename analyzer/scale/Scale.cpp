@@ -527,24 +527,9 @@ Plan choose(const ir::Module &m, const ranges::Result &r, DiagList &diags, int b
       assumed[e->args[0]->id] = ranges::Interval(e->lo, e->hi);
   }
   // The value of an assignment holds only what it stores (ranges::analyze narrows its exact
-  // range to its stores' hull); its fixed-point hull, from the roundoff pass's own
-  // interpretation, is narrowed the same way, widened by its error bound.
-  std::map<int, ranges::Interval> stored; // value expr id -> hull of its statement's stores
-  {
-    std::map<int, int> value_of; // stmt id -> value expr id
-    ir::each_stmt(m, [&](const ir::Stmt *st) {
-      if ((st->kind == ir::Stmt::Assign || st->kind == ir::Stmt::Decl) && st->value)
-        value_of[st->id] = st->value->id;
-    });
-    for (auto &[sk, hullv] : r.stores) {
-      auto it = value_of.find(sk.first);
-      if (it == value_of.end())
-        continue;
-      auto [at, fresh] = stored.emplace(it->second, hullv);
-      if (!fresh)
-        at->second = ranges::hull(at->second, hullv);
-    }
-  }
+  // range to it); its fixed-point hull, from the roundoff pass's own interpretation, is
+  // narrowed the same way, widened by its error bound.
+  const std::map<int, ranges::Stored> stored = ranges::stored_by_value(m, r);
   for (int i = 0; i < m.expr_count(); ++i) {
     const ir::Expr *e = m.expr(i);
     ranges::ExprRange er = r.exprs[i];
@@ -555,11 +540,10 @@ Plan choose(const ir::Module &m, const ranges::Result &r, DiagList &diags, int b
       er.fixed = ranges::meet(er.fixed, assumed[i]); // the checked build tests the fixed value
     }
     if (auto st = stored.find(i); st != stored.end() && e->op != ir::Op::Load && er.has_fixed &&
-                                  std::isfinite(er.err) && st->second.bounded() && er.fixed.bounded()) {
-      // the fixed value may stand its error bound past the stored exact values
-      const ranges::Interval held(std::min(er.range.lo, st->second.lo) - er.err,
-                                  std::max(er.range.hi, st->second.hi) + er.err);
-      er.fixed = ranges::meet(er.fixed, held);
+                                  std::isfinite(er.err) && st->second.hull.bounded() && er.fixed.bounded()) {
+      // the fixed value may stand its error bound past the exact values
+      const ranges::Interval exact = ranges::hull(er.range, st->second.hull);
+      er.fixed = ranges::meet(er.fixed, ranges::Interval(exact.lo - er.err, exact.hi + er.err));
     }
     Price p;
     bool dict = e->op == ir::Op::Load && !er.keys.empty();
