@@ -416,12 +416,22 @@ int64_t fx_wdiv(int64_t a, int64_t b, int s);
  * cancelling difference, whose operands do not fit the double word at its price. */
 int64_t fx_wadd_at(int64_t a, int ea, int64_t b, int eb, int e);
 int64_t fx_wsub_at(int64_t a, int ea, int64_t b, int eb, int e);
-/* The sign of a 2^ea - b 2^eb (-1, 0, 1) exactly, for double words and any exponents. */
+/* The sign of a 2^ea - b 2^eb (-1, 0, 1) exactly, for double words and any exponents. The
+ * coarser operand is taken as the first, its sign flipped back at the end (no recursion:
+ * Frama-C EVA needs a specification for a recursive function). */
 static inline int fx_wcmp_at(int64_t a, int ea, int64_t b, int eb) {
-  if (ea < eb)
-    return -fx_wcmp_at(b, eb, a, ea);
+  int flip = 1;
+  if (ea < eb) {
+    const int64_t t = a;
+    const int et = ea;
+    a = b;
+    ea = eb;
+    b = t;
+    eb = et;
+    flip = -1;
+  }
   if (a == 0)
-    return (b < 0) - (b > 0);
+    return flip * ((b < 0) - (b > 0));
   {
     const int d = ea - eb;
     const uint64_t m = a < 0 ? (uint64_t)0 - (uint64_t)a : (uint64_t)a;
@@ -430,13 +440,23 @@ static inline int fx_wcmp_at(int64_t a, int ea, int64_t b, int eb) {
     if (d >= 63 || m > ((uint64_t)INT64_MAX >> d)) {
       if (a < 0 && b == INT64_MIN && d < 64 && m == ((uint64_t)1 << 63) >> d)
         return 0;
-      return a > 0 ? 1 : -1;
+      return flip * (a > 0 ? 1 : -1);
     }
     {
       const int64_t A = a * ((int64_t)1 << d);
-      return (A > b) - (A < b);
+      return flip * ((A > b) - (A < b));
     }
   }
+}
+
+/* min and max of double words a at 2^ea and b at 2^eb, compared exactly (fx_wcmp_at), the
+ * winner brought to the result's price 2^e and saturated to the double word (it is in the
+ * result's range; the loser need not fit there). */
+static inline int64_t fx_wmin_at(int64_t a, int ea, int64_t b, int eb, int e) {
+  return fx_wcmp_at(a, ea, b, eb) <= 0 ? fx_wscale(a, e - ea) : fx_wscale(b, e - eb);
+}
+static inline int64_t fx_wmax_at(int64_t a, int ea, int64_t b, int eb, int e) {
+  return fx_wcmp_at(a, ea, b, eb) >= 0 ? fx_wscale(a, e - ea) : fx_wscale(b, e - eb);
 }
 
 /* sqrt(x * 2^ex) at price 2^er (x >= 0; a negative x counts as an overflow, result 0). */
@@ -468,7 +488,7 @@ int32_t fx_log(int32_t x, int ex, int er);
   X(fx_assume) X(fx_cmp_at) X(fx_min_at) X(fx_max_at) X(fx_sqr) X(fx_div_wide) X(fx_mul_wide)      \
   X(fx_sqrt) X(fx_sin) X(fx_cos) X(fx_sincos) X(fx_atan2) X(fx_asin) X(fx_acos) X(fx_exp) \
   X(fx_log) X(fx_wsat) X(fx_wscale) X(fx_wnarrow) X(fx_wadd) X(fx_wsub) X(fx_wneg) X(fx_wabs)     \
-  X(fx_wmul) X(fx_wdiv) X(fx_wcmp_at) X(fx_wadd_at) X(fx_wsub_at)
+  X(fx_wmul) X(fx_wdiv) X(fx_wcmp_at) X(fx_wadd_at) X(fx_wsub_at) X(fx_wmin_at) X(fx_wmax_at)
 #define FX_OPC_ENUM(f) FX_OPC_##f,
 enum { FX_RUNTIME_FUNCTIONS(FX_OPC_ENUM) FX_OPC_N };
 #undef FX_OPC_ENUM
@@ -536,6 +556,8 @@ static inline void fx_count_op_at(int k, const char *file, int line) {
 #define fx_wcmp_at(...) (fx_count_op(FX_OPC_fx_wcmp_at), fx_wcmp_at(__VA_ARGS__))
 #define fx_wadd_at(...) (fx_count_op(FX_OPC_fx_wadd_at), fx_wadd_at(__VA_ARGS__))
 #define fx_wsub_at(...) (fx_count_op(FX_OPC_fx_wsub_at), fx_wsub_at(__VA_ARGS__))
+#define fx_wmin_at(...) (fx_count_op(FX_OPC_fx_wmin_at), fx_wmin_at(__VA_ARGS__))
+#define fx_wmax_at(...) (fx_count_op(FX_OPC_fx_wmax_at), fx_wmax_at(__VA_ARGS__))
 #endif
 
 #ifdef __cplusplus

@@ -596,6 +596,8 @@ const std::map<std::string, Counts> &runtime_kinds() {
       {"fx_wcmp_at", {{"compare", 2}, {"shift", 2}}},
       {"fx_wadd_at", {{"add", 4}, {"shift", 4}, {"compare", 2}}},
       {"fx_wsub_at", {{"sub", 4}, {"shift", 4}, {"compare", 2}}},
+      {"fx_wmin_at", {{"compare", 4}, {"branch", 1}, {"shift", 4}}},
+      {"fx_wmax_at", {{"compare", 4}, {"branch", 1}, {"shift", 4}}},
   };
   return k;
 }

@@ -429,6 +429,9 @@ std::string Emitter::op_Fabs(const Node &n) {
 // Compared exactly at the operands' own prices: the loser may not fit the result's price.
 std::string Emitter::min_max(const Node &n, bool min) {
   const std::string a = operand(n, n.e->args[0], 0), b = operand(n, n.e->args[1], 1);
+  if (n.wide) // a saturation of a double word: compared and kept in the double word
+    return std::string(min ? "fx_wmin_at(" : "fx_wmax_at(") + a + ", " + exp_of(n, 0) + ", " + b + ", " +
+           exp_of(n, 1) + ", " + n.E + ")";
   return std::string(min ? "fx_min_at(" : "fx_max_at(") + a + ", " + exp_of(n, 0) + ", " + b + ", " + exp_of(n, 1) +
          ", " + n.E + ")";
 }

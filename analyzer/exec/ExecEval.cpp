@@ -333,17 +333,26 @@ Machine::V Machine::op_Fabs(const ir::Expr *e, Frame &f) {
 Machine::V Machine::min_max(const ir::Expr *e, Frame &f, bool mn) {
   V r;
   V a = eval(e->args[0], f), b = eval(e->args[1], f);
-  if (mode_ == Mode::Fixed)
-    for (int side = 0; side < 2; ++side) { // at the result's price; a double word narrowed first, as emitted
-      V &v = side ? b : a;
-      const double from = eprice(e->args[side]);
-      const double nr =
-          static_cast<size_t>(e->id) < pricing_->narrow_read.size() ? pricing_->narrow_read[e->id][side] : 0.0;
-      v.raw = nr > 0 ? rescale(rescale(v.raw, from, nr), nr, eprice(e)) : rescale(v.raw, from, eprice(e));
-    }
-  if (mode_ == Mode::Fixed)
-    r.raw = mn ? std::min(a.raw, b.raw) : std::max(a.raw, b.raw);
   r.f = mn ? std::fmin(a.f, b.f) : std::fmax(a.f, b.f);
+  if (mode_ != Mode::Fixed)
+    return r;
+  // as emitted (fx_min_at, fx_wmin_at): compared exactly at the operands' own prices (a double
+  // word narrowed first where the plan reads it so), the winner alone brought to the
+  // result's price (the loser need not fit there)
+  long long raw[2];
+  double at[2];
+  for (int side = 0; side < 2; ++side) {
+    const V &v = side ? b : a;
+    const double from = eprice(e->args[side]);
+    const double nr =
+        static_cast<size_t>(e->id) < pricing_->narrow_read.size() ? pricing_->narrow_read[e->id][side] : 0.0;
+    raw[side] = nr > 0 ? rescale(v.raw, from, nr) : v.raw;
+    at[side] = nr > 0 ? nr : from;
+  }
+  // a raw word times a power-of-two price is exact in long double (64-bit significand)
+  const long double x = static_cast<long double>(raw[0]) * at[0], y = static_cast<long double>(raw[1]) * at[1];
+  const int w = mn ? (x <= y ? 0 : 1) : (x >= y ? 0 : 1);
+  r.raw = rescale(raw[w], at[w], eprice(e));
   return r;
 }
 Machine::V Machine::op_Min(const ir::Expr *e, Frame &f) { return min_max(e, f, true); }

@@ -93,7 +93,7 @@ Operand addend(const Plan &plan, const ranges::Result &r, const ir::Expr *x, con
 }
 
 // Which expressions are held in a double word: a load of double-word cells; an arithmetic
-// operation, a selection or an assumption on a double-word operand; and a product, quotient,
+// operation, a selection, a min or max (a saturation) or an assumption on a double-word operand; and a product, quotient,
 // sum or negation whose result goes straight into a double word (stored into a double-word
 // cell, or an operand of a double-word sum or negation): a product of two words is exact in
 // the double word, so an accumulator keeps every bit of its terms.
@@ -145,7 +145,7 @@ std::vector<char> wide_exprs(const ir::Module &m, const ranges::Result &r, const
       bool now = w[i];
       switch (e->op) {
       case ir::Op::Add: case ir::Op::Sub: case ir::Op::Neg: case ir::Op::Fabs: case ir::Op::Mul: case ir::Op::Div:
-      case ir::Op::Assume:
+      case ir::Op::Assume: case ir::Op::Min: case ir::Op::Max:
         for (const ir::Expr *a : e->args)
           now = now || (real(a) && w[a->id]);
         break;
@@ -272,9 +272,10 @@ void align(const ir::Module &m, const ranges::Result &r, Plan &plan) {
       for (size_t side = 0; side < e->args.size(); ++side) {
         al.ops[side] = own(static_cast<int>(side));
         const ir::Expr *a = e->args[side];
-        if (a->type == ir::Scalar::Real && plan.exprs[a->id].wide) {
+        const bool wide_min_max = (e->op == ir::Op::Min || e->op == ir::Op::Max) && plan.exprs[e->id].wide;
+        if (a->type == ir::Scalar::Real && plan.exprs[a->id].wide && !wide_min_max) {
           // these take one word: the double word narrowed once, to the finest price of one
-          // word that holds it
+          // word that holds it (a min or max held in a double word compares them as they are)
           const ranges::ExprRange &ar = r.exprs[a->id];
           const Price np = held_price(ar.range, held_mag(ar.range, ar.has_fixed, ar.fixed), plan.word_bits);
           if (!np.unbounded) {

@@ -563,6 +563,34 @@ TEST(Runtime, DoubleWordSumsScalesAndCompares) {
 // the exact sum rounded to 2^e by its sign and floor part alone, computed from the exact
 // rational (the finer part is below a's LSB): S_hi 2^(lo') + S_lo with S_lo the finer
 // operand, rounded by ref_div on a 2^(ea - e) + floor(b 2^(eb - e)) and the fraction's sign.
+TEST(Runtime, DoubleWordMinAndMaxCompareExactlyAndKeepTheWinner) {
+  // the reference compares in long double, whose 64-bit significand holds every int64 exactly
+  const auto vals = wide_values();
+  int a_won = 0, b_won = 0;
+  for (size_t i = 0; i < vals.size(); i += 3)
+    for (size_t j = 0; j < vals.size(); j += 2)
+      for (auto [ea, eb] : {std::pair{0, 0}, {-40, -40}, {-75, -12}, {5, -3}, {-62, 0}, {0, -63}, {-100, 20}, {30, -33}}) {
+        const int64_t a = vals[i], b = vals[j];
+        const long double x = std::ldexp(static_cast<long double>(a), ea), y = std::ldexp(static_cast<long double>(b), eb);
+        for (int e : {std::min(ea, eb), std::max(ea, eb), std::max(ea, eb) + 3}) {
+          const int64_t lo = x <= y ? fx_wscale(a, e - ea) : fx_wscale(b, e - eb);
+          const int64_t hi = x >= y ? fx_wscale(a, e - ea) : fx_wscale(b, e - eb);
+          EXPECT_EQ(fx_wmin_at(a, ea, b, eb, e), lo) << a << "@" << ea << " vs " << b << "@" << eb << " at " << e;
+          EXPECT_EQ(fx_wmax_at(a, ea, b, eb, e), hi) << a << "@" << ea << " vs " << b << "@" << eb << " at " << e;
+        }
+        (x < y ? a_won : b_won) += x != y;
+      }
+  EXPECT_GT(a_won, 100); // both outcomes are exercised
+  EXPECT_GT(b_won, 100);
+  fx_overflow_count = 0;
+  // a saturation to a bound at a coarser price: the bound wins exactly, the value 2^-70 off it loses
+  const int64_t lim = (int64_t)1 << 40; // 2^40 at 2^-60: 2^-20
+  EXPECT_EQ(fx_wmin_at(((int64_t)1 << 50) + 1, -70, lim, -60, -60), lim);
+  EXPECT_EQ(fx_wmin_at(((int64_t)1 << 50) - 1, -70, lim, -60, -70), ((int64_t)1 << 50) - 1);
+  EXPECT_EQ(fx_wmax_at(-(((int64_t)1 << 50) + 1), -70, -lim, -60, -60), -lim);
+  EXPECT_EQ(fx_overflow_count, 0);
+}
+
 TEST(Runtime, DoubleWordAlignedSumIsTheExactSumRoundedOnce) {
   const auto vals = wide_values();
   for (int64_t a : vals)

@@ -5,9 +5,10 @@
 // The products feeding it are formed in the double word (fx_mul_wide: exact). emit writes
 // int64_t and the double-word runtime; verify runs it against the float original under both
 // targets, with double-word state, parameters and results (state.cpp). An operation that takes
-// one word (sqrt, fmin) reads a double word narrowed once to the finest price of one word
-// holding it (narrowed.cpp: 2^-11 for [1, 1e6 + 1]), a rounding the bound includes. Bad uses
-// of FX_WIDE are fx-annotation.
+// one word (sqrt) reads a double word narrowed once to the finest price of one word holding it
+// (narrowed.cpp: 2^-11 for [1, 1e6 + 1]), a rounding the bound includes; fmin and fmax (a
+// saturation) compare the double word as it is and keep the result in one (fx_wmin_at), as
+// does the sum it feeds. Bad uses of FX_WIDE are fx-annotation.
 // RUN: rm -rf %t && split-file %s %t
 // RUN: %fxscale analyze --format=json %t/acc.cpp -- | FileCheck %s --check-prefix=WIDE
 // WIDE:      "error": 0.122070312
@@ -38,7 +39,7 @@
 // VERIFY-DAG: | `gain` | 300 | 300 | 0 |
 // VERIFY: verify: clean
 // RUN: %fxscale emit %t/narrowed.cpp -o %t/out3 -- && FileCheck %s --check-prefix=NARROWED < %t/out3/narrowed_fx.c
-// NARROWED: return fx_add(fx_sqrt(fx_wnarrow(s, 31), -11, -21), fx_rescale(fx_min_at(fx_wnarrow(s, 31), -11,
+// NARROWED: return fx_wnarrow(fx_wadd(fx_wscale(fx_sqrt(fx_wnarrow(s, 31), -11, -21), -31), fx_wscale(fx_wmin_at(s, -42, INT32_C(1073741824) /* 2 */, -29, -60), 8)), 31);
 // RUN: %fxscale verify --trials 300 %t/narrowed.cpp -- | FileCheck %s --check-prefix=VERIFY2
 // VERIFY2: | `k` | 300 | 300 | 0 |
 // VERIFY2: verify: clean
