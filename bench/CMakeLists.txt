@@ -56,3 +56,9 @@ target_compile_definitions(vs-table3 PRIVATE FX_VS_EMIT_DIR="${VS_EMIT_DIR}"
 # over a flight); `fxscale report` writes reports/vs-report.html from them (scripts/fx main).
 add_executable(vs-report-data vs_report_main.cpp)
 target_link_libraries(vs-report-data PRIVATE vs_fx vs_fixed)
+
+# The dense estimator's emitted code against its float original (reports/dense-fixed.md).
+add_executable(vs-dense-fixed vs_dense_fixed_main.cpp)
+target_link_libraries(vs-dense-fixed PRIVATE vs_fx vs_fixed_dense fx_verify)
+target_compile_definitions(vs-dense-fixed PRIVATE FX_VS_EMIT_DENSE_DIR="${VS_EMIT_DENSE_DIR}"
+  FX_RUNTIME_DIR="${PROJECT_SOURCE_DIR}/runtime")

@@ -132,18 +132,20 @@ int main(int argc, char **argv) {
     std::ofstream(out_dir + "/" + run.json) << fx::report::json(in);
   }
   md << "\n## What the findings say about the dense covariance\n\n"
-        "The paper-faithful dense filter cannot keep its covariance in one price per element: "
-        "`VsDense::P` holds the prior variances (block 4.0) and the updated covariance (block 4.2) "
-        "in the same cells, so each cell's price is set by the largest variance it can hold "
-        "(3.4e-5 rad², price 2^-45), and the fx-dynamic-range finding at `vs_dense.cpp:24` shows "
-        "the ε and δ variances (down to 1e-18) rounding to zero at that price: ε silently freezes. "
-        "Its update is also not analysable: the innovation variance h P hᵀ + R can only be "
-        "shown positive if P is known to be positive semi-definite, which interval and affine "
-        "arithmetic cannot see, so the divisor's range contains zero (fx-domain) and every value "
-        "downstream is unbounded (fx-overflow). The split form keeps every state near unit size "
-        "(normalised by the prior sigma, whitened measurement, Potter square-root factor with "
-        "entries in [-1, 1]); its remaining assumptions are the fx::range statements listed below, "
-        "each with its argument written next to it in the source.\n\n";
+        "The paper-faithful dense filter keeps its covariance in raw units: `VsDense::P` holds the prior "
+        "variances (block 4.0) and the updated covariance (block 4.2) in the same cells, from the largest "
+        "misalignment variance (3.4e-5 rad²) down to the bias variances (1e-18 (rad/s)²). One 32-bit word "
+        "at the price the largest needs (2^-45) rounds the smallest to zero, so P, the Kalman gain, the "
+        "innovation variance and the estimate are double words (`FX_WIDE`: P at 2^-76). Intervals cannot "
+        "see that P stays positive semi-definite, on which the update's bounds rest: vs_dense.cpp states "
+        "it as `fx::assume` relations (h P hᵀ >= 0 and, per element, (P hᵀ)_i² <= P_ii h P hᵀ, "
+        "Cauchy-Schwarz) and as `fx::range` bounds that follow from them (the gain, the rank-one "
+        "correction and the updated entries, each within the largest prior variance or its argument "
+        "written next to it); the innovation variance is floored at R and the estimate saturated at the "
+        "parameters' bounds, neither active in a healthy run. They are assumptions, listed below; the "
+        "dense build's checked run counts their violations (reports/dense-fixed.md). The split form "
+        "keeps every state near unit size (normalised by the prior sigma, whitened measurement, Potter "
+        "square-root factor with entries in [-1, 1]) and needs no double word for its state.\n\n";
   md << body.str();
   std::ofstream f(out_dir + "/analysis.md");
   f << md.str();

@@ -12,6 +12,10 @@
 #include <functional>
 #include <memory>
 #include <mutex>
+#include <ostream>
+#include <set>
+#include <string>
+#include <vector>
 
 namespace vsfx {
 
@@ -61,6 +65,37 @@ private:
   std::string step_fn_, start_fn_;
   std::vector<std::string> dgamma_paths_;
 };
+
+// fxscale verify's options for the VS kernels, as `fxscale verify` on the command line takes
+// them: 300 trials, the float original compiled from the VS sources (the reference runs the
+// user's own code, and block 4.2 draws its state through its FX_DRAW function).
+fx::verify::Options verify_options(const std::string &runtime_dir);
+
+// The paper's statistic (Table 2), an estimator's fixed-point code (`fixed`, one per run, run on
+// one thread: the checked build's counters are not thread-safe) against its compiled float
+// original, runs flights each: with noise in every case, and noise-free in the 20' case at the
+// fixed-point envelope's measurement sigma (1e-6). Writes the table's rows to md; returns the
+// worst relative difference of a cell with noise, and whether every ratio was finite.
+struct StatComparison {
+  double worst_noisy = 0;
+  bool finite = true;
+};
+StatComparison fixed_against_float(const vssim::Truth &truth, vssim::Estimator e, int runs,
+                                   const vssim::ImplFactory &fixed, std::ostream &md);
+
+// Frama-C EVA on emitted VS code in `dir`: `frama-c -eva -eva-precision 1 -warn-signed-overflow
+// -warn-signed-downcast` from the emitted driver function `main_fn` over `files` (relative
+// to dir) and the runtime, as shipped or strict (FX_PROVE_NO_OVERFLOW: conversions instead
+// of saturation); the log is dir/eva.log or dir/eva-strict.log, or with a tag
+// dir/eva-TAG.log, dir/eva-TAG-strict.log.
+struct EvaResult {
+  std::string alarms = "?";                // EVA's own count ("0"), "?" if its summary is missing
+  std::set<std::string> analysed;          // functions EVA reached
+  std::vector<std::string> alarm_lines;    // "`file:line`: the assertion"
+  std::string log;
+};
+EvaResult run_eva(const std::string &dir, const std::string &main_fn, const std::string &files, bool strict,
+                  const std::string &runtime_dir, const std::string &tag = "");
 
 } // namespace vsfx
 

@@ -24,6 +24,11 @@ add_test(NAME vs_sim_bad_input
 add_test(NAME vs_sim_fixed_envelope
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/algorithm/fixed_envelope.sh $<TARGET_FILE:vs-sim>)
 
+# The dense estimator's emitted code (double-word covariance) flown a few times in each case
+# against float: the checked build counts no overflow and no fx::range violation.
+add_test(NAME vs_dense_fixed
+         COMMAND $<TARGET_FILE:vs-dense-fixed> --runs 3 --no-eva --check --out ${CMAKE_CURRENT_BINARY_DIR}/dense-fixed-test.md)
+
 # lit suites (tests/*/ with .cpp, .c goldens).
 set(FX_FXSCALE $<TARGET_FILE:fxscale>)
 configure_file(lit.site.cfg.py.in ${CMAKE_CURRENT_BINARY_DIR}/lit.site.cfg.py.configured @ONLY)

@@ -26,3 +26,26 @@ add_library(vs_fixed STATIC vs_fixed.cpp)
 target_link_libraries(vs_fixed PUBLIC vs_sim vs_emitted)
 target_include_directories(vs_fixed PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(vs_fixed PRIVATE ${PROJECT_SOURCE_DIR}/analyzer) # emit/Sites.h (header-only)
+
+# The dense (paper-faithful) estimator in fixed point: its own emitted code (the dense kernels
+# with the blocks they share, priced for this estimator alone, loops kept: its 16 x 16 updates
+# unrolled would be some 10^4 statements), driven by the same vs_fixed.cpp (VS_FIXED_DENSE).
+# No accepted baseline: nothing else consumes its prices. Its emitted blocks have the split
+# build's names, so a program links one of the two (bench/vs-dense-fixed links this one).
+set(VS_EMIT_DENSE_DIR ${CMAKE_CURRENT_BINARY_DIR}/vs_emitted_dense CACHE INTERNAL "the emitted dense VS C")
+fxscale_add_kernels(vs_emitted_dense
+  SOURCES algorithm/vs/vs_blocks.cpp algorithm/vs/vs_dense.cpp algorithm/vs/vs_split.cpp
+  KERNELS "dense|block0|block4[13]"
+  TARGET_DESC malachite3
+  BASE_DIR ${PROJECT_SOURCE_DIR}
+  OUT ${VS_EMIT_DENSE_DIR}
+  FLAGS -std=c++17 -Ialgorithm/vs
+  DEPENDS ${VS_SRC}/vs.h ${VS_SRC}/vs_config.h
+  CHECKED)
+target_compile_options(vs_emitted_dense PRIVATE -Wall -Wextra -Werror -pedantic)
+
+add_library(vs_fixed_dense STATIC vs_fixed.cpp)
+target_compile_definitions(vs_fixed_dense PRIVATE VS_FIXED_DENSE=1)
+target_link_libraries(vs_fixed_dense PUBLIC vs_sim vs_emitted_dense)
+target_include_directories(vs_fixed_dense PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(vs_fixed_dense PRIVATE ${PROJECT_SOURCE_DIR}/analyzer)

@@ -1,11 +1,16 @@
-// vs_fixed.cpp: see vs_fixed.h.
+// vs_fixed.cpp: see vs_fixed.h. Compiled once per estimator: VS_FIXED_DENSE 0 drives the
+// emitted split estimator (vs_emitted), 1 the dense one (vs_emitted_dense).
 #include "vs_fixed.h"
 
 #include "emit/Sites.h"
 
 #include "fx_convert.h"
 #include "vs_blocks_fx.h"
+#if VS_FIXED_DENSE
+#include "vs_dense_fx.h"
+#else
 #include "vs_split_fx.h"
+#endif
 
 #include <cmath>
 #include <cstring>
@@ -25,7 +30,11 @@ public:
   void start(const vs::VsConfig &c) override {
     to_fixed(c, &cfg_);
     if (!around_) {
+#if VS_FIXED_DENSE
+      vs_start_dense(&s_, &cfg_);
+#else
       vs_start_split(&s_, &cfg_);
+#endif
       return;
     }
     block("0.1", [&] { block01_orientation(&s_, &cfg_); });
@@ -39,13 +48,21 @@ public:
     in_.theta = fx_from_double(in.theta, fxp_VsInput_theta);
     in_.gamma = fx_from_double(in.gamma, fxp_VsInput_gamma);
     if (!around_)
+#if VS_FIXED_DENSE
+      return vs_step_dense(&s_, &f_, &in_, &out_);
+#else
       return vs_step_split(&s_, &f_, &in_, &out_);
+#endif
     // vs_step_split, block by block: its helpers interval_begins and step_end written out
     // (algorithm/vs/vs_blocks.cpp), so that each block is measured on its own
     if (s_.estimating == 0 && s_.intervals_left > 0 && s_.t0 >= s_.t_start) {
       block("4.0s", [&] { start_interval(&s_); });
       s_.estimating = 1;
+#if VS_FIXED_DENSE
+      block("4.0", [&] { block40_prior_dense(&f_, &s_); });
+#else
       block("4.0", [&] { block40_prior_split(&f_); });
+#endif
     }
     int done = vs::kStepIdle;
     if (s_.estimating == 1) {
@@ -54,7 +71,11 @@ public:
       if (s_.n_intervals >= vs::kT0PerCycle) {
         struct VsParams dx;
         std::memset(&dx, 0, sizeof dx);
+#if VS_FIXED_DENSE
+        block("4.2", [&] { block42_estimate_dense(&s_, &f_, &dx); });
+#else
         block("4.2", [&] { block42_estimate_split(&s_, &f_, &dx); });
+#endif
         block("4.3", [&] { block43_correct(&s_, &dx); });
         done = vs::kStepEstimated;
       }
@@ -77,12 +98,18 @@ public:
   vs::VsParams calibration() const override { return params(s_.calib); }
   double sigma_ratio(int i) const override {
     const int group = i / vs::kGyros, k = i % vs::kGyros;
+#if VS_FIXED_DENSE
+    (void)k;
+    return std::sqrt(fx_from_raw64(f_.P[i][i], fxp_VsDense_P[i][i])) /
+           fx_to_double(s_.sig0[group], fxp_VsState_sig0[group]);
+#else
     double r2 = 0;
     for (int j = 0; j < 4; ++j) {
       const double v = fx_to_double(f_.S[k][group][j], fxp_VsSplit_S[k][group][j]);
       r2 += v * v;
     }
     return std::sqrt(r2);
+#endif
   }
   int cycles() const override { return s_.n_cycles; }
 
@@ -104,7 +131,11 @@ private:
   }
   BlockHook around_;
   struct VsState s_;
+#if VS_FIXED_DENSE
+  struct VsDense f_;
+#else
   struct VsSplit f_;
+#endif
   struct VsInput in_;
   struct VsOutput out_;
   struct VsConfig cfg_;

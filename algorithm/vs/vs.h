@@ -159,7 +159,7 @@ struct VsOutput {
 // (alpha_1..4, beta_1..4, delta_1..4, eps_1..4). |P_ij| <= sqrt(P_ii P_jj) <= the largest
 // prior variance, because without process noise the covariance only decreases.
 struct VsDense {
-  double P[kParams][kParams] FX_RANGE(-kMaxVar, kMaxVar);
+  double P[kParams][kParams] FX_WIDE FX_RANGE(-kMaxVar, kMaxVar);
 };
 
 // The largest residual of one cycle (vs_split.cpp, block 4.2).
@@ -213,6 +213,11 @@ FX_KERNEL void vs_start_dense(VsState &s, const VsConfig &cfg);
 FX_KERNEL void vs_start_split(VsState &s, const VsConfig &cfg);
 FX_KERNEL int vs_step_dense(VsState &s, VsDense &f, const VsInput &in, VsOutput &out);
 FX_KERNEL int vs_step_split(VsState &s, VsSplit &f, const VsInput &in, VsOutput &out);
+
+// fxscale verify's draws of block 4.2's state (vs_split.cpp, used by both estimators' FX_DRAW
+// functions; host code, neither analysed nor emitted): each gyro sum within the residual's band
+// around the GSP's rotation (measure_gyro's relation), the prior sigmas in their groups' ranges.
+void draw_consistent_state(VsState &s);
 
 // ---- Constant tables (vs_blocks.cpp; the tests check them against their definitions) ----
 extern const double kPathGaussW[kGauss];                // Gauss-Legendre weights on [0, 1]

@@ -116,6 +116,36 @@ FX_KERNEL void block42_estimate_split(const VsState &s, VsSplit &f, VsParams &dx
   }
 }
 
+// The state part of block 4.2's draws (both estimators; vs.h): what the ranges cannot state and
+// measure_gyro assumes, or block 0.3 guarantees, made true of the state verify draws inside
+// them (every value stays inside its range).
+void draw_consistent_state(VsState &s) {
+  const double group_lo[4] = {kArcmin, kArcmin, 1e-6, 1e-9};
+  const double group_hi[4] = {kMaxSigMisalign, kMaxSigMisalign, 0.01e-2 / 3.0, 0.01 * kArcsec / 3.0};
+  for (int g = 0; g < 4; ++g) {
+    const double at = (s.sig0[g] - 1e-9) / (kMaxSigMisalign - 1e-9);
+    s.sig0[g] = std::fmin(std::fmax(group_lo[g] + at * (group_hi[g] - group_lo[g]), group_lo[g]), group_hi[g]);
+  }
+  double ix[kGyros], largest = 0.0;
+  for (int k = 0; k < kGyros; ++k) {
+    ix[k] = 0.0;
+    for (int i = 0; i < 3; ++i)
+      ix[k] += s.actual[k].v[0][i] * s.W[i];
+    largest = std::fmax(largest, std::fabs(ix[k]));
+  }
+  if (largest > kMaxCycleAngle) {
+    const double shrink = kMaxCycleAngle / largest * (1.0 - 1e-9);
+    for (int i = 0; i < 3; ++i)
+      s.W[i] *= shrink;
+    for (int k = 0; k < kGyros; ++k)
+      ix[k] *= shrink;
+  }
+  // the drawn sum, as a fraction of its range, places it inside the residual's band
+  for (int k = 0; k < kGyros; ++k)
+    s.Sig[k] = std::fmin(std::fmax(ix[k] + 0.999 * (s.Sig[k] / kMaxCycleAngle) * kMaxResidual, -kMaxCycleAngle),
+                         kMaxCycleAngle);
+}
+
 // fxscale verify's draw for block 4.2 (FX_DRAW, annotations/fx/annotate.h; compiled with the
 // float original, neither analysed nor emitted): what the ranges cannot state and the block
 // assumes, made true of the state verify draws inside them. Each S[k] becomes a valid
@@ -128,12 +158,7 @@ FX_KERNEL void block42_estimate_split(const VsState &s, VsSplit &f, VsParams &dx
 // bounds block 4.2 states (fx-refuted-range in reports/analysis.md). Every value stays inside
 // its range.
 FX_DRAW(block42_estimate_split) void draw_estimate_split(VsState &s, VsSplit &f, VsParams &) {
-  const double group_lo[4] = {kArcmin, kArcmin, 1e-6, 1e-9};
-  const double group_hi[4] = {kMaxSigMisalign, kMaxSigMisalign, 0.01e-2 / 3.0, 0.01 * kArcsec / 3.0};
-  for (int g = 0; g < 4; ++g) {
-    const double at = (s.sig0[g] - 1e-9) / (kMaxSigMisalign - 1e-9);
-    s.sig0[g] = std::fmin(std::fmax(group_lo[g] + at * (group_hi[g] - group_lo[g]), group_lo[g]), group_hi[g]);
-  }
+  draw_consistent_state(s);
   for (int k = 0; k < kGyros; ++k) {
     double(&S)[4][4] = f.S[k];
     // the largest eigenvalue of S S^T by power iteration (its Rayleigh quotient converges from
@@ -161,24 +186,6 @@ FX_DRAW(block42_estimate_split) void draw_estimate_split(VsState &s, VsSplit &f,
         for (int j = 0; j < 4; ++j)
           S[i][j] /= sv;
   }
-  double ix[kGyros], largest = 0.0;
-  for (int k = 0; k < kGyros; ++k) {
-    ix[k] = 0.0;
-    for (int i = 0; i < 3; ++i)
-      ix[k] += s.actual[k].v[0][i] * s.W[i];
-    largest = std::fmax(largest, std::fabs(ix[k]));
-  }
-  if (largest > kMaxCycleAngle) {
-    const double shrink = kMaxCycleAngle / largest * (1.0 - 1e-9);
-    for (int i = 0; i < 3; ++i)
-      s.W[i] *= shrink;
-    for (int k = 0; k < kGyros; ++k)
-      ix[k] *= shrink;
-  }
-  // the drawn sum, as a fraction of its range, places it inside the residual's band
-  for (int k = 0; k < kGyros; ++k)
-    s.Sig[k] = std::fmin(std::fmax(ix[k] + 0.999 * (s.Sig[k] / kMaxCycleAngle) * kMaxResidual, -kMaxCycleAngle),
-                         kMaxCycleAngle);
 }
 
 } // namespace vs
