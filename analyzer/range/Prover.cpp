@@ -21,8 +21,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <set>
 #include <map>
+#include <set>
 #include <sstream>
 #include <unordered_map>
 
@@ -156,6 +156,9 @@ struct Prover::Impl {
   std::unordered_map<std::string, bool> cache;
   std::set<std::pair<int, bool>> failed_sites; // (site, with relations): asked with relations, a
                                                 // site that failed without them is asked again
+  // rlimit spent per (site, with relations) over all its instances: a site past its share is
+  // not asked again (Sym.h)
+  std::map<std::pair<int, bool>, unsigned long long> site_spent;
 
   // Is the goal's negation, with the encoded nodes and facts, unsatisfiable? `negated`
   // builds it. Out of budget: no.
@@ -240,6 +243,10 @@ namespace {
 // as it was asked in the earlier passes). Deeper queries with relations spent their whole
 // rlimit on the VS algorithm without proving anything the shallow ones did not.
 constexpr int kDepths[] = {2, 6};
+// The share of one site (an IR node: every unrolled instance of one fx::range or store) in
+// per-query rlimits: the dense VS update's 64 instances of one gain bound, each provable
+// for about 57,000, took the whole run's budget and a third of its time.
+constexpr unsigned long long kSiteShare = 4;
 } // namespace
 
 bool Prover::proves_within(const SymGraph &g, int root, double lo, double hi, int site,
@@ -250,10 +257,13 @@ bool Prover::proves_within(const SymGraph &g, int root, double lo, double hi, in
   gk.precision(17);
   gk << lo << ',' << hi << '@';
   const std::pair<int, bool> at{site, !facts.empty()};
-  if (impl_->failed_sites.count(at) || rlimit_spent >= impl_->lim.budget_rlimit) {
+  unsigned long long &site_spent = impl_->site_spent[at];
+  if (impl_->failed_sites.count(at) || rlimit_spent >= impl_->lim.budget_rlimit ||
+      site_spent >= kSiteShare * impl_->lim.rlimit) {
     ++skipped;
     return false;
   }
+  const unsigned long long spent_before = rlimit_spent;
   bool ok = false, tried = false;
   const unsigned cached_before = cached;
   static const int kWhole[] = {-1};
@@ -274,6 +284,7 @@ bool Prover::proves_within(const SymGraph &g, int root, double lo, double hi, in
       break;
     }
   }
+  site_spent += rlimit_spent - spent_before;
   if (ok && cached == cached_before) // a cached answer is counted once, when asked
     ++proved;
   else if (!ok && tried)

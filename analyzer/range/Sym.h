@@ -43,8 +43,10 @@ private:
 // "unknown", timeout, or a DAG above max_nodes. Answers are cached by the DAG's shape.
 //
 // Cost control: a site (the IR node asking) whose query failed is not asked again (its other
-// unrolled instances would fail the same way), and all queries together stop after
-// budget_rlimit. Both only make the analysis report more assumptions, never fewer.
+// unrolled instances would fail the same way); a site whose instances together have spent 4
+// per-query rlimits is not asked again either (many instances, each provable but costly:
+// the dense VS update's gain bound); and all queries together stop after budget_rlimit.
+// All three only make the analysis report more assumptions, never fewer.
 // Determinism (same input, same output on any machine at any load): the limits are Z3's
 // resource counts (rlimit), not time. No wall-clock timeout is set: Z3 4.8.12's timer
 // (scoped_timer's thread pool) can deadlock (Z3Prover/z3#5371, #5990; seen here in a verify
