@@ -35,8 +35,12 @@ FX_KERNEL void block40_prior_dense(VsDense &f, const VsState &s) {
 // <= sqrt(P_ii / R) / 2 (Cauchy-Schwarz, then the largest of sqrt(q) / (q + R) at q = R), with
 // P_ii <= kMaxVar and R >= 1e-12 / kMargin (VsState::meas_var).
 constexpr double kMaxDenseGain = 0.5 * kMaxSigMisalign * 1e6 * kMargin;
-// The estimate's saturation per group: the parameters' own bounds (VsParams).
-constexpr double kDenseLimit[4] = {kMaxMisalign, kMaxMisalign, kMaxScale, kMaxBias};
+// The estimate's saturation per state: the parameters' own bounds (VsParams), in state order
+// (a table, not an index i / kGyros: an integer division per element in the paper's cost).
+constexpr double kDenseLimit[kParams] = {kMaxMisalign, kMaxMisalign, kMaxMisalign, kMaxMisalign,
+                                         kMaxMisalign, kMaxMisalign, kMaxMisalign, kMaxMisalign,
+                                         kMaxScale,    kMaxScale,    kMaxScale,    kMaxScale,
+                                         kMaxBias,     kMaxBias,     kMaxBias,     kMaxBias};
 
 FX_KERNEL void block42_estimate_dense(const VsState &s, VsDense &f, VsParams &dx) {
   double dn[kParams] FX_WIDE; // estimate of x - x̂ after the cycle's measurements, from 0
@@ -81,7 +85,7 @@ FX_KERNEL void block42_estimate_dense(const VsState &s, VsDense &f, VsParams &dx
       // below kMaxDenseGain by the relations above (its argument at its definition)
       gain[i] = fx::range(ph[i] * inv_innov_var, -kMaxDenseGain, kMaxDenseGain);
       // saturated at the parameters' bounds: never active in a healthy run
-      dn[i] = fmin(fmax(dn[i] + gain[i] * innov, -kDenseLimit[i / kGyros]), kDenseLimit[i / kGyros]);
+      dn[i] = fmin(fmax(dn[i] + gain[i] * innov, -kDenseLimit[i]), kDenseLimit[i]);
     }
     for (int i = 0; i < kParams; ++i)
       for (int j = 0; j < kParams; ++j) {
