@@ -46,7 +46,8 @@ const char kUsage[] =
     "                  figures are of the calibration values after the last one\n"
     "  --threads N     worker threads, 0 = all cores (default 0)\n"
     "  --impl I        float: the compiled float code (default); fixed: the fixed-point C\n"
-    "                  that fxscale emitted from it (split estimator, one thread)\n"
+    "                  that fxscale emitted from it (split estimator, one thread; the\n"
+    "                  dense estimator's: vs-dense-fixed)\n"
     "  --meas-sigma R  sigma of one cycle's residual (rad), 1e-12..1e-4 (default:\n"
     "                  1e-9 noise-free, 1.36e-6 with noise)\n"
     "  --json FILE     also write the result as JSON\n"
@@ -181,8 +182,10 @@ int main(int argc, char **argv) {
     usage_error(std::string("--intervals ") + intervals_text + ": " + e.what());
   }
   if (fixed && opt.estimator != Estimator::Split) {
-    std::fprintf(stderr, "vs-sim: the dense estimator has no fixed-point code: fxscale's analysis "
-                         "of it has error-level findings (reports/analysis.md); use --estimator split\n");
+    std::fprintf(stderr, "vs-sim: --impl fixed runs the split estimator's emitted code; the dense "
+                         "estimator's is its own build (the two share the blocks' names, so a program "
+                         "links one): build/bench/vs-dense-fixed flies it (reports/dense-fixed.md); use "
+                         "--estimator split here\n");
     return 2;
   }
   if (fixed) {
