@@ -67,9 +67,14 @@ std::string Emitter::to_key(const std::string &v, int from_exp, int key, bool fr
     const int ke = exp_of_key(key);
     return wshift(v, std::to_string(from_exp), std::to_string(ke), from_wide, wide_key(key));
   }
-  if (from_wide) // (a dictated price is never a double word's: fx-annotation)
-    return convert(wshift(v, std::to_string(from_exp), std::to_string(from_exp), true, false), std::ldexp(1.0, from_exp),
-                   plan_.keys[key].price);
+  if (from_wide) {
+    // a double word into a dictated price (never a double word's: fx-annotation): times the
+    // ratio in the exact 128-bit product, rounded once to the key's price, where it fits one
+    // word (narrowing it first at its own price would saturate: a double word's price is 31
+    // bits finer than one word's)
+    const scale::Ratio q = scale::ratio(std::ldexp(1.0, from_exp), plan_.keys[key].price);
+    return "fx_wnarrow(fx_wmul(" + v + ", INT32_C(" + std::to_string(q.m) + "), " + std::to_string(q.s) + "), 0)";
+  }
   return convert(v, std::ldexp(1.0, from_exp), plan_.keys[key].price);
 }
 std::string Emitter::from_key(const std::string &v, int key, int to_exp, bool to_wide) {

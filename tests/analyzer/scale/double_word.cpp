@@ -50,6 +50,16 @@
 // RUN: %fxscale verify --trials 300 --target truncating %t/integ.cpp -- | FileCheck %s --check-prefix=INTEG
 // INTEG: | `integrate` | 300 | {{[0-9]+}} | 0 |
 // INTEG: verify: clean
+// A double word stored into a field of a dictated price (an interface word, not a power of two):
+// multiplied by the price ratio in the exact product and rounded once to the field's price
+// (it was narrowed to one word at its own price first, 31 bits too fine: saturated; fxfuzz
+// --wide seed 3000011 found it once fmin/fmax kept the double word).
+// RUN: %fxscale emit %t/dictated.cpp -o %t/out4 -- && FileCheck %s --check-prefix=DICTATED < %t/out4/dictated_fx.c
+// DICTATED: o->y = fx_wnarrow(fx_wmul(fx_wmin_at(fx_wmax_at(
+// RUN: %fxscale verify --trials 300 %t/dictated.cpp -- | FileCheck %s --check-prefix=VERIFY3
+// RUN: %fxscale verify --trials 300 --target truncating %t/dictated.cpp -- | FileCheck %s --check-prefix=VERIFY3
+// VERIFY3: | `k` | 300 | 300 | 0 | {{[^|]+}} | {{[^|]+}} | {{[^|]+}} | 0 | 0 |
+// VERIFY3: verify: clean
 // RUN: %exitcode %fxscale analyze %t/bad.cpp -- 2>&1 | FileCheck %s --check-prefix=BAD
 // BAD: bad.cpp:3:9: error: FX_WIDE on 'Io::n', an integer: only a real value can be held in a double word [fx-annotation]
 // BAD: bad.cpp:4:13: error: FX_WIDE on 'Io::flag', a bool: only a real value can be held in a double word [fx-annotation]
@@ -98,6 +108,16 @@ FX_KERNEL FX_WIDE double wide_dot(double x FX_WIDE FX_RANGE(-1000.0, 1000.0), do
 FX_KERNEL double k(double x FX_RANGE(0.0, 1000.0)) {
   double s FX_WIDE = x * x + 1.0;
   return sqrt(s) + fmin(s, 2.0);
+}
+//--- dictated.cpp
+#include "fx/annotate.h"
+#include <cmath>
+struct Out {
+  double y FX_RANGE(-100.0, 100.0) FX_PRICE(2.5e-7);
+};
+FX_KERNEL void k(double x FX_RANGE(0.0, 1000.0), Out &o) {
+  double s FX_WIDE = x * x - 20.0;
+  o.y = fmin(fmax(s, -100.0), 100.0);
 }
 //--- integ.cpp
 #include "fx/annotate.h"
