@@ -75,6 +75,40 @@ void additions(const ir::Module &m, const ranges::Result &r, const scale::Plan &
   }
 }
 
+// fmin / fmax: an operand that can win but whose whole range lies below the result's LSB is
+// brought to the result's price as 0 wherever it wins (a clamp whose bound is far larger
+// than the value, fmax(tiny, huge)): the source selects a value the fixed code drops.
+void selections(const ir::Module &m, const ranges::Result &r, const scale::Plan &plan, DiagList &diags) {
+  for (int i = 0; i < m.expr_count(); ++i) {
+    const ir::Expr *e = m.expr(i);
+    if ((e->op != ir::Op::Min && e->op != ir::Op::Max) || e->type != ir::Scalar::Real || !r.exprs[i].seen)
+      continue;
+    const scale::Price &pr = plan.exprs[i];
+    if (pr.unbounded || pr.zero || pr.price <= 0)
+      continue;
+    const bool mn = e->op == ir::Op::Min;
+    for (int side = 0; side < 2; ++side) {
+      const ir::Expr *x = e->args[side], *y = e->args[1 - side];
+      const ranges::ExprRange &xr = r.exprs[x->id], &yr = r.exprs[y->id];
+      if (!xr.seen || !yr.seen || !xr.range.bounded() || !(xr.range.mag() > 0) || xr.range.mag() >= pr.price)
+        continue;
+      const bool can_win = mn ? xr.range.lo <= yr.range.hi : xr.range.hi >= yr.range.lo;
+      if (!can_win)
+        continue;
+      const std::string name = mn ? "fmin" : "fmax";
+      Diag &d = diags.add(FindingId::OperandLost, x->loc,
+                          "the " + std::string(side == 0 ? "left" : "right") + " operand of '" + name +
+                              "' is lost where it wins: its range " + xr.range.str() +
+                              " is entirely below the result's LSB " + scale::price_str(pr) + " (" +
+                              num(pr.price) + "), so the result is 0 there");
+      d.notes.push_back({e->loc, "the result's range " + r.exprs[i].range.str() + " sets its price to " +
+                                     scale::price_str(pr)});
+      d.fix = "clamp with bounds of the value's own magnitude, or keep the selection of values of one "
+              "magnitude in its own variable";
+    }
+  }
+}
+
 int significant_bits(double mig, double price) {
   return mig < price ? 0 : static_cast<int>(std::floor(std::log2(mig / price))) + 1;
 }
@@ -284,6 +318,7 @@ void run(const ir::Module &m, const ranges::Result &r, const scale::Plan &plan, 
          DiagList &diags) {
   moving_indices(m, r, diags);
   additions(m, r, plan, opt, diags);
+  selections(m, r, plan, diags);
   stores(m, r, plan, opt, diags);
   dynamic_range(m, r, plan, opt, diags);
   fixed_divisors(m, r, plan, diags);

@@ -8,6 +8,7 @@
 
 #include <clang/Lex/Lexer.h>
 
+#include <clang/AST/Attr.h>
 #include <clang/AST/ExprCXX.h>
 
 #include <cmath>
@@ -245,6 +246,15 @@ const ir::Expr *Lowerer::expr(const Expr *e) {
   const ir::SrcLoc l = loc(e->getExprLoc());
   if (e->getType()->isArithmeticType() && !isa<CallExpr>(e))
     if (auto c = eval_const(e)) {
+      // a named constant is folded into its uses: FX_WIDE on it would not be kept
+      if (const auto *dr = dyn_cast<DeclRefExpr>(e->IgnoreParenImpCasts()))
+        if (const auto *vd = dyn_cast<VarDecl>(dr->getDecl()))
+          for (const AnnotateAttr *at : vd->specific_attrs<AnnotateAttr>())
+            if (at->getAnnotation() == "fx.wide" && wide_consts_.insert(vd).second)
+              diags_.add(FindingId::Annotation, loc(at->getLocation()),
+                         "FX_WIDE on '" + vd->getName().str() + "', a constant: constants are folded into the "
+                         "expressions that use them; a double word holds a value computed at run time")
+                  .fix = "remove FX_WIDE here (an expression or variable it feeds can be held in a double word)";
       ir::Expr *x = m_.new_expr(ir::Op::Const, scalar_of(e->getType()), l);
       x->value = *c;
       return x;

@@ -135,6 +135,16 @@ void Lowerer::for_stmt(const ForStmt *fs, std::vector<const ir::Stmt *> &out) {
   v->name = vd->getName().str();
   v->type = m_.scalar(ir::Scalar::Int);
   v->loc = loc(vd->getLocation());
+  {
+    // a loop counter's range is its loop's: FX_RANGE and FX_PRICE on it are not read, and
+    // FX_WIDE on it (an integer) is checked with every other FX_WIDE
+    const ir::Annot a = read_annot(vd);
+    if (a.has_range || a.has_price)
+      diags_.add(FindingId::Annotation, a.has_range ? a.range_loc : a.price_loc,
+                 "an annotation on the loop counter '" + v->name + "' is not read: its range is the loop's");
+    v->annot.wide = a.wide;
+    v->annot.wide_loc = a.wide_loc;
+  }
   vars_[vd] = v;
   loop_vars_.insert(vd);
   ir::Stmt *s = m_.new_stmt(ir::Stmt::For, loc(fs->getForLoc()));

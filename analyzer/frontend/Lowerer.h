@@ -87,6 +87,7 @@ public:
   ir::Function *cur_ = nullptr;                         // function being lowered
   std::map<const clang::VarDecl *, ir::Var *> vars_;    // locals and params of cur_
   std::set<const clang::VarDecl *> loop_vars_;          // induction variables in scope
+  std::set<const clang::VarDecl *> wide_consts_;        // folded constants with FX_WIDE, reported once
   std::set<const clang::FunctionDecl *> lowering_;      // in progress (recursion guard)
   // The deepest expression nesting lowered (operations and conversions; LowerExpr.cpp).
   static constexpr int kMaxExprDepth = 300;

@@ -135,8 +135,20 @@ bool wide_annotations_hold(const ir::Module &m, DiagList &diags) {
   for (const auto &st : m.structs)
     for (const ir::Field &f : st->fields)
       check(f.annot, f.type, "'" + st->name + "::" + f.name + "'");
-  for (const ir::Var *g : m.globals)
+  for (const ir::Var *g : m.globals) {
     check(g->annot, g->type, "'" + g->name + "'");
+    const ir::Type *t = g->type;
+    while (t && t->kind == ir::Type::ArrayT)
+      t = t->elem;
+    if (g->annot.wide && t && t->kind == ir::Type::ScalarT && t->scalar == ir::Scalar::Real) {
+      // a constant is emitted as one word (a table at its price): FX_WIDE would not be kept
+      diags.add(FindingId::Annotation, g->annot.wide_loc,
+                "FX_WIDE on '" + g->name + "', a constant: constants are emitted in one word; a double word holds a value "
+                "computed at run time")
+          .fix = "remove FX_WIDE here (an expression or variable it feeds can be held in a double word)";
+      ok = false;
+    }
+  }
   for (const auto &fn : m.functions) {
     check(fn->ret_annot, fn->ret, "'" + fn->name + "'");
     for (const ir::Var *p : fn->params)

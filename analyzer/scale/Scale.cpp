@@ -93,16 +93,18 @@ Operand addend(const Plan &plan, const ranges::Result &r, const ir::Expr *x, con
 }
 
 // Which expressions are held in a double word: a load of double-word cells; an arithmetic
-// operation, a selection, a min or max (a saturation) or an assumption on a double-word operand; and a product, quotient,
-// sum or negation whose result goes straight into a double word (stored into a double-word
-// cell, or an operand of a double-word sum or negation): a product of two words is exact in
-// the double word, so an accumulator keeps every bit of its terms.
+// operation, a selection, a min or max (a saturation) or an assumption on a double-word
+// operand; and a product, quotient, sum, negation, min or max whose result goes straight into
+// a double word (stored into a double-word cell, or an operand of a double-word sum or
+// negation): a product of two words is exact in the double word, so an accumulator keeps
+// every bit of its terms, and a clamp stored into one keeps its operands' bits.
 std::vector<char> wide_exprs(const ir::Module &m, const ranges::Result &r, const Plan &plan) {
   std::vector<char> w(m.expr_count(), 0);
   auto real = [](const ir::Expr *e) { return e && e->type == ir::Scalar::Real; };
   auto arith = [](const ir::Expr *e) {
     switch (e->op) {
-    case ir::Op::Add: case ir::Op::Sub: case ir::Op::Neg: case ir::Op::Mul: case ir::Op::Div: return true;
+    case ir::Op::Add: case ir::Op::Sub: case ir::Op::Neg: case ir::Op::Mul: case ir::Op::Div:
+    case ir::Op::Min: case ir::Op::Max: return true;
     default: return false;
     }
   };

@@ -14,6 +14,13 @@
 // RUN: %exitcode %fxscale analyze %t/quiet.cpp -- 2>&1 | FileCheck %s --check-prefix=QUIET -implicit-check-not='[fx-operand-lost]'
 // QUIET: quiet.cpp:4:16: warning: the right operand of '+' loses 26 bits to alignment (price 2^-37 -> 2^-11), adding up to 0.000244 of error [fx-precision-loss]
 // QUIET: exit: 0
+// fmin / fmax: an operand that can win but lies wholly below the result's LSB (a clamp to a
+// bound far larger than the value) is 0 wherever it wins; its twin clamps to bounds of the
+// value's own magnitude, and an operand that never wins (fmax(tiny, negative)) is quiet.
+// RUN: %exitcode %fxscale analyze %t/clamp.cpp -- 2>&1 | FileCheck %s --check-prefix=CLAMP -implicit-check-not='{{warning|error}}:'
+// CLAMP: clamp.cpp:3:111: warning: the left operand of 'fmax' is lost where it wins: its range [-2e-09, 2e-09] is entirely below the result's LSB 2^-21 (4.77e-07), so the result is 0 there [fx-operand-lost]
+// CLAMP: clamp.cpp:3:106: note: the result's range [-2e-09, 1000] sets its price to 2^-21
+// CLAMP: exit: 0
 // RUN: %exitcode %fxscale analyze --werror %t/allowed.cpp -- 2>&1 | FileCheck %s --check-prefix=ALLOWED -implicit-check-not='warning:'
 // ALLOWED: 1 finding suppressed in the source
 // ALLOWED: exit: 0
@@ -28,6 +35,12 @@ FX_KERNEL double drift(double pos FX_RANGE(-1e6, 1e6), double step FX_RANGE(-1e-
 FX_KERNEL double drift(double pos FX_RANGE(-1e6, 1e6), double step FX_RANGE(-1e-2, 1e-2)) {
   return pos + step;
 }
+//--- clamp.cpp
+#include "fx/annotate.h"
+#include <cmath>
+FX_KERNEL double floor_at(double v FX_RANGE(-2e-9, 2e-9), double lim FX_RANGE(-1000.0, 1000.0)) { return fmax(v, lim); }
+FX_KERNEL double own_bounds(double v FX_RANGE(1e-9, 2e-9)) { return fmin(fmax(v, 1.2e-9), 1.8e-9); }
+FX_KERNEL double never_wins(double v FX_RANGE(-1000.0, 1000.0)) { return fmax(1e-12, v - 2000.0); }
 //--- allowed.cpp
 #include "fx/annotate.h"
 FX_KERNEL double drift(double pos FX_RANGE(-1e6, 1e6), double step FX_RANGE(-1e-7, 1e-7)) {

@@ -60,6 +60,13 @@
 // RUN: %fxscale verify --trials 300 --target truncating %t/dictated.cpp -- | FileCheck %s --check-prefix=VERIFY3
 // VERIFY3: | `k` | 300 | 300 | 0 | {{[^|]+}} | {{[^|]+}} | {{[^|]+}} | 0 | 0 |
 // VERIFY3: verify: clean
+// A clamp of one-word values stored straight into a double word is formed there (its operands
+// widened), so nothing is lost at the store (it was formed in one word and reported as losing
+// 31 bits that it did not have: an outsider's trial).
+// RUN: %exitcode %fxscale analyze %t/widemin.cpp -- 2>&1 | FileCheck %s --check-prefix=WIDEMIN -implicit-check-not='{{warning|error}}:'
+// WIDEMIN: exit: 0
+// RUN: %fxscale emit %t/widemin.cpp -o %t/out5 -- && FileCheck %s --check-prefix=WIDEMIN-C < %t/out5/widemin_fx.c
+// WIDEMIN-C: a = fx_wmin_at(
 // RUN: %exitcode %fxscale analyze %t/bad.cpp -- 2>&1 | FileCheck %s --check-prefix=BAD
 // BAD: bad.cpp:3:9: error: FX_WIDE on 'Io::n', an integer: only a real value can be held in a double word [fx-annotation]
 // BAD: bad.cpp:4:13: error: FX_WIDE on 'Io::flag', a bool: only a real value can be held in a double word [fx-annotation]
@@ -70,6 +77,15 @@
 // BAD: bad.cpp:16:28: error: FX_WIDE on 'k2::io', a struct: only a real value can be held in a double word [fx-annotation]
 // BAD: bad.cpp:16:28: note: suggested fix: put FX_WIDE on the struct's real fields that need it
 // BAD: exit: 2
+// FX_WIDE on a loop counter (an integer) and on a named constant (folded into its uses, so
+// never held in a double word) were dropped silently (an outsider's trial): errors now.
+// RUN: %exitcode %fxscale analyze %t/badmore.cpp -- 2>&1 | FileCheck %s --check-prefix=BADMORE
+// BADMORE-DAG: badmore.cpp:2:23: error: FX_WIDE on 'c', a constant: constants are folded into the expressions that use them; a double word holds a value computed at run time [fx-annotation]
+// BADMORE-DAG: badmore.cpp:5:42: error: an annotation on the loop counter 'j' is not read: its range is the loop's [fx-annotation]
+// BADMORE: exit: 2
+// RUN: %exitcode %fxscale analyze %t/loopwide.cpp -- 2>&1 | FileCheck %s --check-prefix=LOOPWIDE
+// LOOPWIDE: loopwide.cpp:4:14: error: FX_WIDE on 'k::i', an integer: only a real value can be held in a double word [fx-annotation]
+// LOOPWIDE: exit: 2
 // RUN: %exitcode %fxscale analyze %t/args.cpp -- 2>&1 | FileCheck %s --check-prefix=ARGS
 // ARGS: args.cpp:2:59: error: fx.wide takes no arguments [fx-annotation]
 // ARGS: exit: 2
@@ -119,6 +135,13 @@ FX_KERNEL void k(double x FX_RANGE(0.0, 1000.0), Out &o) {
   double s FX_WIDE = x * x - 20.0;
   o.y = fmin(fmax(s, -100.0), 100.0);
 }
+//--- widemin.cpp
+#include "fx/annotate.h"
+#include <cmath>
+FX_KERNEL FX_WIDE double f(double x FX_RANGE(-1.0, 1.0)) {
+  double a FX_WIDE = fmin(x, 0.5);
+  return a;
+}
 //--- integ.cpp
 #include "fx/annotate.h"
 // A drift angle integrated over a long mission: 1 ms steps of a rate up to 1e-6 rad/s.
@@ -145,6 +168,23 @@ FX_KERNEL double k(Io &io) {
 FX_KERNEL FX_WIDE void nothing(Io &io);
 FX_KERNEL void nothing(Io &io) { io.x = 0.0; }
 FX_KERNEL double k2(Io &io FX_WIDE) { return io.x; }
+//--- badmore.cpp
+#include "fx/annotate.h"
+static const double c FX_WIDE = 0.1;
+FX_KERNEL double k(double x FX_RANGE(-1.0, 1.0)) {
+  double s = 0.0;
+  for (int i = 0; i < 4; ++i) for (int j FX_RANGE(0, 3) = 0; j < 4; ++j)
+    s += c * x;
+  return s;
+}
+//--- loopwide.cpp
+#include "fx/annotate.h"
+FX_KERNEL double k(double x FX_RANGE(-1.0, 1.0)) {
+  double s = 0.0;
+  for (int i FX_WIDE = 0; i < 4; ++i)
+    s += x;
+  return s;
+}
 //--- args.cpp
 #include "fx/annotate.h"
 FX_KERNEL double k(double x FX_RANGE(0, 1) __attribute__((annotate("fx.wide", 3)))) { return x; }
