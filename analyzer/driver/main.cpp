@@ -96,7 +96,8 @@ static cl::opt<std::string> Kernels("kernels",
 static cl::opt<std::string> Target("target",
                                    cl::desc("emit, verify: the target, a name (runtime/targets/NAME.target, "
                                             "default malachite3) or a path to a .target file of your own "
-                                            "(format: runtime/README.md); its rounding overrides --rounding"),
+                                            "(format: runtime/README.md); the code rounds as the target does (a --rounding "
+                                            "that disagrees with it is an error)"),
                                    cl::init("malachite3"), cl::cat(Cat));
 static cl::opt<int> Trials("trials", cl::desc("verify: calls per kernel (default 1000)"), cl::init(1000),
                            cl::cat(Cat));
@@ -525,8 +526,9 @@ int check_options(const std::string &cmd, bool verifying, bool emitting, scale::
     if (RoundingOpt.getNumOccurrences() > 0 && target_rounding != rounding)
       return usage(("--rounding=" + RoundingOpt + ", but target '" + target.name + "' (" + target.path +
                     ") rounds " + (target.truncate ? "by truncation" : "to nearest") + ": " + cmd +
-                    " writes code for the target's rounding; name a target that rounds so (--target truncating "
-                    "or --target malachite3, or a .target file of your own) and leave --rounding out")
+                    " writes code for the target's rounding; name a target that rounds so (" +
+                    (rounding == scale::Rounding::Truncate ? "--target truncating" : "--target malachite3") +
+                    ", or a .target file of your own) and leave --rounding out")
                        .c_str());
     rounding = target_rounding;
   }

@@ -70,6 +70,25 @@ void Lowerer::relation(const CallExpr *ce, std::vector<const ir::Stmt *> &out) {
         .fix = "state the relation as, e.g., fx::assume(x * x + y * y <= 1.0)";
     return;
   }
+  // a constant that is not finite (1e308 * 10 folds to inf) makes the comparison trivially
+  // true or false in C++, and Z3's reals have no infinity: an error, not a verdict
+  const ir::Expr *inf = nullptr;
+  std::vector<const ir::Expr *> todo{rel};
+  while (!todo.empty() && !inf) {
+    const ir::Expr *e = todo.back();
+    todo.pop_back();
+    if (e->op == ir::Op::Const && !std::isfinite(e->value))
+      inf = e;
+    for (const ir::Expr *a : e->args)
+      todo.push_back(a);
+  }
+  if (inf) {
+    diags_.add(FindingId::Annotation, inf->loc,
+               "fx::assume of " + source_text(arg) + ": a constant in it is not finite (" + ir::shortest(inf->value) +
+                   ")")
+        .fix = "state the bound as a finite number";
+    return;
+  }
   ir::Stmt *s = m_.new_stmt(ir::Stmt::Relate, l);
   s->relation = rel;
   out.push_back(s);

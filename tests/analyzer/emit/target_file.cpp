@@ -37,6 +37,7 @@
 // other), and one that agrees is accepted.
 // RUN: %exitcode %fxscale verify %s --rounding=truncate -- 2>&1 | FileCheck %s --check-prefix=CONFLICT
 // CONFLICT: fxscale: --rounding=truncate, but target 'malachite3' ({{.*}}malachite3.target) rounds to nearest: verify writes code for the target's rounding
+// CONFLICT-SAME: name a target that rounds so (--target truncating, or a .target file of your own)
 // CONFLICT: exit: 2
 // RUN: %exitcode %fxscale emit %s --rounding=nearest --target %t/my.target -o %t/gen3 -- 2>&1 | FileCheck %s --check-prefix=CONFLICT2
 // RUN: not test -e %t/gen3

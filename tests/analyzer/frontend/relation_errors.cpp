@@ -1,5 +1,6 @@
 // fx::assume's bad input: a relation outside its form (a non-polynomial, a bare value, an
-// equality, a disjunction), more than one argument, and a relation no values inside the
+// equality, a disjunction), a constant that is not finite (it was reported as a
+// contradiction: an outsider's trial), more than one argument, and a relation no values inside the
 // ranges satisfy: each an fx-annotation error at its line, exit 2, nothing analysed.
 // RUN: split-file %s %t
 // RUN: %exitcode %fxscale analyze %t/form.cpp -- 2>&1 | FileCheck %s --check-prefix=FORM --implicit-check-not=error:
@@ -23,6 +24,8 @@ FX_KERNEL double a(double x FX_RANGE(0, 1), double y FX_RANGE(0, 1)) {
   // FORM: form.cpp:12:16: error: fx::assume takes comparisons {{.*}}; `x / y < 1.0` is not one [fx-annotation]
   fx::assume(1.0 < 2.0);
   // FORM: form.cpp:14:18: error: fx::assume of `1.0 < 2.0`, a constant: it relates no values (remove it) [fx-annotation]
+  fx::assume(x < 1e308 * 10);
+  // FORM: form.cpp:16:24: error: fx::assume of `x < 1e308 * 10`: a constant in it is not finite (inf) [fx-annotation]
   return x + y;
 }
 // FORM: exit: 2

@@ -86,6 +86,9 @@
 // RUN: %exitcode %fxscale analyze %t/loopwide.cpp -- 2>&1 | FileCheck %s --check-prefix=LOOPWIDE
 // LOOPWIDE: loopwide.cpp:4:14: error: FX_WIDE on 'k::i', an integer: only a real value can be held in a double word [fx-annotation]
 // LOOPWIDE: exit: 2
+// RUN: %exitcode %fxscale analyze %t/widetable.cpp -- 2>&1 | FileCheck %s --check-prefix=WIDETABLE
+// WIDETABLE: widetable.cpp:2:29: error: FX_WIDE on 'taps', a constant: constants are emitted in one word; a double word holds a value computed at run time [fx-annotation]
+// WIDETABLE: exit: 2
 // RUN: %exitcode %fxscale analyze %t/args.cpp -- 2>&1 | FileCheck %s --check-prefix=ARGS
 // ARGS: args.cpp:2:59: error: fx.wide takes no arguments [fx-annotation]
 // ARGS: exit: 2
@@ -183,6 +186,15 @@ FX_KERNEL double k(double x FX_RANGE(-1.0, 1.0)) {
   double s = 0.0;
   for (int i FX_WIDE = 0; i < 4; ++i)
     s += x;
+  return s;
+}
+//--- widetable.cpp
+#include "fx/annotate.h"
+static const double taps[3] FX_WIDE = {0.25, 0.5, 0.25};
+FX_KERNEL double k(const double (&x)[3] FX_RANGE(-1.0, 1.0)) {
+  double s = 0.0;
+  for (int i = 0; i < 3; ++i)
+    s += taps[i] * x[i];
   return s;
 }
 //--- args.cpp
