@@ -65,9 +65,7 @@ int main(int argc, char **argv) {
   vsfixed::reset_counters();
   const vsfx::StatComparison st = vsfx::fixed_against_float(
       truth, vssim::Estimator::Dense, runs, [](const vssim::SimOptions &) { return vsfixed::make_fixed(); }, md);
-  const double worst_noisy = st.worst_noisy;
-  const bool finite = st.finite;
-  md << "\nWith noise, the worst cell differs from float by " << 100 * worst_noisy
+  md << "\nWith noise, the worst cell differs from float by " << 100 * st.worst_noisy
      << " % (target: within 10 % in every cell). Noise-free, the fixed-point code quantises its inputs to "
         "the devices' prices (FX_PRICE in vs.h), the quantisation noise the noisy mode models, so it cannot "
         "follow the noise-free float code (as for the split estimator, reports/verification.md).\n\n";
@@ -157,10 +155,10 @@ int main(int argc, char **argv) {
     return 1;
   }
   std::printf("vs-dense-fixed: wrote %s (worst noisy cell %+.1f %%, %ld overflows, %ld violations)\n", out.c_str(),
-              100 * worst_noisy, overflows, violations);
-  if (check && (overflows || violations || !finite || !verify_clean)) {
+              100 * st.worst_noisy, overflows, violations);
+  if (check && (overflows || violations || !st.finite || !verify_clean)) {
     std::fprintf(stderr, "vs-dense-fixed: FAILED: %ld overflows, %ld fx::range violations%s%s\n", overflows,
-                 violations, finite ? "" : ", a statistic not finite", verify_clean ? "" : ", verify not clean");
+                 violations, st.finite ? "" : ", a statistic not finite", verify_clean ? "" : ", verify not clean");
     return 1;
   }
   return 0;

@@ -108,7 +108,7 @@ void report_violations(const PassState &ps, const Result &res, DiagList &diags) 
 // one; anything else is the input's error, at the annotation.
 bool wide_annotations_hold(const ir::Module &m, DiagList &diags) {
   bool ok = true;
-  auto check = [&](const ir::Annot &a, const ir::Type *t, const std::string &what) {
+  auto check = [&](const ir::Annot &a, const ir::Type *t, const std::string &what, bool constant = false) {
     if (!a.wide)
       return;
     while (t && t->kind == ir::Type::ArrayT)
@@ -126,6 +126,9 @@ bool wide_annotations_hold(const ir::Module &m, DiagList &diags) {
       why = ", which has a dictated price: FX_PRICE fixes a 32-bit interface, and a double word takes the price "
             "fxscale chooses";
       fix = "keep one of FX_WIDE and FX_PRICE";
+    } else if (constant) {
+      why = ", a constant: constants are emitted in one word; a double word holds a value computed at run time";
+      fix = "remove FX_WIDE here (an expression or variable it feeds can be held in a double word)";
     }
     if (why.empty())
       return;
@@ -135,20 +138,8 @@ bool wide_annotations_hold(const ir::Module &m, DiagList &diags) {
   for (const auto &st : m.structs)
     for (const ir::Field &f : st->fields)
       check(f.annot, f.type, "'" + st->name + "::" + f.name + "'");
-  for (const ir::Var *g : m.globals) {
-    check(g->annot, g->type, "'" + g->name + "'");
-    const ir::Type *t = g->type;
-    while (t && t->kind == ir::Type::ArrayT)
-      t = t->elem;
-    if (g->annot.wide && t && t->kind == ir::Type::ScalarT && t->scalar == ir::Scalar::Real) {
-      // a constant is emitted as one word (a table at its price): FX_WIDE would not be kept
-      diags.add(FindingId::Annotation, g->annot.wide_loc,
-                "FX_WIDE on '" + g->name + "', a constant: constants are emitted in one word; a double word holds a value "
-                "computed at run time")
-          .fix = "remove FX_WIDE here (an expression or variable it feeds can be held in a double word)";
-      ok = false;
-    }
-  }
+  for (const ir::Var *g : m.globals) // a constant (a table at its price) is emitted in one word
+    check(g->annot, g->type, "'" + g->name + "'", true);
   for (const auto &fn : m.functions) {
     check(fn->ret_annot, fn->ret, "'" + fn->name + "'");
     for (const ir::Var *p : fn->params)
