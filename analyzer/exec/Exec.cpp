@@ -111,6 +111,18 @@ int Machine::object(const std::string &struct_name) {
   throw std::invalid_argument("no struct '" + struct_name + "'");
 }
 
+int Machine::object(const ir::Var *param) {
+  if (param->type->kind == ir::Type::StructT)
+    return object(param->type->st->name);
+  Obj o;
+  o.st = nullptr;
+  o.base = alloc(param); // the parameter's own cells: their keys and prices
+  for (int64_t i = 0; i < param->type->cells(); ++i)
+    o.cells[cell_path(param->type, i)] = o.base + i;
+  objects_.push_back(o);
+  return static_cast<int>(objects_.size()) - 1;
+}
+
 long long Machine::to_raw(long double x, double price) const {
   return static_cast<long long>(std::llround(x / price));
 }

@@ -56,6 +56,9 @@ public:
 
   // An object of a struct type, to pass by reference; returns its handle.
   int object(const std::string &struct_name);
+  // An object for a reference parameter of any type: a struct's (as above), or the cells of
+  // a scalar or array parameter itself (`double &o`, `double (&a)[3]`: paths "", "[2]").
+  int object(const ir::Var *param);
   // Set / get a scalar cell of an object by its name below the object ("psi",
   // "dgamma[3][1]", "xhat.alpha[2]"), in physical units (fixed mode converts).
   void set(int obj, const std::string &path, double value);

@@ -70,14 +70,10 @@ std::map<int, Witness> refute(const ir::Module &m, const ranges::Result &r, cons
     std::vector<Input> in;
     std::vector<int> objects;
     size_t scalars = 0;
-    bool ok = true;
     for (const ir::Var *p : k->params) {
       if (p->is_ref) {
-        if (p->type->kind != ir::Type::StructT) {
-          ok = false;
-          break;
-        }
-        const int obj = mc.object(p->type->st->name);
+        // a struct, or a scalar or array the kernel reads and writes through (`double &o`)
+        const int obj = mc.object(p);
         objects.push_back(obj);
         for (int64_t c = 0; c < p->type->cells(); ++c) {
           const ir::CellInfo ci = ir::describe_cell(p, c);
@@ -114,8 +110,6 @@ std::map<int, Witness> refute(const ir::Module &m, const ranges::Result &r, cons
         in.push_back(x);
       }
     }
-    if (!ok)
-      continue;
     std::mt19937_64 g(1);
     const size_t n = in.size();
     for (Input &q : in)

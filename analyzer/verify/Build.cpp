@@ -17,6 +17,12 @@ namespace fx::verify {
 
 namespace {
 
+// A cell below a wrapper's variable v: "v.x[2]" in a struct, "v[2]" in an array, "v" itself.
+std::string cell_of(const std::string &v, const ir::Type *t, int64_t c) {
+  const std::string path = exec::cell_path(t, c);
+  return path.empty() ? v : path[0] == '[' ? v + path : v + "." + path;
+}
+
 // In a wrapper: p0, p1, ... of the kernel's parameter types (references as values), set from
 // refs (a struct's cells) and vals (scalars); returns the argument list "p0, p1, ...".
 std::string args_in(std::ostream &u, const ir::Function &fn) {
@@ -28,7 +34,7 @@ std::string args_in(std::ostream &u, const ir::Function &fn) {
     u << "  std::tuple_element_t<" << i << ", T> " << v << "{};\n";
     if (p->is_ref) {
       for (int64_t c = 0; c < p->type->cells(); ++c)
-        u << "  fxr_detail::set(" << v << "." << exec::cell_path(p->type, c) << ", refs[" << ri << "][" << c << "]);\n";
+        u << "  fxr_detail::set(" << cell_of(v, p->type, c) << ", refs[" << ri << "][" << c << "]);\n";
       ++ri;
     } else {
       u << "  fxr_detail::set(" << v << ", vals[" << vi++ << "]);\n";
@@ -47,7 +53,7 @@ void args_out(std::ostream &u, const ir::Function &fn, bool all) {
     if (p->is_ref) {
       if (all || !p->is_const)
         for (int64_t c = 0; c < p->type->cells(); ++c)
-          u << "  refs[" << ri << "][" << c << "] = static_cast<double>(p" << i << "." << exec::cell_path(p->type, c)
+          u << "  refs[" << ri << "][" << c << "] = static_cast<double>(" << cell_of("p" + std::to_string(i), p->type, c)
             << ");\n";
       ++ri;
     } else if (all) {
@@ -187,8 +193,10 @@ std::string wrapper_source(const std::vector<const ir::Function *> &kernels,
     for (size_t i = 0; i < fn->params.size(); ++i) {
       const ir::Var *p = fn->params[i];
       wrap << (i ? ", " : "");
-      if (p->is_ref)
+      if (p->is_ref && p->type->kind == ir::Type::StructT)
         wrap << "(" << (p->is_const ? "const " : "") << "struct " << p->type->st->name << " *)refs[" << ri++ << "]";
+      else if (p->is_ref) // a scalar's or an array's cells: void * converts to its pointer type
+        wrap << "refs[" << ri++ << "]";
       else
         wrap << (p->annot.wide ? "vals[" : "(int32_t)vals[") << vi++ << "]";
     }

@@ -48,6 +48,23 @@ CellMap cells_of(const Analysed &a, const std::string &st_name) {
   return c;
 }
 
+CellMap cells_of(const Analysed &a, const ir::Var *param) {
+  if (param->type->kind == ir::Type::StructT)
+    return cells_of(a, param->type->st->name);
+  CellMap c;
+  for (int64_t i = 0; i < param->type->cells(); ++i) {
+    const int key = a.r.key(a.m->values().cell(param, i));
+    const bool real = ir::describe_cell(param, i).scalar == ir::Scalar::Real;
+    c.key.push_back(key);
+    c.real.push_back(real);
+    c.price.push_back(key >= 0 && real && a.plan.keys[key].price > 0 ? a.plan.keys[key].price : 1.0);
+    // as the emitted code declares it: the parameter's FX_WIDE, or a struct field's
+    c.wide.push_back(real && (param->annot.wide || (key >= 0 && a.plan.keys[key].wide)));
+    c.path.push_back(exec::cell_path(param->type, i));
+  }
+  return c;
+}
+
 // The range a cell's value is drawn from on entry: what the analysis started it from (the
 // refined entry of state, else the annotation).
 bool entry_range(const Analysed &a, int key, double &lo, double &hi) {
@@ -70,8 +87,6 @@ bool entry_range(const Analysed &a, int key, double &lo, double &hi) {
 std::string unsupported_params(const ir::Function &fn) {
   std::string why;
   for (const ir::Var *p : fn.params) {
-    if (p->is_ref && p->type->kind != ir::Type::StructT)
-      why = "a reference parameter that is not a struct ('" + p->name + "')";
     if (!p->is_ref && p->type->kind != ir::Type::ScalarT)
       why = "a parameter passed by value that is not a scalar ('" + p->name + "')";
   }
@@ -444,7 +459,7 @@ bool KernelRun::setup(std::string &error) {
   for (const ir::Var *p : fn_->params) {
     Param q{p, {}, -1, 1.0};
     if (p->is_ref) {
-      q.cells = cells_of(a_, p->type->st->name);
+      q.cells = cells_of(a_, p);
     } else {
       q.key = a_.r.key(a_.m->values().cell(p, 0));
       if (q.key >= 0 && p->type->scalar == ir::Scalar::Real && a_.plan.keys[q.key].price > 0)
@@ -454,17 +469,32 @@ bool KernelRun::setup(std::string &error) {
   }
   for (const Param &p : params_)
     if (p.var->is_ref) {
-      fobj_.push_back(fl_.object(p.var->type->st->name));
-      eobj_.push_back(ex_.object(p.var->type->st->name));
+      fobj_.push_back(fl_.object(p.var));
+      eobj_.push_back(ex_.object(p.var));
       raw_.emplace_back(p.cells.path.size(), 0);
       refv_.emplace_back(p.cells.path.size(), 0.0);
-      const std::string lay = "fxv_layout_" + p.var->type->st->name;
-      const size_t *l = static_cast<const size_t *>(::dlsym(built_.fixed, lay.c_str()));
-      if (!l) {
-        error = "the built code has no " + lay;
-        return false;
+      const ir::Type *elem = p.var->type;
+      while (elem->kind == ir::Type::ArrayT)
+        elem = elem->elem;
+      // one element's size and its cells' offsets: a struct's as the compiler laid it out
+      // (fxv_layout_S), a scalar's one word
+      std::vector<size_t> el{p.var->annot.wide ? 8u : 4u, 0};
+      if (elem->kind == ir::Type::StructT) {
+        const std::string lay = "fxv_layout_" + elem->st->name;
+        const size_t *l = static_cast<const size_t *>(::dlsym(built_.fixed, lay.c_str()));
+        if (!l) {
+          error = "the built code has no " + lay;
+          return false;
+        }
+        el.assign(l, l + 1 + elem->cells());
       }
-      layout_.emplace_back(l, l + 1 + p.cells.path.size());
+      // an array's elements one after another, as C lays them out
+      const size_t n = p.cells.path.size() / (el.size() - 1);
+      std::vector<size_t> l{el[0] * n};
+      for (size_t j = 0; j < n; ++j)
+        for (size_t i = 1; i < el.size(); ++i)
+          l.push_back(j * el[0] + el[i]);
+      layout_.push_back(l);
       obj_.emplace_back((l[0] + 7) / 8, 0); // 8-byte words: aligned for any field
     }
   ret_key_ = a_.r.key(a_.m->values().result(fn_));
@@ -721,8 +751,13 @@ llvm::Expected<Report> run(const Analysed &a, const std::vector<emit::File> &fil
   for (const ir::Function *fn : kernels)
     if (!skipped.count(fn))
       for (const ir::Var *p : fn->params)
-        if (p->is_ref && p->type->kind == ir::Type::StructT && !layouts.count(p->type->st->name))
-          layouts[p->type->st->name] = cells_of(a, p->type->st->name).path;
+        if (p->is_ref) {
+          const ir::Type *elem = p->type;
+          while (elem->kind == ir::Type::ArrayT)
+            elem = elem->elem;
+          if (elem->kind == ir::Type::StructT && !layouts.count(elem->st->name))
+            layouts[elem->st->name] = cells_of(a, elem->st->name).path;
+        }
   std::ofstream(dir + "/fxv_wrap.c") << wrapper_source(kernels, skipped, headers, layouts);
   sources.push_back(dir + "/fxv_wrap.c");
   sources.push_back(opt.runtime_dir + "/fx_runtime.c");

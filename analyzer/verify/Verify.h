@@ -55,14 +55,16 @@ struct CellMap {
   std::vector<bool> wide;         // held in a double word (int64_t) in the emitted struct
 };
 CellMap cells_of(const Analysed &a, const std::string &struct_name);
+// A reference parameter's cells: a struct's as above, or a scalar's or an array's own.
+CellMap cells_of(const Analysed &a, const ir::Var *param);
 
 // The range an input or state cell (analysis key) holds on entry to a kernel: what the
 // analysis started it from (the refined entry of state, else the annotation). False for a
 // value a kernel computes before reading it.
 bool entry_range(const Analysed &a, int key, double &lo, double &hi);
 
-// Why a kernel cannot be called with drawn arguments (empty: it can): a reference parameter
-// that is not a struct, or a value parameter that is not a scalar.
+// Why a kernel cannot be called with drawn arguments (empty: it can): a value parameter that
+// is not a scalar.
 std::string unsupported_params(const ir::Function &fn);
 
 struct Options {

@@ -1,9 +1,8 @@
 // emit computes a common subexpression once, a loop-invariant value before its loop, and
 // holds a loop's accumulator cell in a local across it;
 // --no-reuse computes every expression where the source does. Neither changes a result:
-// verify holds both forms against the float original, on the kernels it can drive
-// (rewritten, shadowed); the others take an array or a scalar by reference, which verify
-// does not drive yet: it names them as not run and fails, instead of calling the run clean.
+// verify holds both forms against the float original, every kernel (those taking an array
+// or a scalar by reference too).
 // What blocks reuse: a write between
 // the two uses, a loop that writes what the value reads (or a reference of a type that may
 // name it), a use under an if, and a local of an inner scope with the same name.
@@ -17,11 +16,12 @@
 // RUN: %exitcode %fxscale verify %s --kernels='rewritten|shadowed' --trials 200 --no-reuse -- 2>&1 | FileCheck %s --check-prefix=VERIFY
 // VERIFY: verify: clean
 // VERIFY: exit: 0
-// RUN: %exitcode %fxscale verify %s --trials 20 -- 2>&1 | FileCheck %s --check-prefix=SKIPPED
-// SKIPPED: | `twice` | not run: a reference parameter that is not a struct ('out')
-// SKIPPED: 8 kernel(s) not run, so their emitted code is not checked: twice
-// SKIPPED: verify: FAILED
-// SKIPPED: exit: 1
+// RUN: %exitcode %fxscale verify %s --trials 200 -- 2>&1 | FileCheck %s --check-prefix=ALL
+// RUN: %exitcode %fxscale verify %s --trials 200 --no-reuse -- 2>&1 | FileCheck %s --check-prefix=ALL
+// ALL: | `twice` | 200 |
+// ALL-NOT: not run
+// ALL: verify: clean
+// ALL: exit: 0
 // Fewer multiplications with reuse, per call, as fxscale cost reads the emitted text.
 // RUN: %fxscale cost %t/on/reuse_fx.c --format json | python3 -c "import json,sys; [print(f['name'], f['calls'].get('fx_mul', 0)) for f in json.load(sys.stdin)['functions']]" | FileCheck %s --check-prefix=COST-ON
 // RUN: %fxscale cost %t/off/reuse_fx.c --format json | python3 -c "import json,sys; [print(f['name'], f['calls'].get('fx_mul', 0)) for f in json.load(sys.stdin)['functions']]" | FileCheck %s --check-prefix=COST-OFF
@@ -137,7 +137,7 @@ FX_KERNEL void colsum(const double (&m)[3][3] FX_RANGE(-1, 1), double (&out)[3])
 // sin and cos of one angle: one fx_sincos (the same words as the two calls); with the
 // angle rewritten between them, two calls.
 // CHECK-LABEL: void rotate(
-// CHECK: int32_t [[S:fxt_[0-9]+]], [[C:fxt_[0-9]+]]; /* sine and cosine of one angle: line [[@LINE+10]] */
+// CHECK: int32_t [[S:fxt_[0-9]+]], [[C:fxt_[0-9]+]]; /* sine and cosine of one angle: line [[@LINE+12]] */
 // CHECK-NEXT: fx_sincos(th, {{-?[0-9]+}}, {{-?[0-9]+}}, {{-?[0-9]+}}, &[[S]], &[[C]]);
 // CHECK-LABEL: void rotate2(
 // CHECK-NOT: fx_sincos
@@ -146,18 +146,20 @@ FX_KERNEL void colsum(const double (&m)[3][3] FX_RANGE(-1, 1), double (&out)[3])
 // RUN: %fxscale emit %s -o %t/sc -- && %fxscale cost %t/sc/reuse_fx.c --format json | python3 -c "import json,sys; [print(f['name'], f['calls'].get('fx_sincos', 0), f['calls'].get('fx_sin', 0)) for f in json.load(sys.stdin)['functions']]" | FileCheck %s --check-prefix=SINCOS
 // SINCOS: rotate 1 0
 // SINCOS: rotate2 0 1
-FX_KERNEL void rotate(double th FX_RANGE(-3, 3), double (&v)[2] FX_RANGE(-1, 1)) {
+// (The rotated vector goes into its own array: a box rotated is not inside itself, and an
+// FX_RANGE(-1, 1) on v written back was refuted once the search drove array references.)
+FX_KERNEL void rotate(double th FX_RANGE(-3, 3), const double (&v)[2] FX_RANGE(-1, 1), double (&r)[2] FX_RANGE(-1.5, 1.5)) {
   const double s = sin(th), c = cos(th);
   const double x = c * v[0] - s * v[1];
-  v[1] = s * v[0] + c * v[1];
-  v[0] = x;
+  r[1] = s * v[0] + c * v[1];
+  r[0] = x;
 }
-FX_KERNEL void rotate2(double th FX_RANGE(-1, 1), double (&v)[2] FX_RANGE(-1, 1)) {
+FX_KERNEL void rotate2(double th FX_RANGE(-1, 1), const double (&v)[2] FX_RANGE(-1, 1), double (&r)[2] FX_RANGE(-2, 2)) {
   double t = th;
   const double s = sin(t);
   t = 0.5 * t;
   const double c = cos(t);
-  v[0] = c * v[0] - s * v[1];
+  r[0] = c * v[0] - s * v[1];
 }
 
 // g * h invariant in both loops: one temp before the outer loop, and none for g or h alone

@@ -10,6 +10,13 @@
 // EMIT: emit refuses to write code
 // EMIT: exit: 1
 // RUN: test ! -e %t/gen/fires_fx.c
+// The same through a scalar or an array taken by reference (an outsider's case: the search
+// did not drive them, so `o = 10 * x` into `double &o FX_RANGE(-1, 1)` was only unproven,
+// and the emitted code saturated where the float original returned 10).
+// RUN: %exitcode %fxscale analyze %t/refs.cpp -- 2>&1 | FileCheck %s --check-prefix=REFS
+// REFS: refs.cpp:2:78: error: 'gain::o' leaves its annotation [-1, 1]: it is -10 when gain is called with gain::x = -1, gain::o = -1 [fx-refuted-range]
+// REFS: refs.cpp:4:8: error: 'leak::a[1]' leaves its annotation [-8, 8]: it is -9 when leak is called with leak::x = -1, leak::a[0] = -8, leak::a[1] = -8 [fx-refuted-range]
+// REFS: exit: 1
 // RUN: %exitcode %fxscale analyze --werror %t/quiet.cpp -- 2>&1 | FileCheck %s --check-prefix=QUIET -implicit-check-not='{{warning|error}}:'
 // QUIET: exit: 0
 //--- fires.cpp
@@ -20,3 +27,9 @@ FX_KERNEL void add(Acc &a, double x FX_RANGE(-1, 1)) { a.sum = a.sum + x; }
 #include "fx/annotate.h"
 struct Acc { double sum FX_RANGE(-10, 10); };
 FX_KERNEL void add(Acc &a, double x FX_RANGE(-1, 1)) { a.sum = 0.5 * a.sum + x; }
+//--- refs.cpp
+#include "fx/annotate.h"
+FX_KERNEL void gain(double x FX_RANGE(-1, 1), double &o FX_RANGE(-1, 1)) { o = 10 * x; }
+FX_KERNEL void leak(double x FX_RANGE(-1, 1), double (&a)[2] FX_RANGE(-8, 8)) {
+  a[1] = a[0] + x;
+}
