@@ -5,6 +5,7 @@
 #define FX_RUNTIME_IMPL 1
 #include "fx_runtime.h"
 
+const int FX_RUNTIME_ROUNDING = FX_ROUNDING;
 long fx_overflow_count = 0;
 long fx_assume_count = 0;
 const char *fx_site_file = 0;

@@ -45,6 +45,21 @@
 extern "C" {
 #endif
 
+/* The rounding fx_runtime.c was built with, as a symbol it defines: every emitted unit
+ * refers to the one of its own rounding (fx_rounding_<unit>), so emitted code and a runtime
+ * built for different roundings do not link ("undefined reference to
+ * fx_runtime_rounds_by_truncation": build fx_runtime.c with -DFX_ROUNDING=FX_ROUND_TRUNCATE,
+ * as the target's fx_types.h says). Linked together, the out-of-line functions (fx_sqrt,
+ * fx_div_long, ...) would round otherwise than the inline ones. */
+#if FX_ROUNDING == FX_ROUND_NEAREST
+#define FX_RUNTIME_ROUNDING fx_runtime_rounds_to_nearest
+#elif FX_ROUNDING == FX_ROUND_TRUNCATE
+#define FX_RUNTIME_ROUNDING fx_runtime_rounds_by_truncation
+#else
+#error "FX_ROUNDING must be FX_ROUND_NEAREST (0) or FX_ROUND_TRUNCATE (1)"
+#endif
+extern const int FX_RUNTIME_ROUNDING;
+
 /* Overflows counted in checked mode (defined in fx_runtime.c). */
 extern long fx_overflow_count;
 /* Checked mode also says where: each runtime call of the emitted code first records its

@@ -25,7 +25,11 @@
 // NEAR: raw of +0.7 LSB: 1, of -0.7 LSB: -1, of 2.5 LSB: 3
 // NEAR: result within 1e-6 of float: yes, out within 1e-6: yes, Filt::y within 1e-6: yes
 // RUN: %fxscale emit %s --target truncating -o %t/trunc -- && FileCheck %s --check-prefix=TRUNCH < %t/trunc/fx_types.h
-// RUN: cc -std=c99 -Wall -Wextra -Werror -pedantic -I%runtime -I%t/trunc %inputs/interface_caller.c %t/trunc/interface_fx.c %t/trunc/fx_types.c %runtime/fx_runtime.c -lm -o %t/caller_trunc
+// A runtime built for the other rounding does not link with it (an outsider's case: it
+// linked, and the out-of-line functions rounded to nearest under truncating code).
+// RUN: not cc -std=c99 -I%runtime -I%t/trunc %inputs/interface_caller.c %t/trunc/interface_fx.c %t/trunc/fx_types.c %runtime/fx_runtime.c -lm -o %t/mixed 2>&1 | FileCheck %s --check-prefix=MIXED
+// MIXED: undefined reference to {{.}}fx_runtime_rounds_by_truncation
+// RUN: cc -std=c99 -Wall -Wextra -Werror -pedantic -DFX_ROUNDING=FX_ROUND_TRUNCATE -I%runtime -I%t/trunc %inputs/interface_caller.c %t/trunc/interface_fx.c %t/trunc/fx_types.c %runtime/fx_runtime.c -lm -o %t/caller_trunc
 // RUN: %t/caller_trunc | FileCheck %s --check-prefix=TRUNC
 // TRUNCH: #define FX_ROUNDING FX_ROUND_TRUNCATE
 // TRUNC: raw of +0.7 LSB: 0, of -0.7 LSB: -1, of 2.5 LSB: 2
