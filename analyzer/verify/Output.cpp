@@ -14,7 +14,8 @@ std::string text(const Report &r) {
   std::ostringstream o;
   o << "| kernel | trials | values compared | above bound | largest diff / bound | largest diff (LSB) | "
        "largest fixed − float | outside static range | overflows | fx::range violated (fixed / float; float: fx::assume too) | "
-       "trials rejected (inputs break an fx::range or fx::assume) | original vs IR | UBSan |\n"
+       "trials rejected (inputs break an fx::range or fx::assume; with FX_DRAW, also those it moved outside an annotation) | "
+       "original vs IR | UBSan |\n"
        "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   char buf[64];
   auto g = [&](double v) {
@@ -29,7 +30,7 @@ std::string text(const Report &r) {
     o << "| `" << k.name << "` | " << k.trials << " | " << k.compared << " | " << k.above_bound << " | "
       << g(k.worst_ratio) << (k.worst_ratio_cell.empty() ? "" : " (`" + k.worst_ratio_cell + "`)") << " | "
       << g(k.worst_lsb) << " | " << g(k.worst_float_diff) << " | " << k.outside_range << " | " << k.overflows
-      << " | " << k.assume_fixed << " / " << k.assume_float << " | " << k.assume_trials << " | "
+      << " | " << k.assume_fixed << " / " << k.assume_float << " | " << k.assume_trials + k.draw_rejected << " | "
       << (k.reference == "compiled" ? (k.lowering_mismatch ? std::to_string(k.lowering_mismatch) + " differ (`" +
                                                                   k.worst_lowering_cell + "`, " + g(k.worst_lowering) + ")"
                                                             : std::string("same"))

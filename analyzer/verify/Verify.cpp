@@ -214,6 +214,13 @@ bool read_inputs(const Analysed &a, const std::vector<const ir::Function *> &ker
       error = where() + "more fields than the header names";
       return false;
     }
+    // A short row is a mistake more often than a wish to draw the rest (an empty field is
+    // how that is said): it is refused, not silently completed by random values.
+    if (f.size() < cols.size() + 1 && cols[0] >= 0) {
+      error = where() + std::to_string(f.size() - 1) + " field(s) where the header names " +
+              std::to_string(cols.size()) + " (an empty field, 'k,0.5,,', draws that value)";
+      return false;
+    }
     std::map<int, double> row;
     for (size_t i = 1; i < f.size(); ++i) {
       if (f[i].empty() || cols[i - 1] < 0)

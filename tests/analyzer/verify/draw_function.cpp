@@ -48,6 +48,8 @@ FX_DRAW(attitude_step) void unit_quaternion(Quat &q, double &, double &, double 
 // NODRAW: | `attitude_step` | 300 | 0 | 0 |
 // NODRAW: verify: FAILED (attitude_step: every trial rejected); 300 trials rejected: their inputs break an fx::range
 // NODRAW: exit: 1
+// The table's rejected column counts them too (it said 0).
+// OUTSIDE: | `attitude_step` | 300 | 0 | 0 | {{[^|]+}} | {{[^|]+}} | {{[^|]+}} | 0 | 0 | 0 / 0 | 300 |
 // OUTSIDE: `attitude_step`: inputs drawn through `unit_quaternion` (FX_DRAW); 300 trials rejected
 // OUTSIDE: verify: FAILED
 // OUTSIDE: exit: 1

@@ -15,6 +15,16 @@
 // RUN: %exitcode %fxscale verify %s --inputs %t.csv -- | FileCheck %s --check-prefix=GIVEN
 // RUN: printf 'kernel,step::x\nstep,3\n' > %t.bad.csv
 // RUN: %exitcode %fxscale verify %s --inputs %t.bad.csv -- 2>&1 | FileCheck %s --check-prefix=OUTSIDE
+// A row shorter than the header is an input error too (it was completed by drawn values);
+// and so is one longer.
+// RUN: printf 'kernel,step::x,Filt::y,Filt::n\nstep,0.5,1.0,3\nstep,-1\n' > %t.short.csv
+// RUN: %exitcode %fxscale verify %s --inputs %t.short.csv -- 2>&1 | FileCheck %s --check-prefix=SHORT
+// SHORT: .csv:3: 1 field(s) where the header names 3 (an empty field, 'k,0.5,,', draws that value)
+// SHORT: exit: 2
+// RUN: printf 'kernel,step::x\nstep,0.5,1\n' > %t.long.csv
+// RUN: %exitcode %fxscale verify %s --inputs %t.long.csv -- 2>&1 | FileCheck %s --check-prefix=LONG
+// LONG: .csv:2: more fields than the header names
+// LONG: exit: 2
 // RUN: printf 'kernel,step::return\nstep,1\n' > %t.computed.csv
 // RUN: %exitcode %fxscale verify %s --inputs %t.computed.csv -- 2>&1 | FileCheck %s --check-prefix=COMPUTED
 #include "fx/annotate.h"
