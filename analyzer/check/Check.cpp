@@ -119,8 +119,21 @@ void dynamic_range(const ir::Module &m, const ranges::Result &r, const scale::Pl
   for (size_t k = 0; k < r.values.size(); ++k) {
     const ranges::ValueRange &v = r.values[k];
     const scale::Price &p = plan.keys[k];
-    if (!v.seen || v.scalar != ir::Scalar::Real || v.range.contains_zero() || p.price <= 0 ||
-        p.unbounded || v.global)
+    if (!v.seen || v.scalar != ir::Scalar::Real || p.price <= 0 || p.unbounded || v.global)
+      continue;
+    // Below every price fxscale uses: held at the finest (2^kMinExp), its largest values keep
+    // few bits or none (an input of range +-1e-300 was always 0, and nothing said so).
+    if (p.pow2 && !p.zero && !p.dictated && p.exp == scale::kMinExp && v.range.mag() > 0 &&
+        p.raw_max < std::ldexp(1.0, p.word_bits - 2)) {
+      const int kept = significant_bits(v.range.mag(), p.price);
+      diags.add(FindingId::DynamicRange, v.decl_loc,
+                "'" + v.name + "' ranges over " + v.range.str() + ", below the finest price fxscale uses (" +
+                    scale::price_str(p) + "): held at it, its largest values keep " + std::to_string(kept) +
+                    " significant bits" + (kept == 0 ? " (it is always 0)" : ""))
+          .fix = "state the value in a unit that brings it near unit size (scale by a known factor)";
+      continue;
+    }
+    if (v.range.contains_zero())
       continue;
     const int bits = significant_bits(v.range.mig(), p.price);
     if (bits < opt.min_significant_bits)

@@ -12,6 +12,11 @@
 // WERROR: exit: 1
 // RUN: %exitcode %fxscale analyze --werror --min-significant-bits 1 %t/fires.cpp -- 2>&1 | FileCheck %s --check-prefix=LOWER -implicit-check-not='warning:'
 // LOWER: exit: 0
+// A value below every price fxscale uses, zero inside its range (an outsider's case: an input
+// of range +-1e-300 was priced 2^-500, always 0, and nothing said so).
+// RUN: %exitcode %fxscale analyze %t/tiny.cpp -- 2>&1 | FileCheck %s --check-prefix=TINY
+// TINY: tiny.cpp:2:30: warning: 'damp::x' ranges over [-1e-300, 1e-300], below the finest price fxscale uses (2^-500): held at it, its largest values keep 0 significant bits (it is always 0) [fx-dynamic-range]
+// TINY: exit: 0
 // RUN: %exitcode %fxscale analyze --werror %t/quiet.cpp -- 2>&1 | FileCheck %s --check-prefix=QUIET -implicit-check-not='{{warning|error}}:'
 // QUIET: exit: 0
 // RUN: %exitcode %fxscale analyze --werror %t/allowed.cpp -- 2>&1 | FileCheck %s --check-prefix=ALLOWED -implicit-check-not='warning:'
@@ -20,6 +25,9 @@
 //--- fires.cpp
 #include "fx/annotate.h"
 FX_KERNEL double inv(double r FX_RANGE(1e-6, 1e3)) { return 1.0 / r; }
+//--- tiny.cpp
+#include "fx/annotate.h"
+FX_KERNEL double damp(double x FX_RANGE(-1e-300, 1e-300), double g FX_RANGE(0, 1)) { return g * x + 1.0; }
 //--- quiet.cpp
 #include "fx/annotate.h"
 FX_KERNEL double inv(double r FX_RANGE(0.5, 2)) { return 1.0 / r; }
