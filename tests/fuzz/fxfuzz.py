@@ -208,6 +208,20 @@ class Gen:
             body.append(f"  for (int j = 0; j < {alen}; ++j)")
             body.append(f"    out.v[j] = fmin(fmax(in.v[j] * {self.const()}, {fmt(arr_range[0])}), {fmt(arr_range[1])});")
         body.append(f"  return {self.expr(vars_, 2)};")
+        # Scalars and arrays taken by reference, read and written back (drawn after the rest,
+        # so that a seed's program is the one it was, with these added).
+        extra = []
+        if r.random() < 0.4:
+            lo, hi = self.rng_range()
+            extra.append(f"double &o{self.wide()}{self.annot((lo, hi))}")
+            body.insert(-1, f"  o = fmin(fmax({self.expr(vars_ + ['o'], 2)}, {fmt(lo)}), {fmt(hi)});")
+        if r.random() < 0.3:
+            lo, hi = self.rng_range()
+            extra.append(f"double (&w)[{alen}]{self.wide()}{self.annot((lo, hi))}")
+            body.insert(-1, f"  for (int j = 0; j < {alen}; ++j)")
+            body.insert(-1, f"    w[j] = fmin(fmax(w[j] * {self.const()} + {self.expr(vars_, 1)}, {fmt(lo)}), {fmt(hi)});")
+        if extra:
+            out[-1] = out[-1][:-3] + ", " + ", ".join(extra) + ") {"
         out += body
         out.append("}")
         return "\n".join(out) + "\n"
