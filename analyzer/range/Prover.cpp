@@ -22,6 +22,7 @@
 #include <chrono>
 #include <cmath>
 #include <map>
+#include <memory>
 #include <set>
 #include <sstream>
 #include <unordered_map>
@@ -159,6 +160,8 @@ struct Prover::Impl {
   // rlimit spent per (site, with relations) over all its instances: a site past its share is
   // not asked again (Sym.h)
   std::map<std::pair<int, bool>, unsigned long long> site_spent;
+  std::unique_ptr<z3::context> ctx; // shared by the queries (unsat)
+  unsigned long long ctx_count = 0; // its rlimit count after the last query
 
   // Is the goal's negation, with the encoded nodes and facts, unsatisfiable? `negated`
   // builds it. Out of budget: no.
@@ -166,7 +169,7 @@ struct Prover::Impl {
   bool unsat(Prover &pr, const SymGraph &g, const Encoding &en, const std::string &goal_key, Negated negated);
 };
 
-Prover::Prover(const ProverLimits &limits) : impl_(new Impl{limits, {}, {}}) {}
+Prover::Prover(const ProverLimits &limits) : impl_(new Impl{limits, {}, {}, {}, nullptr, 0}) {}
 Prover::~Prover() { delete impl_; }
 
 template <class Negated>
@@ -184,7 +187,13 @@ bool Prover::Impl::unsat(Prover &pr, const SymGraph &g, const Encoding &en, cons
   bool ok = false;
   const auto t0 = std::chrono::steady_clock::now();
   try {
-    z3::context c;
+    // One context for every query of the run: creating one cost about 10 ms, more than most
+    // queries take (37 queries on the VS algorithm: 2.1 s of Z3 time with a context each,
+    // 0.7 s with one). Its resource count runs on over the queries: each is charged the
+    // difference. Each query has its own solver, so no assertion carries over.
+    if (!ctx)
+      ctx = std::make_unique<z3::context>();
+    z3::context &c = *ctx;
     z3::solver s(c, "QF_NRA");
     z3::params p(c);
     // A query with relations gets at most 50,000: the relations' proofs on the VS algorithm
@@ -228,7 +237,8 @@ bool Prover::Impl::unsat(Prover &pr, const SymGraph &g, const Encoding &en, cons
     unsigned long long used = 0;
     for (unsigned i = 0; i < st.size(); ++i)
       if (st.key(i) == "rlimit count")
-        used = st.uint_value(i);
+        used = st.uint_value(i) - ctx_count; // the context's count, over all its queries
+    ctx_count += used;
     pr.rlimit_spent += used;
   } catch (const z3::exception &) {
     ok = false;
