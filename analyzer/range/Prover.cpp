@@ -8,7 +8,7 @@
 // the box it needs. The query asks for a value outside [lo, hi]: unsat = proven.
 //
 // Relations (fx::assume, SymRelation) that share a node with the query are added as
-// hypotheses. Such a query is encoded to depth 2, then 6 (not whole): a node at the depth is
+// hypotheses. Such a query is encoded to depth 2, then 4 (not whole): a node at the depth is
 // a leaf bounded by its interval (fewer facts than the whole DAG, so an unsat answer still
 // holds), and a relation usually needs only the few nodes it names, where the whole DAG's
 // nonlinear terms would use up the query's rlimit.
@@ -251,8 +251,11 @@ bool Prover::Impl::unsat(Prover &pr, const SymGraph &g, const Encoding &en, cons
 namespace {
 // The depths a query with facts is encoded to, shallow first (without facts: the whole DAG,
 // as it was asked in the earlier passes). Deeper queries with relations spent their whole
-// rlimit on the VS algorithm without proving anything the shallow ones did not.
-constexpr int kDepths[] = {2, 6};
+// rlimit on the VS algorithm without proving anything the shallow ones did not. Depth 4
+// rather than 6: the dense VS update's gain bound takes 34,000 there, 57,000 at 6, so its
+// site's share proves 7 instances, not 5 (all kernels analysed together); what 6 proved
+// there 4 proves too; the dense analysis spends 393,172 instead of 520,236.
+constexpr int kDepths[] = {2, 4};
 // The share of one site (an IR node: every unrolled instance of one fx::range or store) in
 // per-query rlimits: the dense VS update's 64 instances of one gain bound, each provable
 // for about 57,000, took the whole run's budget and a third of its time.

@@ -73,7 +73,7 @@ public:
   // facts: relations that hold where the query is asked (fx::assume). Those that share a
   // node with root's DAG are added as hypotheses; then the DAG is encoded to a few depths
   // (nodes deeper than the depth are leaves bounded by their interval: fewer facts, so still
-  // sound), shallow first (2, then 6; without facts the whole DAG), since a relation usually
+  // sound), shallow first (2, then 4; without facts the whole DAG), since a relation usually
   // needs only the nodes it names.
   // used: the facts the proof was given (on success).
   bool proves_within(const SymGraph &g, int root, double lo, double hi, int site,
