@@ -635,7 +635,17 @@ int emit_code(driver::Analysis &a, ct::CommonOptionsParser &parsed, const driver
     out.push_back({f.name, f.text});
   if (!driver::write_dir(Out, out))
     return 2;
-  outs() << "fxscale: wrote " << files.size() << " files to " << Out << "\n";
+  // The warnings the code was written with, as a compiler gives them (an emit run alone
+  // said nothing of an addend losing bits or a range assumed).
+  int warnings = 0;
+  for (const fx::Diag &d : diags.items)
+    warnings += d.severity == fx::Severity::Warning;
+  if (warnings > 0) {
+    report::Input in{*a.m, a.r, a.plan, diags, rounding, parsed.getSourcePathList()};
+    report::text(in, errs(), sys::Process::StandardErrHasColors());
+  }
+  outs() << "fxscale: wrote " << files.size() << " files to " << Out
+         << (warnings ? " (with " + std::to_string(warnings) + " warning(s), listed above)" : std::string()) << "\n";
   return 0;
 }
 

@@ -10,6 +10,11 @@
 // FIRES: fires.cpp:3:14: note: the result's range [-1001, 1001] needs the coarser price 2^-21
 // FIRES: fires.cpp:6:14: warning: the left operand of '-' loses 9 bits to alignment (price 2^-30 -> 2^-21), adding up to 2.38e-07 of error [fx-precision-loss]
 // FIRES: exit: 0
+// emit writes the code and lists the warnings it was written with (it said only "wrote").
+// RUN: %exitcode %fxscale emit %t/fires.cpp -o %t/gen -- 2>&1 | FileCheck %s --check-prefix=EMIT
+// EMIT: fires.cpp:3:16: warning: the right operand of '+' loses 9 bits to alignment
+// EMIT: fxscale: wrote 7 files to {{.*}}gen (with 2 warning(s), listed above)
+// EMIT: exit: 0
 // RUN: %exitcode %fxscale analyze --werror %t/fires.cpp -- 2>&1 | FileCheck %s --check-prefix=WERROR
 // WERROR: exit: 1
 // RUN: %fxscale analyze --format sarif %t/fires.cpp -- | FileCheck %s --check-prefix=SARIF
