@@ -8,12 +8,14 @@
 
 #include <llvm/ADT/SmallString.h>
 #include <llvm/Support/FileSystem.h>
+#include <llvm/Support/Path.h>
 
 #include <clang/AST/Attr.h>
 #include <clang/AST/DeclCXX.h>
 #include <clang/AST/Mangle.h>
 #include <clang/AST/RecursiveASTVisitor.h>
 
+#include <cctype>
 #include <cmath>
 
 namespace fx::frontend {
@@ -291,12 +293,47 @@ ir::Function *Lowerer::function_for(const FunctionDecl *fd) {
     ASTNameGenerator gen(ctx_);
     key = gen.getName(fd);
   }
+  // A function of internal linkage (static, or in an anonymous namespace) is one per file it
+  // is defined in: `static double sq(double)` in two source files is two functions (in a
+  // header both include, one).
+  const bool internal = fd->getFormalLinkage() == InternalLinkage;
+  std::string def_file;
+  if (internal) {
+    const FunctionDecl *def = fd->getDefinition();
+    const ir::SrcLoc at = loc((def ? def : fd)->getLocation());
+    def_file = at.valid() ? m_.files[at.file] : std::string();
+    key += "@" + def_file;
+  }
   auto it = s_.functions.find(key);
   if (it != s_.functions.end())
     return it->second;
-  // The emitted C has one namespace of function names: two functions of one name (overloads,
-  // or the same name in two namespaces) would be two C functions of that name.
-  if (auto other = s_.by_c_name.find(fd->getName().str()); other != s_.by_c_name.end()) {
+  // The emitted C has one namespace of function names. Internal functions of one name in
+  // two files are told apart by their file's name (sq_a, sq_b: the emitted C and the value
+  // names, sq_b::v); any other two functions of one name (overloads, or the same name in two
+  // namespaces) would be two C functions of that name.
+  std::string c_name = fd->getName().str();
+  auto by_file = [](const std::string &name, const std::string &file) {
+    std::string stem = llvm::sys::path::stem(file).str();
+    for (char &ch : stem)
+      if (!std::isalnum(static_cast<unsigned char>(ch)))
+        ch = '_';
+    return name + "_" + stem;
+  };
+  if (auto other = s_.by_c_name.find(c_name); other != s_.by_c_name.end()) {
+    ir::Function *was = other->second;
+    if (s_.internal_file.count(was) && s_.internal_file[was] != def_file) {
+      // the one lowered first gets its file's name too, so neither depends on the order
+      const std::string renamed = by_file(was->name, s_.internal_file[was]);
+      if (!s_.by_c_name.count(renamed)) {
+        s_.by_c_name.erase(other);
+        was->name = renamed;
+        s_.by_c_name[renamed] = was;
+      }
+    }
+    if (internal)
+      c_name = by_file(c_name, def_file);
+  }
+  if (auto other = s_.by_c_name.find(c_name); other != s_.by_c_name.end()) {
     Diag &d = diags_.add(FindingId::Unsupported, loc(fd->getLocation()),
                          "a second function named '" + fd->getName().str() + "' (the other is at " +
                              m_.loc_str(other->second->loc) +
@@ -306,7 +343,7 @@ ir::Function *Lowerer::function_for(const FunctionDecl *fd) {
     throw Unsupported{};
   }
   auto f = std::make_unique<ir::Function>();
-  f->name = fd->getName().str();
+  f->name = c_name;
   f->qual_name = fd->getQualifiedNameAsString();
   f->is_kernel = has_kernel_attr(fd);
   f->loc = loc(fd->getLocation());
@@ -314,6 +351,8 @@ ir::Function *Lowerer::function_for(const FunctionDecl *fd) {
   m_.functions.push_back(std::move(f));
   s_.functions[key] = raw;
   s_.by_c_name[raw->name] = raw;
+  if (internal)
+    s_.internal_file[raw] = def_file;
   s_.broken.insert(raw); // until its signature is lowered completely
   QualType rt = fd->getReturnType();
   if (!rt->isVoidType()) {

@@ -26,6 +26,7 @@ class Session {
 public:
   std::map<std::string, ir::Function *> functions; // by qualified name + signature
   std::map<std::string, ir::Function *> by_c_name;  // by the name the emitted C gives it
+  std::map<const ir::Function *, std::string> internal_file; // internal linkage: its file
   std::map<std::string, ir::StructType *> structs;
   std::map<std::string, ir::Var *> globals;
   std::vector<std::pair<const ir::Expr *, ir::Function *>> calls; // for finish()
