@@ -51,6 +51,9 @@ CellMap cells_of(const Analysed &a, const std::string &st_name) {
 CellMap cells_of(const Analysed &a, const ir::Var *param) {
   if (param->type->kind == ir::Type::StructT)
     return cells_of(a, param->type->st->name);
+  const ir::Type *elem = param->type;
+  while (elem->kind == ir::Type::ArrayT)
+    elem = elem->elem;
   CellMap c;
   for (int64_t i = 0; i < param->type->cells(); ++i) {
     const int key = a.r.key(a.m->values().cell(param, i));
@@ -58,8 +61,9 @@ CellMap cells_of(const Analysed &a, const ir::Var *param) {
     c.key.push_back(key);
     c.real.push_back(real);
     c.price.push_back(key >= 0 && real && a.plan.keys[key].price > 0 ? a.plan.keys[key].price : 1.0);
-    // as the emitted code declares it: the parameter's FX_WIDE, or a struct field's
-    c.wide.push_back(real && (param->annot.wide || (key >= 0 && a.plan.keys[key].wide)));
+    // as the emitted code declares it: a scalar's or an array's by the parameter's FX_WIDE
+    // (its signature), a struct field's as the struct (cells_of above)
+    c.wide.push_back(real && (elem->kind == ir::Type::StructT ? key >= 0 && a.plan.keys[key].wide : param->annot.wide));
     c.path.push_back(exec::cell_path(param->type, i));
   }
   return c;
