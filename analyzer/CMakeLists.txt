@@ -53,7 +53,7 @@ target_compile_definitions(fx_pipeline PRIVATE
   FX_RUNTIME_DIR="${PROJECT_SOURCE_DIR}/runtime")
 target_link_libraries(fx_pipeline PUBLIC fx_frontend fx_roundoff fx_check fx_exec)
 
-add_library(fx_verify STATIC verify/Verify.cpp verify/Build.cpp verify/Output.cpp)
+add_library(fx_verify STATIC verify/Verify.cpp verify/Build.cpp verify/Inputs.cpp verify/Output.cpp)
 target_include_directories(fx_verify SYSTEM PUBLIC ${LLVM_INCLUDE_DIRS})
 target_link_libraries(fx_verify PUBLIC fx_scale fx_exec fx_emit fx_cost LLVM ${CMAKE_DL_LIBS}) # not the driver: it takes an analysis, whoever made it
 

@@ -398,25 +398,6 @@ int run_report(int argc, const char **argv) {
   return 0;
 }
 
-// analyze --lock FILE: the accepted prices of a run of the same sources.
-bool read_lock(const std::string &path, const std::vector<std::string> &sources, scale::Locks &locks) {
-  report::Run run;
-  std::string err;
-  if (!report::read_run(path, run, err)) {
-    errs() << "fxscale: error: --lock: " << err << "\n";
-    return false;
-  }
-  if (run.inputs != sources) {
-    errs() << "fxscale: error: --lock " << path << " is a run of other sources (" << llvm::join(run.inputs, ", ")
-           << "); this run analyses " << llvm::join(sources, ", ") << "\n";
-    return false;
-  }
-  for (const report::Run::Value &v : run.values)
-    if (v.type == "real" && v.has_exp && v.price > 0)
-      locks[v.name] = {v.price, v.word_bits};
-  return true;
-}
-
 // analyze --baseline FILE [--accept]: compare this run (its JSON report) with the accepted
 // one, print what moved, and write the new baseline on --accept. Returns the exit status
 // the comparison asks for: 2 bad baseline, 1 something moved (not accepted), else -1.
@@ -559,23 +540,27 @@ driver::Config analysis_config(scale::Rounding rounding) {
   return cfg;
 }
 
+// The findings as text on stderr, as analyze prints them.
+void print_findings(const driver::Analysis &a, scale::Rounding rounding, const std::vector<std::string> &sources) {
+  report::text(report::Input{*a.m, a.r, a.plan, a.diags, rounding, sources}, errs(),
+               sys::Process::StandardErrHasColors());
+}
+
 // emit and verify: the code written into -o DIR, or built and run against the original.
 int emit_code(driver::Analysis &a, ct::CommonOptionsParser &parsed, const driver::Target &target,
               scale::Rounding rounding, bool verifying, bool from_ir) {
-  const fx::DiagList &diags = a.diags;
-  int errors = 0;
-  for (const fx::Diag &d : diags.items)
+  int errors = 0, warnings = 0, refuted = 0;
+  for (const fx::Diag &d : a.diags.items) {
     errors += d.severity == fx::Severity::Error;
+    warnings += d.severity == fx::Severity::Warning;
+    refuted += d.id == fx::FindingId::RefutedRange;
+  }
   // verify --inputs replays the inputs that refute an annotation (fx-refuted-range names
   // them): those errors do not stop a verification that only builds code in a scratch dir.
-  int refuted = 0;
-  for (const fx::Diag &d : diags.items)
-    refuted += d.id == fx::FindingId::RefutedRange;
   if (verifying && !InputsCsv.empty() && errors == refuted)
     errors = 0;
   if (errors > 0) {
-    report::Input in{*a.m, a.r, a.plan, diags, rounding, parsed.getSourcePathList()};
-    report::text(in, errs(), sys::Process::StandardErrHasColors());
+    print_findings(a, rounding, parsed.getSourcePathList());
     errs() << "fxscale: " << g_cmd << " refuses to write code: the analysis has " << errors
            << " error-level finding(s), listed above\n";
     return 1;
@@ -637,13 +622,8 @@ int emit_code(driver::Analysis &a, ct::CommonOptionsParser &parsed, const driver
     return 2;
   // The warnings the code was written with, as a compiler gives them (an emit run alone
   // said nothing of an addend losing bits or a range assumed).
-  int warnings = 0;
-  for (const fx::Diag &d : diags.items)
-    warnings += d.severity == fx::Severity::Warning;
-  if (warnings > 0) {
-    report::Input in{*a.m, a.r, a.plan, diags, rounding, parsed.getSourcePathList()};
-    report::text(in, errs(), sys::Process::StandardErrHasColors());
-  }
+  if (warnings > 0)
+    print_findings(a, rounding, parsed.getSourcePathList());
   outs() << "fxscale: wrote " << files.size() << " files to " << Out
          << (warnings ? " (with " + std::to_string(warnings) + " warning(s), listed above)" : std::string()) << "\n";
   return 0;
@@ -750,8 +730,8 @@ int main(int argc, const char **argv) {
   if (const int status = check_options(cmd, verifying, emitting, rounding, target); status >= 0)
     return status;
   driver::Config cfg = analysis_config(rounding);
-  if (!Lock.empty() && !read_lock(Lock, parsed->getSourcePathList(), cfg.locks))
-    return 2;
+  if (std::string err; !Lock.empty() && !report::read_locks(Lock, parsed->getSourcePathList(), cfg.locks, err))
+    return errs() << "fxscale: error: --lock" << err << "\n", 2;
   const bool dump_ir = DumpIR.getNumOccurrences() > 0;
   if (dump_ir && !DumpIR.empty() && DumpIR != "located")
     return usage(("--dump-ir=" + DumpIR + ": the only form is 'located'").c_str());

@@ -49,6 +49,13 @@ struct Type {
   const StructType *st = nullptr; // StructT
   // Number of scalar cells in an object of this type.
   int64_t cells() const;
+  // The element type below every array dimension (the type itself if it is no array).
+  const Type *innermost() const {
+    const Type *t = this;
+    while (t->kind == ArrayT)
+      t = t->elem;
+    return t;
+  }
 };
 
 struct Field {

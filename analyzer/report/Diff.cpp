@@ -3,6 +3,7 @@
 #include "report/Report.h"
 #include "ir/IR.h"
 
+#include <llvm/ADT/StringExtras.h>
 #include <llvm/Support/Error.h>
 #include <llvm/Support/JSON.h>
 #include <llvm/Support/MemoryBuffer.h>
@@ -466,6 +467,24 @@ std::string diff_json(const DiffResult &d, const Run &old, const Run &now) {
   os << llvm::formatv("{0:2}", js::Value(std::move(root)));
   os.flush();
   return out + "\n";
+}
+
+bool read_locks(const std::string &path, const std::vector<std::string> &sources, scale::Locks &locks,
+                std::string &error) {
+  Run run;
+  if (!read_run(path, run, error)) {
+    error = ": " + error;
+    return false;
+  }
+  if (run.inputs != sources) {
+    error = " " + path + " is a run of other sources (" + llvm::join(run.inputs, ", ") + "); this run analyses " +
+            llvm::join(sources, ", ");
+    return false;
+  }
+  for (const Run::Value &v : run.values)
+    if (v.type == "real" && v.has_exp && v.price > 0)
+      locks[v.name] = {v.price, v.word_bits};
+  return true;
 }
 
 } // namespace fx::report

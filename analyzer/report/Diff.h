@@ -15,6 +15,8 @@
 #ifndef FX_REPORT_DIFF_H
 #define FX_REPORT_DIFF_H
 
+#include "scale/Scale.h"
+
 #include <map>
 #include <string>
 #include <vector>
@@ -52,6 +54,10 @@ struct Run {
 // Read an analyze JSON report. False (and `error` naming the place) when the file cannot be
 // read, is not JSON, or is not a complete fxscale report.
 bool read_run(const std::string &path, Run &out, std::string &error);
+// analyze --lock FILE: the accepted prices of a run of the same sources (exp and price of
+// each real value), or false and why (": ..." or " FILE is a run of other sources ...").
+bool read_locks(const std::string &path, const std::vector<std::string> &sources, scale::Locks &locks,
+                std::string &error);
 bool parse_run(const std::string &text, const std::string &path, Run &out, std::string &error);
 // The file is JSON with "tool": "fxscale" (a report of any version, which --accept may replace).
 bool written_by_fxscale(const std::string &path);

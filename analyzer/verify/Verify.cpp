@@ -6,6 +6,7 @@
 #include "emit/Sites.h"
 #include "exec/Exec.h"
 #include "verify/Build.h"
+#include "verify/Inputs.h"
 
 #include <llvm/Support/FileSystem.h>
 #include <llvm/Support/Path.h>
@@ -51,9 +52,7 @@ CellMap cells_of(const Analysed &a, const std::string &st_name) {
 CellMap cells_of(const Analysed &a, const ir::Var *param) {
   if (param->type->kind == ir::Type::StructT)
     return cells_of(a, param->type->st->name);
-  const ir::Type *elem = param->type;
-  while (elem->kind == ir::Type::ArrayT)
-    elem = elem->elem;
+  const ir::Type *elem = param->type->innermost();
   CellMap c;
   for (int64_t i = 0; i < param->type->cells(); ++i) {
     const int key = a.r.key(a.m->values().cell(param, i));
@@ -158,104 +157,6 @@ struct Param {
   int key = -1;    // value parameters
   double price = 1;
 };
-
-std::vector<std::string> split_csv(const std::string &line) {
-  std::vector<std::string> out(1);
-  for (char c : line) {
-    if (c == ',')
-      out.emplace_back();
-    else if (c != '\r' && c != ' ' && c != '\t')
-      out.back() += c;
-  }
-  return out;
-}
-
-// The inputs file: a header `kernel,NAME,NAME,...` (NAME as in the JSON report: `k::x`,
-// `Filt::y`, `VsInput::dgamma[3][1]`), then one call per line: the kernel's name and the
-// values (physical units; an empty field is drawn inside its range). `#` starts a comment.
-bool read_inputs(const Analysed &a, const std::vector<const ir::Function *> &kernels,
-                 const std::string &file, std::map<std::string, std::vector<std::map<int, double>>> &given,
-                 std::string &error) {
-  std::ifstream in(file);
-  if (!in) {
-    error = "cannot read the inputs file '" + file + "'";
-    return false;
-  }
-  std::set<std::string> names;
-  for (const ir::Function *k : kernels)
-    names.insert(k->name);
-  std::vector<int> cols;
-  std::string line;
-  int n = 0;
-  auto where = [&] { return file + ":" + std::to_string(n) + ": "; };
-  while (std::getline(in, line)) {
-    ++n;
-    if (line.empty() || line[0] == '#')
-      continue;
-    const std::vector<std::string> f = split_csv(line);
-    if (cols.empty()) {
-      if (f[0] != "kernel") {
-        error = where() + "the header must start with 'kernel'";
-        return false;
-      }
-      for (size_t i = 1; i < f.size(); ++i) {
-        const int key = a.r.key(a.m->values().find(f[i])); // a name from outside: looked up
-        if (key < 0) {
-          error = where() + "no value named '" + f[i] + "' (names as in the JSON report)";
-          return false;
-        }
-        cols.push_back(key);
-      }
-      if (cols.empty())
-        cols.push_back(-1); // a header without values: every value drawn
-      continue;
-    }
-    if (!names.count(f[0])) {
-      error = where() + "'" + f[0] + "' is not an analysed kernel";
-      return false;
-    }
-    if (f.size() > cols.size() + 1) {
-      error = where() + "more fields than the header names";
-      return false;
-    }
-    // A short row is a mistake more often than a wish to draw the rest (an empty field is
-    // how that is said): it is refused, not silently completed by random values.
-    if (f.size() < cols.size() + 1 && cols[0] >= 0) {
-      error = where() + std::to_string(f.size() - 1) + " field(s) where the header names " +
-              std::to_string(cols.size()) + " (an empty field, 'k,0.5,,', draws that value)";
-      return false;
-    }
-    std::map<int, double> row;
-    for (size_t i = 1; i < f.size(); ++i) {
-      if (f[i].empty() || cols[i - 1] < 0)
-        continue;
-      char *end = nullptr;
-      const double v = std::strtod(f[i].c_str(), &end);
-      if (end == f[i].c_str() || *end != 0 || !std::isfinite(v)) {
-        error = where() + "'" + f[i] + "' is not a number";
-        return false;
-      }
-      const int key = cols[i - 1];
-      double lo = 0, hi = 0;
-      if (!entry_range(a, key, lo, hi)) {
-        error = where() + a.r.values[key].name + " is not an input or state value (a kernel computes it)";
-        return false;
-      }
-      if (v < lo || v > hi) {
-        error = where() + a.r.values[key].name + " = " + f[i] + " is outside the range the analysis covers [" +
-                ir::shortest(lo) + ", " + ir::shortest(hi) + "]";
-        return false;
-      }
-      row[key] = v;
-    }
-    given[f[0]].push_back(std::move(row));
-  }
-  if (cols.empty()) {
-    error = file + ": no header line";
-    return false;
-  }
-  return true;
-}
 
 } // namespace
 
@@ -484,9 +385,7 @@ bool KernelRun::setup(std::string &error) {
       eobj_.push_back(ex_.object(p.var));
       raw_.emplace_back(p.cells.path.size(), 0);
       refv_.emplace_back(p.cells.path.size(), 0.0);
-      const ir::Type *elem = p.var->type;
-      while (elem->kind == ir::Type::ArrayT)
-        elem = elem->elem;
+      const ir::Type *elem = p.var->type->innermost();
       // one element's size and its cells' offsets: a struct's as the compiler laid it out
       // (fxv_layout_S), a scalar's one word
       std::vector<size_t> el{p.var->annot.wide ? 8u : 4u, 0};
@@ -762,13 +661,9 @@ llvm::Expected<Report> run(const Analysed &a, const std::vector<emit::File> &fil
   for (const ir::Function *fn : kernels)
     if (!skipped.count(fn))
       for (const ir::Var *p : fn->params)
-        if (p->is_ref) {
-          const ir::Type *elem = p->type;
-          while (elem->kind == ir::Type::ArrayT)
-            elem = elem->elem;
-          if (elem->kind == ir::Type::StructT && !layouts.count(elem->st->name))
-            layouts[elem->st->name] = cells_of(a, elem->st->name).path;
-        }
+        if (const ir::Type *elem = p->type->innermost();
+            p->is_ref && elem->kind == ir::Type::StructT && !layouts.count(elem->st->name))
+          layouts[elem->st->name] = cells_of(a, elem->st->name).path;
   std::ofstream(dir + "/fxv_wrap.c") << wrapper_source(kernels, skipped, headers, layouts);
   sources.push_back(dir + "/fxv_wrap.c");
   sources.push_back(opt.runtime_dir + "/fx_runtime.c");
