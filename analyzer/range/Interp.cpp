@@ -618,6 +618,14 @@ void Interp::run_kernel(const ir::Function *k) {
       written_keys.insert(cell_key_[c]);
   for (size_t j = 0; j < params.size(); ++j) {
     const ir::Var *p = params[j].first;
+    // A by-value parameter is the caller's value on every call, whatever the kernel stores
+    // into its copy (x = fmin(x, 1) must not narrow x's FX_RANGE to [-inf, 1]).
+    if (!p->is_ref) {
+      for (int64_t i = 0; i < p->type->cells(); ++i)
+        if (params[j].second + i < static_cast<int64_t>(cell_key_.size()))
+          ps_.input_keys.insert(cell_key_[params[j].second + i]);
+      continue;
+    }
     if (written[j] || p->type->kind != ir::Type::StructT)
       continue;
     // Only the cells whose (type, field) this call also wrote elsewhere: a nested struct of
