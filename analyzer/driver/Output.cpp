@@ -3,6 +3,7 @@
 
 #include <llvm/Support/FileSystem.h>
 #include <llvm/Support/MemoryBuffer.h>
+#include <llvm/Support/Path.h>
 #include <llvm/Support/raw_ostream.h>
 #include <llvm/Support/xxhash.h>
 
@@ -97,8 +98,14 @@ bool write_report(const std::string &path, const std::string &text, const std::v
     for (const std::string &in : inputs) {
       bool same = false;
       if (!fs::equivalent(path, in, same) && same)
-        return fail("'" + path + "' is an input file; fxscale does not overwrite its inputs");
+        return fail("'" + path + "' is an input file; fxscale does not overwrite its inputs (the sources and what they include)");
     }
+    // code, whether or not this run read it: a report never replaces a source or a header
+    const std::string ext = llvm::sys::path::extension(path).lower();
+    for (const char *code : {".c", ".cc", ".cpp", ".cxx", ".c++", ".h", ".hh", ".hpp", ".hxx", ".inc", ".ipp",
+                             ".fxir", ".target"})
+      if (st.type() == fs::file_type::regular_file && ext == code)
+        return fail("'" + path + "' is an existing " + ext + " file; a report never replaces code: pick another -o");
     if (st.type() != fs::file_type::regular_file) { // a terminal, /dev/null, a pipe: as it is
       std::error_code ec;
       llvm::raw_fd_ostream os(path, ec, fs::OF_None);
@@ -189,8 +196,11 @@ bool write_dir(const std::string &dir, const std::vector<OutFile> &files) {
       return false;
     man += f.name + " " + hash_of(f.text) + "\n";
   }
-  for (const std::string &name : stale)
+  for (const std::string &name : stale) {
     fs::remove(dir + "/" + name);
+    llvm::outs() << "fxscale: removed '" << dir << "/" << name
+                 << "' (an earlier emit wrote it; this one does not: another unit or a kernel gone)\n";
+  }
   return write_via_temp(dir, manifest, man);
 }
 

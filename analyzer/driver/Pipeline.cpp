@@ -169,7 +169,7 @@ unsigned parse_jobs(const ct::CompilationDatabase &db, const std::vector<std::st
 // One file's AST, each file parsed by a tool of its own (files are independent translation
 // units), so that several can be parsed at once; Clang's diagnostics go to `os`.
 bool build_ast(const ct::CompilationDatabase &db, const std::string &file, llvm::raw_ostream &os,
-               std::unique_ptr<clang::ASTUnit> &ast) {
+               std::unique_ptr<clang::ASTUnit> &ast, std::vector<std::string> &read) {
   ct::ClangTool tool(db, {file});
   tool.appendArgumentsAdjuster(ct::getInsertArgumentAdjuster({"-resource-dir", FX_CLANG_RESOURCE_DIR},
                                                              ct::ArgumentInsertPosition::BEGIN));
@@ -180,8 +180,12 @@ bool build_ast(const ct::CompilationDatabase &db, const std::string &file, llvm:
   std::vector<std::unique_ptr<clang::ASTUnit>> one;
   const bool bad = tool.buildASTs(one) != 0 || one.size() != 1 || clang_diags.getNumErrors() > 0 ||
                    one[0]->getDiagnostics().hasErrorOccurred();
-  if (one.size() == 1)
+  if (one.size() == 1) {
     ast = std::move(one[0]);
+    const clang::SourceManager &sm = ast->getSourceManager();
+    for (auto it = sm.fileinfo_begin(); it != sm.fileinfo_end(); ++it)
+      read.push_back(it->first->getName().str());
+  }
   return !bad;
 }
 } // namespace
@@ -194,10 +198,11 @@ std::unique_ptr<Analysis> analyse(const ct::CompilationDatabase &db, const std::
   const size_t n = files.size();
   std::vector<std::unique_ptr<clang::ASTUnit>> asts(n);
   std::vector<char> ok(n, 0);
+  std::vector<std::vector<std::string>> read(n);
   const unsigned jobs = parse_jobs(db, files);
   if (jobs <= 1) {
     for (size_t i = 0; i < n; ++i)
-      ok[i] = build_ast(db, files[i], llvm::errs(), asts[i]);
+      ok[i] = build_ast(db, files[i], llvm::errs(), asts[i], read[i]);
   } else {
     std::vector<std::string> printed(n);
     std::atomic<size_t> next{0};
@@ -205,7 +210,7 @@ std::unique_ptr<Analysis> analyse(const ct::CompilationDatabase &db, const std::
       for (size_t i; (i = next++) < n;) {
         llvm::raw_string_ostream os(printed[i]);
         os.enable_colors(llvm::sys::Process::StandardErrHasColors());
-        ok[i] = build_ast(db, files[i], os, asts[i]);
+        ok[i] = build_ast(db, files[i], os, asts[i], read[i]);
         os.flush();
       }
     };
@@ -218,6 +223,8 @@ std::unique_ptr<Analysis> analyse(const ct::CompilationDatabase &db, const std::
     for (const std::string &s : printed)
       llvm::errs() << s;
   }
+  for (const std::vector<std::string> &r : read)
+    a->read.insert(a->read.end(), r.begin(), r.end());
   if (std::find(ok.begin(), ok.end(), 0) != ok.end()) { // (a file that parsed has its AST)
     a->status = Status::ParseError;
     a->error = "the input does not parse; nothing was analysed";

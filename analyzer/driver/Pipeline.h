@@ -51,6 +51,8 @@ struct Analysis {
   scale::Pricing pricing;
   Status status = Status::Ok;
   std::string error; // for ParseError / NoKernel / a bad --kernels
+  // every file the parse read (the sources, the headers they include): never an output
+  std::vector<std::string> read;
 };
 
 // Analyse `files`. Clang's own diagnostics (parse errors) go to stderr.

@@ -401,7 +401,7 @@ int run_report(int argc, const char **argv) {
 // analyze --baseline FILE [--accept]: compare this run (its JSON report) with the accepted
 // one, print what moved, and write the new baseline on --accept. Returns the exit status
 // the comparison asks for: 2 bad baseline, 1 something moved (not accepted), else -1.
-int compare_baseline(const std::string &now_json, const std::vector<std::string> &sources, bool report_on_stdout) {
+int compare_baseline(const std::string &now_json, const std::vector<std::string> &read, bool report_on_stdout) {
   report::Run now, base;
   std::string err;
   if (!report::parse_run(now_json, "this run", now, err)) {
@@ -448,7 +448,7 @@ int compare_baseline(const std::string &now_json, const std::vector<std::string>
     os << report::diff_text(d, base, now);
   }
   if (Accept) {
-    if (!driver::write_report(Baseline, now_json, sources))
+    if (!driver::write_report(Baseline, now_json, read))
       return 2;
     os << "fxscale: accepted this run as the baseline " << Baseline
        << (have_base ? " (" + std::to_string(d.changes.size()) + " changes)"
@@ -546,6 +546,14 @@ void print_findings(const driver::Analysis &a, scale::Rounding rounding, const s
                sys::Process::StandardErrHasColors());
 }
 
+// What no report may replace: the sources and every file their parse read (a header they
+// include is the user's as much as they are).
+std::vector<std::string> read_by(const ct::CommonOptionsParser &parsed, const driver::Analysis &a) {
+  std::vector<std::string> all = parsed.getSourcePathList();
+  all.insert(all.end(), a.read.begin(), a.read.end());
+  return all;
+}
+
 // emit and verify: the code written into -o DIR, or built and run against the original.
 int emit_code(driver::Analysis &a, ct::CommonOptionsParser &parsed, const driver::Target &target,
               scale::Rounding rounding, bool verifying, bool from_ir) {
@@ -611,7 +619,7 @@ int emit_code(driver::Analysis &a, ct::CommonOptionsParser &parsed, const driver
     const std::string body = Format == "json" ? verify::json(vr) : verify::text(vr);
     if (Out.empty())
       outs() << body;
-    else if (!driver::write_report(Out, body, parsed.getSourcePathList()))
+    else if (!driver::write_report(Out, body, read_by(parsed, a)))
       return 2;
     return vr.clean() ? 0 : 1;
   }
@@ -643,7 +651,7 @@ int write_analysis(driver::Analysis &a, ct::CommonOptionsParser &parsed, scale::
   // The baseline first: a bad one is exit 2 before any output file is written.
   int baseline_status = -1;
   if (!Baseline.empty()) {
-    baseline_status = compare_baseline(Format == "json" ? body : report::json(in), parsed.getSourcePathList(),
+    baseline_status = compare_baseline(Format == "json" ? body : report::json(in), read_by(parsed, a),
                                        Out.empty() && Format != "text");
     if (baseline_status == 2)
       return 2;
@@ -656,12 +664,12 @@ int write_analysis(driver::Analysis &a, ct::CommonOptionsParser &parsed, scale::
       raw_string_ostream os(s);
       report::text(in, os, false);
       os.flush();
-      if (!driver::write_report(Out, s, parsed.getSourcePathList()))
+      if (!driver::write_report(Out, s, read_by(parsed, a)))
         return 2;
     }
   } else if (Out.empty()) {
     outs() << body;
-  } else if (!driver::write_report(Out, body, parsed.getSourcePathList())) {
+  } else if (!driver::write_report(Out, body, read_by(parsed, a))) {
     return 2;
   }
   // The table holds values only: its findings (which set the exit status) go to stderr as text.
@@ -767,7 +775,7 @@ int main(int argc, const char **argv) {
       if (Out.empty())
         outs() << body;
       else
-        driver::write_report(Out, body, parsed->getSourcePathList());
+        driver::write_report(Out, body, read_by(*parsed, *a));
     }
     return 2;
   }

@@ -42,6 +42,27 @@
 // RUN: cmp %t/k.cpp %t/k.orig
 // AINPUT: is an input file; fxscale does not overwrite its inputs
 // AINPUT: exit: 2
+// Nor a header the source includes (it was replaced by the JSON), nor any existing source or
+// header file, read or not: a report never replaces code.
+// RUN: mkdir -p %t/inc && printf '#define KGAIN 0.5\n' > %t/inc/consts.h && cp %t/inc/consts.h %t/consts.orig
+// RUN: printf '#include "fx/annotate.h"\n#include "inc/consts.h"\nFX_KERNEL double kk(double x FX_RANGE(-1, 1)) { return KGAIN * x; }\n' > %t/uses.cpp
+// RUN: cd %t && %exitcode %fxscale analyze uses.cpp --format=json -o inc/consts.h -- 2>&1 | FileCheck %s --check-prefix=AHEADER
+// RUN: cmp %t/inc/consts.h %t/consts.orig
+// AHEADER: 'inc/consts.h' is an input file; fxscale does not overwrite its inputs
+// AHEADER: exit: 2
+// RUN: cp %t/consts.orig %t/other.h && %exitcode %fxscale analyze %t/uses.cpp --format=json -o %t/other.h -- 2>&1 | FileCheck %s --check-prefix=ACODE
+// RUN: cmp %t/other.h %t/consts.orig
+// ACODE: other.h' is an existing .h file; a report never replaces code: pick another -o
+// ACODE: exit: 2
+// A report is replaced by the next run's.
+// RUN: %fxscale analyze %t/uses.cpp --format=json -o %t/uses.json -- && %fxscale analyze %t/uses.cpp --format=json -o %t/uses.json -- && grep -q '"tool": "fxscale"' %t/uses.json
+// A second unit emitted into the same DIR replaces the first one's files: each removal is named.
+// RUN: mkdir -p %t/gen3 && echo notes > %t/gen3/notes.txt && %fxscale emit %t/k.cpp -o %t/gen3 --
+// RUN: %exitcode %fxscale emit %t/uses.cpp -o %t/gen3 -- | FileCheck %s --check-prefix=SWAP
+// RUN: grep -qx notes %t/gen3/notes.txt && test -f %t/gen3/uses_fx.c && not test -e %t/gen3/k_fx.c
+// SWAP: fxscale: removed '{{.*}}gen3/k_fx.c' (an earlier emit wrote it; this one does not: another unit or a kernel gone)
+// SWAP: fxscale: wrote {{[0-9]+}} files to
+// SWAP: exit: 0
 // RUN: %exitcode %fxscale analyze %t/k.cpp --format=json -o %t/gen -- 2>&1 | FileCheck %s --check-prefix=ADIR
 // ADIR: is a directory; -o names the report file
 // ADIR: exit: 2
