@@ -10,6 +10,7 @@
 #include "frontend/Frontend.h"
 
 #include <algorithm>
+#include <cmath>
 #include <atomic>
 #include <cstdio>
 #include <cstdlib>
@@ -70,7 +71,8 @@ void keep_input_errors(DiagList &d) {
 }
 std::string num(double v) {
   char b[32];
-  std::snprintf(b, sizeof b, "%.9g", v);
+  // a whole number in full (an int counter's 2147483648, not 2.14748365e+09)
+  std::snprintf(b, sizeof b, v == std::floor(v) && std::fabs(v) < 1e15 ? "%.0f" : "%.9g", v);
   return b;
 }
 

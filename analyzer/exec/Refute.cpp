@@ -19,11 +19,12 @@ struct Input {
   int64_t cell = -1;  // the object's cell (Machine::cell_of_path), found once
 };
 
-// A value left its annotation beyond what rounding of the long double run explains.
-bool outside(const Observed &o, const ir::Annot &a, double &worst) {
+// A value left its annotation beyond what rounding of the long double run explains (an
+// integer's arithmetic is exact: any excess, INT_MAX + 1 above [0, INT_MAX] too).
+bool outside(const Observed &o, const ir::Annot &a, bool integer, double &worst) {
   if (!o.seen)
     return false;
-  const double tol = 1e-9 * std::max({std::fabs(a.lo), std::fabs(a.hi), a.hi - a.lo, 1e-300});
+  const double tol = integer ? 0.0 : 1e-9 * std::max({std::fabs(a.lo), std::fabs(a.hi), a.hi - a.lo, 1e-300});
   if (o.lo < a.lo - tol) {
     worst = o.lo;
     return true;
@@ -162,7 +163,7 @@ std::map<int, Witness> refute(const ir::Module &m, const ranges::Result &r, cons
         const ranges::ValueRange &v = r.values[key];
         double worst = 0;
         if (key < static_cast<int>(mc.observed().size()) && v.annot && v.annot->has_range &&
-            outside(mc.observed()[key], *v.annot, worst)) {
+            outside(mc.observed()[key], *v.annot, v.scalar != ir::Scalar::Real, worst)) {
           Witness w;
           w.found = true;
           w.kernel = k->name;

@@ -87,7 +87,7 @@ void report_violations(const PassState &ps, const Result &res, DiagList &diags) 
     const Interval a(vr.annot->lo, vr.annot->hi);
     const double over = std::max(a.lo - all.lo, all.hi - a.hi);
     std::string why;
-    if (over > 0 && over <= 1e-9 * std::max(1.0, a.mag())) {
+    if (over > 0 && over <= 1e-9 * std::max(1.0, a.mag()) && vr.scalar == ir::Scalar::Real) {
       char buf[240];
       std::snprintf(buf, sizeof buf,
                     " (above it by %.2g: the values reach the bound exactly, which the analysis' outward "

@@ -12,7 +12,7 @@ FX_KERNEL double m(double a FX_RANGE(-40000, 40000), double b FX_RANGE(-40000, 4
   double p FX_RANGE(-1000, 1000) = a * b;
   return p;
 }
-// CHECK: refuted.cpp:[[@LINE-3]]:10: error: 'm::p' leaves its annotation [-1000, 1000]: it is 1.6e+09 when m is called with m::a = -40000, m::b = -40000 [fx-refuted-range]
+// CHECK: refuted.cpp:[[@LINE-3]]:10: error: 'm::p' leaves its annotation [-1000, 1000]: it is 1600000000 when m is called with m::a = -40000, m::b = -40000 [fx-refuted-range]
 // CHECK: note: replay: a CSV for fxscale verify --inputs: 'kernel,m::a,m::b' / 'm,-40000,-40000'
 
 // 2 sin x cos x = sin 2x stays in [-1, 1], but intervals see [-1.68, 1.68]: unproven, and no
@@ -22,6 +22,15 @@ FX_KERNEL double sc(double x FX_RANGE(-1, 1)) {
   return s;
 }
 // CHECK: refuted.cpp:[[@LINE-3]]:10: warning: cannot prove 'sc::s' stays inside the annotation [-1, 1]
+// An int counter at the top of int's range: the stored value leaves it by 1, which no
+// rounding explains (integer arithmetic is exact), and c.n + 1 would overflow int in the
+// emitted C. It was a warning ("the values reach the bound exactly, which the analysis'
+// outward rounding cannot prove"), exit 0, and emit wrote the undefined addition.
+struct Counter {
+  int n FX_RANGE(0, 2147483647);
+};
+FX_KERNEL void tick(Counter &c) { c.n = c.n + 1; }
+// CHECK: refuted.cpp:[[@LINE-1]]:39: error: 'Counter::n' leaves its annotation [0, 2147483647]: it is 2147483648 when tick is called with Counter::n = 2147483647 [fx-refuted-range]
 FX_KERNEL double as(double x FX_RANGE(-1, 1)) { return fx::range(x * 3, -1, 1); }
 // CHECK: refuted.cpp:[[@LINE-1]]:56: warning: fx::range assumption not proven
 // CHECK: exit: 1
