@@ -76,18 +76,8 @@ std::string text(const Report &r) {
     }
   if (n_unrun)
     o << n_unrun << " kernel(s) not run, so their emitted code is not checked: " << unrun << "\n";
-  // Weak evidence, said as such: a kernel compared on few of its trials (most broke an fx::range).
-  std::string thin;
-  for (const KernelReport &k : r.kernels) {
-    const long compared = k.trials - k.assume_trials - k.draw_rejected;
-    if (k.trials > 0 && compared > 0 && compared * 10 < k.trials)
-      thin += (thin.empty() ? "" : ", ") + k.name + " (" + std::to_string(compared) + " of " +
-              std::to_string(k.trials) + ")";
-  }
-  if (!thin.empty())
-    o << "compared on under a tenth of their trials, the rest rejected by an fx::range (more --trials, or inputs "
-         "that keep the assumptions, give more evidence): " << thin << "\n";
-  // Why it failed, by kernel, in the table's words (the rejected trials are not a failure).
+  // Why it failed, by kernel, in the table's words (rejected trials are a failure only where they are
+  // nearly all: KernelReport::thin).
   std::string why;
   for (const KernelReport &k : r.kernels) {
     std::string w;
@@ -103,7 +93,11 @@ std::string text(const Report &r) {
     add(k.ub, "UBSan");
     add(k.ops_outside > 0, "operation counts outside fxscale cost's bounds");
     add(k.unverifiable, "not run");
-    add(k.trials > 0 && k.assume_trials + k.draw_rejected == k.trials, "every trial rejected");
+    add(k.thin() && k.compared_trials() == 0, "every trial rejected");
+    add(k.thin() && k.compared_trials() > 0,
+        "compared on " + std::to_string(k.compared_trials()) + " of " + std::to_string(k.trials) +
+            " trials, the rest rejected (an fx::range or fx::assume false on most of the annotated inputs: "
+            "narrow the annotations, or draw inputs that keep it with FX_DRAW)");
     if (!w.empty())
       why += (why.empty() ? "" : "; ") + k.name + ": " + w;
   }

@@ -99,10 +99,10 @@ std::string unsupported_params(const ir::Function &fn) {
 bool Report::clean() const {
   for (const KernelReport &k : kernels)
     // Trials whose inputs break an fx::range are rejected (the assumption rules them out); a
-    // kernel all of whose trials were rejected was not tested at all.
+    // kernel compared on under a tenth of its trials (all of them rejected included) was
+    // hardly tested: its assumption is false on most of the inputs its annotations admit.
     if (k.above_bound || k.outside_range || k.overflows || k.assume_fixed || k.lowering_mismatch || k.ub ||
-        k.ops_outside || k.unverifiable ||
-        (k.trials > 0 && k.assume_trials + k.draw_rejected == k.trials))
+        k.ops_outside || k.unverifiable || k.thin())
       return false;
   return true;
 }

@@ -120,6 +120,11 @@ struct KernelReport {
   long ops_checked = 0, ops_outside = 0;
   bool ops_exact = false;    // the kernel has one path: counts must match exactly
   std::string ops_note;      // the first count outside its bounds
+  // trials compared: those neither an fx::range nor the draw function rejected
+  long compared_trials() const { return trials - assume_trials - draw_rejected; }
+  // compared on under a tenth of its trials (every one rejected included): too little
+  // evidence to call it clean; most of the annotated inputs break an assumption
+  bool thin() const { return trials > 0 && compared_trials() * 10 < trials; }
 };
 
 struct Report {
