@@ -543,10 +543,30 @@ int Lowerer::lower_kernels() {
         found.push_back(fd);
       return true;
     }
+    // annotations on something that holds no value: the annotation and what it is on
+    std::vector<std::pair<const AnnotateAttr *, std::string>> on_nothing;
     bool VisitTypedefNameDecl(TypedefNameDecl *td) {
       for (const AnnotateAttr *at : td->specific_attrs<AnnotateAttr>())
         if (at->getAnnotation().startswith("fx."))
           on_typedefs.push_back(at);
+      return true;
+    }
+    bool VisitTagDecl(TagDecl *td) {
+      for (const AnnotateAttr *at : td->specific_attrs<AnnotateAttr>())
+        if (at->getAnnotation().startswith("fx."))
+          on_nothing.push_back({at, std::string("the type '") + td->getName().str() + "' (a " +
+                                        td->getKindName().str() + " holds no value of its own)"});
+      return true;
+    }
+    bool VisitDecl(Decl *d) {
+      const auto *fd = dyn_cast<FunctionDecl>(d);
+      for (const AnnotateAttr *at : d->specific_attrs<AnnotateAttr>()) {
+        const StringRef a = at->getAnnotation();
+        if (a == "fx.kernel" && !fd)
+          on_nothing.push_back({at, "something that is not a function (FX_KERNEL marks a function)"});
+        else if (fd && fd->getReturnType()->isVoidType() && (a == "fx.range" || a == "fx.price")) // FX_WIDE: range stage
+          on_nothing.push_back({at, "the function '" + fd->getNameAsString() + "' (it returns void)"});
+      }
       return true;
     }
   } finder;
@@ -558,6 +578,12 @@ int Lowerer::lower_kernels() {
                  "an annotation on a typedef or using declaration is not read (fxscale reads annotations on "
                  "variables, parameters, fields and functions)")
           .fix = "put the annotation on each variable, parameter or field of that type";
+  for (const auto &[at, what] : finder.on_nothing)
+    if (!sm_.isInSystemHeader(at->getLocation()))
+      diags_.add(FindingId::Annotation, loc(at->getLocation()),
+                 "an annotation on " + what + " applies to nothing fxscale reads (it reads annotations on "
+                 "variables, parameters, fields and functions returning a value)")
+          .fix = "put it on the variables, parameters or fields it is meant for";
   lower_draws(finder.found);
   for (const FunctionDecl *fd : finder.found) {
     if (sm_.isInSystemHeader(fd->getLocation()))

@@ -15,6 +15,12 @@
 // RUN: %exitcode %fxscale analyze %t/badallow.cpp -- 2>&1 | FileCheck %s --check-prefix=BADALLOW
 // BADALLOW: badallow.cpp:3:16: error: fx-allow(fx-no-such-id): no such finding (fxscale's findings: fx-precision-loss
 // BADALLOW: exit: 2
+// An annotation on something that holds no value (a struct type, a function returning void)
+// was dropped without a word.
+// RUN: %exitcode %fxscale analyze %t/nothing.cpp -- 2>&1 | FileCheck %s --check-prefix=NOTHING
+// NOTHING: nothing.cpp:2:8: error: an annotation on the type 'Vec' (a struct holds no value of its own) applies to nothing fxscale reads
+// NOTHING: nothing.cpp:3:{{[0-9]+}}: error: an annotation on the function 'set' (it returns void) applies to nothing fxscale reads
+// NOTHING: exit: 2
 // RUN: %exitcode %fxscale analyze --werror %t/quiet.cpp -- 2>&1 | FileCheck %s --check-prefix=QUIET -implicit-check-not='{{warning|error}}:'
 // QUIET: exit: 0
 //--- fires.cpp
@@ -30,6 +36,10 @@ FX_KERNEL double k(const Bad &b, double y FX_RANGE(0, 1)) {
 //--- norange.cpp
 #include "fx/annotate.h"
 FX_KERNEL double k(double free_input) { return free_input; }
+//--- nothing.cpp
+#include "fx/annotate.h"
+struct FX_RANGE(-1, 1) Vec { double a FX_RANGE(-2, 2); };
+FX_KERNEL void set(Vec &v, double x FX_RANGE(-1, 1)) FX_RANGE(0, 1) { v.a = x; }
 //--- quiet.cpp
 #include "fx/annotate.h"
 struct Good {
