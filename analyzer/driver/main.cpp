@@ -428,7 +428,7 @@ int compare_baseline(const std::string &now_json, const std::vector<std::string>
     if (base.version != FX_VERSION)
       why = "it was written by fxscale " + base.version + ", this is " FX_VERSION
             ": the analysis can differ for reasons other than the sources";
-    else if (base.inputs != now.inputs)
+    else if (!report::same_files(base.inputs, now.inputs))
       why = "it is a run of other sources (" + llvm::join(base.inputs, ", ") + "); this run analyses " +
             llvm::join(now.inputs, ", ");
     else if (base.word_bits != now.word_bits || base.rounding != now.rounding)

@@ -5,14 +5,17 @@
 
 #include <llvm/ADT/StringExtras.h>
 #include <llvm/Support/Error.h>
+#include <llvm/Support/FileSystem.h>
 #include <llvm/Support/JSON.h>
 #include <llvm/Support/MemoryBuffer.h>
+#include <llvm/Support/Path.h>
 #include <llvm/Support/Regex.h>
 #include <llvm/Support/raw_ostream.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <set>
 #include <tuple>
 
 namespace fx::report {
@@ -469,6 +472,32 @@ std::string diff_json(const DiffResult &d, const Run &old, const Run &now) {
   return out + "\n";
 }
 
+namespace {
+std::set<std::string> canonical(const std::vector<std::string> &files) {
+  std::set<std::string> out;
+  for (const std::string &f : files) {
+    llvm::SmallString<256> p(f), real;
+    if (!llvm::sys::fs::real_path(p, real)) {
+      out.insert(std::string(real.str()));
+      continue;
+    }
+    llvm::sys::fs::make_absolute(p);
+    llvm::sys::path::remove_dots(p, /*remove_dot_dot=*/true);
+    out.insert(std::string(p.str()));
+  }
+  return out;
+}
+} // namespace
+
+bool same_files(const std::vector<std::string> &a, const std::vector<std::string> &b) {
+  return canonical(a) == canonical(b);
+}
+
+bool covers(const std::vector<std::string> &now, const std::vector<std::string> &base) {
+  const std::set<std::string> n = canonical(now), b = canonical(base);
+  return std::includes(n.begin(), n.end(), b.begin(), b.end());
+}
+
 bool read_locks(const std::string &path, const std::vector<std::string> &sources, scale::Locks &locks,
                 std::string &error) {
   Run run;
@@ -476,7 +505,7 @@ bool read_locks(const std::string &path, const std::vector<std::string> &sources
     error = ": " + error;
     return false;
   }
-  if (run.inputs != sources) {
+  if (!covers(sources, run.inputs)) {
     error = " " + path + " is a run of other sources (" + llvm::join(run.inputs, ", ") + "); this run analyses " +
             llvm::join(sources, ", ");
     return false;

@@ -54,8 +54,14 @@ struct Run {
 // Read an analyze JSON report. False (and `error` naming the place) when the file cannot be
 // read, is not JSON, or is not a complete fxscale report.
 bool read_run(const std::string &path, Run &out, std::string &error);
-// analyze --lock FILE: the accepted prices of a run of the same sources (exp and price of
-// each real value), or false and why (": ..." or " FILE is a run of other sources ...").
+// The same files, in any order and however spelled (./a.cpp, an absolute path, a symbolic
+// link): each compared by its real path where it exists. `covers`: every file of `base` is
+// among `now` (this run may add files).
+bool same_files(const std::vector<std::string> &a, const std::vector<std::string> &b);
+bool covers(const std::vector<std::string> &now, const std::vector<std::string> &base);
+// analyze --lock FILE: the accepted prices of a run of the same sources, or of some of them
+// (this run may add files; exp and price of each real value), or false and why (": ..." or
+// " FILE is a run of other sources ...").
 bool read_locks(const std::string &path, const std::vector<std::string> &sources, scale::Locks &locks,
                 std::string &error);
 bool parse_run(const std::string &text, const std::string &path, Run &out, std::string &error);
