@@ -202,6 +202,11 @@ void stores(const ir::Module &m, const ranges::Result &r, const scale::Plan &pla
   // expression's other values set (a loop body's product over elements of very different
   // sizes, a helper called with them): the value was rounded to that price before the store.
   std::map<int, Worst> shared;
+  // A double word (an FX_WIDE operand's sum, formed in 64 bits) stored into a one-word
+  // variable: the bits below the variable's price are gone, whatever the variable's range
+  // (d = n.dist + v * dt, n.dist FX_WIDE, d not: the accumulation the annotation asked for is
+  // rounded to one word every step, and stored back into the double word).
+  std::map<int, Worst> narrowed;
   auto note = [](std::map<int, Worst> &worst, int sid, double bits, int key, const scale::Price &from) {
     Worst &w = worst[sid];
     if (bits > w.bits)
@@ -220,6 +225,12 @@ void stores(const ir::Module &m, const ranges::Result &r, const scale::Plan &pla
     // its own range prices) are not lost to the variable's other sizes.
     const scale::Price own = scale::pow2_price(hullv.mag(), pk.wide ? scale::kWideBits : plan.word_bits);
     const bool own_priced = !own.unbounded && own.price > 0;
+    // (sums, negations, min and max: a product's or a quotient's 64-bit intermediate is how
+    // any product is formed, not a double word the source asked for)
+    const ir::Op op = it->second->op;
+    if (pv.wide && !pk.wide && pk.price > pv.price &&
+        (op == ir::Op::Add || op == ir::Op::Sub || op == ir::Op::Neg || op == ir::Op::Min || op == ir::Op::Max))
+      note(narrowed, sk.first, scale::shift_bits(pv.price, pk.price), sk.second, pv);
     if (pk.price < pv.price) {
       // a load carries its variable's price: where that lost bits, the store into the
       // variable is the finding
@@ -233,7 +244,8 @@ void stores(const ir::Module &m, const ranges::Result &r, const scale::Plan &pla
   // One finding per statement: its value, its worst destination, where the store is.
   auto report = [&](const std::map<int, Worst> &worst, bool at_destination) {
     for (auto &[sid, w] : worst) {
-      if (w.bits < opt.min_lost_bits)
+      if (w.bits < opt.min_lost_bits || (&worst != &narrowed && narrowed.count(sid) &&
+                                          narrowed.at(sid).bits >= opt.min_lost_bits))
         continue;
       const ir::Expr *v = value_of.at(sid);
       const ranges::ValueRange &dst = r.values[w.key];
@@ -241,6 +253,14 @@ void stores(const ir::Module &m, const ranges::Result &r, const scale::Plan &pla
       const ir::SrcLoc loc = r.store_locs.count(sid) ? r.store_locs.at(sid) : v->loc;
       const std::string lost = "the value stored into '" + dst.name + "' loses " +
                                std::to_string(static_cast<int>(std::floor(w.bits + 1e-9))) + " bits";
+      if (&worst == &narrowed) {
+        Diag &d = diags.add(FindingId::PrecisionLoss, loc,
+                            lost + ": a double word at price " + scale::price_str(w.from) + " is narrowed to '" +
+                                dst.name + "''s one word at " + scale::price_str(pk));
+        d.notes.push_back({dst.decl_loc, "'" + dst.name + "' is one word"});
+        d.fix = "put FX_WIDE on '" + dst.name + "' to keep the double word";
+        continue;
+      }
       if (at_destination) {
         Diag &d = diags.add(FindingId::PrecisionLoss, loc,
                             lost + " (price " + scale::price_str(w.from) + " -> " + scale::price_str(pk) +
@@ -262,6 +282,7 @@ void stores(const ir::Module &m, const ranges::Result &r, const scale::Plan &pla
               "elements of different sizes, or a variable per meaning), so each gets its own price";
     }
   };
+  report(narrowed, false);
   report(per_stmt, true);
   report(shared, false);
 }

@@ -8,6 +8,7 @@
 // annotation Z3 proves) prices the expression for what it stores.
 // RUN: %exitcode %fxscale analyze %s -- 2>&1 | FileCheck %s -implicit-check-not='{{warning|error}}:'
 #include "fx/annotate.h"
+#include <cmath>
 
 FX_KERNEL double mixed(double small FX_RANGE(-0.001, 0.001), double big FX_RANGE(-1000, 1000)) {
   double v = small * 0.5;
@@ -59,5 +60,25 @@ FX_KERNEL double gain(double sphi FX_RANGE(-2.4e4, 2.4e4), double phi FX_RANGE(-
   // CHECK: stores.cpp:[[@LINE-1]]:3: warning: fx::assume relation not proven
   const double kg = fx::range(sphi / (pp + 1.0), -0.5, 0.5);
   return kg;
+}
+// A double word's sum stored into a one-word local: the accumulation FX_WIDE asked for is
+// rounded to one word every call (31 bits here), and stored back into the double word. It
+// was quiet (the local's own range prices it: nothing lost "to another size"). With FX_WIDE on
+// d as well, the same kernel is quiet but for the addend's alignment.
+struct Nav {
+  double dist FX_RANGE(0, 1e6) FX_WIDE;
+};
+FX_KERNEL void travel(Nav &n, double v FX_RANGE(0, 300), double dt FX_RANGE(0.001, 0.01)) {
+  double d = n.dist + v * dt;
+  // CHECK: stores.cpp:[[@LINE-1]]:10: warning: the value stored into 'travel::d' loses 31 bits: a double word at price 2^-42 is narrowed to 'travel::d''s one word at 2^-11 [fx-precision-loss]
+  // CHECK: note: 'travel::d' is one word
+  // CHECK: note: suggested fix: put FX_WIDE on 'travel::d' to keep the double word
+  // CHECK: stores.cpp:[[@LINE-4]]:25: warning: the right operand of '+' loses 18 bits to alignment
+  n.dist = fmin(d, 1e6);
+}
+FX_KERNEL void travel_wide(Nav &n, double v FX_RANGE(0, 300), double dt FX_RANGE(0.001, 0.01)) {
+  double d FX_WIDE = n.dist + v * dt;
+  // CHECK: stores.cpp:[[@LINE-1]]:33: warning: the right operand of '+' loses 18 bits to alignment
+  n.dist = fmin(d, 1e6);
 }
 // CHECK: exit: 0
