@@ -571,7 +571,11 @@ Plan choose(const ir::Module &m, const ranges::Result &r, DiagList &diags, int b
         root_cause = root_cause && r.exprs[a->id].range.bounded();
       // A division by a range containing zero is already an fx-domain finding.
       const bool domain = e->op == ir::Op::Div && r.exprs[e->args[1]->id].range.contains_zero();
-      if (root_cause && !domain && e->op != ir::Op::Load && e->op != ir::Op::Call)
+      if (e->op == ir::Op::Const && !std::isfinite(e->value))
+        diags.add(FindingId::Overflow, e->loc,
+                  std::string("the constant ") + (std::isnan(e->value) ? "NaN" : e->value > 0 ? "+infinity" : "-infinity") +
+                      " has no finite value: no price holds it");
+      else if (root_cause && !domain && e->op != ir::Op::Load && e->op != ir::Op::Call)
         diags.add(FindingId::Overflow, e->loc,
                   std::string("the result of '") + ir::op_name(e->op) + "' has " +
                       (p.too_large ? "a range beyond the magnitudes fxscale prices" : "no finite range") +

@@ -11,6 +11,9 @@
 // FIRES: fires.cpp:4:25: error: integer 'count::n' with range [0, 3e+09] exceeds a 32-bit word [fx-overflow]
 // FIRES: fires.cpp:5:30: error: 'huge::x' with range [-1e+200, 1e+200] is beyond the magnitudes fxscale prices (2^511): no price is safe [fx-overflow]
 // FIRES: fires.cpp:5:68: error: the result of 'mul' has no finite range: no price is safe [fx-overflow]
+// FIRES: fires.cpp:7:18: error: 'cap::return' has no finite range: no price is safe [fx-overflow]
+// FIRES: fires.cpp:7:63: error: 'cap::big' has no finite range: no price is safe [fx-overflow]
+// FIRES: fires.cpp:7:73: error: the constant +infinity has no finite value: no price holds it [fx-overflow]
 // FIRES: exit: 1
 // RUN: not %fxscale analyze --format sarif %t/fires.cpp -- | FileCheck %s --check-prefix=SARIF
 // SARIF: "level": "error"
@@ -31,6 +34,8 @@ FX_KERNEL double ratio(double a FX_RANGE(-1, 1), double b FX_RANGE(-1, 1)) { ret
 FX_KERNEL double fine(double x FX_RANGE(-4, 4) FX_PRICE(0x1p-31)) { return x * 0.5; }
 FX_KERNEL int count(int n FX_RANGE(0, 3e9)) { return n; }
 FX_KERNEL double huge(double x FX_RANGE(-1e200, 1e200)) { return x * x * x; }
+// a constant infinity: it was "the result of 'const' has no finite range"
+FX_KERNEL double cap(double x FX_RANGE(-1, 1)) { const double big = 1.0 / 0.0; return x < 0.5 ? x : big; }
 //--- quiet.cpp
 #include "fx/annotate.h"
 FX_KERNEL double ratio(double a FX_RANGE(-1, 1), double b FX_RANGE(0.5, 1)) { return a / b; }
