@@ -1,6 +1,8 @@
 // Target.cpp: see Target.h.
 #include "driver/Target.h"
 
+#include <llvm/Support/MemoryBuffer.h>
+
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -108,6 +110,22 @@ bool read_target(const std::string &name_or_path, const std::string &runtime_dir
     lineno = seen["product_bits"];
     return fail(1, "'product_bits' " + std::to_string(t.product_bits) + " is less than twice 'word_bits' " +
                        std::to_string(t.word_bits) + " (products and quotients are formed in the double word)");
+  }
+  return true;
+}
+
+bool emitted_for(const std::string &path, const Target &t, std::string &error) {
+  auto buf = llvm::MemoryBuffer::getFile(path);
+  if (!buf)
+    return true; // cost's own reading names the file
+  const llvm::StringRef text = (*buf)->getBuffer();
+  const bool nearest = text.contains("= &FX_RUNTIME_ROUNDING; /* fx_runtime.c built to round to nearest"),
+             truncating = text.contains("= &FX_RUNTIME_ROUNDING; /* fx_runtime.c built to truncate");
+  if ((nearest && t.truncate) || (truncating && !t.truncate)) {
+    error = path + " was emitted for a target that rounds " + (nearest ? "to nearest" : "by truncation") +
+            "; --target " + t.name + " rounds " + (t.truncate ? "by truncation" : "to nearest") +
+            " (emit again for it, or cost it under a target of its rounding)";
+    return false;
   }
   return true;
 }

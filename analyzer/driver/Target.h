@@ -28,6 +28,11 @@ struct Target {
 extern const char *const kCostKinds[];
 
 bool read_target(const std::string &name_or_path, const std::string &runtime_dir, Target &t, std::string &error);
+// False (and why) when the emitted C file `path` was written for a target of the other
+// rounding than t's: it calls other runtime routines, so t's cycles would be another
+// program's. Each emitted unit names its rounding at the line of its rounding symbol; a
+// file without that line (not fxscale's) passes.
+bool emitted_for(const std::string &path, const Target &t, std::string &error);
 
 } // namespace fx::driver
 

@@ -312,22 +312,9 @@ int run_cost(int argc, const char **argv) {
   std::string terr;
   if (!driver::read_target(target_name, driver::runtime_dir(), target, terr))
     return errs() << "fxscale cost: error: --target: " << terr << "\n", 2;
-  // Code emitted for the other rounding calls other runtime routines: its cycles would be
-  // another program's. Each emitted unit names its rounding (the line of its rounding symbol).
-  for (const std::string &f : files) {
-    auto buf = MemoryBuffer::getFile(f);
-    if (!buf)
-      continue;
-    const StringRef text = (*buf)->getBuffer();
-    const bool nearest = text.contains("= &FX_RUNTIME_ROUNDING; /* fx_runtime.c built to round to nearest"),
-               truncating = text.contains("= &FX_RUNTIME_ROUNDING; /* fx_runtime.c built to truncate");
-    if ((nearest && target.truncate) || (truncating && !target.truncate))
-      return errs() << "fxscale cost: error: " << f << " was emitted for a target that rounds "
-                    << (nearest ? "to nearest" : "by truncation") << "; --target " << target.name << " rounds "
-                    << (target.truncate ? "by truncation" : "to nearest")
-                    << " (emit again for it, or cost it under a target of its rounding)\n",
-             2;
-  }
+  for (const std::string &f : files)
+    if (!driver::emitted_for(f, target, terr))
+      return errs() << "fxscale cost: error: " << terr << "\n", 2;
   llvm::Expected<cost::Result> r = cost::analyse(files, includes, target.cycles);
   if (!r)
     return errs() << "fxscale cost: error: " << llvm::toString(r.takeError()) << "\n", 2;
