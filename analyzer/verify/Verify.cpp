@@ -69,13 +69,15 @@ CellMap cells_of(const Analysed &a, const ir::Var *param) {
 }
 
 // The range a cell's value is drawn from on entry: what the analysis started it from (the
-// refined entry of state, else the annotation).
-bool entry_range(const Analysed &a, int key, double &lo, double &hi) {
+// refined entry of state, else the annotation). A by-value parameter (`caller`) is the
+// caller's value: always its annotation, whatever the analysis did with it (a refinement
+// there would be the analysis' error, which the draw must not inherit).
+bool entry_range(const Analysed &a, int key, double &lo, double &hi, bool caller) {
   if (key < 0)
     return false;
   const ranges::ValueRange &v = a.r.values[key];
   auto e = a.r.refined_entry.find(key);
-  if (e != a.r.refined_entry.end()) {
+  if (!caller && e != a.r.refined_entry.end()) {
     lo = e->second.lo;
     hi = e->second.hi;
     return true;
@@ -445,7 +447,7 @@ bool KernelRun::inputs(long t, const std::map<int, double> *row) {
     } else {
       double lo = 0, hi = 0;
       const bool real = p.var->type->scalar == ir::Scalar::Real;
-      const Draw d = entry_range(a_, p.key, lo, hi) ? pick(t, row, p.key, lo, hi, p.price, real) : Draw{};
+      const Draw d = entry_range(a_, p.key, lo, hi, true) ? pick(t, row, p.key, lo, hi, p.price, real) : Draw{};
       vals_.push_back(d.raw);
       fscal_.push_back(d.value);
     }

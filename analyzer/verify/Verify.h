@@ -61,7 +61,8 @@ CellMap cells_of(const Analysed &a, const ir::Var *param);
 // The range an input or state cell (analysis key) holds on entry to a kernel: what the
 // analysis started it from (the refined entry of state, else the annotation). False for a
 // value a kernel computes before reading it.
-bool entry_range(const Analysed &a, int key, double &lo, double &hi);
+// caller: a by-value parameter's cell (the caller's value: always its annotation)
+bool entry_range(const Analysed &a, int key, double &lo, double &hi, bool caller = false);
 
 // Why a kernel cannot be called with drawn arguments (empty: it can): a value parameter that
 // is not a scalar.

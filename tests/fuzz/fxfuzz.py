@@ -7,7 +7,8 @@ ranges span many magnitudes, dictated prices (powers of two and not), one struct
 both as an input and as state, arrays walked by constant-trip loops, branches, a helper
 call, sqrt/sin/cos/asin/acos/atan2/exp/log/fabs/fmin/fmax, divisions by values kept away from zero, constants from
 1e-8 to 1e6, truncations to integers ((int) of a rounded value, which rounding can move by
-one), and state saturated to its annotation. Every program goes through
+one), state saturated to its annotation, and scalars and arrays taken by reference and by-value
+parameters assigned in the body (the caller's value read before, the stored one after). Every program goes through
 `fxscale verify` (analysis, emission, the checked build, the UBSan build, the float original
 compiled by a real compiler, the exact reference), from inputs drawn inside the
 annotations. The outcome of a program is one of:
@@ -165,11 +166,13 @@ class Gen:
         out.append(f"double helper(double a{self.annot(hr)}, double b) {{ return {self.expr(['a', 'b'], 2)}; }}")
         params = []
         scalars = []
+        param_ranges = []
         for i in range(r.randint(1, 3)):
             lo, hi = self.rng_range()
             pr = self.price()
             params.append(f"double x{i}{self.wide(pr)}{self.annot((lo, hi), pr)}")
             scalars.append(f"x{i}")
+            param_ranges.append((lo, hi))
         two_roles = r.random() < 0.5
         sig = ", ".join(["const Vec &in"] + (["Vec &out"] if two_roles else []) + ["State &st"] + params)
         out.append(f"FX_KERNEL double k({sig}) {{")
@@ -220,6 +223,16 @@ class Gen:
             extra.append(f"double (&w)[{alen}]{self.wide()}{self.annot((lo, hi))}")
             body.insert(-1, f"  for (int j = 0; j < {alen}; ++j)")
             body.insert(-1, f"    w[j] = fmin(fmax(w[j] * {self.const()} + {self.expr(vars_, 1)}, {fmt(lo)}), {fmt(hi)});")
+        # A by-value parameter assigned between statements (drawn after the rest too): the
+        # caller's value is read before, the stored one after; the store stays inside the
+        # parameter's annotation, which keeps holding the caller's whole range.
+        if r.random() < 0.35:
+            i = r.randrange(len(scalars))
+            lo, hi = param_ranges[i]
+            base = scalars + [f"in.{n}" for n, _, _ in fields] + ["st.s"]
+            tops = [j for j, line in enumerate(body) if j > 0 and line.startswith("  ") and line[2] not in " }"]
+            at = r.choice(tops) if tops else len(body) - 1
+            body.insert(at, f"  x{i} = fmin(fmax({self.expr(base, 2)}, {fmt(lo)}), {fmt(hi)});")
         if extra:
             out[-1] = out[-1][:-3] + ", " + ", ".join(extra) + ") {"
         out += body
