@@ -188,7 +188,8 @@ bool write_dir(const std::string &dir, const std::vector<OutFile> &files) {
                 "(nothing was written)");
   }
   if (!existed)
-    if (std::error_code ec = fs::create_directories(dir))
+    // as mkdir does: every permission the umask leaves (0755 under umask 022)
+    if (std::error_code ec = fs::create_directories(dir, /*IgnoreExisting=*/true, fs::all_all))
       return fail("cannot create '" + dir + "': " + ec.message());
   std::string man = "# fxscale emit manifest: files fxscale wrote here (name hash)\n";
   for (const OutFile &f : files) {

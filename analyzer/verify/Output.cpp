@@ -29,7 +29,8 @@ std::string text(const Report &r) {
     }
     o << "| `" << k.name << "` | " << k.trials << " | " << k.compared << " | " << k.above_bound << " | "
       << g(k.worst_ratio) << (k.worst_ratio_cell.empty() ? "" : " (`" + k.worst_ratio_cell + "`)") << " | "
-      << g(k.worst_lsb) << " | " << g(k.worst_float_diff) << " | " << k.outside_range << " | " << k.overflows
+      << g(k.worst_lsb) << (k.worst_lsb_cell.empty() || k.worst_lsb == 0 ? "" : " (`" + k.worst_lsb_cell + "`)") << " | "
+      << g(k.worst_float_diff) << " | " << k.outside_range << " | " << k.overflows
       << " | " << k.assume_fixed << " / " << k.assume_float << " | " << k.assume_trials + k.draw_rejected << " | "
       << (k.reference == "compiled" ? (k.lowering_mismatch ? std::to_string(k.lowering_mismatch) + " differ (`" +
                                                                   k.worst_lowering_cell + "`, " + g(k.worst_lowering) + ")"
@@ -130,6 +131,7 @@ std::string json(const Report &r) {
       o["worst_diff_over_bound"] = std::isfinite(k.worst_ratio) ? js::Value(k.worst_ratio) : js::Value("inf");
       o["worst_diff_over_bound_value"] = k.worst_ratio_cell;
       o["worst_diff_lsb"] = k.worst_lsb;
+      o["worst_diff_lsb_value"] = k.worst_lsb_cell;
       o["worst_fixed_minus_float"] = k.worst_float_diff;
       o["outside_static_range"] = static_cast<int64_t>(k.outside_range);
       o["overflows"] = static_cast<int64_t>(k.overflows);

@@ -14,6 +14,7 @@
 // RUN: %fxscale verify %s --trials 50 --format=json -- | FileCheck %s --check-prefix=JSON
 // JSON: "clean": true
 // JSON-NOT: "unverifiable": true
+// JSON: "worst_diff_lsb_value": "{{[^"]+}}"
 // Replayed from a row of the inputs file, as for any kernel.
 // RUN: rm -rf %t && mkdir -p %t
 // RUN: printf 'kernel,normalise::x,normalise::y\nnormalise,1.2,-1.6\n' > %t/row.csv
