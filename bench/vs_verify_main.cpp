@@ -26,7 +26,9 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <functional>
 #include <map>
+#include <random>
 #include <regex>
 #include <set>
 #include <sstream>
@@ -135,17 +137,20 @@ int main(int argc, char **argv) {
         }
       }
     };
-    for (const vs::VsInput &in : rec.inputs) {
-      sync(fl, sm, reinterpret_cast<const int32_t *>(&cs), ost);
-      sync(fl, fm, reinterpret_cast<const int32_t *>(&cf), ofl);
-      sync(fr, sm, reinterpret_cast<const int32_t *>(&cs), rst);
-      sync(fr, fm, reinterpret_cast<const int32_t *>(&cf), rfl);
+    // one call's inputs: the fixed code's (quantised), the float original's on them (fl) and on
+    // the real inputs (fr); with `off` (the adversarial states below), the real inputs are each
+    // moved to off(price) from the fixed code's grid value instead (inside half an LSB: the same
+    // quantised inputs), a reading of the devices the flight's one zero phase per device never gives
+    std::function<double(double)> off;
+    auto real_of = [&](double value, int32_t raw, double price) { return off ? raw * price + off(price) : value; };
+    auto feed = [&](const vs::VsInput &in) {
       for (int t = 0; t < vs::kTicksPerT0; ++t)
         for (int k = 0; k < vs::kGyros; ++k) {
           const std::string path = "dgamma[" + std::to_string(t) + "][" + std::to_string(k) + "]";
-          ci.dgamma[t][k] = fx_from_double(in.dgamma[t][k], fxp_VsInput_dgamma[t][k]);
-          fl.set(oin, path, ci.dgamma[t][k] * fxp_VsInput_dgamma[t][k]);
-          fr.set(rin, path, in.dgamma[t][k]);
+          const double p = fxp_VsInput_dgamma[t][k];
+          ci.dgamma[t][k] = fx_from_double(in.dgamma[t][k], p);
+          fl.set(oin, path, ci.dgamma[t][k] * p);
+          fr.set(rin, path, real_of(in.dgamma[t][k], ci.dgamma[t][k], p));
         }
       ci.psi = fx_from_double(in.psi, fxp_VsInput_psi);
       ci.theta = fx_from_double(in.theta, fxp_VsInput_theta);
@@ -153,33 +158,97 @@ int main(int argc, char **argv) {
       fl.set(oin, "psi", ci.psi * fxp_VsInput_psi);
       fl.set(oin, "theta", ci.theta * fxp_VsInput_theta);
       fl.set(oin, "gamma", ci.gamma * fxp_VsInput_gamma);
-      fr.set(rin, "psi", in.psi);
-      fr.set(rin, "theta", in.theta);
-      fr.set(rin, "gamma", in.gamma);
+      fr.set(rin, "psi", real_of(in.psi, ci.psi, fxp_VsInput_psi));
+      fr.set(rin, "theta", real_of(in.theta, ci.theta, fxp_VsInput_theta));
+      fr.set(rin, "gamma", real_of(in.gamma, ci.gamma, fxp_VsInput_gamma));
+    };
+    // one call of all three from the fixed state (cs, cf), each difference into q and r
+    auto one_call = [&](const vs::VsInput &in, Stats &q, Stats &r) {
+      sync(fl, sm, reinterpret_cast<const int32_t *>(&cs), ost);
+      sync(fl, fm, reinterpret_cast<const int32_t *>(&cf), ofl);
+      sync(fr, sm, reinterpret_cast<const int32_t *>(&cs), rst);
+      sync(fr, fm, reinterpret_cast<const int32_t *>(&cf), rfl);
+      feed(in);
       fxbench::must(fl.call("vs_step_split", {ost, ofl, oin, oout}), "vs_step_split");
       fxbench::must(fr.call("vs_step_split", {rst, rfl, rin, rout}), "vs_step_split");
       (void)vs_step_split(&cs, &cf, &ci, &co);
-      compare(fl, quant, sm, reinterpret_cast<const int32_t *>(&cs), ost);
-      compare(fl, quant, fm, reinterpret_cast<const int32_t *>(&cf), ofl);
-      compare(fl, quant, om, reinterpret_cast<const int32_t *>(&co), oout);
-      compare(fr, real, sm, reinterpret_cast<const int32_t *>(&cs), rst);
-      compare(fr, real, fm, reinterpret_cast<const int32_t *>(&cf), rfl);
-      compare(fr, real, om, reinterpret_cast<const int32_t *>(&co), rout);
+      compare(fl, q, sm, reinterpret_cast<const int32_t *>(&cs), ost);
+      compare(fl, q, fm, reinterpret_cast<const int32_t *>(&cf), ofl);
+      compare(fl, q, om, reinterpret_cast<const int32_t *>(&co), oout);
+      compare(fr, r, sm, reinterpret_cast<const int32_t *>(&cs), rst);
+      compare(fr, r, fm, reinterpret_cast<const int32_t *>(&cf), rfl);
+      compare(fr, r, om, reinterpret_cast<const int32_t *>(&co), rout);
+    };
+    // the calls that ran block 4.2 (S moved), every 50th kept with the state it started from
+    struct Saved {
+      size_t input;
+      struct VsState s;
+      struct VsSplit f;
+    };
+    std::vector<Saved> estimating;
+    int estimations = 0;
+    for (size_t n = 0; n < rec.inputs.size(); ++n) {
+      const Saved before{n, cs, cf};
+      one_call(rec.inputs[n], quant, real);
+      if (std::memcmp(&before.f, &cf, sizeof cf) != 0 && estimations++ % 50 == 0)
+        estimating.push_back(before);
     }
-    md << "## Per call: every state value against its static error bound\n\n"
-          "One 600 s flight (20′, with noise), " << rec.inputs.size() << " calls of `vs_step_split`; before each "
-          "call the float original is given the fixed-point state, so the difference after the call is "
-          "that call's error, which the static bound (per call: state entering exact at its price, inputs "
-          "quantised to their prices) must cover. The float original runs twice from that state: on the "
-          "quantised inputs the fixed code gets (the difference is the fixed arithmetic's alone), and on "
-          "the real inputs of the flight (the simulated devices' outputs, off the price grid by their "
-          "random zero phase), the reference the bound is stated against (architecture.md: input "
-          "quantisation included).\n\n"
-          "| measure | reference on the quantised inputs | reference on the real inputs |\n|---|---|---|\n"
-       << "| state values compared | " << quant.compared << " | " << real.compared << " |\n"
-       << "| above their static bound | " << quant.exceed << " | " << real.exceed << " |\n"
-       << "| largest difference / bound | " << quant.worst_ratio << " (`" << quant.worst_name << "`) | "
-       << real.worst_ratio << " (`" << real.worst_name << "`) |\n";
+    // Adversarial states (1b): the flight's state at those calls with every S[k] replaced by
+    // another valid square-root factor, U diag(d) V (U, V random rotations, each d_j in
+    // [1e-5, 1] log-uniform: S S^T <= I, as the Potter relations assume), so that |phi| takes
+    // every size, down to near 1 where the gain is largest; the same inputs. Every such state
+    // is inside the ranges, so each static bound must cover it, and a cell whose difference
+    // exceeds 2^-10 of its magnitude here can have no useful sound bound.
+    Stats adv_q, adv_r;
+    adv_q.diff_by_key.assign(a->r.values.size(), 0);
+    adv_r.diff_by_key.assign(a->r.values.size(), 0);
+    std::mt19937_64 rng(20261221);
+    std::normal_distribution<double> gauss;
+    std::uniform_real_distribution<double> expo(-5.0, 0.0);
+    auto rotation = [&](double (&q)[4][4]) { // Gram-Schmidt of a Gaussian matrix
+      for (int i = 0; i < 4; ++i) {
+        for (int j = 0; j < 4; ++j)
+          q[i][j] = gauss(rng);
+        for (int l = 0; l < i; ++l) {
+          double d = 0;
+          for (int j = 0; j < 4; ++j)
+            d += q[i][j] * q[l][j];
+          for (int j = 0; j < 4; ++j)
+            q[i][j] -= d * q[l][j];
+        }
+        double n = 0;
+        for (int j = 0; j < 4; ++j)
+          n += q[i][j] * q[i][j];
+        for (int j = 0; j < 4; ++j)
+          q[i][j] /= std::sqrt(n);
+      }
+    };
+    constexpr int kAdversarialDraws = 40;
+    int adversarial = 0;
+    std::uniform_real_distribution<double> half(-0.499, 0.499);
+    off = [&](double price) { return half(rng) * price; };
+    for (const Saved &at : estimating)
+      for (int t = 0; t < kAdversarialDraws; ++t) {
+        cs = at.s;
+        cf = at.f;
+        for (int k = 0; k < vs::kGyros; ++k) {
+          double u[4][4], v[4][4], d[4];
+          rotation(u);
+          rotation(v);
+          for (double &x : d)
+            x = std::pow(10.0, expo(rng));
+          for (int i = 0; i < 4; ++i)
+            for (int j = 0; j < 4; ++j) {
+              double x = 0;
+              for (int l = 0; l < 4; ++l)
+                x += u[i][l] * d[l] * v[l][j];
+              // a row of U diag(d) V has norm <= 1; shrunk a little, so that S's grid keeps S S^T <= I
+              cf.S[k][i][j] = fx_from_double(x * (1.0 - 1e-6), fxp_VsSplit_S[k][i][j]);
+            }
+        }
+        one_call(rec.inputs[at.input], adv_q, adv_r);
+        ++adversarial;
+      }
     auto bound_of = [&](const std::string &name) {
       return a->r.values.at(a->r.key(a->m->values().find(name))).err;
     };
@@ -191,11 +260,14 @@ int main(int argc, char **argv) {
     // ranges); one below 2^-10 of it is a useful accuracy statement. A cell whose observed
     // difference from either reference exceeds 2^-10 of its magnitude can have no useful sound
     // bound (each reference is one the bound must cover: on-grid inputs are real inputs too).
-    int finite = 0, useful = 0, vacuous = 0, beyond_q = 0, beyond_r = 0, beyond = 0;
+    int finite = 0, useful = 0, vacuous = 0, beyond_q = 0, beyond_r = 0, beyond_aq = 0, beyond_ar = 0, beyond = 0;
     // the cells without a useful bound, by field (indices dropped), for the reader; and those
     // of them no sound bound can make useful
     std::map<std::string, int> not_useful, not_possible;
     auto field_of = [](const std::string &name) { return std::regex_replace(name, std::regex("\\[[0-9]+\\]"), "[]"); };
+    // the adversarial cell furthest past 2^-10 of its magnitude (the witness named below)
+    double witness = 0;
+    int witness_key = -1;
     for (int key : compared_keys) {
       const auto &v = a->r.values[key];
       const double tenth = std::ldexp(v.range.mag(), -10);
@@ -204,8 +276,16 @@ int main(int argc, char **argv) {
       vacuous += v.err >= v.range.mag();
       beyond_q += quant.diff_by_key[key] > tenth;
       beyond_r += real.diff_by_key[key] > tenth;
-      const bool impossible = std::max(quant.diff_by_key[key], real.diff_by_key[key]) > tenth;
+      beyond_aq += adv_q.diff_by_key[key] > tenth;
+      beyond_ar += adv_r.diff_by_key[key] > tenth;
+      const double seen = std::max({quant.diff_by_key[key], real.diff_by_key[key], adv_q.diff_by_key[key],
+                                    adv_r.diff_by_key[key]});
+      const bool impossible = seen > tenth;
       beyond += impossible;
+      if (tenth > 0 && adv_r.diff_by_key[key] / tenth > witness) {
+        witness = adv_r.diff_by_key[key] / tenth;
+        witness_key = key;
+      }
       if (!(v.err <= tenth))
         ++not_useful[field_of(v.name)];
       if (impossible)
@@ -217,6 +297,37 @@ int main(int argc, char **argv) {
        << "| cells whose observed difference already exceeds 2^-10 of their magnitude (no sound bound can be "
           "below it for them) | "
        << beyond_q << " | " << beyond_r << " |\n\n";
+    md << "### Adversarial states: other valid square-root factors\n\n"
+          "The flight visits few of the states the bounds cover. "
+       << estimating.size() << " of its " << estimations
+       << " calls that ran block 4.2 (every 50th) were each run again " << kAdversarialDraws
+       << " times from the same state and inputs with every S[k] replaced by another valid square-root factor, "
+          "U diag(d) V (U, V random rotations, each d_j log-uniform in [1e-5, 1]: S S^T <= I, which the Potter "
+          "relations assume), so that |phi| takes every size, down to about 1 where the gain is largest. Every "
+          "such state is inside the ranges and keeps the relations, so every static bound must cover it.\n\n"
+          "| measure | reference on the quantised inputs | reference on the real inputs |\n|---|---|---|\n"
+       << "| calls | " << adversarial << " | " << adversarial << " |\n"
+       << "| state values compared | " << adv_q.compared << " | " << adv_r.compared << " |\n"
+       << "| above their static bound | " << adv_q.exceed << " | " << adv_r.exceed << " |\n"
+       << "| largest difference / bound | " << adv_q.worst_ratio << " (`" << adv_q.worst_name << "`) | "
+       << adv_r.worst_ratio << " (`" << adv_r.worst_name << "`) |\n"
+       << "| cells whose difference exceeds 2^-10 of their magnitude (no sound bound can be below it) | "
+       << beyond_aq << " | " << beyond_ar << " |\n\n";
+    if (witness_key >= 0 && witness > 1) {
+      const auto &v = a->r.values[witness_key];
+      md << "The furthest: `" << v.name << "` (magnitude " << v.range.mag() << ") differs from the float original "
+         << "on the real inputs by " << adv_r.diff_by_key[witness_key] << ", " << witness
+         << " times 2^-10 of its magnitude, and by " << adv_q.diff_by_key[witness_key]
+         << " from it on the quantised inputs: the input quantisation the bound must include moves the "
+            "estimate by that much, whatever the arithmetic.\n\n";
+    } else if (witness_key >= 0) {
+      const auto &v = a->r.values[witness_key];
+      md << "No cell came near 2^-10 of its magnitude: the closest, `" << v.name << "`, differed from the float "
+         << "original on the real inputs by " << adv_r.diff_by_key[witness_key] << ", " << witness
+         << " of 2^-10 of its magnitude (its bound: " << v.err << "). Neither input quantisation nor the "
+            "arithmetic stands in the way of a useful bound for any cell; where the bound says nothing, that is "
+            "the analysis' looseness.\n\n";
+    }
     auto by_field = [&](const char *what, const std::map<std::string, int> &m) {
       md << what;
       for (const auto &[field, n] : m)
@@ -225,8 +336,8 @@ int main(int argc, char **argv) {
     };
     by_field("Cells without a bound below 2^-10 of their magnitude, by field:", not_useful);
     md << "Cells that no sound bound can give 2^-10 of their magnitude (a difference from either reference above "
-          "it), by field (" << beyond << " of " << compared_keys.size() << ", so at most "
-       << compared_keys.size() - beyond << " cells can have a useful bound):";
+          "it, over the flight or the adversarial states), by field (" << beyond << " of " << compared_keys.size()
+       << ", so at most " << compared_keys.size() - beyond << " cells can have a useful bound):";
     by_field("", not_possible);
   }
 
