@@ -203,10 +203,40 @@ void stores(const ir::Module &m, const ranges::Result &r, const scale::Plan &pla
   // sizes, a helper called with them): the value was rounded to that price before the store.
   std::map<int, Worst> shared;
   // A double word (an FX_WIDE operand's sum, formed in 64 bits) stored into a one-word
-  // variable: the bits below the variable's price are gone, whatever the variable's range
+  // variable that feeds a double word again: the bits below the variable's price are gone,
+  // whatever the variable's range
   // (d = n.dist + v * dt, n.dist FX_WIDE, d not: the accumulation the annotation asked for is
   // rounded to one word every step, and stored back into the double word).
   std::map<int, Worst> narrowed;
+  // ... only where the one word flows back into a double word (the accumulation round trip):
+  // the keys whose values some store into a double word reads, directly or through other
+  // variables. A double word narrowed into an interface (an estimate handed on in one word)
+  // is the design, not a loss.
+  std::set<int> feeds_wide;
+  {
+    auto loads = [&](const ir::Expr *e, std::set<int> &into) {
+      std::vector<const ir::Expr *> todo{e};
+      while (!todo.empty()) {
+        const ir::Expr *x = todo.back();
+        todo.pop_back();
+        if (x->op == ir::Op::Load && x->id < static_cast<int>(r.exprs.size()))
+          into.insert(r.exprs[x->id].keys.begin(), r.exprs[x->id].keys.end());
+        for (const ir::Expr *a : x->args)
+          todo.push_back(a);
+      }
+    };
+    for (bool grew = true; grew;) {
+      grew = false;
+      for (auto &[sk, hull_] : r.stores) {
+        auto it = value_of.find(sk.first);
+        if (it == value_of.end() || !(plan.keys[sk.second].wide || feeds_wide.count(sk.second)))
+          continue;
+        const size_t before = feeds_wide.size();
+        loads(it->second, feeds_wide);
+        grew = grew || feeds_wide.size() != before;
+      }
+    }
+  }
   auto note = [](std::map<int, Worst> &worst, int sid, double bits, int key, const scale::Price &from) {
     Worst &w = worst[sid];
     if (bits > w.bits)
@@ -228,7 +258,7 @@ void stores(const ir::Module &m, const ranges::Result &r, const scale::Plan &pla
     // (sums, negations, min and max: a product's or a quotient's 64-bit intermediate is how
     // any product is formed, not a double word the source asked for)
     const ir::Op op = it->second->op;
-    if (pv.wide && !pk.wide && pk.price > pv.price &&
+    if (pv.wide && !pk.wide && pk.price > pv.price && feeds_wide.count(sk.second) &&
         (op == ir::Op::Add || op == ir::Op::Sub || op == ir::Op::Neg || op == ir::Op::Min || op == ir::Op::Max))
       note(narrowed, sk.first, scale::shift_bits(pv.price, pk.price), sk.second, pv);
     if (pk.price < pv.price) {

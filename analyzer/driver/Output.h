@@ -2,17 +2,18 @@
 //
 // write_report(PATH): a report file. PATH may not be one of the inputs (the sources and every
 // file their parse read, headers included), an existing source or header file (.c, .h, .cpp,
-// ...: a report never replaces code), a directory or a symbolic link; an existing special file (a terminal, /dev/null, a pipe) is written as it
-// is; a regular file is replaced through a temporary file renamed into place.
+// ...: a report never replaces code), a directory or a symbolic link; an existing special
+// file (a terminal, /dev/null, a pipe) is written as it is; a regular file is replaced
+// through a temporary file renamed into place.
 //
 // write_dir(DIR) (architecture.md, "emit -o DIR"): DIR is created when missing; an existing
 // DIR must be a real directory (not a symbolic link, not a file). fxscale keeps a manifest
 // in DIR (.fxscale-manifest: one line per file it wrote, its name and a hash of what it
 // wrote). A file is replaced only when the manifest names it and it still holds what
 // fxscale wrote; files fxscale wrote before and no longer writes are removed under the same
-// condition, each named on stdout; everything else in DIR is left alone. Any conflict (a file of that name that
-// fxscale did not write or that was edited since, a symbolic link, a directory) is an
-// error naming it, and then nothing at all is written or removed. Each file is written to a
+// condition, each named on stdout; everything else in DIR is left alone. Any conflict (a file
+// of that name that fxscale did not write or that was edited since, a symbolic link, a
+// directory) is an error naming it, and then nothing at all is written or removed. Each file is written to a
 // temporary name inside DIR and renamed into place; the manifest is written last.
 #ifndef FX_DRIVER_OUTPUT_H
 #define FX_DRIVER_OUTPUT_H

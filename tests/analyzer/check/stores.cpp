@@ -81,4 +81,10 @@ FX_KERNEL void travel_wide(Nav &n, double v FX_RANGE(0, 300), double dt FX_RANGE
   // CHECK: stores.cpp:[[@LINE-1]]:33: warning: the right operand of '+' loses 18 bits to alignment
   n.dist = fmin(d, 1e6);
 }
+// The same double word handed on in one word that feeds no double word again (an output, as
+// the VS estimates are): quiet, the narrowing is the interface.
+FX_KERNEL double travelled(const Nav &n, double v FX_RANGE(0, 300)) {
+  double shown = n.dist + v;
+  return shown * 0.001;
+}
 // CHECK: exit: 0
