@@ -1,5 +1,6 @@
 // Target.cpp: see Target.h.
 #include "driver/Target.h"
+#include "emit/Emit.h"
 
 #include <llvm/Support/MemoryBuffer.h>
 
@@ -119,8 +120,8 @@ bool emitted_for(const std::string &path, const Target &t, std::string &error) {
   if (!buf)
     return true; // cost's own reading names the file
   const llvm::StringRef text = (*buf)->getBuffer();
-  const bool nearest = text.contains("= &FX_RUNTIME_ROUNDING; /* fx_runtime.c built to round to nearest"),
-             truncating = text.contains("= &FX_RUNTIME_ROUNDING; /* fx_runtime.c built to truncate");
+  const std::string at = "= &FX_RUNTIME_ROUNDING; /* ";
+  const bool nearest = text.contains(at + emit::kNearestNote), truncating = text.contains(at + emit::kTruncateNote);
   if ((nearest && t.truncate) || (truncating && !t.truncate)) {
     error = path + " was emitted for a target that rounds " + (nearest ? "to nearest" : "by truncation") +
             "; --target " + t.name + " rounds " + (t.truncate ? "by truncation" : "to nearest") +

@@ -418,8 +418,7 @@ std::vector<File> Emitter::run() {
     for (const std::string &t : used_tables_)
       c << exp_tables_[t];
     c << "const int *const fx_rounding_" << u << " = &FX_RUNTIME_ROUNDING; /* "
-      << (opt_.rounding == scale::Rounding::Nearest ? "fx_runtime.c built to round to nearest (FX_ROUND_NEAREST)"
-                                                    : "fx_runtime.c built to truncate (-DFX_ROUNDING=FX_ROUND_TRUNCATE)")
+      << (opt_.rounding == scale::Rounding::Nearest ? kNearestNote : kTruncateNote)
       << " */\n";
     c << "\n" << body.str();
     if (fns.empty())

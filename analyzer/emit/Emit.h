@@ -23,6 +23,12 @@
 
 namespace fx::emit {
 
+// The note each emitted unit writes after its rounding symbol (`fx_rounding_<unit> =
+// &FX_RUNTIME_ROUNDING; /* NOTE */`), by the target's rounding; `fxscale cost` reads it back
+// (driver::emitted_for).
+inline constexpr const char kNearestNote[] = "fx_runtime.c built to round to nearest (FX_ROUND_NEAREST)";
+inline constexpr const char kTruncateNote[] = "fx_runtime.c built to truncate (-DFX_ROUNDING=FX_ROUND_TRUNCATE)";
+
 struct File {
   std::string name;
   std::string text;
