@@ -278,10 +278,12 @@ void Interp::join_into(std::vector<AVal> &into, const std::vector<AVal> &other) 
 
 
 void Interp::exec(const std::vector<const ir::Stmt *> &body, Frame &f) {
-  for (const ir::Stmt *s : body) {
+  for (size_t i = 0; i < body.size(); ++i) {
     if (f.dead || abort_)
       return;
-    exec(s, f);
+    exec(body[i], f);
+    if (i + 1 < body.size() && !f.dead && !abort_ && split_on_int(body, i, f))
+      return;
   }
 }
 

@@ -69,6 +69,9 @@ struct PassState {
 // every call inlined; about 3 s of analysis) and the depth of nested calls (the reference
 // interpreter's limit too, exec/Exec.cpp).
 constexpr unsigned long long kMaxOps = 3000000;
+// At most this many values of an integer truncated from a real are analysed one by one
+// (Interp::split_on_int): a table's segments.
+constexpr int kMaxIntParts = 64;
 constexpr size_t kMaxCallDepth = 64;
 
 class Interp {
@@ -103,6 +106,15 @@ private:
   void exec(const std::vector<const ir::Stmt *> &body, Frame &f);
   void exec(const ir::Stmt *s, Frame &f);
   void exec_if(const ir::Stmt *s, Frame &f);
+  // An integer truncated from one real cell (`int i = (int)s;`), with at most kMaxIntParts
+  // values: the statements after it analysed once per value (Parts.cpp). false: not such a
+  // statement, or the parts could not be used (the caller goes on as usual).
+  // body[at] is the statement, the rest of body what is analysed per value.
+  bool split_on_int(const std::vector<const ir::Stmt *> &body, size_t at, Frame &f);
+  struct PartRun;
+  PartRun run_part(const std::vector<const ir::Stmt *> &rest, const std::vector<AVal> &at, int64_t icell,
+                   int64_t scell, double v, const Interval &exact_s, const Interval &fixed_s, Frame &f);
+  int parts_depth_ = 0;
   std::optional<AVal> call(const ir::Expr *e, Frame &f);
   AVal returned(const ir::Function *fn, AVal r);
   void refine(const ir::Expr *cond, bool truth, Frame &f);
