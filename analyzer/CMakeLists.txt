@@ -10,7 +10,7 @@ target_include_directories(fx_ir PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(fx_ir SYSTEM PUBLIC ${LLVM_INCLUDE_DIRS})
 target_link_libraries(fx_ir PUBLIC LLVM)
 
-add_library(fx_frontend STATIC frontend/LowerDecl.cpp frontend/LowerExpr.cpp frontend/LowerStmt.cpp)
+add_library(fx_frontend STATIC frontend/LowerDecl.cpp frontend/LowerExpr.cpp frontend/LowerStmt.cpp frontend/Names.cpp)
 target_include_directories(fx_frontend SYSTEM PUBLIC ${LLVM_INCLUDE_DIRS} ${CLANG_INCLUDE_DIRS})
 target_compile_definitions(fx_frontend PUBLIC ${LLVM_DEFINITIONS_LIST})
 target_link_libraries(fx_frontend PUBLIC fx_ir clang-cpp LLVM)

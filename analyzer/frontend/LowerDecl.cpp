@@ -660,6 +660,7 @@ void Frontend::finish() {
       diags_.add(FindingId::Unsupported, g->loc,
                  "global table '" + g->name +
                      "' has no constant initialiser in the analysed files");
+  reserved_names(m_, diags_);
 }
 
 } // namespace fx::frontend

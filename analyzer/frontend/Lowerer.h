@@ -97,6 +97,10 @@ public:
 
 ir::Scalar scalar_of(clang::QualType t);
 bool is_fx_assume(const clang::FunctionDecl *fd);
+// Names of the source the emitted C99 cannot carry (a local named like the emitted code's
+// temporaries, a C99 keyword, a function named like the C library's): fx-unsupported at
+// each declaration (Names.cpp).
+void reserved_names(const ir::Module &m, DiagList &diags);
 
 } // namespace fx::frontend
 
