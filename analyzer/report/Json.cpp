@@ -41,6 +41,26 @@ std::string num(double v) {
 
 const char *error_method(double err, bool taylor) { return err == 0 ? "exact" : taylor ? "taylor" : "interval"; }
 
+bool priced_narrower(const Input &in, const ranges::ValueRange &v) {
+  // only where the word cannot hold every value of the annotation at that price
+  const size_t k = static_cast<size_t>(&v - in.r.values.data());
+  if (k >= in.plan.keys.size() || !v.written || !v.annot || !v.annot->has_range || v.scalar != ir::Scalar::Real)
+    return false;
+  const scale::Price &p = in.plan.keys[k];
+  const double top = p.price * std::ldexp(1.0, p.word_bits - 1);
+  return p.price > 0 && (v.annot->lo < -top || v.annot->hi >= top) &&
+         (v.range.lo > v.annot->lo || v.range.hi < v.annot->hi) && [&] {
+    const size_t at = v.name.find("::");
+    if (at == std::string::npos)
+      return false;
+    const std::string owner = v.name.substr(0, at);
+    for (const auto &st : in.m.structs)
+      if (st->name == owner)
+        return true;
+    return false;
+  }();
+}
+
 namespace {
 const char *severity(Severity s) {
   return s == Severity::Error ? "error" : s == Severity::Warning ? "warning" : "note";
@@ -132,6 +152,8 @@ std::string json(const Input &in) {
       o["error_boxes"] = v.boxes;
     if (v.assumed)
       o["origin_reason"] = v.origin_reason;
+    if (priced_narrower(in, v)) // state priced for its stores' hull, inside its annotation
+      o["annotated_range"] = js::Array{number(v.annot->lo), number(v.annot->hi)};
     if (p.pow2 && !p.zero && !p.unbounded && v.scalar == ir::Scalar::Real) {
       o["exp"] = p.exp;
       o["q_format"] = scale::q_format(p, p.word_bits);

@@ -37,6 +37,11 @@ std::string num(double v);
 // Which method gave an error bound: "exact" (0), "taylor" (the first-order Taylor form,
 // roundoff/Form.h) or "interval" (the interval propagation, roundoff/Transfer.h).
 const char *error_method(double err, bool taylor);
+// A struct field the kernels store into, priced for the hull of those stores where its
+// annotation is wider (state refinement) and its word cannot hold every value of the
+// annotation at that price: a host that sets it must stay inside that hull.
+// Text reports name them in one closing note, JSON gives each its `annotated_range`.
+bool priced_narrower(const Input &in, const ranges::ValueRange &v);
 
 } // namespace fx::report
 

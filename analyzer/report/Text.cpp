@@ -3,6 +3,8 @@
 // caret, then the notes and the suggested fix as `note:` lines.
 #include "report/Report.h"
 
+#include <algorithm>
+
 #include <clang/Basic/Diagnostic.h>
 #include <clang/Basic/DiagnosticOptions.h>
 #include <clang/Basic/FileManager.h>
@@ -63,6 +65,24 @@ void text(const Input &in, llvm::raw_ostream &os, bool color) {
   if (suppressed)
     os << "fxscale: " << suppressed << " finding" << (suppressed == 1 ? "" : "s")
        << " suppressed in the source (fx-allow; --format json or sarif lists them with their reasons)\n";
+  // State priced for the hull of what the kernels store, inside its annotation: the emitted
+  // header says so at each field; the reader of the report learns it here.
+  std::vector<std::string> narrowed;
+  for (const ranges::ValueRange &v : in.r.values)
+    if (priced_narrower(in, v))
+      narrowed.push_back(v.name + " annotated [" + num(v.annot->lo) + ", " + num(v.annot->hi) + "], priced for " +
+                         v.range.str());
+  if (!narrowed.empty()) {
+    std::sort(narrowed.begin(), narrowed.end(), ir::natural_less);
+    os << "fxscale: note: " << narrowed.size() << " state value" << (narrowed.size() == 1 ? " is" : "s are")
+       << " priced for the hull of what the kernels store, whose word cannot hold every value of the annotation: ";
+    for (size_t i = 0; i < narrowed.size() && i < 4; ++i)
+      os << (i ? "; " : "") << narrowed[i];
+    if (narrowed.size() > 4)
+      os << "; and " << narrowed.size() - 4 << " more (--format json: annotated_range)";
+    os << ". This assumes the kernels alone set them: a host that sets one must stay inside (FX_CHECKED builds "
+          "count a value outside in fx_assume_count); --no-refine-state prices the annotations\n";
+  }
 }
 
 } // namespace fx::report
