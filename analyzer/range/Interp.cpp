@@ -352,6 +352,7 @@ void Interp::exec(const ir::Stmt *s, Frame &f) {
     else
       f.exit_mem = mem_;
     f.dead = true;
+    ++f.returns;
     return;
   }
   case ir::Stmt::CallStmt: eval(s->value, f); return; // eval records the call node
@@ -368,6 +369,7 @@ void Interp::exec_if(const ir::Stmt *s, Frame &f) {
     // The fixed-point code may take the other arm (roundoff pass): both arms from the same
     // state, unrefined, and every cell they leave different carries the jump between them.
     std::vector<AVal> before = mem_;
+    const int returns_before = f.returns;
     exec(s->body, f);
     facts_.resize(facts_before);
     const bool dead_then = f.dead;
@@ -377,11 +379,14 @@ void Interp::exec_if(const ir::Stmt *s, Frame &f) {
     exec(s->other, f);
     facts_.resize(facts_before);
     const bool dead_else = f.dead;
+    if (f.returns != returns_before) {
+      // a return in a flipping branch: the fixed-point code may leave the function here while
+      // the exact one goes on (or the other way round): bounded at the function's end
+      f.flip_ret = true;
+      if (f.exit_mem)
+        f.flip_exits.push_back(*f.exit_mem);
+    }
     if (dead_then || dead_else) {
-      // a return in a flipping branch: whether the fixed code returns here at all may
-      // differ, so nothing bounds its result's error (reported as an infinite bound)
-      if (f.ret)
-        f.ret->err = INFINITY;
       if (dead_then && dead_else) {
         f.dead = true;
         return;
@@ -425,6 +430,22 @@ void Interp::exec_if(const ir::Stmt *s, Frame &f) {
   } else if (!dead_then) {
     join_into(mem_, after_then);
   }
+}
+
+// Where a flipping branch's arm returned (exec_if), the fixed-point and the exact code may
+// leave the function at different returns: the result may be any returned value, a cell any
+// value some path leaves in it. Each holds both within the hull of its values, so the width of
+// that hull bounds its error: for the result, and for every cell the paths after such a
+// branch change (its value at the end differs from the one in the exit memory there).
+void Interp::end_flips(Frame &f, std::vector<AVal> &exit) {
+  if (!tr_ || !f.flip_ret)
+    return;
+  if (f.ret)
+    f.ret->err = std::max(f.ret->err, tr_->flip_spread(*f.ret, *f.ret));
+  for (const std::vector<AVal> &at : f.flip_exits)
+    for (size_t c = 0; c < exit.size() && c < at.size(); ++c)
+      if (exit[c].init && at[c].init && exit[c].vid != at[c].vid)
+        exit[c].err = std::max(exit[c].err, tr_->flip_spread(exit[c], exit[c]));
 }
 
 // Refine the cell a comparison reads: in the arm where `x OP y` holds, x is bounded by y's
@@ -520,6 +541,7 @@ std::optional<AVal> Interp::call(const ir::Expr *e, Frame &f) {
       join_into(*callee.exit_mem, mem_);
     mem_ = std::move(*callee.exit_mem);
   }
+  end_flips(callee, mem_);
   mem_.resize(arena);
   cell_key_.resize(arena);
   if (!fn->ret)
@@ -586,6 +608,7 @@ void Interp::run_kernel(const ir::Function *k) {
   if (!abort_) {
     if (f.exit_mem && !f.dead) // the end of the body joins the returns
       join_into(*f.exit_mem, mem_);
+    end_flips(f, f.exit_mem ? *f.exit_mem : mem_);
     const std::vector<AVal> &exit = f.exit_mem ? *f.exit_mem : mem_;
     for (auto &[p, b] : params) {
       if (!p->is_ref || p->is_const)

@@ -89,6 +89,13 @@ private:
     bool dead = false;
     std::optional<std::vector<AVal>> exit_mem;
     std::optional<AVal> ret;
+    // Roundoff pass: returns so far, and the exit memories left by a branch the fixed-point
+    // code may decide otherwise whose arms return (the two codes may leave the function at
+    // different returns): at its end, every cell the later paths change, and the result,
+    // carry the spread of all their values (Interp::end_flips).
+    int returns = 0;
+    bool flip_ret = false;
+    std::vector<std::vector<AVal>> flip_exits;
   };
 
   // ---- memory (Interp.cpp) ----
@@ -106,6 +113,7 @@ private:
   void exec(const std::vector<const ir::Stmt *> &body, Frame &f);
   void exec(const ir::Stmt *s, Frame &f);
   void exec_if(const ir::Stmt *s, Frame &f);
+  void end_flips(Frame &f, std::vector<AVal> &exit);
   // An integer truncated from one real cell (`int i = (int)s;`), with at most kMaxIntParts
   // values: the statements after it analysed once per value (Parts.cpp). false: not such a
   // statement, or the parts could not be used (the caller goes on as usual).
