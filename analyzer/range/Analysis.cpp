@@ -71,6 +71,16 @@ void report_violations(const PassState &ps, const Result &res, DiagList &diags) 
     Interval all = v0.value;
     for (auto &kv : list)
       all = hull(all, kv.second.value);
+    if (v0.is_assume && (all.hi < v0.assumed.lo || all.lo > v0.assumed.hi)) {
+      // no value the expression can take lies inside: an assumption nothing satisfies
+      diags
+          .add(FindingId::Annotation, v0.loc,
+               "fx::range " + v0.assumed.str() + " contradicts the value's range " + all.str() +
+                   ": no value it can take lies inside it, so every result resting on it would be priced for values "
+                   "that never occur")
+          .fix = "correct the bounds of the fx::range, or the ranges of the values it reads";
+      continue;
+    }
     if (v0.is_assume) {
       Diag &d = diags.add(FindingId::UnprovenRange, v0.loc,
                           "fx::range assumption not proven: the value's range is " + all.str() +

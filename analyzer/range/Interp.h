@@ -45,6 +45,7 @@ struct PassState {
     Interval value;
     bool is_assume = false;
     bool set = false;
+    Interval assumed; // an fx::range: its [lo, hi]
   };
   std::map<std::pair<int, int>, Violation> violations; // (node id, key) -> what failed
   // fx::assume statements (by stmt id): how often each was met, and how often proven or

@@ -292,6 +292,7 @@ AVal Interp::op_Assume(const ir::Expr *e, Frame &f) {
   viol.value = viol.set ? hull(viol.value, r) : r;
   viol.set = true;
   viol.is_assume = true;
+  viol.assumed = ann;
   AVal c = make(meet(r, ann), true);
   c.why = e->id;
   if (tr_)
