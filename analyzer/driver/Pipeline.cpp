@@ -81,42 +81,54 @@ std::string num(double v) {
 // the CSV line `fxscale verify --inputs` replays. (fx::range statements are assumptions by
 // definition and stay warnings.)
 void refute_unproven(Analysis &a) {
-  // the keys each unproven store annotation covers, then one search for all of them
-  std::vector<std::pair<Diag *, std::set<int>>> sites;
-  std::set<int> all;
+  // the values and sides each unproven store annotation covers (the side its stored values
+  // leave the annotation on), then one search for all of them
+  std::vector<std::pair<Diag *, std::set<exec::Side>>> sites;
+  std::set<exec::Side> all;
   for (Diag &d : a.diags.items) {
     if (d.id != FindingId::UnprovenRange || d.message.rfind("cannot prove", 0) != 0)
       continue;
-    std::set<int> keys;
-    for (auto &[sk, hull] : a.r.stores) {
+    std::set<exec::Side> keys;
+    // the sides a range leaves the annotation on beyond the analysis' own outward rounding
+    // (both where it is unknown)
+    auto sides = [&](int key, const ranges::Interval &stored) {
+      const ir::Annot &an = *a.r.values[key].annot;
+      const bool known = stored.bounded();
+      const double tol = 1e-9 * std::max({std::fabs(an.lo), std::fabs(an.hi), an.hi - an.lo});
+      if (!known || stored.lo < an.lo - tol)
+        keys.insert({key, false});
+      if (!known || stored.hi > an.hi + tol)
+        keys.insert({key, true});
+    };
+    for (auto &[sk, hull] : a.r.unproven_stored) {
       auto l = a.r.store_locs.find(sk.first);
+      if (sk.second < 0 || l == a.r.store_locs.end())
+        continue;
       const ranges::ValueRange &v = a.r.values[sk.second];
-      if (l != a.r.store_locs.end() && l->second.file == d.loc.file && l->second.line == d.loc.line &&
-          l->second.col == d.loc.col && v.annot && v.annot->has_range)
-        keys.insert(sk.second);
+      if (l->second.file == d.loc.file && l->second.line == d.loc.line && l->second.col == d.loc.col && v.annot &&
+          v.annot->has_range)
+        sides(sk.second, hull);
     }
-    for (size_t key = 0; key < a.r.values.size(); ++key) { // a kernel's result, checked at its return
+    for (size_t key = 0; key < a.r.values.size() && keys.empty(); ++key) { // a kernel's result, checked at its return
       const ranges::ValueRange &v = a.r.values[key];
       if (a.m->values().info(v.value).result && v.decl_loc.line == d.loc.line && v.decl_loc.file == d.loc.file &&
           v.annot && v.annot->has_range)
-        keys.insert(static_cast<int>(key));
+        sides(static_cast<int>(key), ranges::Interval::top());
       // a call's argument into an annotated parameter (a kernel calling another): the message
       // names the parameter
       if (v.annot && v.annot->has_range && d.message.rfind("cannot prove '" + v.name + "' stays inside", 0) == 0)
-        keys.insert(static_cast<int>(key));
+        sides(static_cast<int>(key), ranges::Interval::top());
     }
     all.insert(keys.begin(), keys.end());
     sites.push_back({&d, keys});
   }
-  const std::map<int, exec::Witness> found = exec::refute(*a.m, a.r, all);
+  const std::map<exec::Side, exec::Witness> found = exec::refute(*a.m, a.r, all);
   for (auto &[dp, keys] : sites) {
     Diag &d = *dp;
     const exec::Witness *wp = nullptr;
-    for (int k : keys)
-      if (found.count(k)) {
+    for (const exec::Side &k : keys) // the one found first, as the search goes
+      if (found.count(k) && (!wp || found.at(k).call < wp->call))
         wp = &found.at(k);
-        break;
-      }
     if (!wp)
       continue;
     const exec::Witness &w = *wp;

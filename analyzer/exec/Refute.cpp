@@ -19,17 +19,18 @@ struct Input {
   int64_t cell = -1;  // the object's cell (Machine::cell_of_path), found once
 };
 
-// A value left its annotation beyond what rounding of the long double run explains (an
-// integer's arithmetic is exact: any excess, INT_MAX + 1 above [0, INT_MAX] too).
-bool outside(const Observed &o, const ir::Annot &a, bool integer, double &worst) {
+// A value left its annotation on one side (high: above it) beyond what rounding of the long
+// double run explains (an integer's arithmetic is exact: any excess, INT_MAX + 1 above
+// [0, INT_MAX] too).
+bool outside(const Observed &o, const ir::Annot &a, bool integer, bool high, double &worst) {
   if (!o.seen)
     return false;
   const double tol = integer ? 0.0 : 1e-9 * std::max({std::fabs(a.lo), std::fabs(a.hi), a.hi - a.lo, 1e-300});
-  if (o.lo < a.lo - tol) {
+  if (!high && o.lo < a.lo - tol) {
     worst = o.lo;
     return true;
   }
-  if (o.hi > a.hi + tol) {
+  if (high && o.hi > a.hi + tol) {
     worst = o.hi;
     return true;
   }
@@ -38,9 +39,9 @@ bool outside(const Observed &o, const ir::Annot &a, bool integer, double &worst)
 
 } // namespace
 
-std::map<int, Witness> refute(const ir::Module &m, const ranges::Result &r, const std::set<int> &keys, int max_calls,
-                              unsigned long long max_ops) {
-  std::map<int, Witness> found;
+std::map<Side, Witness> refute(const ir::Module &m, const ranges::Result &r, const std::set<Side> &keys,
+                               int max_calls, unsigned long long max_ops) {
+  std::map<Side, Witness> found;
   if (keys.empty())
     return found;
   // The budget is counted in operations the interpreter evaluates, not in time, so that
@@ -157,17 +158,20 @@ std::map<int, Witness> refute(const ir::Module &m, const ranges::Result &r, cons
       // anything for: no witness.
       if (mc.assumption_violations() != assumed_before)
         continue;
-      for (int key : keys) {
-        if (found.count(key))
+      for (const Side &side : keys) {
+        if (found.count(side))
           continue;
+        const int key = side.first;
         const ranges::ValueRange &v = r.values[key];
         double worst = 0;
         if (key < static_cast<int>(mc.observed().size()) && v.annot && v.annot->has_range &&
-            outside(mc.observed()[key], *v.annot, v.scalar != ir::Scalar::Real, worst)) {
+            outside(mc.observed()[key], *v.annot, v.scalar != ir::Scalar::Real, side.second, worst)) {
           Witness w;
           w.found = true;
           w.kernel = k->name;
           w.key = key;
+          w.high = side.second;
+          w.call = call;
           w.value = worst;
           for (size_t i = 0; i < n; ++i)
             w.inputs.push_back({in[i].name, x[i]});
@@ -181,7 +185,7 @@ std::map<int, Witness> refute(const ir::Module &m, const ranges::Result &r, cons
             w.pattern = std::string("every input at the ") + (low ? "low" : "high") + " end of its range but " +
                         in[flip].name + " at its " + (low ? "high" : "low") + " end";
           }
-          found[key] = std::move(w);
+          found[side] = std::move(w);
         }
       }
       if (found.size() == keys.size())

@@ -24,17 +24,23 @@ struct Witness {
   std::string kernel;
   std::vector<std::pair<std::string, double>> inputs; // value name (as in the JSON) -> value
   int key = -1;     // the value that left its annotation
+  bool high = false; // above its annotation (else below)
+  int call = 0;      // the search's call that found it (earlier: a simpler pattern)
   double value = 0; // what it held
   std::string pattern; // the inputs in words, when they follow one ("every input at ...")
 };
 
-// Searches every kernel for inputs that store into one of `keys` a value outside its
-// FX_RANGE, in at most `max_calls` calls per kernel and `max_ops` interpreted operations in
-// all (a count, not a time: the same input gives the same findings on any machine), each
-// kernel an equal share of what is left when its turn comes; the first witness found for
-// each key.
-std::map<int, Witness> refute(const ir::Module &m, const ranges::Result &r, const std::set<int> &keys,
-                              int max_calls = 600, unsigned long long max_ops = 10000000);
+// A value and a side of its annotation (true: above its high end, false: below its low end).
+using Side = std::pair<int, bool>;
+
+// Searches every kernel for inputs that store into a value of `wanted` one outside its
+// FX_RANGE on that side, in at most `max_calls` calls per kernel and `max_ops` interpreted
+// operations in all (a count, not a time: the same input gives the same findings on any
+// machine), each kernel an equal share of what is left when its turn comes; the first witness
+// found for each. Sides are searched apart, so that a store that can only leave the
+// annotation above is never shown a witness of another store's leaving it below.
+std::map<Side, Witness> refute(const ir::Module &m, const ranges::Result &r, const std::set<Side> &wanted,
+                               int max_calls = 600, unsigned long long max_ops = 10000000);
 
 } // namespace fx::exec
 

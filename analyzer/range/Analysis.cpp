@@ -35,7 +35,7 @@ void run_pass(const ir::Module &m, const Options &opt, DiagList &diags, Result &
 std::string base_name(const std::string &n) { return n.substr(0, n.find('[')); }
 
 // One finding per statement (or fx::range), however many cells it stores.
-void report_violations(const PassState &ps, const Result &res, DiagList &diags) {
+void report_violations(const PassState &ps, Result &res, DiagList &diags) {
   for (const auto &[id, rel] : ps.relations) {
     if (rel.contradicted > 0) {
       diags
@@ -88,6 +88,8 @@ void report_violations(const PassState &ps, const Result &res, DiagList &diags) 
       d.fix = "a tighter range on the inputs it comes from would let the tool prove it";
       continue;
     }
+    for (auto &kv : list) // what each store leaves the annotation with (refutation's sides)
+      res.unproven_stored[{node, kv.first}] = kv.second.value;
     const ValueRange &vr = res.values[list.front().first];
     const std::string ann = "[" + Interval(vr.annot->lo, vr.annot->hi).str().substr(1);
     std::string what = list.size() == 1 ? "'" + vr.name + "' stays"

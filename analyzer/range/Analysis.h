@@ -90,6 +90,9 @@ struct Result {
   std::vector<ExprRange> exprs;                      // by expr id
   std::map<std::pair<int, int>, Interval> stores;    // (stmt id, key) -> stored hull
   std::map<int, ir::SrcLoc> store_locs;              // stmt id -> its location
+  // (stmt id, key) -> the values a store the reported pass could not keep inside the key's
+  // annotation holds there, before the annotation is assumed (exec::refute's sides)
+  std::map<std::pair<int, int>, Interval> unproven_stored;
   Stats stats;
   std::map<int, Interval> refined_entry; // pass-2 entry ranges (for the roundoff pass)
   std::set<int> unproven_entry;

@@ -31,6 +31,26 @@ struct Counter {
 };
 FX_KERNEL void tick(Counter &c) { c.n = c.n + 1; }
 // CHECK: refuted.cpp:[[@LINE-1]]:39: error: 'Counter::n' leaves its annotation [0, 2147483647]: it is 2147483648 when tick is called with Counter::n = 2147483647 [fx-refuted-range]
+// Two stores of one value, one leaving its annotation above and the other below: each is
+// shown the inputs that break it on its own side. Both named the one witness found first for
+// the value (-100.5, with u = -150, with which the first store never runs). From a newcomer's
+// trial.
+struct Rl {
+  double y FX_RANGE(-100.0, 100.0);
+};
+FX_KERNEL void limit(Rl &s, double u FX_RANGE(-150.0, 150.0)) {
+  if (u > s.y) {
+    s.y = s.y + 0.5;
+    if (s.y > 100.0)
+      s.y = 100.0;
+    return;
+  }
+  s.y = s.y - 0.5;
+  if (s.y < -100.0)
+    s.y = -100.0;
+}
+// CHECK: refuted.cpp:[[@LINE-9]]:9: error: 'Rl::y' leaves its annotation [-100, 100]: it is 100.5 when limit is called with Rl::y = 100, limit::u = 150 [fx-refuted-range]
+// CHECK: refuted.cpp:[[@LINE-5]]:7: error: 'Rl::y' leaves its annotation [-100, 100]: it is -100.5 when limit is called with Rl::y = -100, limit::u = -150 [fx-refuted-range]
 FX_KERNEL double as(double x FX_RANGE(-1, 1)) { return fx::range(x * 3, -1, 1); }
 // CHECK: refuted.cpp:[[@LINE-1]]:56: warning: fx::range assumption not proven
 // CHECK: exit: 1
