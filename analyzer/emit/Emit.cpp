@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <functional>
 #include <set>
@@ -310,7 +311,17 @@ std::vector<File> Emitter::run() {
     th << "\n";
   }
   th << "#ifdef __cplusplus\n}\n#endif\n\n#endif\n";
-  out.push_back({"fx_types.h", th.str()});
+  // The guard names this unit's types (a hash of the header), so that a C file may include
+  // the fx_types.h of two units emitted into two folders: one guard for both hid the second.
+  std::string types = th.str();
+  uint32_t h = 2166136261u; // FNV-1a
+  for (unsigned char c : types)
+    h = (h ^ c) * 16777619u;
+  char guard[32];
+  std::snprintf(guard, sizeof guard, "FX_TYPES_H_%08X", static_cast<unsigned>(h));
+  for (size_t at; (at = types.find("FX_TYPES_H\n")) != std::string::npos;)
+    types.replace(at, 10, guard);
+  out.push_back({"fx_types.h", types});
   out.push_back({"fx_types.c", tc.str()});
 
   // Functions by translation unit (the file that defines them), in module order.

@@ -29,6 +29,17 @@ fi
 grep -q "fxscale_add_kernels(lowpass_fx): no baseline" "$work/nobase.log"
 grep -q "fxscale analyze lowpass.cpp --baseline accepted.json --accept -- -std=c++17" "$work/nobase.log"
 mv "$work/accepted.json" "$work/src/accepted.json"
+# two libraries into one OUT folder: configure names both (emit would remove the first one's files)
+cp -r "$work/src" "$work/src-sharedout"
+printf '%s\n' 'fxscale_add_kernels(lowpass_a SOURCES lowpass.cpp BASELINE accepted.json FLAGS -std=c++17 OUT ${CMAKE_BINARY_DIR}/shared)' \
+  'fxscale_add_kernels(lowpass_b SOURCES lowpass.cpp BASELINE accepted.json FLAGS -std=c++17 OUT ${CMAKE_BINARY_DIR}/shared)' \
+  >>"$work/src-sharedout/CMakeLists.txt"
+if cmake -S "$work/src-sharedout" -B "$work/ex-sharedout" -G Ninja -DCMAKE_PREFIX_PATH="$work/prefix" >"$work/sharedout.log" 2>&1; then
+  echo "example_package.sh: two libraries into one OUT folder configured" >&2
+  exit 1
+fi
+tr -s ' \n' ' ' <"$work/sharedout.log" >"$work/sharedout.txt" # CMake wraps messages
+grep -q "fxscale_add_kernels(lowpass_b): OUT $work/ex-sharedout/shared is also the folder of fxscale_add_kernels(lowpass_a); give each library a folder of its own" "$work/sharedout.txt"
 cmake -S "$work/src" -B "$work/ex" -G Ninja -DCMAKE_PREFIX_PATH="$work/prefix" >"$work/configure.log"
 cmake --build "$work/ex" >"$work/build1.log"
 grep -q "fxscale emit: lowpass_fx" "$work/build1.log"
@@ -56,4 +67,4 @@ if cmake --build "$work/ex" >"$work/build4.log" 2>&1; then
 fi
 grep -q "fx-lock-moved" "$work/build4.log"
 grep -q "lowpass_step::u" "$work/build4.log"
-echo "example_package: installed, built, re-emitted on change, stopped at a moved price"
+echo "example_package: installed, built, re-emitted on change, stopped at a moved price, refused a shared OUT"
