@@ -255,6 +255,7 @@ const char *kind_name(Change::Kind k) {
   case Change::PriceMoved: return "price";
   case Change::RangeGrown: return "range-grown";
   case Change::RangeShrunk: return "range-shrunk";
+  case Change::RangeMoved: return "range-moved";
   case Change::ErrorWorse: return "error-worse";
   case Change::OriginChanged: return "origin";
   case Change::ValueNew: return "value-new";
@@ -294,15 +295,21 @@ DiffResult diff(const Run &old, const Run &now) {
       c->was_num = o.price;
       c->now_num = v.price;
     }
-    if (o.lo != v.lo || o.hi != v.hi)
-      add(v.lo < o.lo || v.hi > o.hi ? Change::RangeGrown : Change::RangeShrunk, v, range_text(o.lo, o.hi),
-          range_text(v.lo, v.hi));
+    if (o.lo != v.lo || o.hi != v.hi) {
+      const bool grows = v.lo < o.lo || v.hi > o.hi, shrinks = v.lo > o.lo || v.hi < o.hi;
+      add(grows && shrinks ? Change::RangeMoved : grows ? Change::RangeGrown : Change::RangeShrunk, v,
+          range_text(o.lo, o.hi), range_text(v.lo, v.hi));
+    }
     if (v.error > o.error) {
       Change *c = add(Change::ErrorWorse, v, num(o.error), num(v.error));
       c->was_num = o.error;
       c->now_num = v.error;
     } else if (v.error < o.error) {
       ++d.errors_better;
+      Change c{Change::ErrorWorse, v.name, v.file, v.line, 0, num(o.error), num(v.error)};
+      c.was_num = o.error;
+      c.now_num = v.error;
+      d.better.push_back(std::move(c));
     }
     if (o.assumed != v.assumed)
       add(Change::OriginChanged, v, o.assumed ? "assumed" : "proven", v.assumed ? "assumed" : "proven");
@@ -355,6 +362,7 @@ const char *section_title(Change::Kind k) {
   case Change::PriceMoved: return "prices moved";
   case Change::RangeGrown: return "ranges grown";
   case Change::RangeShrunk: return "ranges shrunk";
+  case Change::RangeMoved: return "ranges moved"; // grown on one side, shrunk on the other
   case Change::ErrorWorse: return "error bounds worse";
   case Change::OriginChanged: return "origin changed (proven / assumed)";
   case Change::ValueNew: return "values new";
@@ -381,21 +389,26 @@ std::string diff_text(const DiffResult &d, const Run &old, const Run &now) {
   if (d.empty())
     return out + "no change: " + std::to_string(d.values) + (d.values == 1 ? " value and " : " values and ") +
            std::to_string(d.findings) + (d.findings == 1 ? " finding" : " findings") + " as before\n";
+  // the changes, then the error bounds that got better (listed, not counted as a move)
+  std::vector<Change> all = d.changes;
+  const size_t moved = all.size();
+  all.insert(all.end(), d.better.begin(), d.better.end());
   size_t i = 0;
-  while (i < d.changes.size()) {
-    const Change::Kind k = d.changes[i].kind;
+  while (i < all.size()) {
+    const Change::Kind k = all[i].kind;
     size_t end = i;
-    while (end < d.changes.size() && d.changes[end].kind == k)
+    while (end < all.size() && all[end].kind == k && (end < moved) == (i < moved))
       ++end;
     const bool is_value = k < Change::FindingNew;
-    out += std::string(section_title(k)) + " (" + std::to_string(end - i) + (is_value ? " values" : "") + "):\n";
+    out += std::string(i >= moved ? "error bounds better" : section_title(k)) + " (" + std::to_string(end - i) +
+           (is_value ? (end - i == 1 ? " value" : " values") : "") + "):\n";
     while (i < end) {
-      const Change &c = d.changes[i];
+      const Change &c = all[i];
       // Fold the cells of one array that changed alike into one line.
       size_t j = i + 1;
       if (is_value)
-        while (j < end && base_of(d.changes[j].name) == base_of(c.name) && d.changes[j].was == c.was &&
-               d.changes[j].now == c.now && base_of(c.name) != c.name)
+        while (j < end && base_of(all[j].name) == base_of(c.name) && all[j].was == c.was && all[j].now == c.now &&
+               base_of(c.name) != c.name)
           ++j;
       const std::string name = j - i > 1 ? base_of(c.name) + "[...] (" + std::to_string(j - i) + " cells)" : c.name;
       if (is_value) {
@@ -432,7 +445,8 @@ std::string diff_text(const DiffResult &d, const Run &old, const Run &now) {
     sep = ", ";
   }
   if (d.errors_better > 0)
-    out += std::string(sep) + std::to_string(d.errors_better) + " error bounds better";
+    out += std::string(sep) + std::to_string(d.errors_better) +
+           (d.errors_better == 1 ? " error bound better" : " error bounds better");
   return out + "\n";
 }
 
@@ -456,7 +470,21 @@ std::string diff_json(const DiffResult &d, const Run &old, const Run &now) {
     }
     changes.push_back(std::move(o));
   }
-  js::Object summary{{"values", d.values}, {"findings", d.findings}, {"errors_better", d.errors_better}};
+  js::Array better; // smaller error bounds: not a move, listed apart from the changes
+  for (const Change &c : d.better)
+    better.push_back(js::Object{{"kind", "error-better"},
+                                {"name", c.name},
+                                {"file", c.file},
+                                {"line", c.line},
+                                {"was", c.was},
+                                {"now", c.now},
+                                {"error_was", c.was_num},
+                                {"error_now", c.now_num}});
+  // errors_better: the count's first spelling, kept for the reports that read it
+  js::Object summary{{"values", d.values},
+                     {"findings", d.findings},
+                     {"errors_better", d.errors_better},
+                     {"error-better", d.errors_better}};
   for (int k = Change::PriceMoved; k <= Change::FindingChanged; ++k)
     summary[kind_name(static_cast<Change::Kind>(k))] = d.count(static_cast<Change::Kind>(k));
   js::Object root{{"tool", "fxscale"},
@@ -464,6 +492,7 @@ std::string diff_json(const DiffResult &d, const Run &old, const Run &now) {
                   {"old", js::Object{{"path", old.path}, {"version", old.version}}},
                   {"new", js::Object{{"path", now.path}, {"version", now.version}}},
                   {"changes", std::move(changes)},
+                  {"better", std::move(better)},
                   {"summary", std::move(summary)}};
   std::string out;
   llvm::raw_string_ostream os(out);

@@ -73,6 +73,7 @@ struct Change {
     PriceMoved,
     RangeGrown,
     RangeShrunk,
+    RangeMoved, // grown on one side, shrunk on the other
     ErrorWorse,
     OriginChanged,
     ValueNew,
@@ -92,6 +93,8 @@ struct DiffResult {
   std::vector<Change> changes; // in the order of Kind, then by name or place
   int values = 0, findings = 0; // in the new run
   int errors_better = 0;
+  // error bounds now smaller (Change::ErrorWorse's kind): listed, not counted as a move
+  std::vector<Change> better;
   int count(Change::Kind k) const;
   bool empty() const { return changes.empty(); }
 };

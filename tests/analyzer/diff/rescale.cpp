@@ -32,6 +32,27 @@
 // WIDE-NEXT: was: warning: the right operand of '+' loses 26 bits to alignment (price 2^-54 -> 2^-28)
 // WIDE: summary: 8 prices moved, 8 ranges grown, 8 error bounds worse, 1 finding new, 1 finding changed
 // WIDE: exit: 1
+// The other way: ranges shrunk, and the error bounds that got better are listed too (they
+// were counted in the summary only), after what moved; a better bound is not a move.
+// RUN: %exitcode %fxscale diff %t/new.json %t/old.json | FileCheck %s --check-prefix=BACK
+// BACK: ranges shrunk (8 values):
+// BACK: error bounds better (8 values):
+// BACK-NEXT: k.cpp:[[#]]: Filter::y[...] (4 cells):
+// BACK: summary: 8 prices moved, 8 ranges shrunk, 1 finding gone, 1 finding changed, 8 error bounds better
+// RUN: not %fxscale diff %t/new.json %t/old.json --format json | FileCheck %s --check-prefix=BACKJSON
+// BACKJSON: "better": [
+// BACKJSON-NEXT: {
+// BACKJSON-NEXT: "error_now":
+// BACKJSON: "kind": "error-better",
+// BACKJSON: "error-better": 8,
+// A range moved, grown at one end and shrunk at the other, is its own kind (it was listed as
+// grown): u's gain [-4, 4] -> [-2, 6].
+// RUN: sed -e 's/FX_RANGE(-4, 4)/FX_RANGE(-2, 6)/' %s > %t/k.cpp
+// RUN: %fxscale analyze %t/k.cpp --format json -o %t/moved.json --
+// RUN: %exitcode %fxscale diff %t/old.json %t/moved.json | FileCheck %s --check-prefix=SHIFTED
+// SHIFTED: ranges moved (1 value):
+// SHIFTED-NEXT: k.cpp:[[#]]: step::g: [-4, 4] -> [-2, 6]
+// SHIFTED: summary: 7 ranges grown, 1 range moved, 7 error bounds worse, 1 finding changed
 // JSON entries name the value and what changed.
 // RUN: not %fxscale diff %t/old.json %t/new.json --format json | FileCheck %s --check-prefix=JSON
 // JSON: "changes": [
