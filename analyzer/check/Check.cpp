@@ -16,9 +16,35 @@ std::string num(double v) {
   return buf;
 }
 
+// A place as the source spells it: s.x1, t[i], v[2].y ("[...]" for an index that is neither
+// a constant nor one variable).
+std::string spelled(const ir::Place &p) {
+  std::string out = p.root->name;
+  const ir::Type *t = p.root->type;
+  for (const ir::PathStep &st : p.path) {
+    if (!t)
+      return out + "...";
+    if (st.field >= 0 && t->kind == ir::Type::StructT) {
+      const ir::Field &f = t->st->fields[static_cast<size_t>(st.field)];
+      out += "." + f.name;
+      t = f.type;
+    } else if (t->kind == ir::Type::ArrayT) {
+      const ir::Expr *i = st.index;
+      out += !i ? "[...]"
+             : i->op == ir::Op::Const ? "[" + std::to_string(static_cast<long long>(i->value)) + "]"
+             : i->op == ir::Op::Load && i->place.path.empty() ? "[" + i->place.root->name + "]"
+                                                              : "[...]";
+      t = t->elem;
+    } else {
+      return out + "...";
+    }
+  }
+  return out;
+}
+
 std::string describe(const ir::Expr *e) {
   switch (e->op) {
-  case ir::Op::Load: return "'" + e->place.root->name + (e->place.path.empty() ? "" : "…") + "'";
+  case ir::Op::Load: return "'" + spelled(e->place) + "'";
   case ir::Op::Const: return "the constant " + num(e->value);
   case ir::Op::Mul: return "the product";
   case ir::Op::Div: return "the quotient";
