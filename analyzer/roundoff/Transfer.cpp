@@ -109,8 +109,11 @@ void Transfer::settle(AVal &r, const Interval &computed) const {
   const Interval R = r.range();
   Interval F = meet(widen(R, r.err), computed);
   F = on_grid(F, r.price);
-  if (F.bounded() && R.bounded()) // both the fixed and the exact value are known to lie in ranges
-    r.err = std::min(r.err, up(std::max(F.hi - R.lo, R.hi - F.lo)));
+  if (F.bounded() && R.bounded()) { // both the fixed and the exact value are known to lie in ranges
+    // (a difference of two doubles is 0 only when they are equal: then so are both values)
+    const double cap = std::max(F.hi - R.lo, R.hi - F.lo);
+    r.err = std::min(r.err, cap > 0 ? up(cap) : 0.0);
+  }
   r.fx = F;
   r.has_fx = true;
 }
@@ -191,7 +194,8 @@ void Transfer::own_symbol(AVal &a) const {
 // ---- memory ----
 
 void Transfer::entry(AVal &a, int key, const Interval &iv) const {
-  a.err = requant(0, p_.key_price[key]);
+  // an input that can only be one point of the price's grid (FX_RANGE(0, 0)) is held exactly
+  a.err = on_grid_point(iv, p_.key_price[key]) ? 0.0 : requant(0, p_.key_price[key]);
   a.price = p_.key_price[key];
   a.fx = convert(iv, 0, a.price);
   a.has_fx = true;

@@ -575,11 +575,19 @@ Plan choose(const ir::Module &m, const ranges::Result &r, DiagList &diags, int b
         diags.add(FindingId::Overflow, e->loc,
                   std::string("the constant ") + (std::isnan(e->value) ? "NaN" : e->value > 0 ? "+infinity" : "-infinity") +
                       " has no finite value: no price holds it");
-      else if (root_cause && !domain && e->op != ir::Op::Load && e->op != ir::Op::Call)
+      else if (root_cause && !domain && e->op != ir::Op::Load && e->op != ir::Op::Call) {
+        // the operation as a reader names it (the IR's op names are internal: 'mul', 'const')
+        const std::string what = e->op == ir::Op::Const ? "the constant " + ir::shortest(e->value)
+                                 : e->op == ir::Op::Add  ? "the sum"
+                                 : e->op == ir::Op::Sub  ? "the difference"
+                                 : e->op == ir::Op::Mul  ? "the product"
+                                 : e->op == ir::Op::Div  ? "the quotient"
+                                 : e->op == ir::Op::Neg  ? "the negation"
+                                 : std::string("the result of '") + ir::op_name(e->op) + "'";
         diags.add(FindingId::Overflow, e->loc,
-                  std::string("the result of '") + ir::op_name(e->op) + "' has " +
-                      (p.too_large ? "a range beyond the magnitudes fxscale prices" : "no finite range") +
+                  what + " has " + (p.too_large ? "a range beyond the magnitudes fxscale prices" : "no finite range") +
                       ": no price is safe");
+      }
     }
   }
   align(m, r, plan);

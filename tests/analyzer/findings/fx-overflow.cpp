@@ -10,7 +10,7 @@
 // FIRES: fires.cpp:4:15: error: integer 'count::return' with range [0, 3e+09] exceeds a 32-bit word [fx-overflow]
 // FIRES: fires.cpp:4:25: error: integer 'count::n' with range [0, 3e+09] exceeds a 32-bit word [fx-overflow]
 // FIRES: fires.cpp:5:30: error: 'huge::x' with range [-1e+200, 1e+200] is beyond the magnitudes fxscale prices (2^511): no price is safe [fx-overflow]
-// FIRES: fires.cpp:5:68: error: the result of 'mul' has no finite range: no price is safe [fx-overflow]
+// FIRES: fires.cpp:5:68: error: the product has no finite range: no price is safe [fx-overflow]
 // FIRES: fires.cpp:7:18: error: 'cap::return' has no finite range: no price is safe [fx-overflow]
 // FIRES: fires.cpp:7:63: error: 'cap::big' has no finite range: no price is safe [fx-overflow]
 // FIRES: fires.cpp:7:73: error: the constant +infinity has no finite value: no price holds it [fx-overflow]
