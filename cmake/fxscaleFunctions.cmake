@@ -16,7 +16,11 @@
 #       [FLAGS <flag>...]            compile flags of the sources for the analysis (-std, -I, -D)
 #       [EMIT_OPTIONS <option>...]   further options of fxscale emit (--unroll=4, --no-reuse)
 #       [DEPENDS <file>...]          further inputs (headers the sources include)
-#       [CHECKED])                   build the runtime in checked mode (overflows counted)
+#       [CHECKED]                    build the runtime in checked mode (overflows counted)
+#       [VERIFY <trials>])           after each emit, run `fxscale verify` on the same sources,
+#                                    prices and options with that many calls per kernel: a
+#                                    difference above its bound (or any verify failure) fails
+#                                    the build, so wrong code never reaches the library
 #
 # Re-analyses and re-emits when a source, a DEPENDS file, the baseline, the target
 # description or fxscale itself changes, then rebuilds the library. <target> is a static
@@ -28,7 +32,8 @@
 # Expects FXSCALE_EXECUTABLE, FXSCALE_RUNTIME_DIR and (optionally) FXSCALE_TOOL_TARGET (the
 # in-tree fxscale target, so that a rebuilt tool re-emits).
 function(fxscale_add_kernels target)
-  cmake_parse_arguments(FX "CHECKED" "KERNELS;TARGET_DESC;BASELINE;OUT;BASE_DIR" "SOURCES;FLAGS;DEPENDS;EMIT_OPTIONS" ${ARGN})
+  cmake_parse_arguments(FX "CHECKED" "KERNELS;TARGET_DESC;BASELINE;OUT;BASE_DIR;VERIFY" "SOURCES;FLAGS;DEPENDS;EMIT_OPTIONS"
+                        ${ARGN})
   if(FX_UNPARSED_ARGUMENTS)
     message(FATAL_ERROR "fxscale_add_kernels(${target}): unknown arguments: ${FX_UNPARSED_ARGUMENTS}")
   endif()
@@ -115,6 +120,27 @@ function(fxscale_add_kernels target)
     COMMENT "fxscale emit: ${target} (${FX_SOURCES})"
     VERBATIM)
 
+  # VERIFY: the emitted code against its float original, each time it is emitted; the
+  # library is built from the emitted C only after that passed (verify.stamp).
+  if(FX_VERIFY)
+    if(NOT FX_VERIFY MATCHES "^[1-9][0-9]*$")
+      message(FATAL_ERROR "fxscale_add_kernels(${target}): VERIFY takes a number of calls per kernel, not '${FX_VERIFY}'")
+    endif()
+    list(REMOVE_AT args 0) # emit
+    list(FIND args -o at)
+    list(REMOVE_AT args ${at}) # -o
+    list(REMOVE_AT args ${at}) # its folder
+    add_custom_command(
+      OUTPUT ${FX_OUT}/verify.stamp
+      COMMAND ${FXSCALE_EXECUTABLE} verify ${args} --trials=${FX_VERIFY} -- ${FX_FLAGS}
+      COMMAND ${CMAKE_COMMAND} -E touch ${FX_OUT}/verify.stamp
+      WORKING_DIRECTORY ${FX_BASE_DIR}
+      DEPENDS ${outputs} ${deps}
+      COMMENT "fxscale verify: ${target} (${FX_VERIFY} calls per kernel)"
+      VERBATIM)
+    add_custom_target(${target}_verify DEPENDS ${FX_OUT}/verify.stamp)
+  endif()
+
   # The runtime, compiled with the target's rounding (fx_types.h sets it for the emitted
   # units; fx_runtime.c gets it here).
   set(rt ${CMAKE_CURRENT_BINARY_DIR}/${target}_fx_runtime.c)
@@ -123,6 +149,9 @@ function(fxscale_add_kernels target)
   configure_file(${rt}.in ${rt} COPYONLY)
 
   add_library(${target} STATIC ${c_files} ${rt})
+  if(FX_VERIFY)
+    add_dependencies(${target} ${target}_verify)
+  endif()
   target_include_directories(${target} PUBLIC ${FX_OUT} ${FXSCALE_RUNTIME_DIR})
   set_target_properties(${target} PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
   if(FX_CHECKED)

@@ -40,6 +40,7 @@ if cmake -S "$work/src-sharedout" -B "$work/ex-sharedout" -G Ninja -DCMAKE_PREFI
 fi
 tr -s ' \n' ' ' <"$work/sharedout.log" >"$work/sharedout.txt" # CMake wraps messages
 grep -q "fxscale_add_kernels(lowpass_b): OUT $work/ex-sharedout/shared is also the folder of fxscale_add_kernels(lowpass_a); give each library a folder of its own" "$work/sharedout.txt"
+cp -r "$work/src" "$work/src-verify" # (a copy for VERIFY, below)
 cmake -S "$work/src" -B "$work/ex" -G Ninja -DCMAKE_PREFIX_PATH="$work/prefix" >"$work/configure.log"
 cmake --build "$work/ex" >"$work/build1.log"
 grep -q "fxscale emit: lowpass_fx" "$work/build1.log"
@@ -67,4 +68,20 @@ if cmake --build "$work/ex" >"$work/build4.log" 2>&1; then
 fi
 grep -q "fx-lock-moved" "$work/build4.log"
 grep -q "lowpass_step::u" "$work/build4.log"
-echo "example_package: installed, built, re-emitted on change, stopped at a moved price, refused a shared OUT"
+# VERIFY: every emit is verified before the library is built; code that fails verify fails the build
+sed -i 's/  FLAGS -std=c++17)/  FLAGS -std=c++17\n  VERIFY 300)/' "$work/src-verify/CMakeLists.txt"
+grep -q "VERIFY 300" "$work/src-verify/CMakeLists.txt"
+cmake -S "$work/src-verify" -B "$work/ex-verify" -G Ninja -DCMAKE_PREFIX_PATH="$work/prefix" >"$work/verify-configure.log"
+cmake --build "$work/ex-verify" >"$work/verify1.log"
+grep -q "fxscale verify: lowpass_fx (300 calls per kernel)" "$work/verify1.log"
+"$work/ex-verify/lowpass"
+# an assumption most inputs break (the filtered reading within a thousandth of its range):
+# verify compares too few trials and fails, and so does the build
+sed -i 's/  s.y = (1.0 - kAlpha) \* s.y + kAlpha \* u;/  s.y = fx::range((1.0 - kAlpha) * s.y + kAlpha * u, -0.01, 0.01);/' "$work/src-verify/lowpass.cpp"
+grep -q "fx::range((1.0 - kAlpha)" "$work/src-verify/lowpass.cpp"
+if cmake --build "$work/ex-verify" >"$work/verify2.log" 2>&1; then
+  echo "example_package.sh: code that fails verify was built" >&2
+  exit 1
+fi
+grep -q "verify: FAILED" "$work/verify2.log"
+echo "example_package: installed, built, re-emitted on change, stopped at a moved price, refused a shared OUT, stopped at a failed verify"
