@@ -402,8 +402,10 @@ void Interp::exec_if(const ir::Stmt *s, Frame &f) {
         spread[i] = tr_->flip_spread(mem_[i], after_then[i]);
     join_into(mem_, after_then);
     for (size_t i = 0; i < mem_.size(); ++i)
-      if (spread[i] > mem_[i].err)
+      if (spread[i] > mem_[i].err) {
         mem_[i].err = spread[i];
+        raised(static_cast<int64_t>(i));
+      }
     return;
   }
   if (c.lo > 0 || c.hi < 0)
@@ -444,8 +446,23 @@ void Interp::end_flips(Frame &f, std::vector<AVal> &exit) {
     f.ret->err = std::max(f.ret->err, tr_->flip_spread(*f.ret, *f.ret));
   for (const std::vector<AVal> &at : f.flip_exits)
     for (size_t c = 0; c < exit.size() && c < at.size(); ++c)
-      if (exit[c].init && at[c].init && exit[c].vid != at[c].vid)
-        exit[c].err = std::max(exit[c].err, tr_->flip_spread(exit[c], exit[c]));
+      if (exit[c].init && at[c].init && exit[c].vid != at[c].vid) {
+        const double s = tr_->flip_spread(exit[c], exit[c]);
+        if (s > exit[c].err) {
+          exit[c].err = s;
+          raised(static_cast<int64_t>(c), &exit[c]);
+        }
+      }
+}
+
+// A cell's error raised by the walk itself (a flipped branch's spread, a split's boundary):
+// the value it holds from here carries it, so its value's bound does too (as a store's would).
+void Interp::raised(int64_t cell, const AVal *v) {
+  if (!tr_ || cell < 0 || cell >= static_cast<int64_t>(cell_key_.size()) || cell_key_[cell] < 0)
+    return;
+  ValueRange &vr = res_.values[cell_key_[cell]];
+  if (vr.scalar == ir::Scalar::Real)
+    tr_->note(vr, v ? *v : mem_[cell]);
 }
 
 // Refine the cell a comparison reads: in the arm where `x OP y` holds, x is bounded by y's

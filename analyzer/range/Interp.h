@@ -115,6 +115,7 @@ private:
   void exec(const ir::Stmt *s, Frame &f);
   void exec_if(const ir::Stmt *s, Frame &f);
   void end_flips(Frame &f, std::vector<AVal> &exit);
+  void raised(int64_t cell, const AVal *v = nullptr); // v: the cell's value where it is not mem_[cell]
   // An integer truncated from one real cell (`int i = (int)s;`), with at most kMaxIntParts
   // values: the statements after it analysed once per value (Parts.cpp). false: not such a
   // statement, or the parts could not be used (the caller goes on as usual).

@@ -67,6 +67,7 @@ Interp::PartRun Interp::run_part(const std::vector<const ir::Stmt *> &rest, cons
   s.vid = next_vid_++;
   if (tr_ && s.has_fx)
     s.fx = meet(s.fx, fixed_s);
+  const long long narrowed = s.vid;
   const size_t facts_before = facts_.size();
   PartRun r;
   std::swap(r.ret, f.ret);
@@ -80,6 +81,12 @@ Interp::PartRun Interp::run_part(const std::vector<const ir::Stmt *> &rest, cons
   std::swap(r.ret, f.ret);
   std::swap(r.exit_mem, f.exit_mem);
   f.dead = false;
+  // s untouched by the statements: its value is the one before the part narrowed it (its
+  // parts differ only in what the analysis knew of it, not in what the codes hold)
+  if (r.alive && r.mem[scell].vid == narrowed)
+    r.mem[scell] = at[scell];
+  if (r.exit_mem && (*r.exit_mem)[scell].vid == narrowed)
+    (*r.exit_mem)[scell] = at[scell];
   return r;
 }
 
@@ -176,8 +183,13 @@ bool Interp::split_on_int(const std::vector<const ir::Stmt *> &body, size_t at, 
   // across a boundary the fixed-point code may take the other part: the spread between them
   auto spread_into = [&](std::vector<AVal> &into, const std::vector<AVal> &a, const std::vector<AVal> &b) {
     for (size_t c = 0; c < into.size() && c < a.size() && c < b.size(); ++c)
-      if (a[c].vid != b[c].vid && a[c].init && b[c].init)
-        into[c].err = std::max(into[c].err, tr_->flip_spread(a[c], b[c]));
+      if (a[c].vid != b[c].vid && a[c].init && b[c].init) {
+        const double s = tr_->flip_spread(a[c], b[c]);
+        if (s > into[c].err) {
+          into[c].err = s;
+          raised(static_cast<int64_t>(c), &into[c]);
+        }
+      }
   };
   for (const auto &[a, b] : sides) {
     if (runs[a].alive)

@@ -5,11 +5,14 @@
 // bound of one path (Rl::y: 4.2e-09) while the fixed-point code left 1 where the exact one
 // went on to 4.5 (verify on inputs just past 100: 3.5 off, "4 values above their bound").
 // Now each is bounded by the spread of the values the paths leave (range/Interp.cpp,
-// end_flips): 4.69 for clip_hi near 100 (as the same kernel written with a local), 4 for
-// Rl::y. Found by a newcomer's trial (clip_hi) and by its review (Rl::y).
+// end_flips): 4.69 for clip_hi near 100 (as the same kernel written with a local). Rl::y's
+// bound is 10, its whole range: between the if and the store after it, the fixed-point code
+// may hold 1 where the exact one holds the entry's value, and a value's bound covers every
+// value it holds (Interp::raised). Found by a newcomer's trial (clip_hi) and by its review
+// (Rl::y).
 // RUN: rm -rf %t && split-file %s %t
 // RUN: %fxscale analyze %t/early.cpp --format table -- 2>/dev/null | FileCheck %s
-// CHECK: | `Rl::y` | [-5, 5] | proven | {{.*}} | 4.0000{{[0-9]*}} | interval |
+// CHECK: | `Rl::y` | [-5, 5] | proven | {{.*}} | 10.0000{{[0-9]*}} | interval |
 // CHECK: | `clip_hi::return` | [-150, 100] | proven | {{.*}} | 4.6875{{[0-9]*}} | interval |
 // CHECK: | `early::return` | {{.*}} | {{0\.[0-9]+}} | interval |
 // Inputs a fraction of an LSB past 100 (the real value over it, the quantised one not):

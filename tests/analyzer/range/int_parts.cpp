@@ -6,13 +6,14 @@
 // was refused). Where rounding carries s across a boundary the fixed-point code reads the
 // neighbouring segment; the error bound covers that jump: near zero for the continuous
 // interpolation, the table's largest step for a step table (1.8 = 2 (4.5 - 3.6)), and 2 for
-// t * t + i, which jumps at -1. Found by a newcomer's trial (the table idiom).
+// t * t + i, which jumps at -1. t itself differs by up to 1 there (s - i with the other i),
+// and its bound says so. Found by a newcomer's trial (the table idiom).
 // RUN: rm -rf %t && split-file %s %t
 // RUN: %exitcode %fxscale analyze %t/table.cpp --format table -- 2>&1 | FileCheck %s --implicit-check-not='[fx-'
 // CHECK: | `frac::return` | [-4, 4.25] | proven | {{.*}} | 2.0000000{{[0-9]*}} | interval |
 // CHECK: | `frac::t` | [-1, 1] | proven |
 // CHECK: | `lookup::return` | [0, 5.4] | proven | {{.*}} | 2.98{{[0-9]*}}e-08 | interval |
-// CHECK: | `lookup::t` | [0, 1] | proven |
+// CHECK: | `lookup::t` | [0, 1] | proven | {{.*}} | 1.0000000{{[0-9]*}} | interval |
 // CHECK: | `step::return` | [0, 9] | proven | {{.*}} | 1.800000{{[0-9]*}} | interval |
 // CHECK: exit: 0
 // Verify on inputs a few LSBs either side of every boundary (where the fixed-point index
