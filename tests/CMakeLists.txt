@@ -102,6 +102,15 @@ add_test(NAME fuzz_seeded_truncate
                  --count 100 --seed 5 --jobs 2 --rounding truncate --work ${CMAKE_CURRENT_BINARY_DIR}/fuzz_seeded_truncate)
 set_tests_properties(fuzz_seeded_truncate PROPERTIES ENVIRONMENT "TMPDIR=${CMAKE_CURRENT_BINARY_DIR}" TIMEOUT 1800)
 
+# Random table kernels (the idiom range/Parts.cpp analyses value by value: int i = (int)s;
+# kT[i], s - i), 20 of seed 1, verified on both targets with random inputs and inputs either
+# side of every boundary of s, where the fixed-point index can differ from the exact one.
+add_test(NAME fuzz_tables
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fxtables.py $<TARGET_FILE:fxscale>
+                 --annotations ${PROJECT_SOURCE_DIR}/annotations --seed 1 --count 20
+                 --work ${CMAKE_CURRENT_BINARY_DIR}/fuzz_tables)
+set_tests_properties(fuzz_tables PROPERTIES ENVIRONMENT "TMPDIR=${CMAKE_CURRENT_BINARY_DIR}" TIMEOUT 900)
+
 # The outside corpus (tests/corpus/): every kernel analysed, emitted, compiled warning-free
 # by gcc and clang, linked with the runtime and verified under both targets.
 add_test(NAME corpus
