@@ -92,7 +92,8 @@ function(fxscale_add_kernels target)
     get_filename_component(a ${src} ABSOLUTE BASE_DIR ${FX_BASE_DIR})
     list(APPEND abs_sources ${a})
   endforeach()
-  set(args emit ${FX_SOURCES} --target=${desc} -o ${FX_OUT} ${FX_EMIT_OPTIONS})
+  # what emit and verify share: the sources, target, options, kernels and accepted prices
+  set(args ${FX_SOURCES} --target=${desc} ${FX_EMIT_OPTIONS})
   if(FX_KERNELS)
     list(APPEND args "--kernels=${FX_KERNELS}")
   endif()
@@ -114,7 +115,7 @@ function(fxscale_add_kernels target)
   add_custom_command(
     OUTPUT ${outputs}
     BYPRODUCTS ${FX_OUT}/prices.md ${FX_OUT}/prices.csv
-    COMMAND ${FXSCALE_EXECUTABLE} ${args} -- ${FX_FLAGS}
+    COMMAND ${FXSCALE_EXECUTABLE} emit ${args} -o ${FX_OUT} -- ${FX_FLAGS}
     WORKING_DIRECTORY ${FX_BASE_DIR}
     DEPENDS ${deps}
     COMMENT "fxscale emit: ${target} (${FX_SOURCES})"
@@ -126,10 +127,6 @@ function(fxscale_add_kernels target)
     if(NOT FX_VERIFY MATCHES "^[1-9][0-9]*$")
       message(FATAL_ERROR "fxscale_add_kernels(${target}): VERIFY takes a number of calls per kernel, not '${FX_VERIFY}'")
     endif()
-    list(REMOVE_AT args 0) # emit
-    list(FIND args -o at)
-    list(REMOVE_AT args ${at}) # -o
-    list(REMOVE_AT args ${at}) # its folder
     add_custom_command(
       OUTPUT ${FX_OUT}/verify.stamp
       COMMAND ${FXSCALE_EXECUTABLE} verify ${args} --trials=${FX_VERIFY} -- ${FX_FLAGS}

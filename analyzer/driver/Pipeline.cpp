@@ -89,12 +89,11 @@ void refute_unproven(Analysis &a) {
     if (d.id != FindingId::UnprovenRange || d.message.rfind("cannot prove", 0) != 0)
       continue;
     std::set<exec::Side> keys;
-    // the sides a range leaves the annotation on beyond the analysis' own outward rounding
-    // (both where it is unknown)
+    // the sides a range leaves the annotation on beyond rounding (both where it is unknown)
     auto sides = [&](int key, const ranges::Interval &stored) {
       const ir::Annot &an = *a.r.values[key].annot;
       const bool known = stored.bounded();
-      const double tol = 1e-9 * std::max({std::fabs(an.lo), std::fabs(an.hi), an.hi - an.lo});
+      const double tol = exec::outside_tolerance(an, a.r.values[key].scalar != ir::Scalar::Real);
       if (!known || stored.lo < an.lo - tol)
         keys.insert({key, false});
       if (!known || stored.hi > an.hi + tol)

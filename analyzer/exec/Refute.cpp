@@ -19,13 +19,11 @@ struct Input {
   int64_t cell = -1;  // the object's cell (Machine::cell_of_path), found once
 };
 
-// A value left its annotation on one side (high: above it) beyond what rounding of the long
-// double run explains (an integer's arithmetic is exact: any excess, INT_MAX + 1 above
-// [0, INT_MAX] too).
+// A value left its annotation on one side (high: above it) beyond outside_tolerance.
 bool outside(const Observed &o, const ir::Annot &a, bool integer, bool high, double &worst) {
   if (!o.seen)
     return false;
-  const double tol = integer ? 0.0 : 1e-9 * std::max({std::fabs(a.lo), std::fabs(a.hi), a.hi - a.lo, 1e-300});
+  const double tol = outside_tolerance(a, integer);
   if (!high && o.lo < a.lo - tol) {
     worst = o.lo;
     return true;
@@ -39,10 +37,14 @@ bool outside(const Observed &o, const ir::Annot &a, bool integer, bool high, dou
 
 } // namespace
 
-std::map<Side, Witness> refute(const ir::Module &m, const ranges::Result &r, const std::set<Side> &keys,
+double outside_tolerance(const ir::Annot &a, bool integer) {
+  return integer ? 0.0 : 1e-9 * std::max({std::fabs(a.lo), std::fabs(a.hi), a.hi - a.lo, 1e-300});
+}
+
+std::map<Side, Witness> refute(const ir::Module &m, const ranges::Result &r, const std::set<Side> &wanted,
                                int max_calls, unsigned long long max_ops) {
   std::map<Side, Witness> found;
-  if (keys.empty())
+  if (wanted.empty())
     return found;
   // The budget is counted in operations the interpreter evaluates, not in time, so that
   // the same input finds the same witnesses on any machine at any load.
@@ -158,7 +160,7 @@ std::map<Side, Witness> refute(const ir::Module &m, const ranges::Result &r, con
       // anything for: no witness.
       if (mc.assumption_violations() != assumed_before)
         continue;
-      for (const Side &side : keys) {
+      for (const Side &side : wanted) {
         if (found.count(side))
           continue;
         const int key = side.first;
@@ -170,7 +172,6 @@ std::map<Side, Witness> refute(const ir::Module &m, const ranges::Result &r, con
           w.found = true;
           w.kernel = k->name;
           w.key = key;
-          w.high = side.second;
           w.call = call;
           w.value = worst;
           for (size_t i = 0; i < n; ++i)
@@ -188,7 +189,7 @@ std::map<Side, Witness> refute(const ir::Module &m, const ranges::Result &r, con
           found[side] = std::move(w);
         }
       }
-      if (found.size() == keys.size())
+      if (found.size() == wanted.size())
         return found;
       if (out_of_share())
         break;

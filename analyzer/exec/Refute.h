@@ -24,7 +24,6 @@ struct Witness {
   std::string kernel;
   std::vector<std::pair<std::string, double>> inputs; // value name (as in the JSON) -> value
   int key = -1;     // the value that left its annotation
-  bool high = false; // above its annotation (else below)
   int call = 0;      // the search's call that found it (earlier: a simpler pattern)
   double value = 0; // what it held
   std::string pattern; // the inputs in words, when they follow one ("every input at ...")
@@ -32,6 +31,11 @@ struct Witness {
 
 // A value and a side of its annotation (true: above its high end, false: below its low end).
 using Side = std::pair<int, bool>;
+
+// How far past its annotation a value must be to leave it, beyond what rounding explains
+// (the long double run's, the analysis' outward rounding): 1e-9 of the annotation's scale;
+// 0 for an integer, whose arithmetic is exact (INT_MAX + 1 above [0, INT_MAX] leaves it).
+double outside_tolerance(const ir::Annot &a, bool integer);
 
 // Searches every kernel for inputs that store into a value of `wanted` one outside its
 // FX_RANGE on that side, in at most `max_calls` calls per kernel and `max_ops` interpreted

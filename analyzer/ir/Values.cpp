@@ -58,6 +58,7 @@ const std::vector<int> &Values::struct_cells(const StructType *st) {
       ci.scalar = et->scalar;
       ci.decl_loc = f.loc;
       ids.push_back(intern(ci, false));
+      infos_[ids.back()].field = true;
     }
   }
   return by_struct_[st] = std::move(ids);

@@ -26,6 +26,7 @@ struct ValueInfo {
   SrcLoc decl_loc;
   bool global = false;          // a constant table's cell
   bool result = false;          // a function's result
+  bool field = false;           // a struct field's cell
 };
 
 class Values {

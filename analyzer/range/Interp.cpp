@@ -396,16 +396,9 @@ void Interp::exec_if(const ir::Stmt *s, Frame &f) {
       f.dead = false;
       return;
     }
-    std::vector<double> spread(mem_.size(), 0.0);
-    for (size_t i = 0; i < mem_.size() && i < after_then.size(); ++i)
-      if (mem_[i].vid != after_then[i].vid && mem_[i].init && after_then[i].init)
-        spread[i] = tr_->flip_spread(mem_[i], after_then[i]);
+    const std::vector<double> spread = flip_spreads(mem_, after_then);
     join_into(mem_, after_then);
-    for (size_t i = 0; i < mem_.size(); ++i)
-      if (spread[i] > mem_[i].err) {
-        mem_[i].err = spread[i];
-        raised(static_cast<int64_t>(i));
-      }
+    carry_spreads(mem_, spread);
     return;
   }
   if (c.lo > 0 || c.hi < 0)
@@ -446,23 +439,33 @@ void Interp::end_flips(Frame &f, std::vector<AVal> &exit) {
     f.ret->err = std::max(f.ret->err, tr_->flip_spread(*f.ret, *f.ret));
   for (const std::vector<AVal> &at : f.flip_exits)
     for (size_t c = 0; c < exit.size() && c < at.size(); ++c)
-      if (exit[c].init && at[c].init && exit[c].vid != at[c].vid) {
-        const double s = tr_->flip_spread(exit[c], exit[c]);
-        if (s > exit[c].err) {
-          exit[c].err = s;
-          raised(static_cast<int64_t>(c), &exit[c]);
-        }
-      }
+      if (exit[c].init && at[c].init && exit[c].vid != at[c].vid)
+        carry_spread(exit, c, tr_->flip_spread(exit[c], exit[c]));
+}
+
+// Per cell, the jump between two memories the fixed-point and the exact code may end in
+// (0 where they hold one value).
+std::vector<double> Interp::flip_spreads(const std::vector<AVal> &a, const std::vector<AVal> &b) const {
+  std::vector<double> spread(std::max(a.size(), b.size()), 0.0);
+  for (size_t c = 0; c < a.size() && c < b.size(); ++c)
+    if (a[c].vid != b[c].vid && a[c].init && b[c].init)
+      spread[c] = tr_->flip_spread(a[c], b[c]);
+  return spread;
+}
+
+void Interp::carry_spreads(std::vector<AVal> &mem, const std::vector<double> &spread) {
+  for (size_t c = 0; c < mem.size() && c < spread.size(); ++c)
+    carry_spread(mem, c, spread[c]);
 }
 
 // A cell's error raised by the walk itself (a flipped branch's spread, a split's boundary):
 // the value it holds from here carries it, so its value's bound does too (as a store's would).
-void Interp::raised(int64_t cell, const AVal *v) {
-  if (!tr_ || cell < 0 || cell >= static_cast<int64_t>(cell_key_.size()) || cell_key_[cell] < 0)
+void Interp::carry_spread(std::vector<AVal> &mem, size_t cell, double spread) {
+  if (!(spread > mem[cell].err))
     return;
-  ValueRange &vr = res_.values[cell_key_[cell]];
-  if (vr.scalar == ir::Scalar::Real)
-    tr_->note(vr, v ? *v : mem_[cell]);
+  mem[cell].err = spread;
+  if (cell < cell_key_.size() && cell_key_[cell] >= 0 && res_.values[cell_key_[cell]].scalar == ir::Scalar::Real)
+    tr_->note(res_.values[cell_key_[cell]], mem[cell]);
 }
 
 // Refine the cell a comparison reads: in the arm where `x OP y` holds, x is bounded by y's

@@ -115,7 +115,10 @@ private:
   void exec(const ir::Stmt *s, Frame &f);
   void exec_if(const ir::Stmt *s, Frame &f);
   void end_flips(Frame &f, std::vector<AVal> &exit);
-  void raised(int64_t cell, const AVal *v = nullptr); // v: the cell's value where it is not mem_[cell]
+  // the roundoff pass' jumps between two memories, per cell, and their carrying into a memory
+  std::vector<double> flip_spreads(const std::vector<AVal> &a, const std::vector<AVal> &b) const;
+  void carry_spreads(std::vector<AVal> &mem, const std::vector<double> &spread);
+  void carry_spread(std::vector<AVal> &mem, size_t cell, double spread);
   // An integer truncated from one real cell (`int i = (int)s;`), with at most kMaxIntParts
   // values: the statements after it analysed once per value (Parts.cpp). false: not such a
   // statement, or the parts could not be used (the caller goes on as usual).

@@ -127,17 +127,17 @@ bool Interp::split_on_int(const std::vector<const ir::Stmt *> &body, size_t at, 
   // spreads between the two sides of each boundary (roundoff pass), applied after the join
   std::vector<std::pair<size_t, size_t>> sides;
   for (double v = ir_.lo; v <= ir_.hi && !abort_; ++v) {
-    if (!overlap(sr, truncating_to(v)))
-      continue;
-    const Interval part = meet(sr, truncating_to(v));
-    runs.push_back(run_part(rest, before, icell, scell, v, part, truncating_to(v), f));
+    const Interval part = truncating_to(v);
+    if (overlap(sr, part))
+      runs.push_back(run_part(rest, before, icell, scell, v, meet(sr, part), part, f));
   }
   if (tr_ && e > 0)
     for (double v = ir_.lo; v < ir_.hi && !abort_; ++v) {
       const double b = v >= 0 ? v + 1 : v;
-      if (!overlap(sr, Interval(b - e, b + e)))
+      const Interval near(b - e, b + e);
+      if (!overlap(sr, near))
         continue;
-      const Interval window = meet(sr, Interval(b - e, b + e));
+      const Interval window = meet(sr, near);
       const Interval fixed_window = widen(window, e);
       runs.push_back(run_part(rest, before, icell, scell, v, window, fixed_window, f));
       runs.push_back(run_part(rest, before, icell, scell, v + 1, window, fixed_window, f));
@@ -181,21 +181,11 @@ bool Interp::split_on_int(const std::vector<const ir::Stmt *> &body, size_t at, 
     }
   }
   // across a boundary the fixed-point code may take the other part: the spread between them
-  auto spread_into = [&](std::vector<AVal> &into, const std::vector<AVal> &a, const std::vector<AVal> &b) {
-    for (size_t c = 0; c < into.size() && c < a.size() && c < b.size(); ++c)
-      if (a[c].vid != b[c].vid && a[c].init && b[c].init) {
-        const double s = tr_->flip_spread(a[c], b[c]);
-        if (s > into[c].err) {
-          into[c].err = s;
-          raised(static_cast<int64_t>(c), &into[c]);
-        }
-      }
-  };
   for (const auto &[a, b] : sides) {
     if (runs[a].alive)
-      spread_into(*joined, runs[a].mem, runs[b].mem);
+      carry_spreads(*joined, flip_spreads(runs[a].mem, runs[b].mem));
     if (runs[a].exit_mem)
-      spread_into(*f.exit_mem, *runs[a].exit_mem, *runs[b].exit_mem);
+      carry_spreads(*f.exit_mem, flip_spreads(*runs[a].exit_mem, *runs[b].exit_mem));
     if (runs[a].ret)
       f.ret->err = std::max(f.ret->err, tr_->flip_spread(*runs[a].ret, *runs[b].ret));
   }

@@ -7,6 +7,7 @@
 // "summary": {...}}. SARIF: one run, the finding table as rules, results with physical
 // locations and related locations for the notes.
 #include "report/Report.h"
+#include "ir/Values.h"
 
 #include <llvm/ADT/SmallString.h>
 #include <llvm/Support/FileSystem.h>
@@ -41,24 +42,16 @@ std::string num(double v) {
 
 const char *error_method(double err, bool taylor) { return err == 0 ? "exact" : taylor ? "taylor" : "interval"; }
 
-bool priced_narrower(const Input &in, const ranges::ValueRange &v) {
+bool priced_narrower(const Input &in, int key) {
   // only where the word cannot hold every value of the annotation at that price
-  const size_t k = static_cast<size_t>(&v - in.r.values.data());
-  if (k >= in.plan.keys.size() || !v.written || !v.annot || !v.annot->has_range || v.scalar != ir::Scalar::Real)
+  const ranges::ValueRange &v = in.r.values[key];
+  if (!v.written || !v.annot || !v.annot->has_range || v.scalar != ir::Scalar::Real || v.value < 0 ||
+      !in.m.values().info(v.value).field)
     return false;
-  const scale::Price &p = in.plan.keys[k];
+  const scale::Price &p = in.plan.keys[key];
   const double top = p.price * std::ldexp(1.0, p.word_bits - 1);
   return p.price > 0 && (v.annot->lo < -top || v.annot->hi >= top) &&
-         (v.range.lo > v.annot->lo || v.range.hi < v.annot->hi) && [&] {
-    const size_t at = v.name.find("::");
-    if (at == std::string::npos)
-      return false;
-    const std::string owner = v.name.substr(0, at);
-    for (const auto &st : in.m.structs)
-      if (st->name == owner)
-        return true;
-    return false;
-  }();
+         (v.range.lo > v.annot->lo || v.range.hi < v.annot->hi);
 }
 
 namespace {
@@ -152,7 +145,7 @@ std::string json(const Input &in) {
       o["error_boxes"] = v.boxes;
     if (v.assumed)
       o["origin_reason"] = v.origin_reason;
-    if (priced_narrower(in, v)) // state priced for its stores' hull, inside its annotation
+    if (priced_narrower(in, k)) // state priced for its stores' hull, inside its annotation
       o["annotated_range"] = js::Array{number(v.annot->lo), number(v.annot->hi)};
     if (p.pow2 && !p.zero && !p.unbounded && v.scalar == ir::Scalar::Real) {
       o["exp"] = p.exp;

@@ -41,7 +41,7 @@ const char *error_method(double err, bool taylor);
 // annotation is wider (state refinement) and its word cannot hold every value of the
 // annotation at that price: a host that sets it must stay inside that hull.
 // Text reports name them in one closing note, JSON gives each its `annotated_range`.
-bool priced_narrower(const Input &in, const ranges::ValueRange &v);
+bool priced_narrower(const Input &in, int key);
 
 } // namespace fx::report
 

@@ -68,8 +68,8 @@ void text(const Input &in, llvm::raw_ostream &os, bool color) {
   // State priced for the hull of what the kernels store, inside its annotation: the emitted
   // header says so at each field; the reader of the report learns it here.
   std::vector<std::string> narrowed;
-  for (const ranges::ValueRange &v : in.r.values)
-    if (priced_narrower(in, v))
+  for (size_t k = 0; k < in.r.values.size(); ++k)
+    if (const ranges::ValueRange &v = in.r.values[k]; priced_narrower(in, static_cast<int>(k)))
       narrowed.push_back(v.name + " annotated [" + num(v.annot->lo) + ", " + num(v.annot->hi) + "], priced for " +
                          v.range.str());
   if (!narrowed.empty()) {

@@ -8,7 +8,7 @@
 // end_flips): 4.69 for clip_hi near 100 (as the same kernel written with a local). Rl::y's
 // bound is 10, its whole range: between the if and the store after it, the fixed-point code
 // may hold 1 where the exact one holds the entry's value, and a value's bound covers every
-// value it holds (Interp::raised). Found by a newcomer's trial (clip_hi) and by its review
+// value it holds (Interp::carry_spread). Found by a newcomer's trial (clip_hi) and by its review
 // (Rl::y).
 // RUN: rm -rf %t && split-file %s %t
 // RUN: %fxscale analyze %t/early.cpp --format table -- 2>/dev/null | FileCheck %s
