@@ -43,7 +43,7 @@ add_library(fx_cost STATIC cost/Cost.cpp)
 target_include_directories(fx_cost PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(fx_cost SYSTEM PUBLIC ${LLVM_INCLUDE_DIRS} ${CLANG_INCLUDE_DIRS})
 target_compile_definitions(fx_cost PUBLIC ${LLVM_DEFINITIONS_LIST}
-  PRIVATE FX_CLANG_RESOURCE_DIR="${FX_CLANG_RESOURCE_DIR}")
+  PRIVATE FX_CLANG_RESOURCE_DIR="${FX_CLANG_RESOURCE_DIR}" FX_VERSION="${PROJECT_VERSION}")
 target_link_libraries(fx_cost PUBLIC clang-cpp LLVM)
 
 add_library(fx_pipeline STATIC driver/Pipeline.cpp driver/Output.cpp driver/Target.cpp driver/Paths.cpp driver/Suppress.cpp)

@@ -747,7 +747,11 @@ std::string json(const Result &r, const Counts &table, double clock_hz, const st
       o["seconds"] = f.cycles / clock_hz;
     fns.push_back(std::move(o));
   }
-  llvm::json::Object top{{"target", target_name}, {"cycles_per_op", obj(table)}, {"functions", std::move(fns)}};
+  llvm::json::Object top{{"tool", "fxscale"},
+                         {"version", FX_VERSION},
+                         {"target", target_name},
+                         {"cycles_per_op", obj(table)},
+                         {"functions", std::move(fns)}};
   if (clock_hz > 0)
     top["clock_hz"] = clock_hz;
   std::string s;

@@ -1,7 +1,10 @@
 // Output.cpp: see Output.h.
 #include "driver/Output.h"
 
+#include "report/Html.h"
+
 #include <llvm/Support/FileSystem.h>
+#include <llvm/Support/JSON.h>
 #include <llvm/Support/MemoryBuffer.h>
 #include <llvm/Support/Path.h>
 #include <llvm/Support/raw_ostream.h>
@@ -86,6 +89,42 @@ bool read_manifest(const std::string &path, std::map<std::string, std::string> &
   return true;
 }
 
+// Whether `text` is a report fxscale writes (write_report replaces nothing else): a JSON
+// report naming fxscale as its tool (analyze, diff, cost: "tool": "fxscale"; SARIF: its run's
+// tool.driver.name), an HTML report carrying fxscale's generator mark, or a text report by
+// its first line (diff's, cost's, analyze's table).
+bool fxscale_wrote(llvm::StringRef text) {
+  const llvm::StringRef body = text.ltrim();
+  if (body.startswith("{")) {
+    llvm::Expected<llvm::json::Value> v = llvm::json::parse(body);
+    if (!v) {
+      llvm::consumeError(v.takeError());
+      return false;
+    }
+    const llvm::json::Object *o = v->getAsObject();
+    if (!o)
+      return false;
+    if (auto tool = o->getString("tool"))
+      return *tool == "fxscale";
+    if (const llvm::json::Array *runs = o->getArray("runs"))
+      for (const llvm::json::Value &run : *runs)
+        if (const llvm::json::Object *r = run.getAsObject())
+          if (const llvm::json::Object *tool = r->getObject("tool"))
+            if (const llvm::json::Object *drv = tool->getObject("driver"))
+              if (auto name = drv->getString("name"))
+                return *name == "fxscale";
+    return false;
+  }
+  if (body.startswith("<!DOCTYPE html>")) {
+    // the mark, or (reports written before it, 0.16.0) the version line fxscale's head opens with
+    const llvm::StringRef head = body.take_front(8192);
+    return head.contains(report::kHtmlGenerator) || head.contains("<p class=\"muted\" id=\"meta\">fxscale ");
+  }
+  const llvm::StringRef first = body.take_until([](char c) { return c == '\n'; });
+  return first.startswith("fxscale diff: ") || first.startswith("machine time per call under target ") ||
+         first.startswith("| value | range | origin | price |");
+}
+
 } // namespace
 
 bool write_report(const std::string &path, const std::string &text, const std::vector<std::string> &inputs) {
@@ -106,6 +145,16 @@ bool write_report(const std::string &path, const std::string &text, const std::v
                              ".fxir", ".target"})
       if (st.type() == fs::file_type::regular_file && ext == code)
         return fail("'" + path + "' is an existing " + ext + " file; a report never replaces code: pick another -o");
+    // an existing report is replaced only when fxscale wrote it (or it is empty): a report
+    // path that names someone's file is an error and the file stays as it was
+    if (st.type() == fs::file_type::regular_file) {
+      auto buf = llvm::MemoryBuffer::getFile(path);
+      if (!buf)
+        return fail("cannot read '" + path + "' (it exists): " + buf.getError().message());
+      if (!(*buf)->getBuffer().trim().empty() && !fxscale_wrote((*buf)->getBuffer()))
+        return fail("'" + path + "' exists and is not a report fxscale wrote; fxscale replaces only its own "
+                    "reports: move it away or pick another -o (nothing was written)");
+    }
     if (st.type() != fs::file_type::regular_file) { // a terminal, /dev/null, a pipe: as it is
       std::error_code ec;
       llvm::raw_fd_ostream os(path, ec, fs::OF_None);

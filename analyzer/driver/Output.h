@@ -3,8 +3,11 @@
 // write_report(PATH): a report file. PATH may not be one of the inputs (the sources and every
 // file their parse read, headers included), an existing source or header file (.c, .h, .cpp,
 // ...: a report never replaces code), a directory or a symbolic link; an existing special
-// file (a terminal, /dev/null, a pipe) is written as it is; a regular file is replaced
-// through a temporary file renamed into place.
+// file (a terminal, /dev/null, a pipe) is written as it is; an existing regular file is
+// replaced only when it is empty or a report fxscale wrote (recognised by its content: a JSON
+// or SARIF report naming fxscale as its tool, HTML with report::kHtmlGenerator, the first line of a
+// diff, cost or table report), through a temporary file renamed into place; anything else
+// there is an error and stays untouched.
 //
 // write_dir(DIR) (architecture.md, "emit -o DIR"): DIR is created when missing; an existing
 // DIR must be a real directory (not a symbolic link, not a file). fxscale keeps a manifest

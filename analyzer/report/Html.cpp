@@ -230,7 +230,8 @@ bool read_cost_json(const std::string &path, const std::map<std::string, double>
 std::string html(const HtmlInput &in) {
   std::ostringstream o;
   const Run &r = in.run;
-  o << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>" << esc(in.title)
+  o << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">" << kHtmlGenerator << " " << esc(r.version)
+    << "\"><title>" << esc(in.title)
     << "</title>\n<style>" << kStyle << "</style></head><body>\n<h1>" << esc(in.title) << "</h1>\n"
     << "<p class=\"muted\" id=\"meta\">fxscale " << esc(r.version) << " &middot; " << r.word_bits
     << "-bit words, rounding " << esc(r.rounding) << " &middot; inputs:";

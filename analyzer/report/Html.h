@@ -52,6 +52,10 @@ bool read_cost_json(const std::string &path, const std::map<std::string, double>
 
 std::string html(const HtmlInput &in);
 
+// The generator mark in every report's head: how `-o` knows a file is a report fxscale wrote
+// (driver/Output.h replaces no other file).
+inline constexpr const char *kHtmlGenerator = "<meta name=\"generator\" content=\"fxscale";
+
 } // namespace fx::report
 
 #endif
