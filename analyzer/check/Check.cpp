@@ -351,11 +351,30 @@ namespace {
 void fixed_divisors(const ir::Module &m, const ranges::Result &r, const scale::Plan &plan, DiagList &diags) {
   for (int i = 0; i < m.expr_count(); ++i) {
     const ir::Expr *e = m.expr(i);
-    if (e->op != ir::Op::Div || e->type != ir::Scalar::Real || !r.exprs[i].seen)
+    if (e->op != ir::Op::Div || !r.exprs[i].seen)
       continue;
     const ir::Expr *d = e->args[1];
     const ranges::ExprRange &dr = r.exprs[d->id];
-    if (dr.range.contains_zero() || !dr.has_fixed || !dr.fixed.contains_zero())
+    if (dr.range.contains_zero())
+      continue;
+    if (d->type == ir::Scalar::Int) {
+      // an integer made from a rounded real (n = (int)(y * 3)) carries that real's error: the
+      // fixed-point code's integer can be another, 0 among them
+      const ranges::Interval fixed =
+          dr.has_fixed ? dr.fixed
+                       : ranges::Interval(std::ceil(dr.range.lo - dr.err), std::floor(dr.range.hi + dr.err));
+      if (!(dr.err > 0) || !fixed.contains_zero())
+        continue;
+      Diag &g = diags.add(FindingId::Domain, d->loc,
+                          "the integer divisor's range " + dr.range.str() +
+                              " excludes zero, but it is made from a rounded real and the fixed-point code's "
+                              "integer can differ from it by " + num(dr.err) + ": it can be zero " +
+                              fixed.str());
+      g.fix = "keep the real the divisor is truncated from away from the integer boundary next to zero (or "
+              "divide by a saturated value)";
+      continue;
+    }
+    if (!dr.has_fixed || !dr.fixed.contains_zero())
       continue;
     Diag &g = diags.add(FindingId::Domain, d->loc,
                         "the divisor's range " + dr.range.str() + " excludes zero, but at its price " +

@@ -12,6 +12,9 @@ using ranges::down;
 using ranges::up;
 
 namespace {
+// x·y of two error bounds or magnitudes, 0 when either is 0 (an exact operand times an
+// unbounded error is exact: inf · 0 would be NaN, and a NaN bound compares as no error)
+double mul0(double x, double y) { return x == 0 || y == 0 ? 0.0 : x * y; }
 bool pow2(double x) {
   int ex = 0;
   return x > 0 && std::frexp(x, &ex) == 0.5;
@@ -106,6 +109,8 @@ Interval Transfer::convert(const Interval &x, double from, double to) const {
 }
 
 void Transfer::settle(AVal &r, const Interval &computed) const {
+  if (std::isnan(r.err)) // no transfer should give one; if it did, it is no bound, never 0
+    r.err = INFINITY;
   const Interval R = r.range();
   Interval F = meet(widen(R, r.err), computed);
   F = on_grid(F, r.price);
@@ -344,13 +349,23 @@ std::string Transfer::arith(const ir::Expr *e, const AVal &a, const AVal *b, AVa
     case ir::Op::Neg: r.err = a.err; break;
     case ir::Op::Add:
     case ir::Op::Sub: r.err = up(a.err + eb); break;
-    case ir::Op::Mul: r.err = up(ra.mag() * eb + rb.mag() * a.err + a.err * eb); break;
+    case ir::Op::Mul: r.err = up(mul0(ra.mag(), eb) + mul0(rb.mag(), a.err) + mul0(a.err, eb)); break;
     default: {
       // a truncating quotient: with an exact divisor b, |ã/b − a/b| <= ea / min|b|, and
       // |trunc(x̃) − trunc(x)| <= floor(|x̃ − x|) + 1; 0 where every dividend the fixed and the
-      // exact code can see gives one quotient. An inexact divisor: no bound.
+      // exact code can see gives one quotient. An inexact divisor: the fixed quotient lies in
+      // trunc of the fixed operands' quotient hull (trunc is monotone), the exact one in the
+      // result's range, so the error is at most their spread; none where the fixed divisor may
+      // be 0.
       const Interval w = widen(ra, a.err) / rb;
-      if (eb > 0 || !w.bounded() || rb.contains_zero())
+      if (eb > 0) {
+        const Interval fb = widen(rb, eb), q = widen(ra, a.err) / fb, R = r.range();
+        const double cap =
+            fb.contains_zero() || !q.bounded() || !R.bounded()
+                ? INFINITY
+                : std::max(std::trunc(q.hi) - R.lo, R.hi - std::trunc(q.lo));
+        r.err = cap > 0 ? up(cap) : 0.0;
+      } else if (!w.bounded() || rb.contains_zero())
         r.err = INFINITY;
       else if (std::trunc(w.lo) != std::trunc(w.hi))
         r.err = std::floor(up(a.err / rb.mig())) + 1;
@@ -391,7 +406,7 @@ std::string Transfer::arith(const ir::Expr *e, const AVal &a, const AVal *b, AVa
     // formed at pa·pb, or where the plan shifts by a power of two, at its exponent (exact
     // when that is no finer than the result's price)
     const double formed = formed_price(e) > 0 ? formed_price(e) : pa * pb;
-    r.err = ra.mag() * eb + rb.mag() * a.err + a.err * eb + requant(formed, p);
+    r.err = mul0(ra.mag(), eb) + mul0(rb.mag(), a.err) + mul0(a.err, eb) + requant(formed, p);
     // x·x: one fixed-point value in both factors (one exact value is not enough: a copy
     // rounded to another price, t = x; x * t, has its own fixed value and error)
     const bool square = a.vid == b->vid && a.price == b->price && a.err == eb && a.form == b->form;
