@@ -271,8 +271,17 @@ void Lowerer::stmt(const Stmt *st, std::vector<const ir::Stmt *> &out) {
       ir::Expr *ld = m_.new_expr(ir::Op::Load, p.type->kind == ir::Type::ScalarT ? p.type->scalar : ir::Scalar::Real,
                                  loc(ca->getLHS()->getExprLoc()));
       ld->place = p;
-      ir::Expr *bin = m_.new_expr(op, ld->type, loc(ca->getOperatorLoc()));
       const ir::Expr *rhs = expr(ca->getRHS());
+      // C++ computes `m op= x` in the operands' common type, then converts to m's: an int
+      // with a real operand (m *= 2.5) is m = (int)(m * 2.5), a real product truncated
+      if (ld->type == ir::Scalar::Int && ca->getComputationResultType()->isRealFloatingType()) {
+        ir::Expr *bin = m_.new_expr(op, ir::Scalar::Real, loc(ca->getOperatorLoc()));
+        bin->args = {as_real(ld), as_real(rhs)};
+        ir::Expr *trunc = m_.new_expr(ir::Op::ToInt, ir::Scalar::Int, loc(ca->getOperatorLoc()));
+        trunc->args = {bin};
+        return assign(ca->getLHS(), trunc, ca->getOperatorLoc(), out);
+      }
+      ir::Expr *bin = m_.new_expr(op, ld->type, loc(ca->getOperatorLoc()));
       bin->args = {ld, ld->type == ir::Scalar::Real ? as_real(rhs) : rhs};
       return assign(ca->getLHS(), bin, ca->getOperatorLoc(), out);
     }
