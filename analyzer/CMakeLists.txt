@@ -19,7 +19,7 @@ add_library(fx_range STATIC range/Interval.cpp range/Affine.cpp range/Prover.cpp
                             range/InterpExpr.cpp range/Relate.cpp range/Parts.cpp range/Analysis.cpp)
 target_link_libraries(fx_range PUBLIC fx_ir PkgConfig::Z3)
 
-add_library(fx_scale STATIC scale/Scale.cpp)
+add_library(fx_scale STATIC scale/Scale.cpp scale/Bindings.cpp)
 target_link_libraries(fx_scale PUBLIC fx_range)
 
 add_library(fx_roundoff STATIC roundoff/Roundoff.cpp roundoff/Transfer.cpp roundoff/Form.cpp)

@@ -93,6 +93,60 @@ int Emitter::key_below(const ir::Place &p, const PlaceBase &b, int64_t flat) con
   return b.st ? key_of_field(b.st, b.field, flat) : key_of_cell(p.root, flat);
 }
 
+std::vector<int64_t> Emitter::base_dims(const ir::Place &p) const {
+  const ir::Type *t = p.root->type, *below = p.root->type;
+  for (const ir::PathStep &st : p.path) {
+    if (st.field >= 0) {
+      t = t->st->fields[st.field].type;
+      below = t;
+    } else {
+      t = t->elem;
+    }
+  }
+  std::vector<int64_t> dims;
+  for (const ir::Type *x = below; x->kind == ir::Type::ArrayT; x = x->elem)
+    dims.push_back(x->length);
+  return dims;
+}
+
+bool Emitter::ref_params_agree(const ir::Function *f) {
+  bool ok = true;
+  for (const ir::Var *p : f->params) {
+    const int64_t n = scale::real_ref_elements(p);
+    if (n == 0)
+      continue; // not a reference; a struct's fields have their own prices; an int is exact
+    std::vector<std::set<int>> bound;
+    std::string clash;
+    if (!scale::bound_cells(m_, r_, p, n, bound))
+      clash = "its bindings cannot be followed";
+    for (int64_t i = 0; i < n && clash.empty(); ++i) {
+      std::set<std::tuple<double, bool>> prices;
+      for (int k : bound[i])
+        prices.insert({plan_.keys[k].price, plan_.keys[k].wide});
+      const bool wide_differs = !prices.empty() && std::get<1>(*prices.begin()) != p->annot.wide;
+      if (prices.size() < 2 && !wide_differs)
+        continue;
+      std::string names;
+      for (int k : bound[i])
+        names += (names.empty() ? "" : ", ") + r_.values[k].name + " at " + scale::price_str(plan_.keys[k]) +
+                 (wide_key(k) ? " (a double word)" : "");
+      clash = (n == 1 ? std::string("it") : "its element " + std::to_string(i)) + " is bound to " + names +
+              (wide_differs ? std::string(", and the parameter is ") + (p->annot.wide ? "" : "not ") + "FX_WIDE" : "");
+    }
+    if (clash.empty())
+      continue;
+    ok = false;
+    failed_ = true;
+    diags_.add(FindingId::Unsupported, p->loc,
+               "emit: the reference parameter '" + p->name + "' of '" + f->name +
+                   "' is read by one emitted function for every call, which needs one price per element, but " +
+                   clash)
+        .fix = "give the calls arguments of one price (copy into a local first; a dictated price or a double word "
+               "is kept as it is), or pass the value instead";
+  }
+  return ok;
+}
+
 std::string Emitter::place_exp(const ir::Place &p, const std::vector<int> &keys) {
   bool same = !keys.empty();
   for (int k : keys)
@@ -104,21 +158,7 @@ std::string Emitter::place_exp(const ir::Place &p, const std::vector<int> &keys)
   std::vector<const ir::PathStep *> tail;
   PlaceBase pb;
   const std::string base = cell_name(p, tail, &pb);
-  std::vector<int64_t> dims;
-  {
-    // the array type below `base`: walk the place again to find it
-    const ir::Type *t = p.root->type, *below = p.root->type;
-    for (const ir::PathStep &st : p.path) {
-      if (st.field >= 0) {
-        t = t->st->fields[st.field].type;
-        below = t;
-      } else {
-        t = t->elem;
-      }
-    }
-    for (const ir::Type *x = below; x->kind == ir::Type::ArrayT; x = x->elem)
-      dims.push_back(x->length);
-  }
+  const std::vector<int64_t> dims = base_dims(p); // the array type below `base`
   if (!bound_.empty() && dims.size() == tail.size()) {
     // the tail's indices all constants: the flat index of the cell
     long long flat = 0;
@@ -143,8 +183,18 @@ std::string Emitter::place_exp(const ir::Place &p, const std::vector<int> &keys)
     for (int64_t d : dims)
       def += "[" + std::to_string(d) + "]";
     std::vector<std::string> vals;
-    for (int64_t i = 0; i < n; ++i)
-      vals.push_back(std::to_string(exp_of_key(key_below(p, pb, i))));
+    if (!pb.st && p.root->kind == ir::Var::Param && p.root->is_ref) {
+      // a reference parameter: its elements are priced as the cells the calls bind there
+      // (one price per element for every call: ref_params_agree checked it)
+      std::vector<std::set<int>> bound;
+      if (!scale::bound_cells(m_, r_, p.root, n, bound))
+        bound.assign(static_cast<size_t>(n), {});
+      for (int64_t i = 0; i < n; ++i)
+        vals.push_back(std::to_string(bound[i].empty() ? 0 : exp_of_key(*bound[i].begin())));
+    } else {
+      for (int64_t i = 0; i < n; ++i)
+        vals.push_back(std::to_string(exp_of_key(key_below(p, pb, i))));
+    }
     def += " = " + nested(vals, dims) + "; /* price exponents of " + base + " */\n";
     exp_tables_[table] = def;
   }

@@ -705,6 +705,7 @@ void reads_of(const std::vector<const ir::Stmt *> &body, std::set<const ir::Var 
 
 void Emitter::function(const ir::Function *f, std::ostringstream &c, std::ostringstream &h) {
   cur_ = f;
+  ref_params_agree(f);
   read_vars_.clear();
   reads_of(f->body, read_vars_);
   std::string sig = (f->ret ? (f->ret_annot.wide ? "int64_t " : "int32_t ") : "void ") + f->name + "(";

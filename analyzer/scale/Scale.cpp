@@ -28,12 +28,16 @@ int headroom(double raw, int bits) {
 // run, its fixed-point values, which rounding can put up to the error bound outside that
 // range (1/(1 + sqrt a) < 1 exactly, but reaches 1.0 when a rounds to 0). A fixed range
 // that is not bounded adds nothing: the word is then chosen for the exact range only.
+} // namespace
+
 double held_mag(const ranges::Interval &range, bool has_fixed, const ranges::Interval &fixed) {
   double mag = range.mag();
   if (has_fixed && fixed.bounded())
     mag = std::max(mag, fixed.mag());
   return mag;
 }
+
+namespace {
 // The price of a value that holds `range` exactly and `held` in fixed point: the finest
 // that holds `held`, but never finer than the exact range's own price. (A value that is
 // exactly 0 has a fixed-point error of a few LSB of its own price; letting those LSB choose
@@ -509,6 +513,9 @@ Plan choose(const ir::Module &m, const ranges::Result &r, DiagList &diags, int b
     mark(p);
     plan.keys[k] = p;
   }
+  // a helper's reference parameter is read by one emitted function for every call: the cells
+  // bound to one of its elements share the coarsest price among them
+  unify_bound(m, r, plan);
   const std::vector<char> wide_expr = wide_exprs(m, r, plan);
   for (auto &[decl, cells] : unbounded) {
     ir::SrcLoc l;

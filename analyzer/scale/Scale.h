@@ -18,6 +18,7 @@
 
 #include <array>
 #include <map>
+#include <set>
 #include <string>
 #include <utility>
 #include <vector>
@@ -167,6 +168,23 @@ std::string q_format(const Price &p, int bits);
 
 Plan choose(const ir::Module &m, const ranges::Result &r, DiagList &diags, int word_bits = 32,
             const Locks *locks = nullptr);
+// The magnitude a value's word must hold: its exact range and (after the roundoff pass) its
+// fixed-point values.
+double held_mag(const ranges::Interval &range, bool has_fixed, const ranges::Interval &fixed);
+
+// A reference parameter's cells have no keys of their own: element j of `param` (n elements,
+// flat) stands for the cells every call binds there, through reference parameters that bind
+// it in turn (out[j]; a binding index that is not a constant binds any row). False where a
+// binding cannot be followed (more than 4096 rows, a chain 16 deep). (Bindings.cpp)
+bool bound_cells(const ir::Module &m, const ranges::Result &r, const ir::Var *param, int64_t n,
+                 std::vector<std::set<int>> &out);
+// The elements of a reference parameter of a real scalar or array type (1 for a scalar); 0
+// for any other parameter.
+int64_t real_ref_elements(const ir::Var *p);
+// One emitted function serves every call of a helper: the cells bound to one element of a
+// real reference parameter get the coarsest of their prices, where the plan chose them all
+// (powers of two, not dictated, not double words; emit refuses the rest).
+void unify_bound(const ir::Module &m, const ranges::Result &r, Plan &plan);
 Pricing to_pricing(const Plan &plan, Rounding rounding);
 // The same price for every value and expression.
 bool same_prices(const Plan &a, const Plan &b);
