@@ -38,6 +38,10 @@ bool c_library(const std::string &name) {
       "ilogb", "ldexp", "lgamma", "llrint", "llround", "log", "log10", "log1p", "log2", "logb", "lrint", "lround",
       "modf", "nan", "nearbyint", "nextafter", "nexttoward", "pow", "remainder", "remquo", "rint", "round",
       "scalbln", "scalbn", "sin", "sinh", "sqrt", "tan", "tanh", "tgamma", "trunc",
+      // math.h of POSIX and GNU C (gcc's default -std=gnu17 declares them): Bessel functions,
+      // the reentrant gamma, the float and long double forms of the common ones
+      "j0", "j1", "jn", "y0", "y1", "yn", "lgamma_r", "gamma", "drem", "finite", "significand", "sincos",
+      "exp10", "pow10", "sinf", "cosf", "sqrtf", "fabsf", "floorf", "ceilf", "roundf", "fmaxf", "fminf",
       // stdlib.h, string.h, stdio.h: what a harness links
       "abs", "labs", "llabs", "div", "ldiv", "exit", "abort", "malloc", "calloc", "realloc", "free", "rand",
       "srand", "atoi", "atof", "strtod", "qsort", "bsearch", "memcpy", "memset", "memmove", "memcmp", "strlen",

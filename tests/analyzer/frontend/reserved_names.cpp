@@ -18,6 +18,7 @@
 // OTHERS-DAG: others.cpp:6:18: error: the kernel 'round' cannot be named so in the emitted C: the C library has a function of that name {{.*}} [fx-unsupported]
 // OTHERS-DAG: others.cpp:7:10: error: the local 'fxe_kT' cannot be named so {{.*}} [fx-unsupported]
 // OTHERS-DAG: others.cpp:8:12: error: the local 'fxp_i' cannot be named so {{.*}} [fx-unsupported]
+// OTHERS-DAG: others.cpp:13:15: error: the function 'y1' cannot be named so in the emitted C: the C library has a function of that name {{.*}} [fx-unsupported]
 // OTHERS: exit: 2
 // Names near them are the source's to use.
 // RUN: %exitcode %fxscale analyze %t/quiet.cpp -- 2>&1 | FileCheck %s --check-prefix=QUIET --implicit-check-not='[fx-unsupported]'
@@ -47,6 +48,9 @@ FX_KERNEL double round(double restrict FX_RANGE(-1, 1), fx_state &s) {
     fxe_kT += kT[fxp_i] * s.FX_GAIN;
   return fxe_kT;
 }
+// a Bessel function of POSIX math.h (gcc's default gnu17 declares it)
+static double y1(double v) { return v * 0.5; }
+FX_KERNEL double bessel_named(double x FX_RANGE(-1, 1)) { return y1(x); }
 //--- quiet.cpp
 #include "fx/annotate.h"
 struct fxstate {
