@@ -115,8 +115,8 @@ std::vector<int64_t> Interp::resolve(const ir::Place &p, Frame &f, ir::SrcLoc lo
     }
   } else {
     auto it = f.base.find(p.root->id);
-    if (it == f.base.end()) {
-      abort_ = true;
+    if (it == f.base.end()) { // the frontend gives every variable a frame: never silently
+      fatal(loc, "internal: '" + p.root->name + "' has no storage here; please report this input");
       return {};
     }
     base = it->second;
@@ -298,6 +298,9 @@ void Interp::exec(const ir::Stmt *s, Frame &f) {
   }
   case ir::Stmt::Copy: {
     std::vector<int64_t> dst = resolve(s->lhs, f, s->loc), src = resolve(s->src, f, s->loc);
+    if (dst.size() > 1 || src.size() > 1)
+      fatal(s->loc, "a copy of a whole struct or array whose index can name several places: a copy names one "
+                    "(index it by a constant, or branch on the index)");
     if (dst.size() != 1 || src.size() != 1) {
       abort_ = true;
       return;
@@ -500,8 +503,8 @@ void Interp::refine(const ir::Expr *cond, bool truth, Frame &f) {
 
 std::optional<AVal> Interp::call(const ir::Expr *e, Frame &f) {
   const ir::Function *fn = e->callee;
-  if (!fn->defined) {
-    abort_ = true;
+  if (!fn->defined) { // the frontend refuses calls without a definition: never silently
+    fatal(e->loc, "a call of '" + fn->name + "', which has no definition in the analysed files");
     return std::nullopt;
   }
   for (const ir::Function *g : stack_)
@@ -524,7 +527,13 @@ std::optional<AVal> Interp::call(const ir::Expr *e, Frame &f) {
   size_t ai = 0, ri = 0;
   for (const ir::Var *p : fn->params) {
     if (p->is_ref) {
-      std::vector<int64_t> b = resolve(e->ref_args[ri++], f, e->loc);
+      std::vector<int64_t> b = resolve(e->ref_args[ri], f, e->loc);
+      if (b.size() > 1) // (none: resolve has said why)
+        fatal(e->ref_args[ri].path.empty() ? e->loc : e->ref_args[ri].path.back().index ? e->ref_args[ri].path.back().index->loc : e->loc,
+              "the reference parameter '" + p->name + "' of '" + fn->name + "' is bound to a place whose index can name " +
+                  std::to_string(b.size()) + " places: a reference binds one (pass an element chosen by a "
+                  "constant index, or branch on the index and call once per row)");
+      ++ri;
       if (b.size() != 1) {
         abort_ = true;
         return std::nullopt;
