@@ -95,7 +95,7 @@ bool bound(const ir::Module &m, const ranges::Result &r, const ir::Var *param, i
         for (int64_t j = 0; j < n; ++j) {
           const int v = base.st ? m.values().field(base.st, base.field, o * n + j) : m.values().cell(b.root, o * n + j);
           const int k = v >= 0 ? r.key(v) : -1;
-          if (k >= 0)
+          if (k >= 0 && r.values[k].seen) // (a call no execution reaches binds nothing)
             out[j].insert(k);
         }
     }

@@ -174,7 +174,8 @@ double held_mag(const ranges::Interval &range, bool has_fixed, const ranges::Int
 
 // A reference parameter's cells have no keys of their own: element j of `param` (n elements,
 // flat) stands for the cells every call binds there, through reference parameters that bind
-// it in turn (out[j]; a binding index that is not a constant binds any row). False where a
+// it in turn (out[j]; a binding index that is not a constant binds any row; cells the analysis
+// never saw read, those of a call no execution reaches, are left out). False where a
 // binding cannot be followed (more than 4096 rows, a chain 16 deep). (Bindings.cpp)
 bool bound_cells(const ir::Module &m, const ranges::Result &r, const ir::Var *param, int64_t n,
                  std::vector<std::set<int>> &out);

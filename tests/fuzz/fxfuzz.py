@@ -233,6 +233,38 @@ class Gen:
             tops = [j for j, line in enumerate(body) if j > 0 and line.startswith("  ") and line[2] not in " }"]
             at = r.choice(tops) if tops else len(body) - 1
             body.insert(at, f"  x{i} = fmin(fmax({self.expr(base, 2)}, {fmt(lo)}), {fmt(hi)});")
+        # Helpers whose reference parameters the calls bind to cells of different prices (drawn
+        # after the rest too): a Horner loop over a const table, called with one table or with
+        # one of two (coefficients of their own sizes), and a scalar updated in place, called
+        # on two locals of different sizes. One emitted helper reads every binding.
+        helpers, added = [], []
+        if r.random() < 0.35:
+            n = r.randint(2, 4)
+            tables = 1 if r.random() < 0.4 else 2
+            for t in range(tables):
+                cs = [fmt(r.choice([-1, 1]) * 10.0 ** r.uniform(-3, 1)) for _ in range(n)]
+                helpers.append(f"static const double kT{t}[{n}] = {{{', '.join(cs)}}};")
+            helpers.append(f"static double tab(const double (&c)[{n}], double t) {{\n  double s = 0.0;\n"
+                           f"  for (int i = {n - 1}; i >= 0; --i)\n    s = s * t + c[i];\n  return s;\n}}")
+            arg = f"fmin(fmax({self.expr(vars_, 1)}, -1.0), 1.0)"
+            call = "tab(kT0, u)" if tables == 1 else f"({self.cond(vars_)} ? tab(kT0, u) : tab(kT1, u))"
+            added.append(f"  const double u = {arg};")
+            added.append(f"  const double p = {call};")
+            body[-1] = body[-1][:-1] + " + p;"
+        if r.random() < 0.3:
+            c = fmt(r.uniform(0.1, 0.9))
+            helpers.append(f"static void bump(double &y, double x) {{ y = y * {c} + x; }}")
+            small, large = fmt(10.0 ** r.uniform(-3, 0)), fmt(10.0 ** r.uniform(1, 3))
+            added.append(f"  double y0 = {small}, y1 = {large};")
+            x = f"fmin(fmax({self.expr(vars_, 1)}, -1.0), 1.0)"
+            added.append(f"  bump(y0, {x});")
+            added.append(f"  bump(y1, {x});")
+            body[-1] = body[-1][:-1] + " + y0 + y1;"
+        if helpers:
+            k_at = next(j for j, line in enumerate(out) if line.startswith("FX_KERNEL"))
+            out[k_at:k_at] = helpers
+        for line in added:
+            body.insert(-1, line)
         if extra:
             out[-1] = out[-1][:-3] + ", " + ", ".join(extra) + ") {"
         out += body
@@ -299,7 +331,7 @@ def run_one(args, i):
     return i, seed, "WRONG", ", ".join(bad), dt, path
 
 
-BATCH_NAMES = re.compile(r"\b(Vec|State|helper|k)\b")
+BATCH_NAMES = re.compile(r"\b(Vec|State|helper|k|tab|bump|kT0|kT1)\b")
 
 
 def run_batch(args, first):
