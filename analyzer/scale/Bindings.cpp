@@ -119,7 +119,7 @@ int64_t real_ref_elements(const ir::Var *p) {
   return t->kind == ir::Type::ScalarT && t->scalar == ir::Scalar::Real ? n : 0;
 }
 
-void unify_bound(const ir::Module &m, const ranges::Result &r, Plan &plan) {
+void unify_bound(const ir::Module &m, const ranges::Result &r, Plan &plan, const Locks *locks, DiagList &diags) {
   // each reference parameter of a real scalar or array type: its elements' cells
   std::vector<std::vector<std::set<int>>> groups;
   for (const auto &fn : m.functions)
@@ -155,6 +155,19 @@ void unify_bound(const ir::Module &m, const ranges::Result &r, Plan &plan) {
           const ranges::ValueRange &v = r.values[k];
           Price p = dictated_price(std::ldexp(1.0, coarsest), held_mag(v.range, v.has_fixed, v.fixed), plan.word_bits);
           p.dictated = false;
+          if (const auto lock = locks ? locks->find(v.name) : Locks::const_iterator(); locks && lock != locks->end()) {
+            // a locked price that the binding moves: named, as every price that must move is
+            std::string others;
+            for (int o : cells)
+              if (o != k)
+                others += (others.empty() ? "" : ", ") + r.values[o].name;
+            Diag &d = diags.add(FindingId::LockMoved, v.decl_loc,
+                                "the price of '" + v.name + "' must move from its locked " + price_str(plan.keys[k]) +
+                                    " to " + price_str(p) + ": a helper's reference parameter is bound to it and to " +
+                                    others + ", and the one emitted helper reads them at one price");
+            d.fix = "accept the new price (analyze --baseline FILE --accept, and lock that), or call the helper "
+                    "with arguments of one size";
+          }
           plan.keys[k] = p;
           moved = true;
         }

@@ -515,7 +515,7 @@ Plan choose(const ir::Module &m, const ranges::Result &r, DiagList &diags, int b
   }
   // a helper's reference parameter is read by one emitted function for every call: the cells
   // bound to one of its elements share the coarsest price among them
-  unify_bound(m, r, plan);
+  unify_bound(m, r, plan, locks, diags);
   const std::vector<char> wide_expr = wide_exprs(m, r, plan);
   for (auto &[decl, cells] : unbounded) {
     ir::SrcLoc l;

@@ -184,8 +184,9 @@ bool bound_cells(const ir::Module &m, const ranges::Result &r, const ir::Var *pa
 int64_t real_ref_elements(const ir::Var *p);
 // One emitted function serves every call of a helper: the cells bound to one element of a
 // real reference parameter get the coarsest of their prices, where the plan chose them all
-// (powers of two, not dictated, not double words; emit refuses the rest).
-void unify_bound(const ir::Module &m, const ranges::Result &r, Plan &plan);
+// (powers of two, not dictated, not double words; emit refuses the rest). A locked price it
+// moves is an fx-lock-moved finding.
+void unify_bound(const ir::Module &m, const ranges::Result &r, Plan &plan, const Locks *locks, DiagList &diags);
 Pricing to_pricing(const Plan &plan, Rounding rounding);
 // The same price for every value and expression.
 bool same_prices(const Plan &a, const Plan &b);

@@ -24,6 +24,11 @@
 // DICT: dictated.cpp:3:25: error: emit: the reference parameter 'y' of 'acc' is read by one emitted function for every call, which needs one price per element, but it is bound to St::a at 0.01, St::b at 2^-29 [fx-unsupported]
 // DICT: exit: 2
 // RUN: not test -e %t/out2/dictated_fx.c
+// A locked price the binding moves is named like any price that must move:
+// RUN: %fxscale analyze %t/one.cpp --format=json -o %t/lock.json -- 2>/dev/null
+// RUN: cp %t/two.cpp %t/one.cpp && %exitcode %fxscale analyze %t/one.cpp --lock %t/lock.json -- 2>&1 | FileCheck %s --check-prefix=LOCK
+// LOCK: one.cpp:3:66: error: the price of 'r::b' must move from its locked 2^-31 to 2^-24: a helper's reference parameter is bound to it and to r::a, and the one emitted helper reads them at one price [fx-lock-moved]
+// LOCK: exit: 1
 
 //--- k.cpp
 #include "fx/annotate.h"
@@ -53,3 +58,11 @@ FX_KERNEL double twice(double x FX_RANGE(-1, 1)) {
 struct St { double a FX_RANGE(-200, 200) FX_PRICE(0.01); double b FX_RANGE(-2, 2); };
 static void acc(double &y, double x) { y = y * 0.5 + x; }
 FX_KERNEL void both(St &s, double x FX_RANGE(-1, 1)) { acc(s.a, x); acc(s.b, x); }
+//--- one.cpp
+#include "fx/annotate.h"
+static void acc(double &y, double x) { y += x * 0.5; }
+FX_KERNEL double r(double x FX_RANGE(-1, 1)) { double a = 100.0, b = 0.001; a += x; acc(b, x); return a + b; }
+//--- two.cpp
+#include "fx/annotate.h"
+static void acc(double &y, double x) { y += x * 0.5; }
+FX_KERNEL double r(double x FX_RANGE(-1, 1)) { double a = 100.0, b = 0.001; acc(a, x); acc(b, x); return a + b; }
