@@ -106,6 +106,8 @@ bool fxscale_wrote(llvm::StringRef text) {
       return false;
     if (auto tool = o->getString("tool"))
       return *tool == "fxscale";
+    if (o->getString("target") && o->getObject("cycles_per_op") && o->getArray("functions"))
+      return true; // cost's JSON before it named its tool (0.16.0)
     if (const llvm::json::Array *runs = o->getArray("runs"))
       for (const llvm::json::Value &run : *runs)
         if (const llvm::json::Object *r = run.getAsObject())

@@ -30,6 +30,9 @@
 // RUN: %fxscale cost %t/gen/k_fx.c --format json -o %t/c.json && %fxscale cost %t/gen/k_fx.c --format json -o %t/c.json
 // RUN: FileCheck %s --check-prefix=COST < %t/c.json
 // COST: "tool": "fxscale"
+// cost's JSON of 0.16.0, before it named its tool, is cost's too:
+// RUN: echo '{"cycles_per_op": {}, "functions": [], "target": "malachite3"}' > %t/old_cost.json
+// RUN: %fxscale cost %t/gen/k_fx.c --format json -o %t/old_cost.json && grep -q '"tool": "fxscale"' %t/old_cost.json
 // An empty file holds nothing to lose:
 // RUN: : > %t/empty.json && %fxscale analyze %t/k.cpp --format=json -o %t/empty.json -- && grep -q '"tool": "fxscale"' %t/empty.json
 #include "fx/annotate.h"
