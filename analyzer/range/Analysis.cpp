@@ -288,6 +288,11 @@ bool with_errors(const ir::Module &m, const Options &opt, const ErrorTransfer &t
       for (int k : res.exprs[i].keys)
         if (const int key = r.key(res.values[k].value); key >= 0)
           r.exprs[i].keys.push_back(key);
+    } else if (r.exprs[i].seen && res.exprs[i].has_flip) {
+      // an expression the exact values reach, and the fixed-point code also through a flipped
+      // arm (a helper called from both arms): its price must hold those values too (the
+      // plan narrows a stored value's fixed hull to its range)
+      r.exprs[i].range = hull(r.exprs[i].range, res.exprs[i].flip_range);
     }
     r.exprs[i].err = res.exprs[i].err;
     r.exprs[i].taylor = res.exprs[i].taylor;

@@ -62,6 +62,10 @@ struct ExprRange {
   int boxes = 1;         // roundoff pass: the largest over this many input boxes
   Interval fixed;        // roundoff pass: hull of its fixed-point values
   bool has_fixed = false;
+  // roundoff pass: its values where it runs inside an arm of a branch the fixed-point code may
+  // decide otherwise (both arms run, unrefined)
+  Interval flip_range;
+  bool has_flip = false;
   std::vector<int> keys; // Load: the keys it reads
 };
 

@@ -373,6 +373,7 @@ void Interp::exec_if(const ir::Stmt *s, Frame &f) {
     // state, unrefined, and every cell they leave different carries the jump between them.
     std::vector<AVal> before = mem_;
     const int returns_before = f.returns;
+    ++flipping_;
     exec(s->body, f);
     facts_.resize(facts_before);
     const bool dead_then = f.dead;
@@ -380,6 +381,7 @@ void Interp::exec_if(const ir::Stmt *s, Frame &f) {
     mem_ = std::move(before);
     f.dead = false;
     exec(s->other, f);
+    --flipping_;
     facts_.resize(facts_before);
     const bool dead_else = f.dead;
     if (f.returns != returns_before) {

@@ -191,6 +191,7 @@ private:
   int next_symbol_ = 1;
   long long next_vid_ = 1;
   bool abort_ = false; // an unrecoverable finding in this kernel (recursion, bad index)
+  int flipping_ = 0;    // roundoff pass: inside the arms of this many flipping branches
   std::set<std::pair<int, int>> reported_; // (finding kind, node id) already reported
 };
 

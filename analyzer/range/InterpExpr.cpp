@@ -18,6 +18,10 @@ void Interp::record(const ir::Expr *e, const AVal &v) {
   r.err = std::max(r.err, v.err);
   if (tr_)
     tr_->note(r, e, v);
+  if (tr_ && flipping_ > 0) {
+    r.flip_range = r.has_flip ? hull(r.flip_range, rg) : rg;
+    r.has_flip = true;
+  }
 }
 
 void Interp::domain(const ir::Expr *e, const std::string &msg) {
@@ -221,7 +225,10 @@ AVal Interp::op_Select(const ir::Expr *e, Frame &f) {
   const Interval c = cv.range();
   if (tr_ && cv.flip && e->type != ir::Scalar::Bool) {
     // the fixed code may take the other arm: both arms, and the error covers the jump
-    AVal a = eval(e->args[1], f), b = eval(e->args[2], f);
+    ++flipping_;
+    AVal a = eval(e->args[1], f);
+    AVal b = eval(e->args[2], f);
+    --flipping_;
     tr_->at_price(e, a);
     tr_->at_price(e, b);
     AVal r = join(a, b);
