@@ -93,24 +93,7 @@ int Emitter::key_below(const ir::Place &p, const PlaceBase &b, int64_t flat) con
   return b.st ? key_of_field(b.st, b.field, flat) : key_of_cell(p.root, flat);
 }
 
-std::vector<int64_t> Emitter::base_dims(const ir::Place &p) const {
-  const ir::Type *t = p.root->type, *below = p.root->type;
-  for (const ir::PathStep &st : p.path) {
-    if (st.field >= 0) {
-      t = t->st->fields[st.field].type;
-      below = t;
-    } else {
-      t = t->elem;
-    }
-  }
-  std::vector<int64_t> dims;
-  for (const ir::Type *x = below; x->kind == ir::Type::ArrayT; x = x->elem)
-    dims.push_back(x->length);
-  return dims;
-}
-
-bool Emitter::ref_params_agree(const ir::Function *f) {
-  bool ok = true;
+void Emitter::ref_params_agree(const ir::Function *f) {
   for (const ir::Var *p : f->params) {
     const int64_t n = scale::real_ref_elements(p);
     if (n == 0)
@@ -135,7 +118,6 @@ bool Emitter::ref_params_agree(const ir::Function *f) {
     }
     if (clash.empty())
       continue;
-    ok = false;
     failed_ = true;
     diags_.add(FindingId::Unsupported, p->loc,
                "emit: the reference parameter '" + p->name + "' of '" + f->name +
@@ -144,7 +126,6 @@ bool Emitter::ref_params_agree(const ir::Function *f) {
         .fix = "give the calls arguments of one price (copy into a local first; a dictated price or a double word "
                "is kept as it is), or pass the value instead";
   }
-  return ok;
 }
 
 std::string Emitter::place_exp(const ir::Place &p, const std::vector<int> &keys) {
@@ -158,7 +139,7 @@ std::string Emitter::place_exp(const ir::Place &p, const std::vector<int> &keys)
   std::vector<const ir::PathStep *> tail;
   PlaceBase pb;
   const std::string base = cell_name(p, tail, &pb);
-  const std::vector<int64_t> dims = base_dims(p); // the array type below `base`
+  const std::vector<int64_t> dims = scale::base_dims(p); // the array type below `base`
   if (!bound_.empty() && dims.size() == tail.size()) {
     // the tail's indices all constants: the flat index of the cell
     long long flat = 0;

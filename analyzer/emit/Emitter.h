@@ -46,10 +46,8 @@ public:
   std::string cell_name(const ir::Place &p, std::vector<const ir::PathStep *> &tail, PlaceBase *base = nullptr);
   int key_below(const ir::Place &p, const PlaceBase &b, int64_t flat) const; // element `flat` below the base
   // Each real reference parameter of f is bound to cells of one price per element (the plan
-  // unifies those it chose, scale::unify_bound); else an fx-unsupported finding, false.
-  bool ref_params_agree(const ir::Function *f);
-  // The dims of the arrays below a place's base (cell_name's), outermost first.
-  std::vector<int64_t> base_dims(const ir::Place &p) const;
+  // unifies those it chose, scale::unify_bound); else an fx-unsupported finding (failed_).
+  void ref_params_agree(const ir::Function *f);
 
   // ---- expressions and statements (EmitCode.cpp) ----
   std::string lvalue(const ir::Place &p);     // the place's C lvalue (a promoted local where one holds it)

@@ -529,13 +529,14 @@ std::optional<AVal> Interp::call(const ir::Expr *e, Frame &f) {
   size_t ai = 0, ri = 0;
   for (const ir::Var *p : fn->params) {
     if (p->is_ref) {
-      std::vector<int64_t> b = resolve(e->ref_args[ri], f, e->loc);
+      const ir::Place &place = e->ref_args[ri++];
+      std::vector<int64_t> b = resolve(place, f, e->loc);
+      const ir::Expr *last_index = place.path.empty() ? nullptr : place.path.back().index;
       if (b.size() > 1) // (none: resolve has said why)
-        fatal(e->ref_args[ri].path.empty() ? e->loc : e->ref_args[ri].path.back().index ? e->ref_args[ri].path.back().index->loc : e->loc,
+        fatal(last_index ? last_index->loc : e->loc,
               "the reference parameter '" + p->name + "' of '" + fn->name + "' is bound to a place whose index can name " +
                   std::to_string(b.size()) + " places: a reference binds one (pass an element chosen by a "
                   "constant index, or branch on the index and call once per row)");
-      ++ri;
       if (b.size() != 1) {
         abort_ = true;
         return std::nullopt;

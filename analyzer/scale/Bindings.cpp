@@ -36,6 +36,11 @@ Base base_of(const ir::Place &p) {
   return b;
 }
 
+} // namespace
+
+std::vector<int64_t> base_dims(const ir::Place &p) { return base_of(p).dims; }
+
+namespace {
 bool keyless(const ir::Var *v) { return v->kind == ir::Var::Param && v->is_ref; }
 
 bool bound(const ir::Module &m, const ranges::Result &r, const ir::Var *param, int64_t n,

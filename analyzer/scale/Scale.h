@@ -179,6 +179,9 @@ double held_mag(const ranges::Interval &range, bool has_fixed, const ranges::Int
 // binding cannot be followed (more than 4096 rows, a chain 16 deep). (Bindings.cpp)
 bool bound_cells(const ir::Module &m, const ranges::Result &r, const ir::Var *param, int64_t n,
                  std::vector<std::set<int>> &out);
+// The dims of the arrays below a place's base (its innermost struct field, or its root),
+// outermost first.
+std::vector<int64_t> base_dims(const ir::Place &p);
 // The elements of a reference parameter of a real scalar or array type (1 for a scalar); 0
 // for any other parameter.
 int64_t real_ref_elements(const ir::Var *p);
