@@ -20,6 +20,7 @@
 #include <cstdio>
 #include <fstream>
 #include <map>
+#include <tuple>
 
 namespace fx::report {
 namespace js = llvm::json;
@@ -160,8 +161,20 @@ std::string json(const Input &in) {
   // The alignment plan: per arithmetic operation, its result's price and how each operand
   // is brought to it (a right shift of `shift` bits; negative: a left shift). A product is
   // formed at pa * pb in the wide word, then shifted; a quotient's dividend is pre-shifted.
+  // Listed by source position: expression ids follow the order in which the parse threads
+  // finish, so two runs would list the same operations in another order.
+  std::vector<int> order(static_cast<size_t>(in.m.expr_count()));
+  for (int i = 0; i < in.m.expr_count(); ++i)
+    order[static_cast<size_t>(i)] = i;
+  static const std::string kNoFile;
+  auto pos = [&](int i) {
+    const ir::SrcLoc l = in.m.expr(i)->loc;
+    return std::tie(l.valid() ? in.m.files[l.file] : kNoFile, in.m.expr(i)->loc.line,
+                    in.m.expr(i)->loc.col);
+  };
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return pos(a) < pos(b); });
   js::Array ops;
-  for (int i = 0; i < in.m.expr_count(); ++i) {
+  for (int i : order) {
     const ir::Expr *e = in.m.expr(i);
     const ranges::ExprRange &er = in.r.exprs[i];
     if (!er.seen || e->type != ir::Scalar::Real ||
