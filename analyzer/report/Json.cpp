@@ -249,6 +249,7 @@ std::string json(const Input &in) {
       {"word_bits", in.plan.word_bits},
       {"rounding", in.rounding == scale::Rounding::Nearest ? "nearest" : "truncate"},
       {"inputs", std::move(inputs)},
+      {"float_as_real", in.m.single_precision},
       {"values", std::move(values)},
       {"operations", std::move(ops)},
       {"diagnostics", std::move(diags)},

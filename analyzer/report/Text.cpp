@@ -83,6 +83,11 @@ void text(const Input &in, llvm::raw_ostream &os, bool color) {
     os << ". This assumes the kernels alone set them: a host that sets one must stay inside (FX_CHECKED builds "
           "count a value outside in fx_assume_count); --no-refine-state prices the annotations\n";
   }
+  if (in.m.single_precision)
+    os << "fxscale: note: the kernels declare float values: fxscale analyses them as exact reals, so the "
+          "error bounds are of the fixed-point code against exact arithmetic; the float original's own "
+          "rounding (24-bit significands) is not in them (verify compares the float original with "
+          "exact arithmetic at 1e-4 of each value)\n";
 }
 
 } // namespace fx::report

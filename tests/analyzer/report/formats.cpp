@@ -1,7 +1,7 @@
 // The report formats: JSON with the contract fields, SARIF 2.1.0, the price table, and
 // -o writing a complete file. Both JSON documents must parse.
 // RUN: %exitcode %fxscale analyze --format=json %s -o %t.json --
-// RUN: python3 -c "import json,sys; json.load(open(sys.argv[1]))" %t.json
+// RUN: python3 -c "import json,sys; assert json.load(open(sys.argv[1]))['float_as_real'] is False" %t.json
 // RUN: %exitcode %fxscale analyze --format=json %s -o %t.again.json -- && diff %t.json %t.again.json
 // RUN: FileCheck %s --check-prefix=JSON < %t.json
 // RUN: not %fxscale analyze --format=sarif %s -- > %t.sarif

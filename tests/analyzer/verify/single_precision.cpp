@@ -7,6 +7,11 @@
 // RUN: %fxscale verify --trials 300 --target truncating %s -- | FileCheck %s
 // CHECK: | `lowpass` | 300 | 600 | 0 | {{[^|]+}} | {{[^|]+}} | {{[^|]+}} | 0 | 0 | 0 / 0 | 0 | same | clean |
 // CHECK: verify: clean
+// analyze says so, in text and in JSON (double-only kernels: false, report/formats.cpp):
+// RUN: %fxscale analyze %s -- 2>&1 | FileCheck %s --check-prefix=NOTE
+// NOTE: fxscale: note: the kernels declare float values: fxscale analyses them as exact reals, so the error bounds are of the fixed-point code against exact arithmetic
+// RUN: %fxscale analyze --format json %s -- | FileCheck %s --check-prefix=JSON
+// JSON: "float_as_real": true,
 #include "fx/annotate.h"
 
 struct Filter {
