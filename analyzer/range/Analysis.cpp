@@ -183,10 +183,22 @@ Result analyze(const ir::Module &m, const Options &opt, DiagList &diags) {
   // could not prove are assumed.
   PassState p2;
   p2.entry_assumed = p1.unproven;
+  // A key whose cells some kernel reads with the host's value, without a kernel that
+  // initialises that cell, keeps its annotation (PassState::read_entry).
+  auto from_outside = [&](int key) {
+    auto it = p1.key_cells.find(key);
+    if (it == p1.key_cells.end())
+      return false;
+    for (const auto &cell : it->second)
+      if (p1.read_entry.count(cell) && !p1.initialised.count(cell))
+        return true;
+    return false;
+  };
   if (opt.refine_state)
     for (auto &[key, hull] : p1.store_hull) {
       const ValueRange &vr = res.values[key];
-      if (vr.annot && vr.annot->has_range && !p1.unproven.count(key) && !vr.global && !p1.input_keys.count(key))
+      if (vr.annot && vr.annot->has_range && !p1.unproven.count(key) && !vr.global && !p1.input_keys.count(key) &&
+          !from_outside(key))
         p2.entry[key] = hull;
     }
   run_pass(m, opt, scratch, res, &prover, p2, nullptr, ops);

@@ -56,6 +56,10 @@ struct AVal {
   // Roundoff pass, a condition: the fixed-point code may decide it otherwise than exact
   // arithmetic (its operands' errors reach across the comparison's boundary).
   bool flip = false;
+  // A state cell's value may still be the one the kernel was called with (set on entry,
+  // cleared by a store, kept by a join with such a value): Interp::run_kernel learns from it
+  // which kernels initialise a cell (PassState::initialised).
+  bool entry = false;
   Interval range() const { return has_af && af.bounded() ? meet(iv, af.range()) : iv; }
   // the fixed-point values it can take: fx, or range ± err
   Interval fixed() const { return has_fx ? fx : widen(range(), err); }

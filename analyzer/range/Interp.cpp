@@ -161,6 +161,9 @@ std::vector<int64_t> Interp::resolve(const ir::Place &p, Frame &f, ir::SrcLoc lo
 AVal Interp::load(int64_t cell, const ir::Expr * /*at*/) {
   AVal v = mem_[cell];
   const int key = cell_key_[cell];
+  if (v.entry && cell < static_cast<int64_t>(read_entry_.size()))
+    read_entry_[cell] = true;
+  v.entry = false; // what it holds flows on as a value, not as this cell's entry
   ValueRange &vr = res_.values[key];
   if (!v.init) {
     if (ps_.emit && !reported_.count({-1, key}) && reported_.insert({-3, key}).second)
@@ -222,6 +225,7 @@ void Interp::store(int64_t cell, AVal v, const ir::Stmt *at, bool weak) {
       }
     }
   }
+  v.entry = false;
   if (weak)
     v = join(mem_[cell], v);
   mem_[cell] = v;
@@ -254,13 +258,18 @@ void Interp::store(int64_t cell, AVal v, const ir::Stmt *at, bool weak) {
 }
 
 AVal Interp::join(const AVal &a, const AVal &b) {
-  if (a.vid == b.vid && a.init == b.init)
-    return a.err >= b.err ? a : b;
+  if (a.vid == b.vid && a.init == b.init) {
+    AVal u = a.err >= b.err ? a : b;
+    u.entry = a.entry || b.entry;
+    return u;
+  }
   if (!a.init || !b.init) {
     AVal u = a.init ? b : a;
+    u.entry = a.entry || b.entry;
     return u;
   }
   AVal j = make(hull(a.range(), b.range()), false);
+  j.entry = a.entry || b.entry;
   j.why = a.why >= 0 ? a.why : b.why;
   j.assumed_lo = a.assumed_lo || b.assumed_lo;
   j.assumed_hi = a.assumed_hi || b.assumed_hi;
@@ -272,7 +281,7 @@ AVal Interp::join(const AVal &a, const AVal &b) {
 void Interp::join_into(std::vector<AVal> &into, const std::vector<AVal> &other) {
   const size_t n = std::min(into.size(), other.size());
   for (size_t i = 0; i < n; ++i)
-    if (into[i].vid != other[i].vid || into[i].init != other[i].init)
+    if (into[i].vid != other[i].vid || into[i].init != other[i].init || into[i].entry != other[i].entry)
       into[i] = join(into[i], other[i]);
 }
 
@@ -626,6 +635,15 @@ void Interp::run_kernel(const ir::Function *k) {
     params.push_back({p, b});
   }
   stored_.assign(mem_.size(), false);
+  read_entry_.assign(mem_.size(), false);
+  state_cell_.assign(mem_.size(), {nullptr, -1});
+  for (auto &[p, b] : params)
+    if (p->is_ref && !p->is_const)
+      for (int64_t i = 0; i < p->type->cells(); ++i) {
+        state_cell_[b + i] = {p->type, i};
+        mem_[b + i].entry = true;
+        ps_.key_cells[cell_key_[b + i]].insert(state_cell_[b + i]);
+      }
   std::vector<const ir::Var *> locals;
   ir::collect_locals(k->body, locals);
   for (const ir::Var *v : locals)
@@ -642,6 +660,14 @@ void Interp::run_kernel(const ir::Function *k) {
       join_into(*f.exit_mem, mem_);
     end_flips(f, f.exit_mem ? *f.exit_mem : mem_);
     const std::vector<AVal> &exit = f.exit_mem ? *f.exit_mem : mem_;
+    for (size_t c = 0; c < state_cell_.size() && c < exit.size(); ++c) {
+      if (!state_cell_[c].first)
+        continue;
+      if (read_entry_[c])
+        ps_.read_entry.insert(state_cell_[c]);
+      else if (!exit[c].entry)
+        ps_.initialised.insert(state_cell_[c]);
+    }
     for (auto &[p, b] : params) {
       if (!p->is_ref || p->is_const)
         continue;

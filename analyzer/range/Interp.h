@@ -32,6 +32,14 @@ struct PassState {
   // of the stores (architecture.md: a struct type's field is the hull over every role it
   // plays).
   std::set<int> input_keys;
+  // State cells, by (root struct type, cell offset), that some kernel reads with the value it
+  // was called with, and those some kernel initialises: stores on every path without first
+  // reading the value it was called with (block 4.0 setting S = I). A key is narrowed to the
+  // hull of its stores only where every such cell it reads from outside is initialised by a
+  // kernel (Analysis.cpp): otherwise the host's value (a counter's initial 0) reaches the
+  // kernels, and a refinement may narrow a range only where no value comes from outside it.
+  std::set<std::pair<const ir::Type *, int64_t>> read_entry, initialised;
+  std::map<int, std::set<std::pair<const ir::Type *, int64_t>>> key_cells; // key -> its state cells
   // key -> the values a kernel's state cells hold when it returns (Interp::run_kernel)
   struct ExitVal {
     Interval range, fixed; // fixed: its fixed-point values (roundoff pass)
@@ -185,6 +193,10 @@ private:
   std::vector<AVal> mem_;
   std::vector<int> cell_key_;
   std::vector<bool> stored_; // per cell of the kernel's parameters: stored to in this call
+  // per cell of the kernel's state parameters: (root struct type, offset) and whether this
+  // call read the value it was called with (PassState::read_entry)
+  std::vector<std::pair<const ir::Type *, int64_t>> state_cell_;
+  std::vector<bool> read_entry_;
   std::map<std::pair<int, int64_t>, int> key_cache_;
   std::map<int, int64_t> global_base_;
   std::vector<const ir::Function *> stack_;

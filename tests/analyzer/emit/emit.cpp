@@ -36,4 +36,4 @@ FX_KERNEL double step(Acc &a, double x FX_RANGE(-1.0, 1.0)) {
 // EXEC: step 100: {{-?[0-9]+\.[0-9]+}} (float {{-?[0-9]+\.[0-9]+}}), difference below 1e-6: yes
 // SHEET: | `Acc::sum` | [-8, 8] | 2^-27 | [-1073741824, 1073741824] |
 // CSV: value,lo,hi,price,raw_lo,raw_hi,headroom_bits,error
-// CSV: Acc::w[0],-0.75,0.75,4.6566128730773926e-10,
+// CSV: Acc::w[0],-1,1,9.3132257461547852e-10,

@@ -1,5 +1,6 @@
 // State a kernel both reads and writes is priced for the hull of what the kernels store into
-// it, which may be narrower than its annotation: that assumes the kernels alone set it. The
+// it, which may be narrower than its annotation, when a kernel initialises it (reset here):
+// that assumes the kernels alone set it. The
 // header says so at the field, and in a checked build a host value outside the priced range
 // (here 5, inside the annotation [-10, 10] but outside [-1, 1]) is counted as a violated
 // assumption at the conversion helper, instead of saturating unseen. --no-refine-state prices
@@ -27,6 +28,8 @@
 struct Prev {
   double last FX_RANGE(-10.0, 10.0);
 };
+
+FX_KERNEL void reset(Prev &p) { p.last = 0.0; }
 
 FX_KERNEL double rate(Prev &p, double x FX_RANGE(-1.0, 1.0)) {
   const double d = (x - p.last) * 50.0;

@@ -2,7 +2,9 @@
 // its annotation, is named in the text report's closing note and given its annotated_range
 // in JSON. Found by a newcomer's trial: Delay::y, annotated [-10, 10], was priced 2^-30 for
 // the stores' [-1, 1]; a host that started the delay line at 8.0 (inside the annotation) got
-// 2.0 back, and only a comment in the emitted fx_types.h said so.
+// 2.0 back, and only a comment in the emitted fx_types.h said so. The hull is used only because a
+// kernel initialises both (delay_reset): without it the host's value would reach them and they
+// keep their annotations (range/uninitialised_state.cpp).
 // RUN: %exitcode %fxscale analyze %s -- 2>&1 | FileCheck %s
 // CHECK: fxscale: note: 1 state value is priced for the hull of what the kernels store, whose word cannot hold every value of the annotation: Delay::y annotated [-10, 10], priced for [-1, 1]. This assumes the kernels alone set them: a host that sets one must stay inside
 // CHECK: exit: 0
@@ -23,6 +25,10 @@ struct Delay {
 struct Gain {
   double g FX_RANGE(-1.5, 1.5);
 };
+FX_KERNEL void delay_reset(Delay &s, Gain &k) {
+  s.y = 0.0;
+  k.g = 1.0;
+}
 FX_KERNEL double delay_step(Delay &s, Gain &k, double u FX_RANGE(-1.0, 1.0)) {
   const double r = s.y * k.g;
   s.y = u;
