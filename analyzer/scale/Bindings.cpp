@@ -3,6 +3,7 @@
 
 #include "ir/Values.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace fx::scale {
@@ -48,6 +49,16 @@ bool bound(const ir::Module &m, const ranges::Result &r, const ir::Var *param, i
   if (depth > 16) // a chain of helpers this deep is a recursion (which the analysis refuses)
     return false;
   out.assign(static_cast<size_t>(n), {});
+  // A kernel's own reference parameter: the host binds it, and its cells are the
+  // parameter's (f(const double (&in)[2], double (&out)[2]), out[0] and out[1] at their prices).
+  for (const auto &fn : m.functions)
+    if (fn->is_kernel && std::find(fn->params.begin(), fn->params.end(), param) != fn->params.end())
+      for (int64_t j = 0; j < n; ++j) {
+        const int v = m.values().cell(param, j);
+        const int k = v >= 0 ? r.key(v) : -1;
+        if (k >= 0 && r.values[k].seen)
+          out[j].insert(k);
+      }
   for (int i = 0; i < m.expr_count(); ++i) {
     const ir::Expr *e = m.expr(i);
     if (e->op != ir::Op::Call || !e->callee)
