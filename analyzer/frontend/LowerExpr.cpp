@@ -149,6 +149,19 @@ ir::Place Lowerer::place(const Expr *e) {
     p.type = p.type->elem;
     return p;
   }
+  // A call whose result is a reference (std::min, std::max, std::clamp, a helper returning
+  // a reference): say which, and what the subset has instead.
+  if (const auto *ce = dyn_cast<CallExpr>(e))
+    if (const FunctionDecl *fd = ce->getDirectCallee()) {
+      const std::string name = fd->getQualifiedNameAsString();
+      if (name == "std::min" || name == "std::max" || name == "std::clamp")
+        unsupported(e->getExprLoc(), "'" + name + "' (it returns a reference)",
+                    name == "std::clamp" ? "write fmin(fmax(x, lo), hi)"
+                                         : std::string("use ") + (name == "std::min" ? "fmin" : "fmax") +
+                                               " (std::" + (name == "std::min" ? "fmin" : "fmax") + ")");
+      unsupported(e->getExprLoc(), "a call of '" + name + "', which returns a reference",
+                  "return the value instead");
+    }
   unsupported(e->getExprLoc(), "the place " + source_text(e) + " (" + e->getStmtClassName() + ")");
 }
 

@@ -7,6 +7,7 @@
 #include "range/Analysis.h"
 #include "range/Interp.h"
 
+#include <cmath>
 #include <cstdio>
 #include <map>
 
@@ -117,14 +118,24 @@ void report_violations(const PassState &ps, Result &res, DiagList &diags) {
 }
 
 // FX_WIDE stands on a real value (a scalar, or an array of them) or on a function returning
-// one; anything else is the input's error, at the annotation.
-bool wide_annotations_hold(const ir::Module &m, DiagList &diags) {
+// one, and an integer's range has integer bounds; anything else is the input's error, at the
+// annotation.
+bool annotations_hold(const ir::Module &m, DiagList &diags) {
   bool ok = true;
   auto check = [&](const ir::Annot &a, const ir::Type *t, const std::string &what, bool constant = false) {
-    if (!a.wide)
-      return;
     while (t && t->kind == ir::Type::ArrayT)
       t = t->elem;
+    if (t && t->kind == ir::Type::ScalarT && t->scalar == ir::Scalar::Int && a.has_range &&
+        (a.lo != std::floor(a.lo) || a.hi != std::floor(a.hi))) {
+      const std::string in = "[" + ir::shortest(std::ceil(a.lo)) + ", " + ir::shortest(std::floor(a.hi)) + "]";
+      diags.add(FindingId::Annotation, a.range_loc,
+                "the integer " + what + " has the range [" + ir::shortest(a.lo) + ", " + ir::shortest(a.hi) +
+                    "], whose bounds are not integers: its values lie in " + in)
+          .fix = "write the range with integer bounds";
+      ok = false;
+    }
+    if (!a.wide)
+      return;
     std::string why, fix = "remove FX_WIDE here";
     const std::string only = ": only a real value can be held in a double word";
     if (!t) {
@@ -167,7 +178,7 @@ bool wide_annotations_hold(const ir::Module &m, DiagList &diags) {
 
 Result analyze(const ir::Module &m, const Options &opt, DiagList &diags) {
   Result res;
-  if (!wide_annotations_hold(m, diags))
+  if (!annotations_hold(m, diags))
     return res;
   Prover prover(opt.z3);
   DiagList scratch;

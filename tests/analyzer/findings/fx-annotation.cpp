@@ -21,8 +21,16 @@
 // NOTHING: nothing.cpp:2:8: error: an annotation on the type 'Vec' (a struct holds no value of its own) applies to nothing fxscale reads
 // NOTHING: nothing.cpp:3:{{[0-9]+}}: error: an annotation on the function 'set' (it returns void) applies to nothing fxscale reads
 // NOTHING: exit: 2
+// An integer's range with bounds that are not integers (seventh newcomer's trial: accepted,
+// and the loose bounds carried into every value computed from it).
+// RUN: %exitcode %fxscale analyze %t/intfrac.cpp -- 2>&1 | FileCheck %s --check-prefix=INTFRAC
+// INTFRAC: intfrac.cpp:2:26: error: the integer 'f::n' has the range [0.5, 2.5], whose bounds are not integers: its values lie in [1, 2] [fx-annotation]
+// INTFRAC: exit: 2
 // RUN: %exitcode %fxscale analyze --werror %t/quiet.cpp -- 2>&1 | FileCheck %s --check-prefix=QUIET -implicit-check-not='{{warning|error}}:'
 // QUIET: exit: 0
+//--- intfrac.cpp
+#include "fx/annotate.h"
+FX_KERNEL double f(int n FX_RANGE(0.5, 2.5)) { return n * 0.5; }
 //--- fires.cpp
 #include "fx/annotate.h"
 struct Bad {
