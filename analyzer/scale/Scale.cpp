@@ -38,6 +38,15 @@ double held_mag(const ranges::Interval &range, bool has_fixed, const ranges::Int
 }
 
 namespace {
+// ", whose fixed-point values reach [lo, hi]" where those, not the exact range, set the word
+// (a message naming only the exact range would say something false of it).
+std::string held_note(const ranges::ValueRange &v) {
+  if (!v.has_fixed || !v.fixed.bounded() || !(v.fixed.mag() > v.range.mag()))
+    return "";
+  return ", whose fixed-point values reach " + v.fixed.str() +
+         " (a branch the fixed-point code may decide otherwise, or rounding past the range),";
+}
+
 // The price of a value that holds `range` exactly and `held` in fixed point: the finest
 // that holds `held`, but never finer than the exact range's own price. (A value that is
 // exactly 0 has a fixed-point error of a few LSB of its own price; letting those LSB choose
@@ -497,7 +506,7 @@ Plan choose(const ir::Module &m, const ranges::Result &r, DiagList &diags, int b
         } else {
           Diag &d = diags.add(FindingId::LockMoved, v.decl_loc,
                               "the price of '" + v.name + "' must move from its locked " + price_str(l) + " to " +
-                                  price_str(p) + ": its range " + v.range.str() + " does not fit a " +
+                                  price_str(p) + ": its range " + v.range.str() + held_note(v) + " does not fit a " +
                                   std::to_string(bits) + "-bit word at the locked price");
           d.fix = "accept the new price (analyze --baseline FILE --accept, and lock that), or narrow the "
                   "range back";
