@@ -260,6 +260,18 @@ class Gen:
             added.append(f"  bump(y0, {x});")
             added.append(f"  bump(y1, {x});")
             body[-1] = body[-1][:-1] + " + y0 + y1;"
+        # An output array the kernel takes by reference, written as running sums, so that its
+        # elements have prices of their own (drawn after the rest too): the emitted kernel
+        # writes it through a table of those prices (the seventh trial's biquad, all wrong).
+        if r.random() < 0.3:
+            c = self.const()
+            bound = alen * (alen + 1) / 2 + 1
+            extra.append(f"double (&z)[{alen}]{self.annot((-bound, bound))}")
+            added.append("  double zs = 0.0;")
+            added.append(f"  for (int j = 0; j < {alen}; ++j) {{")
+            added.append(f"    zs = zs + fmin(fmax(in.v[j] * {c}, -1.0), 1.0) * (j + 1);")
+            added.append("    z[j] = zs;")
+            added.append("  }")
         if helpers:
             k_at = next(j for j, line in enumerate(out) if line.startswith("FX_KERNEL"))
             out[k_at:k_at] = helpers
