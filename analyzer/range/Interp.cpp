@@ -637,8 +637,10 @@ void Interp::run_kernel(const ir::Function *k) {
   stored_.assign(mem_.size(), false);
   read_entry_.assign(mem_.size(), false);
   state_cell_.assign(mem_.size(), {nullptr, -1});
+  // (a const reference reads the state too: it never initialises it, but what it reads with
+  // the host's value counts, block 4.2's const VsState &s)
   for (auto &[p, b] : params)
-    if (p->is_ref && !p->is_const)
+    if (p->is_ref)
       for (int64_t i = 0; i < p->type->cells(); ++i) {
         state_cell_[b + i] = {p->type, i};
         mem_[b + i].entry = true;

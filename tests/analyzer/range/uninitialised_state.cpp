@@ -25,6 +25,9 @@
 // A kernel that writes the cell only on some paths, or reads it first, does not initialise it.
 // RUN: %fxscale analyze %t/partial.cpp --format json -- | python3 -c "import json,sys; d={v['name']: v['range'] for v in json.load(sys.stdin)['values']}; print(d['Ctl::mode'], d['Ctl::g'])" | FileCheck %s --check-prefix=PARTIAL
 // PARTIAL: [0, 2] [0, 2]
+// A kernel that reads the state through a const reference reads the host's value as well.
+// RUN: %fxscale analyze %t/reader.cpp --format json -- | python3 -c "import json,sys; d={v['name']: v['range'] for v in json.load(sys.stdin)['values']}; print(d['Lvl::g'], d['look::return'])" | FileCheck %s --check-prefix=READER
+// READER: [0, 2] [0, 2]
 
 //--- ctl.h
 #include "fx/annotate.h"
@@ -70,3 +73,13 @@ FX_KERNEL void poke(Ctl &c, double x FX_RANGE(-1, 1)) {
     c.mode = 1;
   c.g = c.g > 1.0 ? 1.0 : c.g;
 }
+//--- reader.cpp
+#include "fx/annotate.h"
+struct Lvl {
+  double g FX_RANGE(0.0, 2.0);
+};
+FX_KERNEL void set(Lvl &l, double x FX_RANGE(-1, 1)) {
+  if (x > 0.5)
+    l.g = 1.0;
+}
+FX_KERNEL double look(const Lvl &l) { return l.g; }
