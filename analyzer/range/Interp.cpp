@@ -379,19 +379,30 @@ void Interp::exec_if(const ir::Stmt *s, Frame &f) {
   const size_t facts_before = facts_.size();
   if (tr_ && cv.flip) {
     // The fixed-point code may take the other arm (roundoff pass): both arms from the same
-    // state, unrefined, and every cell they leave different carries the jump between them.
+    // state, each refined by its condition relaxed by the operands' error bounds (the values
+    // of either code that can reach it; unrefined, a saturation's arms held the whole range
+    // of what it saturates: the seventh newcomer's trial, [-32, 32] for out in [-1, 1]), and
+    // every cell they leave different carries the jump between them.
     std::vector<AVal> before = mem_;
     const int returns_before = f.returns;
-    ++flipping_;
-    exec(s->body, f);
-    facts_.resize(facts_before);
+    // one arm from the memory there, its refined cells given back where it did not store
+    auto arm = [&](const std::vector<const ir::Stmt *> &body, const Touched &t) {
+      ++flipping_;
+      exec(body, f);
+      --flipping_;
+      untouch(mem_, before, t);
+      facts_.resize(facts_before);
+    };
+    Touched touched;
+    refine(s->cond, true, f, true, &touched);
+    arm(s->body, touched);
     const bool dead_then = f.dead;
     std::vector<AVal> after_then = std::move(mem_);
-    mem_ = std::move(before);
+    mem_ = before;
     f.dead = false;
-    exec(s->other, f);
-    --flipping_;
-    facts_.resize(facts_before);
+    touched.clear();
+    refine(s->cond, false, f, true, &touched);
+    arm(s->other, touched);
     const bool dead_else = f.dead;
     if (f.returns != returns_before) {
       // a return in a flipping branch: the fixed-point code may leave the function here while
@@ -410,7 +421,35 @@ void Interp::exec_if(const ir::Stmt *s, Frame &f) {
       f.dead = false;
       return;
     }
-    const std::vector<double> spread = flip_spreads(mem_, after_then);
+    std::vector<double> spread = flip_spreads(mem_, after_then);
+    // The two codes take different arms only where the exact values are within the error
+    // bounds of the comparison's boundary: the arms run again from that band (both relaxed
+    // refinements) bound the jump between them, where the whole arms' hulls did (a saturation
+    // at 1 jumped by the width of its range, not by its error). Only where the band narrows a
+    // cell and no arm returns.
+    if (f.returns == returns_before) {
+      std::vector<AVal> full_else = std::move(mem_);
+      mem_ = before;
+      Touched band;
+      refine(s->cond, true, f, true, &band);
+      refine(s->cond, false, f, true, &band);
+      if (!band.empty()) {
+        const std::vector<AVal> band_before = mem_;
+        arm(s->body, band);
+        const bool band_dead = f.dead;
+        std::vector<AVal> band_then = std::move(mem_);
+        mem_ = band_before;
+        f.dead = false;
+        arm(s->other, band);
+        if (!band_dead && !f.dead && f.returns == returns_before) {
+          const std::vector<double> narrow = flip_spreads(mem_, band_then);
+          for (size_t c = 0; c < spread.size() && c < narrow.size(); ++c)
+            spread[c] = std::min(spread[c], narrow[c]);
+        }
+        f.dead = false;
+      }
+      mem_ = std::move(full_else);
+    }
     join_into(mem_, after_then);
     carry_spreads(mem_, spread);
     return;
@@ -484,12 +523,19 @@ void Interp::carry_spread(std::vector<AVal> &mem, size_t cell, double spread) {
 
 // Refine the cell a comparison reads: in the arm where `x OP y` holds, x is bounded by y's
 // range (for integers, strictly). Only a load of a single cell is refined.
-void Interp::refine(const ir::Expr *cond, bool truth, Frame &f) {
+void Interp::untouch(std::vector<AVal> &mem, const std::vector<AVal> &before, const Touched &t) {
+  for (auto it = t.rbegin(); it != t.rend(); ++it)
+    if (it->first < static_cast<int64_t>(mem.size()) && it->first < static_cast<int64_t>(before.size()) &&
+        mem[it->first].vid == it->second)
+      mem[it->first] = before[it->first];
+}
+
+void Interp::refine(const ir::Expr *cond, bool truth, Frame &f, bool relax, Touched *touched) {
   if (cond->op == ir::Op::Not)
-    return refine(cond->args[0], !truth, f);
+    return refine(cond->args[0], !truth, f, relax, touched);
   if ((cond->op == ir::Op::And && truth) || (cond->op == ir::Op::Or && !truth)) {
-    refine(cond->args[0], truth, f);
-    refine(cond->args[1], truth, f);
+    refine(cond->args[0], truth, f, relax, touched);
+    refine(cond->args[1], truth, f, relax, touched);
     return;
   }
   ir::Op op = cond->op;
@@ -505,10 +551,20 @@ void Interp::refine(const ir::Expr *cond, bool truth, Frame &f) {
     if (cells.size() != 1 || !mem_[cells[0]].init)
       continue;
     const ir::Op o = side == 1 ? mirrored(op) : op;
-    const Interval b = bound_of(o, eval(y, f).range(), x->type); // before v: eval may grow mem_
+    const AVal yv = eval(y, f); // before v: eval may grow mem_
+    // relaxed: the fixed-point code decides the comparison on values within the operands'
+    // error bounds of the exact ones, so its arm holds exact values that far past the bound
+    const double slack = relax ? mem_[cells[0]].err + yv.err : 0.0;
+    if (!(slack < INFINITY))
+      continue;
+    const Interval b = bound_of(o, slack > 0 ? widen(yv.range(), slack) : yv.range(), x->type);
     AVal &v = mem_[cells[0]];
     v.iv = meet(v.range(), b);
+    if (relax && v.has_fx) // its fixed-point values: within its error bound of the exact ones
+      v.fx = meet(v.fx, widen(v.iv, v.err));
     v.vid = next_vid_++;
+    if (touched)
+      touched->push_back({cells[0], v.vid});
   }
 }
 

@@ -138,7 +138,14 @@ private:
   int parts_depth_ = 0;
   std::optional<AVal> call(const ir::Expr *e, Frame &f);
   AVal returned(const ir::Function *fn, AVal r);
-  void refine(const ir::Expr *cond, bool truth, Frame &f);
+  // relax (a branch the fixed-point code may decide otherwise): each bound widened by the
+  // compared values' error bounds
+  // compared values' error bounds, and each cell narrowed listed in `touched` (cell, its new
+  // vid), so that the caller can give back the cells the arm did not store into
+  using Touched = std::vector<std::pair<int64_t, long long>>;
+  void refine(const ir::Expr *cond, bool truth, Frame &f, bool relax = false, Touched *touched = nullptr);
+  // a cell refined for an arm and not stored into since holds its value from before the arm
+  static void untouch(std::vector<AVal> &mem, const std::vector<AVal> &before, const Touched &t);
   // fx::assume: judged (ranges-only passes) and, unless contradicted, a fact for later
   // queries of this kernel's path (facts_; a branch's own facts end with it).
   void relate(const ir::Stmt *s, Frame &f);

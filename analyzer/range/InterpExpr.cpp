@@ -225,9 +225,21 @@ AVal Interp::op_Select(const ir::Expr *e, Frame &f) {
   const Interval c = cv.range();
   if (tr_ && cv.flip && e->type != ir::Scalar::Bool) {
     // the fixed code may take the other arm: both arms, and the error covers the jump
+    // (each arm refined by the condition relaxed by the error bounds, as an if's: Interp::refine)
     ++flipping_;
-    AVal a = eval(e->args[1], f);
-    AVal b = eval(e->args[2], f);
+    AVal a, b;
+    if (!has_call(e->args[1]) && !has_call(e->args[2])) {
+      std::vector<AVal> before = mem_;
+      refine(e->args[0], true, f, true);
+      a = eval(e->args[1], f);
+      mem_ = before;
+      refine(e->args[0], false, f, true);
+      b = eval(e->args[2], f);
+      mem_ = std::move(before);
+    } else {
+      a = eval(e->args[1], f);
+      b = eval(e->args[2], f);
+    }
     --flipping_;
     tr_->at_price(e, a);
     tr_->at_price(e, b);
