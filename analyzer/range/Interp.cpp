@@ -545,6 +545,10 @@ void Interp::refine(const ir::Expr *cond, bool truth, Frame &f, bool relax, Touc
     op = op == ir::Op::Lt ? ir::Op::Ge : op == ir::Op::Le ? ir::Op::Gt : op == ir::Op::Gt ? ir::Op::Le : ir::Op::Lt;
   for (int side = 0; side < 2; ++side) {
     const ir::Expr *x = cond->args[side], *y = cond->args[1 - side];
+    // fabs(x) below a bound: x between its negation and it (fabs(e) < 0.001)
+    const bool absolute = x->op == ir::Op::Fabs && x->args[0]->op == ir::Op::Load;
+    if (absolute)
+      x = x->args[0];
     if (x->op != ir::Op::Load || y->op == ir::Op::Call)
       continue;
     std::vector<int64_t> cells = resolve(x->place, f, x->loc);
@@ -557,7 +561,12 @@ void Interp::refine(const ir::Expr *cond, bool truth, Frame &f, bool relax, Touc
     const double slack = relax ? mem_[cells[0]].err + yv.err : 0.0;
     if (!(slack < INFINITY))
       continue;
-    const Interval b = bound_of(o, slack > 0 ? widen(yv.range(), slack) : yv.range(), x->type);
+    Interval b = bound_of(o, slack > 0 ? widen(yv.range(), slack) : yv.range(), x->type);
+    if (absolute) { // only an upper bound of |x| bounds x (|x| > y holds on two intervals)
+      if (b.lo > -INFINITY || !(b.hi >= 0) || !(b.hi < INFINITY))
+        continue;
+      b = Interval(-b.hi, b.hi);
+    }
     AVal &v = mem_[cells[0]];
     v.iv = meet(v.range(), b);
     if (relax && v.has_fx) // its fixed-point values: within its error bound of the exact ones
