@@ -246,6 +246,13 @@ int main(int argc, char **argv) {
               cf.S[k][i][j] = fx_from_double(x * (1.0 - 1e-6), fxp_VsSplit_S[k][i][j]);
             }
         }
+        // every other draw at the finest measurement sigma VsConfig allows (block 0.3's
+        // 1 / sigma and sigma^2 for kMinMeasSigma): the flight keeps its own sigma, and the
+        // normalised residual y = z / sigma carries the input quantisation most there
+        if (t % 2) {
+          cs.inv_meas_sigma = fx_from_double(1.0 / vs::kMinMeasSigma, fxp_VsState_inv_meas_sigma);
+          cs.meas_var = fx_from_double(vs::kMinMeasSigma * vs::kMinMeasSigma, fxp_VsState_meas_var);
+        }
         one_call(rec.inputs[at.input], adv_q, adv_r);
         ++adversarial;
       }
@@ -303,8 +310,10 @@ int main(int argc, char **argv) {
        << " calls that ran block 4.2 (every 50th) were each run again " << kAdversarialDraws
        << " times from the same state and inputs with every S[k] replaced by another valid square-root factor, "
           "U diag(d) V (U, V random rotations, each d_j log-uniform in [1e-5, 1]: S S^T <= I, which the Potter "
-          "relations assume), so that |phi| takes every size, down to about 1 where the gain is largest. Every "
-          "such state is inside the ranges and keeps the relations, so every static bound must cover it.\n\n"
+          "relations assume), so that |phi| takes every size, down to about 1 where the gain is largest; every other draw also "
+          "at the finest measurement sigma VsConfig allows (1e-6: 1 / sigma = 1e6, where the normalised "
+          "residual carries the input quantisation most). Every such state is inside the ranges and keeps the "
+          "relations, so every static bound must cover it.\n\n"
           "| measure | reference on the quantised inputs | reference on the real inputs |\n|---|---|---|\n"
        << "| calls | " << adversarial << " | " << adversarial << " |\n"
        << "| state values compared | " << adv_q.compared << " | " << adv_r.compared << " |\n"
