@@ -139,9 +139,8 @@ private:
   std::optional<AVal> call(const ir::Expr *e, Frame &f);
   AVal returned(const ir::Function *fn, AVal r);
   // relax (a branch the fixed-point code may decide otherwise): each bound widened by the
-  // compared values' error bounds
-  // compared values' error bounds, and each cell narrowed listed in `touched` (cell, its new
-  // vid), so that the caller can give back the cells the arm did not store into
+  // compared values' error bounds. Each cell narrowed is listed in `touched` (the cell, its
+  // new vid), so that the caller can give back the cells the arm did not store into.
   using Touched = std::vector<std::pair<int64_t, long long>>;
   void refine(const ir::Expr *cond, bool truth, Frame &f, bool relax = false, Touched *touched = nullptr);
   // a cell refined for an arm and not stored into since holds its value from before the arm
