@@ -16,7 +16,7 @@ target_compile_definitions(fx_frontend PUBLIC ${LLVM_DEFINITIONS_LIST})
 target_link_libraries(fx_frontend PUBLIC fx_ir clang-cpp LLVM)
 
 add_library(fx_range STATIC range/Interval.cpp range/Affine.cpp range/Prover.cpp range/Interp.cpp
-                            range/InterpExpr.cpp range/Relate.cpp range/Parts.cpp range/Analysis.cpp)
+                            range/InterpExpr.cpp range/Flips.cpp range/Relate.cpp range/Parts.cpp range/Analysis.cpp)
 target_link_libraries(fx_range PUBLIC fx_ir PkgConfig::Z3)
 
 add_library(fx_scale STATIC scale/Scale.cpp scale/Bindings.cpp)

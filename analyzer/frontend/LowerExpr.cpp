@@ -154,11 +154,11 @@ ir::Place Lowerer::place(const Expr *e) {
   if (const auto *ce = dyn_cast<CallExpr>(e))
     if (const FunctionDecl *fd = ce->getDirectCallee()) {
       const std::string name = fd->getQualifiedNameAsString();
+      const std::string value_form = name == "std::min" ? "fmin" : "fmax";
       if (name == "std::min" || name == "std::max" || name == "std::clamp")
         unsupported(e->getExprLoc(), "'" + name + "' (it returns a reference)",
                     name == "std::clamp" ? "write fmin(fmax(x, lo), hi)"
-                                         : std::string("use ") + (name == "std::min" ? "fmin" : "fmax") +
-                                               " (std::" + (name == "std::min" ? "fmin" : "fmax") + ")");
+                                         : "use " + value_form + " (std::" + value_form + ")");
       unsupported(e->getExprLoc(), "a call of '" + name + "', which returns a reference",
                   "return the value instead");
     }

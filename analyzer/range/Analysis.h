@@ -63,7 +63,8 @@ struct ExprRange {
   Interval fixed;        // roundoff pass: hull of its fixed-point values
   bool has_fixed = false;
   // roundoff pass: its values where it runs inside an arm of a branch the fixed-point code may
-  // decide otherwise (both arms run, unrefined)
+  // decide otherwise (both arms run, each refined by its condition relaxed by the error
+  // bounds: Flips.cpp)
   Interval flip_range;
   bool has_flip = false;
   std::vector<int> keys; // Load: the keys it reads

@@ -122,6 +122,9 @@ private:
   void exec(const std::vector<const ir::Stmt *> &body, Frame &f);
   void exec(const ir::Stmt *s, Frame &f);
   void exec_if(const ir::Stmt *s, Frame &f);
+  // an if whose condition the fixed-point code may decide otherwise (Flips.cpp)
+  void exec_flip(const ir::Stmt *s, Frame &f, size_t facts_before);
+  void select_arms(const ir::Expr *e, Frame &f, bool relax, AVal &a, AVal &b); // (InterpExpr.cpp)
   void end_flips(Frame &f, std::vector<AVal> &exit);
   // the roundoff pass' jumps between two memories, per cell, and their carrying into a memory
   std::vector<double> flip_spreads(const std::vector<AVal> &a, const std::vector<AVal> &b) const;

@@ -220,26 +220,34 @@ AVal Interp::op_ToInt(const ir::Expr *e, Frame &f) {
   return r;
 }
 
+// The two arms of a ?: (each refined by the condition, as an if's arms are: hits < 10 ?
+// hits + 1 : 10 is at most 10; relaxed by the error bounds where the fixed-point code may
+// decide it otherwise). The arms store nothing, so memory is restored exactly after each: the
+// cells keep their values (and correlations) outside the arms. An arm holding a call is not
+// refined (its stores would have to be joined back).
+void Interp::select_arms(const ir::Expr *e, Frame &f, bool relax, AVal &a, AVal &b) {
+  if (has_call(e->args[1]) || has_call(e->args[2])) {
+    a = eval(e->args[1], f);
+    b = eval(e->args[2], f);
+    return;
+  }
+  std::vector<AVal> before = mem_;
+  refine(e->args[0], true, f, relax);
+  a = eval(e->args[1], f);
+  mem_ = before;
+  refine(e->args[0], false, f, relax);
+  b = eval(e->args[2], f);
+  mem_ = std::move(before);
+}
+
 AVal Interp::op_Select(const ir::Expr *e, Frame &f) {
   const AVal cv = eval(e->args[0], f);
   const Interval c = cv.range();
+  AVal a, b;
   if (tr_ && cv.flip && e->type != ir::Scalar::Bool) {
     // the fixed code may take the other arm: both arms, and the error covers the jump
-    // (each arm refined by the condition relaxed by the error bounds, as an if's: Interp::refine)
     ++flipping_;
-    AVal a, b;
-    if (!has_call(e->args[1]) && !has_call(e->args[2])) {
-      std::vector<AVal> before = mem_;
-      refine(e->args[0], true, f, true);
-      a = eval(e->args[1], f);
-      mem_ = before;
-      refine(e->args[0], false, f, true);
-      b = eval(e->args[2], f);
-      mem_ = std::move(before);
-    } else {
-      a = eval(e->args[1], f);
-      b = eval(e->args[2], f);
-    }
+    select_arms(e, f, true, a, b);
     --flipping_;
     tr_->at_price(e, a);
     tr_->at_price(e, b);
@@ -251,22 +259,7 @@ AVal Interp::op_Select(const ir::Expr *e, Frame &f) {
     return eval(e->args[1], f);
   if (c.hi <= 0 && c.lo >= 0)
     return eval(e->args[2], f);
-  AVal a, b;
-  if (!has_call(e->args[1]) && !has_call(e->args[2])) {
-    // each arm refined by the condition, as an if's arms are (hits < 10 ? hits + 1 : 10 is at
-    // most 10); the arms store nothing, so memory is restored exactly after each: the cells
-    // keep their values (and correlations) outside the arms
-    std::vector<AVal> before = mem_;
-    refine(e->args[0], true, f);
-    a = eval(e->args[1], f);
-    mem_ = before;
-    refine(e->args[0], false, f);
-    b = eval(e->args[2], f);
-    mem_ = std::move(before);
-  } else {
-    a = eval(e->args[1], f);
-    b = eval(e->args[2], f);
-  }
+  select_arms(e, f, false, a, b);
   if (tr_) { // both arms at the select's price, then joined
     tr_->at_price(e, a);
     tr_->at_price(e, b);

@@ -168,9 +168,8 @@ std::string json(const Input &in) {
     order[static_cast<size_t>(i)] = i;
   static const std::string kNoFile;
   auto pos = [&](int i) {
-    const ir::SrcLoc l = in.m.expr(i)->loc;
-    return std::tie(l.valid() ? in.m.files[l.file] : kNoFile, in.m.expr(i)->loc.line,
-                    in.m.expr(i)->loc.col);
+    const ir::SrcLoc &l = in.m.expr(i)->loc; // (a reference: std::tie keeps references)
+    return std::tie(l.valid() ? in.m.files[l.file] : kNoFile, l.line, l.col);
   };
   std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return pos(a) < pos(b); });
   js::Array ops;

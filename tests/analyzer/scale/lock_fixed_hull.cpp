@@ -1,5 +1,5 @@
 // --lock on a saturation whose branch the fixed-point code may decide otherwise: the arms
-// are refined by the condition relaxed by the error bounds (range/Interp.cpp exec_if), so
+// are refined by the condition relaxed by the error bounds (range/Flips.cpp exec_flip), so
 // `out` holds [-1, 1] in fixed point too and keeps its locked price when the input widens;
 // only u and x must move. Found by the seventh newcomer's trial: the arms ran unrefined,
 // out's fixed-point values reached [-32, 32], and fx-lock-moved said "its range [-1, 1] does
